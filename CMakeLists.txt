@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.20)
+project(anechoic_lab LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ANECHOIC_SANITIZE "Build the native tests with ASan and UBSan" OFF)
+option(ANECHOIC_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+# Header-only dependencies from Debian: Eigen 3.4, KissFFT's C++ template, fast_float.
+# They live in /usr/include, which must never be an include path of the wasm build
+# (glibc headers would shadow Emscripten's), so each is staged into the build tree.
+find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATHS /usr/include/eigen3 /usr/local/include/eigen3
+          NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+find_path(KISSFFT_DIR kissfft.hh PATHS /usr/include/kissfft /usr/local/include/kissfft
+          NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+find_path(FAST_FLOAT_DIR fast_float.h PATHS /usr/include/fast_float /usr/local/include/fast_float
+          NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+file(STRINGS ${EIGEN3_INCLUDE_DIR}/Eigen/src/Core/util/Macros.h EIGEN_WORLD LIMIT_COUNT 1
+     REGEX "#define EIGEN_WORLD_VERSION")
+file(STRINGS ${EIGEN3_INCLUDE_DIR}/Eigen/src/Core/util/Macros.h EIGEN_MAJOR LIMIT_COUNT 1
+     REGEX "#define EIGEN_MAJOR_VERSION")
+if(NOT EIGEN_WORLD MATCHES " 3$" OR NOT EIGEN_MAJOR MATCHES " 4$")
+  message(FATAL_ERROR "Eigen 3.4 is required (found ${EIGEN_WORLD} ${EIGEN_MAJOR} in ${EIGEN3_INCLUDE_DIR})")
+endif()
+set(ANECHOIC_DEPS_DIR ${CMAKE_BINARY_DIR}/deps/include)
+file(MAKE_DIRECTORY ${ANECHOIC_DEPS_DIR})
+file(CREATE_LINK ${KISSFFT_DIR} ${ANECHOIC_DEPS_DIR}/kissfft SYMBOLIC)
+file(CREATE_LINK ${FAST_FLOAT_DIR} ${ANECHOIC_DEPS_DIR}/fast_float SYMBOLIC)
+
+if(ANECHOIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- core: plain C++17, no Emscripten ---------------------------------------
+file(GLOB ANECHOIC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/core/*.cpp)
+add_library(anechoic_core STATIC ${ANECHOIC_CORE_SOURCES})
+target_include_directories(anechoic_core PUBLIC ${CMAKE_SOURCE_DIR}/wasm/core)
+target_include_directories(anechoic_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${ANECHOIC_DEPS_DIR})
+target_compile_options(anechoic_core PRIVATE -Wall -Wextra -Werror)
+
+if(EMSCRIPTEN)
+  # ---- wasm: core + thin Embind layer -> ES module + .wasm in public/wasm ----
+  target_compile_options(anechoic_core PUBLIC -fexceptions)
+  file(GLOB ANECHOIC_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bindings/*.cpp)
+  add_executable(anechoic_wasm ${ANECHOIC_BINDING_SOURCES})
+  target_link_libraries(anechoic_wasm PRIVATE anechoic_core)
+  target_compile_options(anechoic_wasm PRIVATE -Wall -Wextra -fexceptions)
+  set_target_properties(anechoic_wasm PROPERTIES
+    OUTPUT_NAME anechoic
+    SUFFIX ".js"
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/public/wasm)
+  target_link_options(anechoic_wasm PRIVATE
+    --bind -fexceptions $<$<CONFIG:Release>:-O3>
+    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createAnechoicModule
+    -sENVIRONMENT=web,worker
+    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=1073741824
+    -sFILESYSTEM=0)
+else()
+  # ---- native: tests, CLI -------------------------------------------------
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(Threads REQUIRED)
+  # One test executable per tests/cpp/test_*.cpp, so each area builds and runs on its own.
+  file(GLOB ANECHOIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cpp/test_*.cpp)
+  include(GoogleTest)
+  foreach(src ${ANECHOIC_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE anechoic_core GTest::gtest GTest::gtest_main Threads::Threads)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cpp)
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+    target_compile_definitions(${name} PRIVATE ANECHOIC_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endforeach()
+
+  file(GLOB ANECHOIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/cli/*.cpp)
+  add_executable(anechoic ${ANECHOIC_CLI_SOURCES})
+  target_link_libraries(anechoic PRIVATE anechoic_core Threads::Threads)
+  target_compile_options(anechoic PRIVATE -Wall -Wextra)
+  install(TARGETS anechoic RUNTIME DESTINATION bin)
+
+  if(ANECHOIC_FUZZ)
+    file(GLOB ANECHOIC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
+    foreach(src ${ANECHOIC_FUZZ_SOURCES})
+      get_filename_component(name ${src} NAME_WE)
+      add_executable(${name} ${src})
+      target_link_libraries(${name} PRIVATE anechoic_core)
+      target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,50 @@
+#include "fourier.hpp"
+
+#include <kissfft/kissfft.hh>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace anechoic {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+Spectrum realFft(const std::vector<double>& signal) {
+    const std::size_t n = signal.size();
+    if (n == 0) throw std::invalid_argument("realFft: the signal is empty");
+    // kissfft's transform_real needs an even length; the complex transform covers the rest.
+    std::vector<std::complex<double>> in(signal.begin(), signal.end()), out(n);
+    kissfft<double>(n, false).transform(in.data(), out.data());
+    out.resize(n / 2 + 1);
+    return out;
+}
+
+std::vector<double> inverseRealFft(const Spectrum& halfSpectrum, std::size_t n) {
+    if (n == 0 || halfSpectrum.size() != n / 2 + 1)
+        throw std::invalid_argument("inverseRealFft: expected " + std::to_string(n / 2 + 1) + " bins for length " +
+                                    std::to_string(n) + ", got " + std::to_string(halfSpectrum.size()));
+    std::vector<std::complex<double>> full(n), out(n);
+    for (std::size_t k = 0; k < halfSpectrum.size(); ++k) full[k] = halfSpectrum[k];
+    for (std::size_t k = halfSpectrum.size(); k < n; ++k) full[k] = std::conj(halfSpectrum[n - k]);
+    kissfft<double>(n, true).transform(full.data(), out.data());
+    std::vector<double> signal(n);
+    for (std::size_t t = 0; t < n; ++t) signal[t] = out[t].real() / static_cast<double>(n);
+    return signal;
+}
+
+std::vector<double> circularDelay(const std::vector<double>& signal, double delaySamples) {
+    const std::size_t n = signal.size();
+    Spectrum spectrum = realFft(signal);
+    for (std::size_t k = 0; k < spectrum.size(); ++k) {
+        const double phase = -2.0 * kPi * static_cast<double>(k) * delaySamples / static_cast<double>(n);
+        if (n % 2 == 0 && k == n / 2)
+            spectrum[k] *= std::cos(phase);
+        else
+            spectrum[k] *= std::polar(1.0, phase);
+    }
+    return inverseRealFft(spectrum, n);
+}
+
+}  // namespace anechoic

@@ -1,0 +1,73 @@
+#include "motion.hpp"
+
+#include <stdexcept>
+
+namespace anechoic {
+
+const char* channelName(ChannelType type) {
+    static const char* const names[] = {"Xposition", "Yposition", "Zposition",
+                                        "Xrotation", "Yrotation", "Zrotation"};
+    return names[static_cast<int>(type)];
+}
+
+int Motion::findJoint(const std::string& name) const {
+    for (std::size_t i = 0; i < joints.size(); ++i)
+        if (joints[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+Eigen::Quaterniond localRotation(const Joint& joint, const double* frameValues) {
+    constexpr double degToRad = 3.14159265358979323846 / 180.0;
+    Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+        const ChannelType type = joint.channels[c];
+        if (!isRotation(type)) continue;
+        const double angle = frameValues[joint.firstChannel + c] * degToRad;
+        rotation = rotation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(channelAxis(type))));
+    }
+    return rotation;
+}
+
+Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues) {
+    Eigen::Vector3d translation = joint.offset;
+    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+        const ChannelType type = joint.channels[c];
+        if (!isRotation(type)) translation[channelAxis(type)] += frameValues[joint.firstChannel + c];
+    }
+    return translation;
+}
+
+Pose forwardKinematics(const Motion& motion, int frameIndex) {
+    if (frameIndex < 0 || frameIndex >= motion.frameCount)
+        throw std::out_of_range("frame " + std::to_string(frameIndex) + " is outside 0.." +
+                                std::to_string(motion.frameCount - 1));
+    const double* values = motion.frame(frameIndex);
+    Pose pose;
+    pose.positions.resize(motion.joints.size());
+    pose.rotations.resize(motion.joints.size());
+    for (std::size_t j = 0; j < motion.joints.size(); ++j) {
+        const Joint& joint = motion.joints[j];
+        const Eigen::Vector3d translation = localTranslation(joint, values);
+        const Eigen::Quaterniond rotation = localRotation(joint, values);
+        if (joint.parent < 0) {
+            pose.positions[j] = translation;
+            pose.rotations[j] = rotation;
+        } else {
+            pose.positions[j] = pose.positions[joint.parent] + pose.rotations[joint.parent] * translation;
+            pose.rotations[j] = pose.rotations[joint.parent] * rotation;
+        }
+    }
+    return pose;
+}
+
+std::vector<double> allJointPositions(const Motion& motion) {
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(motion.frameCount) * motion.joints.size() * 3);
+    for (int f = 0; f < motion.frameCount; ++f) {
+        const Pose pose = forwardKinematics(motion, f);
+        for (const Eigen::Vector3d& p : pose.positions) out.insert(out.end(), {p.x(), p.y(), p.z()});
+    }
+    return out;
+}
+
+}  // namespace anechoic
