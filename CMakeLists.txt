@@ -86,6 +86,16 @@ else()
   target_compile_options(anechoic PRIVATE -Wall -Wextra)
   install(TARGETS anechoic RUNTIME DESTINATION bin)
 
+  # Native benchmarks: each bench/bench_*.cpp is its own executable (run by npm run bench).
+  file(GLOB ANECHOIC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${ANECHOIC_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE anechoic_core Threads::Threads)
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+    target_compile_definitions(${name} PRIVATE ANECHOIC_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  endforeach()
+
   if(ANECHOIC_FUZZ)
     file(GLOB ANECHOIC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
     foreach(src ${ANECHOIC_FUZZ_SOURCES})
