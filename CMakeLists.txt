@@ -61,7 +61,9 @@ if(EMSCRIPTEN)
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createAnechoicModule
     -sENVIRONMENT=web,worker
     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=1073741824
-    -sFILESYSTEM=0)
+    -sFILESYSTEM=0
+    # No eval or new Function: the page's Content-Security-Policy forbids them.
+    -sDYNAMIC_EXECUTION=0)
 else()
   # ---- native: tests, CLI -------------------------------------------------
   enable_testing()

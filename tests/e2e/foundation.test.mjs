@@ -1,0 +1,57 @@
+// The vertical slice in a real browser: drop a BVH, the wasm worker parses it, three.js draws it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launchBrowser, openApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
+import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  server?.stop();
+});
+
+test('a dropped BVH is drawn and plays; a broken one shows its error and the animation keeps playing', async () => {
+  const { page, errors } = await openApp(browser, server.url);
+  const empty = await screenshot(page, '#viewport', 'foundation-1-empty');
+
+  await dropFiles(page, '#drop-zone', [{ name: 'walker.bvh', text: walkingFigureBvh({ frames: 60, fps: 30 }) }]);
+  await page.waitForFunction(() => document.body.dataset.loaded === 'walker.bvh');
+  await page.waitForTimeout(300);
+  const drawn = await screenshot(page, '#viewport', 'foundation-2-walker');
+  const drawnFraction = changedFraction(empty, drawn);
+  assert.ok(drawnFraction > 0.002, `the skeleton changed only ${(drawnFraction * 100).toFixed(3)}% of the canvas`);
+  assert.match(await page.textContent('#motion-info'), /walker\.bvh: 9 joints, 60 frames, 30\.00 fps/);
+
+  const { text, line, column } = brokenBvh();
+  await dropFiles(page, '#drop-zone', [{ name: 'broken.bvh', text }]);
+  const error = page.locator('#errors li');
+  await error.first().waitFor();
+  const message = await error.first().textContent();
+  assert.ok(message.startsWith(`broken.bvh:${line}:${column}: error: `), message);
+  assert.match(message, /'oops' is not a number/);
+  assert.equal(await page.evaluate(() => document.body.dataset.loaded), 'walker.bvh');
+
+  // Still playing: the frame counter moves and the picture changes.
+  const frameBefore = Number(await page.inputValue('#scrubber'));
+  const before = await screenshot(page, '#viewport', 'foundation-3-after-error-a');
+  await page.waitForTimeout(700);
+  const frameAfter = Number(await page.inputValue('#scrubber'));
+  const later = await screenshot(page, '#viewport', 'foundation-4-after-error-b');
+  assert.notEqual(frameAfter, frameBefore);
+  assert.ok(changedFraction(before, later) > 0.0005, 'the animation stopped after the broken file');
+
+  // Pause holds the frame; the scrubber moves it.
+  await page.click('#play');
+  const paused = Number(await page.inputValue('#scrubber'));
+  await page.waitForTimeout(300);
+  assert.equal(Number(await page.inputValue('#scrubber')), paused);
+  await page.locator('#scrubber').fill('10');
+  await page.waitForTimeout(100);
+  assert.equal(await page.textContent('#frame-label'), '11 / 60');
+  assert.deepEqual(errors, []);
+});

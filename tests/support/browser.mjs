@@ -1,0 +1,104 @@
+// The built app (dist/) served by `vite preview` on a free loopback port, and Debian's
+// Chromium in headless mode with WebGL through SwiftShader, driven by playwright-core.
+import { spawn } from 'node:child_process';
+import { createServer } from 'node:net';
+import { mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const root = fileURLToPath(new URL('../../', import.meta.url));
+export const artifactsDir = join(root, 'test-artifacts');
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = createServer();
+    server.on('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+export async function startServer() {
+  if (!existsSync(join(root, 'dist/index.html'))) throw new Error('dist/ is missing: run `vite build` first');
+  const port = await freePort();
+  const child = spawn(join(root, 'node_modules/.bin/vite'), ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
+    cwd: root,
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let output = '';
+  child.stdout.on('data', (d) => (output += d));
+  child.stderr.on('data', (d) => (output += d));
+  const url = `http://127.0.0.1:${port}/`;
+  const deadline = Date.now() + 30_000;
+  for (;;) {
+    if (child.exitCode !== null) throw new Error(`vite preview exited:\n${output}`);
+    try {
+      if ((await fetch(url)).ok) break;
+    } catch { /* not up yet */ }
+    if (Date.now() > deadline) {
+      child.kill();
+      throw new Error(`vite preview did not answer on ${url} within 30 s:\n${output}`);
+    }
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  return { url, stop: () => child.kill() };
+}
+
+export async function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-gpu',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+      '--disable-quic',
+    ], // playwright gives every launch a fresh, empty user data dir
+
+  });
+}
+
+/** Opens the app and collects page errors; fails fast if the wasm core does not start. */
+export async function openApp(browser, url, { width = 1280, height = 720 } = {}) {
+  const page = await browser.newPage({ viewport: { width, height } });
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => { if (message.type() === 'error') errors.push(message.text()); });
+  await page.goto(url);
+  await page.waitForFunction(() => ['ready', 'failed'].includes(document.body.dataset.wasm), null, { timeout: 30_000 });
+  const state = await page.evaluate(() => document.body.dataset.wasm);
+  if (state !== 'ready') throw new Error(`wasm core failed to start: ${await page.textContent('#status')}`);
+  return { page, errors };
+}
+
+/** Drops files onto an element the way a person does: a drop event with a DataTransfer. */
+export async function dropFiles(page, selector, files) {
+  const transfer = await page.evaluateHandle((list) => {
+    const dt = new DataTransfer();
+    for (const { name, text } of list) dt.items.add(new File([text], name, { type: 'text/plain' }));
+    return dt;
+  }, files);
+  await page.dispatchEvent(selector, 'dragover', { dataTransfer: transfer });
+  await page.dispatchEvent(selector, 'drop', { dataTransfer: transfer });
+}
+
+export async function screenshot(page, selector, name) {
+  const buffer = await page.locator(selector).screenshot();
+  mkdirSync(artifactsDir, { recursive: true });
+  writeFileSync(join(artifactsDir, `${name}.png`), buffer);
+  return PNG.sync.read(buffer);
+}
+
+/** Fraction of pixels whose colour differs by more than `threshold` (0..255, max over channels). */
+export function changedFraction(a, b, threshold = 24) {
+  if (a.width !== b.width || a.height !== b.height) throw new Error('screenshots differ in size');
+  let changed = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]));
+    if (d > threshold) changed++;
+  }
+  return changed / (a.width * a.height);
+}
