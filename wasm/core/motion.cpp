@@ -16,6 +16,22 @@ int Motion::findJoint(const std::string& name) const {
     return -1;
 }
 
+namespace {
+// Heap bytes of a string: none while it fits in the small-string buffer inside the object.
+std::size_t heapBytes(const std::string& s) {
+    const char* object = reinterpret_cast<const char*>(&s);
+    const bool inline_ = s.data() >= object && s.data() < object + sizeof(std::string);
+    return inline_ ? 0 : s.capacity() + 1;
+}
+}  // namespace
+
+std::size_t Motion::memoryBytes() const {
+    std::size_t bytes = sizeof(Motion) + joints.capacity() * sizeof(Joint) + endSites.capacity() * sizeof(EndSite) +
+                        frames.capacity() * sizeof(double);
+    for (const Joint& joint : joints) bytes += heapBytes(joint.name) + joint.channels.capacity() * sizeof(ChannelType);
+    return bytes;
+}
+
 Eigen::Quaterniond localRotation(const Joint& joint, const double* frameValues) {
     constexpr double degToRad = 3.14159265358979323846 / 180.0;
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

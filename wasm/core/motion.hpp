@@ -42,6 +42,8 @@ struct Motion {
     double* frame(int index) { return frames.data() + static_cast<std::size_t>(index) * channelCount; }
     double fps() const { return frameTime > 0 ? 1.0 / frameTime : 0.0; }
     int findJoint(const std::string& name) const;
+    // Bytes this motion holds: the object, its vectors' capacity and heap-allocated names.
+    std::size_t memoryBytes() const;
 };
 
 // Global transforms of every joint for one frame. A joint's local transform is
