@@ -462,26 +462,24 @@ private:
         values.reserve(std::min({promised, scanner_.remaining() / 2 + 1, limits_.maxValues}));
 
         // Lines normally hold one frame each; frames may also wrap or share lines (values are
-        // counted, not lines). When the first line holds whole frames, a later line that does
-        // not is reported: the frames after it are misaligned.
-        enum class Layout { Unknown, WholeFrames, Free } layout = Layout::Unknown;
+        // counted, not lines). When some line holds whole frames, a line before the last that
+        // does not is reported: the frames after it are misaligned.
         std::size_t valuesOnLine = 0;
-        int irregularLine = 0;
-        std::size_t irregularCount = 0;
-        bool warnedIrregular = false;
+        bool sawWholeFramesLine = false;
+        int pendingLine = 0, firstIrregularLine = 0;  // a line not holding whole frames
+        std::size_t pendingCount = 0, firstIrregularCount = 0;
         auto endOfLine = [&](int line) {
             if (valuesOnLine == 0) return;
-            if (layout == Layout::Unknown) {
-                layout = valuesOnLine % channels == 0 ? Layout::WholeFrames : Layout::Free;
-            } else if (layout == Layout::WholeFrames && !warnedIrregular) {
-                if (irregularLine > 0) {
-                    warn(irregularLine, 1, "this line holds " + std::to_string(irregularCount) + " values but a frame has " +
-                                               std::to_string(channels) + " channels; the frames after it may be misaligned");
-                    warnedIrregular = true;
-                } else if (valuesOnLine % channels != 0) {
-                    irregularLine = line;
-                    irregularCount = valuesOnLine;
-                }
+            if (pendingLine > 0 && firstIrregularLine == 0) {  // the pending line was not the last
+                firstIrregularLine = pendingLine;
+                firstIrregularCount = pendingCount;
+            }
+            pendingLine = 0;
+            if (valuesOnLine % channels == 0) {
+                sawWholeFramesLine = true;
+            } else {
+                pendingLine = line;
+                pendingCount = valuesOnLine;
             }
             valuesOnLine = 0;
         };
@@ -534,6 +532,9 @@ private:
             p = parsed.ptr;
         }
         if (!trailingText) endOfLine(line);
+        if (sawWholeFramesLine && firstIrregularLine > 0)
+            warn(firstIrregularLine, 1, "this line holds " + std::to_string(firstIrregularCount) + " values but a frame has " +
+                                            std::to_string(channels) + " channels; the frames after it may be misaligned");
 
         const std::size_t complete = values.size() / channels;
         const std::size_t cut = values.size() % channels;
@@ -585,8 +586,13 @@ void checkWritable(const Motion& motion) {
     for (int j = 0; j < jointCount; ++j) {
         const Joint& joint = motion.joints[j];
         if (joint.parent >= j) throw std::invalid_argument("writeBvh: joint " + std::to_string(j) + " comes before its parent");
-        if (joint.name.empty() || joint.name.find_first_of("\r\n{}") != std::string::npos || isSpace(joint.name.front()) ||
-            isSpace(joint.name.back()))
+        const std::string& name = joint.name;
+        // The name is the rest of its line, so it must not hold a line end, start or end with
+        // space, or end in a lone '{' (which would be read as the joint's opening brace).
+        const bool endsInBrace = !name.empty() && name.back() == '{' &&
+                                 (name.size() == 1 || name[name.size() - 2] == ' ' || name[name.size() - 2] == '\t');
+        if (name.empty() || name.find_first_of("\r\n") != std::string::npos || isSpace(name.front()) ||
+            isSpace(name.back()) || endsInBrace)
             throw std::invalid_argument("writeBvh: joint name '" + joint.name + "' cannot be written to BVH");
         if (joint.firstChannel < 0 || joint.firstChannel + static_cast<int>(joint.channels.size()) > motion.channelCount)
             throw std::invalid_argument("writeBvh: the channels of joint '" + joint.name + "' lie outside the frame");

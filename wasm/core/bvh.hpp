@@ -23,7 +23,7 @@ struct BvhLimits {
 
 struct BvhParseResult {
     std::optional<Motion> motion;          // empty when an error made the file unusable
-    std::vector<Diagnostic> diagnostics;   // warnings (and the error, if any), in file order
+    std::vector<Diagnostic> diagnostics;   // warnings in the order found, then the error if any
     bool ok() const { return motion.has_value(); }
 };
 
