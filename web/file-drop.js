@@ -1,5 +1,5 @@
-// Files arrive by drag-and-drop onto a zone or from a file picker; both end in onFiles(File[]).
-export function acceptFiles({ zone, input, onFiles }) {
+// Files arrive by drag-and-drop (files or whole folders) or from file pickers; all end in onFiles(File[]).
+export function acceptFiles({ zone, inputs, onFiles }) {
   const hasFiles = (event) => Array.from(event.dataTransfer?.types ?? []).includes('Files');
   zone.addEventListener('dragover', (event) => {
     if (!hasFiles(event)) return;
@@ -7,16 +7,36 @@ export function acceptFiles({ zone, input, onFiles }) {
     event.dataTransfer.dropEffect = 'copy';
     zone.classList.add('dragging');
   });
-  zone.addEventListener('dragleave', () => zone.classList.remove('dragging'));
-  zone.addEventListener('drop', (event) => {
+  zone.addEventListener('dragleave', (event) => {
+    if (event.target === zone) zone.classList.remove('dragging');
+  });
+  zone.addEventListener('drop', async (event) => {
     event.preventDefault();
     zone.classList.remove('dragging');
-    const files = Array.from(event.dataTransfer?.files ?? []);
+    const entries = Array.from(event.dataTransfer?.items ?? [], (item) => item.webkitGetAsEntry?.()).filter(Boolean);
+    const files = entries.some((e) => e.isDirectory)
+      ? (await Promise.all(entries.map(readEntry))).flat()
+      : Array.from(event.dataTransfer?.files ?? []);
     if (files.length) onFiles(files);
   });
-  input.addEventListener('change', () => {
-    const files = Array.from(input.files ?? []);
-    input.value = '';
-    if (files.length) onFiles(files);
-  });
+  for (const input of inputs) {
+    input.addEventListener('change', () => {
+      const files = Array.from(input.files ?? []);
+      input.value = '';
+      if (files.length) onFiles(files);
+    });
+  }
+}
+
+// A dropped folder: every file in it and its subfolders.
+async function readEntry(entry) {
+  if (entry.isFile) return [await new Promise((resolve, reject) => entry.file(resolve, reject))];
+  const reader = entry.createReader();
+  const children = [];
+  for (;;) {
+    const batch = await new Promise((resolve, reject) => reader.readEntries(resolve, reject));
+    if (!batch.length) break;
+    children.push(...batch);
+  }
+  return (await Promise.all(children.map(readEntry))).flat();
 }

@@ -1,101 +1,88 @@
-// Page wiring: files -> worker (parse) -> skeleton figure in the viewer, with playback controls.
+// Page wiring: files -> worker (parse, keep) -> file list; a chosen file -> stage.
 import { WasmClient } from './wasm-client.js';
-import { Viewer } from './viewer.js';
-import { SkeletonFigure } from './skeleton-figure.js';
-import { Playback } from './playback.js';
+import { Viewer } from './viewer/viewer.js';
+import { Stage } from './viewer/stage.js';
 import { acceptFiles } from './file-drop.js';
+import { FileList } from './panels/file-list.js';
+import { wireAvatarControls } from './panels/avatar-controls.js';
 
 const $ = (id) => document.getElementById(id);
-const ui = {
-  canvas: $('viewport'), zone: $('drop-zone'), input: $('file-input'), hint: $('drop-hint'),
-  status: $('status'), errors: $('errors'), play: $('play'), scrubber: $('scrubber'),
-  frameLabel: $('frame-label'), info: $('motion-info'),
-};
-
 const client = new WasmClient(new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }));
-const viewer = new Viewer(ui.canvas);
-let figure = null;
-let playback = null;
+const stage = new Stage(new Viewer($('viewport')));
+const avatar = wireAvatarControls(stage);
+
+const files = [];
+let nextFileId = 1;
+const fileList = new FileList({
+  table: $('file-table'),
+  summary: $('file-summary'),
+  onSelect: (id) => showFile(id),
+  onToggle: (id, included) => {
+    files.find((f) => f.id === id).included = included;
+    fileList.render(files);
+  },
+});
 
 function setStatus(text) {
-  ui.status.textContent = text;
+  $('status').textContent = text;
 }
 
-function showDiagnostics(diagnostics) {
-  for (const d of diagnostics) {
+function showErrors(lines) {
+  $('errors').replaceChildren(...lines.map(({ severity, text }) => {
     const item = document.createElement('li');
-    item.className = d.severity;
-    item.textContent = d.text; // names and messages are text, never HTML
-    ui.errors.append(item);
-  }
+    item.className = severity;
+    item.textContent = text;
+    return item;
+  }));
 }
 
-function showMotion(name, motion) {
-  if (figure) {
-    viewer.scene.remove(figure.group);
-    figure.dispose();
-  }
-  figure = new SkeletonFigure(motion);
-  viewer.scene.add(figure.group);
-  const { min, max } = figure.bounds();
-  viewer.frame(min, max);
-  playback = new Playback(motion.frameCount, motion.frameTime);
-  ui.hint.hidden = true;
-  ui.scrubber.max = String(motion.frameCount - 1);
-  ui.scrubber.disabled = false;
-  ui.play.disabled = false;
-  setPlaying(true);
-  const seconds = motion.frameCount * motion.frameTime;
-  ui.info.textContent = `${name}: ${motion.jointNames.length} joints, ${motion.frameCount} frames, ` +
-    `${(1 / motion.frameTime).toFixed(2)} fps, ${seconds.toFixed(2)} s`;
-  document.body.dataset.loaded = name;
+async function showFile(id) {
+  const file = files.find((f) => f.id === id);
+  const { skeleton, motion } = await client.call('motionForViewer', { id });
+  stage.setActors([{ skeleton, motion }]);
+  avatar.motionChanged();
+  fileList.select(id);
+  $('drop-hint').hidden = true;
+  const s = file.summary;
+  $('motion-info').textContent = `${file.name}: ${s.jointCount} joints, ${s.frameCount} frames, ` +
+    `${(1 / s.frameTime).toFixed(2)} fps, ${(s.frameCount * s.frameTime).toFixed(2)} s`;
+  document.body.dataset.loaded = file.name;
 }
 
-function setPlaying(playing) {
-  if (!playback) return;
-  playback.playing = playing;
-  ui.play.textContent = playing ? 'Pause' : 'Play';
-  ui.play.setAttribute('aria-pressed', String(playing));
-}
-
-async function loadFiles(files) {
-  ui.errors.replaceChildren();
-  for (const file of files) {
-    setStatus(`Parsing ${file.name}…`);
+async function loadFiles(dropped) {
+  const bvh = dropped.filter((f) => /\.bvh$/i.test(f.name));
+  const skipped = dropped.length - bvh.length;
+  const problems = [];
+  let firstGood = null;
+  for (const [i, handle] of bvh.entries()) {
+    setStatus(`Parsing ${handle.name} (${i + 1} of ${bvh.length})…`);
+    const id = nextFileId++;
+    const file = { id, name: handle.webkitRelativePath || handle.name, included: true, summary: null, diagnostics: [] };
     try {
-      const result = await client.call('parseBvh', { name: file.name, text: await file.text() });
-      showDiagnostics(result.diagnostics);
-      if (result.motion) {
-        showMotion(file.name, result.motion);
-        setStatus(`Loaded ${file.name}`);
-      } else {
-        setStatus(`${file.name} could not be loaded`);
-      }
+      const result = await client.call('addFile', { id, name: file.name, text: await handle.text() });
+      file.summary = result.summary;
+      file.diagnostics = result.diagnostics;
     } catch (error) {
-      showDiagnostics([{ severity: 'error', text: `${file.name}: ${error.message}` }]);
-      setStatus(`${file.name} could not be loaded`);
+      file.diagnostics = [{ severity: 'error', text: `${file.name}: ${error.message}` }];
     }
+    files.push(file);
+    problems.push(...file.diagnostics.filter((d) => d.severity === 'error'));
+    if (file.summary && firstGood === null) firstGood = id;
+    fileList.render(files);
   }
+  showErrors(problems);
+  const loaded = bvh.length - problems.length;
+  setStatus(`${loaded} of ${bvh.length} file${bvh.length === 1 ? '' : 's'} loaded` +
+    (skipped ? `; ${skipped} non-BVH file${skipped === 1 ? '' : 's'} ignored` : ''));
+  if (firstGood !== null) await showFile(firstGood);
 }
 
-viewer.onFrame = (time) => {
-  if (!figure || !playback) return;
-  const frame = playback.tick(time);
-  figure.showFrame(frame);
-  if (ui.scrubber.value !== String(frame)) ui.scrubber.value = String(frame);
-  ui.frameLabel.textContent = `${frame + 1} / ${playback.frameCount}`;
-};
-
-ui.play.addEventListener('click', () => setPlaying(!playback.playing));
-ui.scrubber.addEventListener('input', () => {
-  setPlaying(false);
-  playback.seek(Number(ui.scrubber.value));
-});
-acceptFiles({ zone: ui.zone, input: ui.input, onFiles: loadFiles });
+acceptFiles({ zone: document.body, inputs: [$('file-input'), $('folder-input')], onFiles: loadFiles });
+fileList.render(files);
 
 client.call('init', { wasmBase: new URL('wasm/', document.baseURI).href }).then(
   () => {
-    setStatus('Ready: drop a BVH file');
+    setStatus('Ready: drop BVH files or a folder');
     document.body.dataset.wasm = 'ready';
   },
   (error) => {

@@ -1,9 +1,10 @@
 // The only place the wasm module lives. Requests come from WasmClient (wasm-client.js).
-// Every Embind object created here is deleted here; only plain values and transferable
-// typed arrays leave the worker.
+// Parsed motions stay here, as Embind handles, until the page removes them; every handle
+// created here is deleted here. Only plain values and transferable typed arrays leave.
 
 let moduleReady = Promise.reject(new Error('the worker was not initialised'));
 moduleReady.catch(() => {});
+const motions = new Map(); // file id -> Motion handle
 
 // The wasm files sit in public/wasm, beside the page (not beside this bundled worker), so
 // the page tells the worker where they are.
@@ -13,6 +14,17 @@ async function loadModule(wasmBase) {
   return createAnechoicModule({ wasmBinary });
 }
 
+function motionOf(id) {
+  const motion = motions.get(id);
+  if (!motion) throw new Error(`no loaded file with id ${id}`);
+  return motion;
+}
+
+function dropMotion(id) {
+  motions.get(id)?.delete();
+  motions.delete(id);
+}
+
 const handlers = {
   async init({ wasmBase }) {
     moduleReady = loadModule(wasmBase);
@@ -20,23 +32,47 @@ const handlers = {
     return { ready: true };
   },
 
-  // {name, text} -> {name, diagnostics, motion: {...} | null}
-  async parseBvh({ name, text }) {
+  // {id, name, text} -> {id, diagnostics, summary | null}; the motion stays in the worker.
+  async addFile({ id, name, text }) {
     const wasm = await moduleReady;
     const { motion, diagnostics } = wasm.parseBvh(text, name);
-    if (!motion) return { name, diagnostics, motion: null };
-    try {
-      const summary = {
-        jointNames: motion.jointNames(),
-        parents: motion.jointParents(),
+    dropMotion(id);
+    if (!motion) return { id, diagnostics, summary: null };
+    motions.set(id, motion);
+    return {
+      id,
+      diagnostics,
+      summary: {
+        jointCount: motion.jointCount(),
         frameCount: motion.frameCount,
         frameTime: motion.frameTime,
-        positions: motion.jointPositions(),
-      };
-      return { name, diagnostics, motion: summary, transfer: [summary.positions.buffer, summary.parents.buffer] };
-    } finally {
-      motion.delete();
-    }
+      },
+    };
+  },
+
+  async removeFile({ id }) {
+    dropMotion(id);
+    return {};
+  },
+
+  async clearFiles() {
+    for (const id of [...motions.keys()]) dropMotion(id);
+    return {};
+  },
+
+  // Skeleton and global positions of a loaded file, for the viewer. End sites are appended
+  // as extra points (named after their parent) so that feet, head and hands have tips.
+  async motionForViewer({ id }) {
+    const motion = motionOf(id);
+    const positions = motion.jointAndEndSitePositions();
+    const jointNames = motion.jointNames();
+    const siteParents = Array.from(motion.endSiteParents());
+    const parents = Int32Array.from([...motion.jointParents(), ...siteParents]);
+    return {
+      skeleton: { jointNames: [...jointNames, ...siteParents.map((p) => `${jointNames[p]} end`)], parents },
+      motion: { positions, frameCount: motion.frameCount, frameTime: motion.frameTime, cyclic: false },
+      transfer: [positions.buffer, parents.buffer],
+    };
   },
 };
 

@@ -56,6 +56,11 @@ TEST(Foundation, ForwardKinematicsRotatesChildren) {
     EXPECT_NEAR(turned.positions[1].x(), 15.0, 1e-12);
     EXPECT_NEAR(turned.positions[1].y(), 90.0, 1e-12);
     EXPECT_THROW(forwardKinematics(motion, 2), std::out_of_range);
+    // End site after the joints: frame 1, the knee's 90 deg Y turn leaves its -Y bone along +X.
+    const std::vector<double> all = allJointAndEndSitePositions(motion);
+    ASSERT_EQ(all.size(), 2u * 3u * 3u);
+    EXPECT_NEAR(all[9 + 6 + 0], 25.0, 1e-12);
+    EXPECT_NEAR(all[9 + 6 + 1], 90.0, 1e-12);
 }
 
 TEST(Foundation, BrokenFileNamesLineAndColumn) {

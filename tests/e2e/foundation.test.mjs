@@ -19,7 +19,7 @@ test('a dropped BVH is drawn and plays; a broken one shows its error and the ani
   const { page, errors } = await openApp(browser, server.url);
   const empty = await screenshot(page, '#viewport', 'foundation-1-empty');
 
-  await dropFiles(page, '#drop-zone', [{ name: 'walker.bvh', text: walkingFigureBvh({ frames: 60, fps: 30 }) }]);
+  await dropFiles(page, 'body', [{ name: 'walker.bvh', text: walkingFigureBvh({ frames: 60, fps: 30 }) }]);
   await page.waitForFunction(() => document.body.dataset.loaded === 'walker.bvh');
   await page.waitForTimeout(300);
   const drawn = await screenshot(page, '#viewport', 'foundation-2-walker');
@@ -28,7 +28,7 @@ test('a dropped BVH is drawn and plays; a broken one shows its error and the ani
   assert.match(await page.textContent('#motion-info'), /walker\.bvh: 9 joints, 60 frames, 30\.00 fps/);
 
   const { text, line, column } = brokenBvh();
-  await dropFiles(page, '#drop-zone', [{ name: 'broken.bvh', text }]);
+  await dropFiles(page, 'body', [{ name: 'broken.bvh', text }]);
   const error = page.locator('#errors li');
   await error.first().waitFor();
   const message = await error.first().textContent();

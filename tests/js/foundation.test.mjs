@@ -26,6 +26,12 @@ test('parseBvh returns a Motion handle with copies of its data', () => {
     assert.deepEqual(Array.from(positions.slice(0, 3)), [0, 97, 0]);
     const knee = motion.framePositions(0).slice(6, 9);
     assert.ok(Math.abs(knee[0] - 10) < 1e-9 && Math.abs(knee[1] - 47) < 1e-9);
+    // End sites follow the joints: 5 tips (two feet, head, two hands).
+    assert.deepEqual(Array.from(motion.endSiteParents()), [2, 4, 6, 7, 8]);
+    const withTips = motion.jointAndEndSitePositions();
+    assert.equal(withTips.length, 40 * (9 + 5) * 3);
+    const leftFoot = withTips.slice(9 * 3, 10 * 3); // frame 0: straight below the left knee
+    assert.ok(Math.abs(leftFoot[0] - 10) < 1e-9 && Math.abs(leftFoot[1] - 2) < 1e-9);
     // A copy, not a view of the heap: it survives the handle.
     const again = wasm.readBvh(motion.toBvh(9), 'again.bvh');
     const written = again.channelValues();

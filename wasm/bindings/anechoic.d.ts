@@ -34,6 +34,10 @@ export interface Motion {
   channelValues(): Float64Array;
   /** Global joint positions, frames x joints x 3. */
   jointPositions(): Float64Array;
+  /** Parent joint of each End Site. */
+  endSiteParents(): Int32Array;
+  /** Global positions of the joints, then the end sites: frames x (joints + end sites) x 3. */
+  jointAndEndSitePositions(): Float64Array;
   /** Global joint positions of one frame, joints x 3. Throws for a frame out of range. */
   framePositions(frame: number): Float64Array;
   toBvh(precision: number): string;

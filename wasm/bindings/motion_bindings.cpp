@@ -24,6 +24,14 @@ val jointOffsets(const Motion& m) {
     for (const Joint& j : m.joints) offsets.insert(offsets.end(), {j.offset.x(), j.offset.y(), j.offset.z()});
     return copyToTypedArray(offsets);
 }
+val endSiteParents(const Motion& m) {
+    std::vector<int> parents;
+    for (const EndSite& site : m.endSites) parents.push_back(site.parent);
+    return copyToTypedArray(parents);
+}
+val jointAndEndSitePositions(const Motion& m) {
+    return guarded([&] { return copyToTypedArray(allJointAndEndSitePositions(m)); });
+}
 val channelValues(const Motion& m) { return copyToTypedArray(m.frames); }
 val jointPositions(const Motion& m) { return guarded([&] { return copyToTypedArray(allJointPositions(m)); }); }
 val framePositions(const Motion& m, int frame) {
@@ -67,6 +75,8 @@ EMSCRIPTEN_BINDINGS(motion) {
         .function("jointOffsets", &jointOffsets)
         .function("channelValues", &channelValues)
         .function("jointPositions", &jointPositions)
+        .function("endSiteParents", &endSiteParents)
+        .function("jointAndEndSitePositions", &jointAndEndSitePositions)
         .function("framePositions", &framePositions)
         .function("toBvh", &toBvh);
     function("parseBvh", &parse);

@@ -86,4 +86,19 @@ std::vector<double> allJointPositions(const Motion& motion) {
     return out;
 }
 
+std::vector<double> allJointAndEndSitePositions(const Motion& motion) {
+    const std::size_t points = motion.joints.size() + motion.endSites.size();
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(motion.frameCount) * points * 3);
+    for (int f = 0; f < motion.frameCount; ++f) {
+        const Pose pose = forwardKinematics(motion, f);
+        for (const Eigen::Vector3d& p : pose.positions) out.insert(out.end(), {p.x(), p.y(), p.z()});
+        for (const EndSite& site : motion.endSites) {
+            const Eigen::Vector3d p = pose.positions[site.parent] + pose.rotations[site.parent] * site.offset;
+            out.insert(out.end(), {p.x(), p.y(), p.z()});
+        }
+    }
+    return out;
+}
+
 }  // namespace anechoic

@@ -59,5 +59,8 @@ Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues);
 Pose forwardKinematics(const Motion& motion, int frameIndex);
 // Positions of all joints in all frames: frameCount x joints x 3, row-major.
 std::vector<double> allJointPositions(const Motion& motion);
+// Positions of all joints, then all end sites, in all frames: frameCount x (joints + end sites) x 3.
+// End sites carry the tips (head top, toes, fingers) that a drawn body needs.
+std::vector<double> allJointAndEndSitePositions(const Motion& motion);
 
 }  // namespace anechoic

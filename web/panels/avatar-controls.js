@@ -1,0 +1,52 @@
+// The Avatar panel and the transport bar: display mode, dots, camera, travel, speed, play/scrub.
+export function wireAvatarControls(stage) {
+  const $ = (id) => document.getElementById(id);
+  for (const radio of document.querySelectorAll('input[name=display]')) {
+    radio.addEventListener('change', () => radio.checked && stage.setMode(radio.value));
+  }
+  $('dot-size').addEventListener('input', (e) => stage.setPointOptions({ dotSize: Number(e.target.value) }));
+  $('dot-lines').addEventListener('change', (e) => stage.setPointOptions({ lines: e.target.checked }));
+  for (const button of document.querySelectorAll('button[data-view]')) {
+    button.addEventListener('click', () => stage.setView(button.dataset.view));
+  }
+  for (const radio of document.querySelectorAll('input[name=travel]')) {
+    radio.addEventListener('change', () => {
+      if (radio.checked) stage.inPlace = radio.value === 'in-place';
+    });
+  }
+  $('speed').addEventListener('input', (e) => {
+    const speed = Number(e.target.value);
+    if (stage.playback) stage.playback.speed = speed;
+    $('speed-label').textContent = `${speed.toFixed(2)}×`;
+  });
+
+  const play = $('play');
+  const scrubber = $('scrubber');
+  const frameLabel = $('frame-label');
+  const setPlaying = (playing) => {
+    if (!stage.playback) return;
+    stage.playback.playing = playing;
+    play.textContent = playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(playing));
+  };
+  play.addEventListener('click', () => setPlaying(!stage.playback?.playing));
+  scrubber.addEventListener('input', () => {
+    setPlaying(false);
+    stage.playback?.seek(Number(scrubber.value));
+  });
+  stage.onFrame = (frame, playback) => {
+    if (scrubber.value !== String(frame)) scrubber.value = String(frame);
+    frameLabel.textContent = `${frame + 1} / ${playback.frameCount}`;
+  };
+  return {
+    /** Call after the stage got a new motion to play. */
+    motionChanged() {
+      const playback = stage.playback;
+      scrubber.max = String(playback.frameCount - 1);
+      scrubber.disabled = false;
+      play.disabled = false;
+      playback.speed = Number($('speed').value);
+      setPlaying(playback.playing);
+    },
+  };
+}

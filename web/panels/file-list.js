@@ -1,0 +1,70 @@
+// The Files panel: one row per file with what the parser found, a "use" checkbox, and the
+// file's diagnostics under it. Everything user-supplied is set as text, never as HTML.
+
+export class FileList {
+  constructor({ table, summary, onSelect, onToggle }) {
+    this.body = table.querySelector('tbody');
+    this.summary = summary;
+    this.onSelect = onSelect;
+    this.onToggle = onToggle;
+    this.selectedId = null;
+  }
+
+  render(files) {
+    const rows = [];
+    for (const file of files) {
+      const row = document.createElement('tr');
+      row.dataset.id = file.id;
+      row.className = [file.summary ? '' : 'unusable', file.id === this.selectedId ? 'selected' : ''].join(' ').trim();
+      const use = document.createElement('input');
+      use.type = 'checkbox';
+      use.checked = file.included && !!file.summary;
+      use.disabled = !file.summary;
+      use.setAttribute('aria-label', `use ${file.name} in the analysis`);
+      use.addEventListener('change', () => this.onToggle(file.id, use.checked));
+      const name = document.createElement('button');
+      name.type = 'button';
+      name.textContent = file.name;
+      name.disabled = !file.summary;
+      name.addEventListener('click', () => this.onSelect(file.id));
+      const s = file.summary;
+      const cells = [use, name, s?.jointCount ?? '—', s?.frameCount ?? '—',
+        s ? (1 / s.frameTime).toFixed(1) : '—', s ? (s.frameCount * s.frameTime).toFixed(1) : '—'];
+      cells.forEach((content, i) => {
+        const cell = document.createElement('td');
+        if (i === 1) cell.className = 'name';
+        if (content instanceof Node) cell.append(content);
+        else cell.textContent = String(content);
+        row.append(cell);
+      });
+      rows.push(row);
+      if (file.diagnostics.length) {
+        const detail = document.createElement('tr');
+        detail.className = 'diagnostics';
+        const cell = document.createElement('td');
+        cell.colSpan = 6;
+        for (const d of file.diagnostics) {
+          const line = document.createElement('div');
+          line.className = `diagnostic ${d.severity}`;
+          line.textContent = d.text;
+          cell.append(line);
+        }
+        detail.append(cell);
+        rows.push(detail);
+      }
+    }
+    this.body.replaceChildren(...rows);
+    const usable = files.filter((f) => f.summary).length;
+    const included = files.filter((f) => f.summary && f.included).length;
+    const broken = files.length - usable;
+    this.summary.textContent = files.length
+      ? `${files.length} file${files.length === 1 ? '' : 's'}: ${usable} loaded (${included} in use)` +
+        (broken ? `, ${broken} with errors` : '')
+      : 'No files yet.';
+  }
+
+  select(id) {
+    this.selectedId = id;
+    for (const row of this.body.querySelectorAll('tr[data-id]')) row.classList.toggle('selected', Number(row.dataset.id) === id);
+  }
+}

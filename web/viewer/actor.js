@@ -1,0 +1,84 @@
+// One figure on the stage: a motion (global joint positions per frame), drawn as a
+// mannequin or as point lights, placed at a lateral slot, walking in place or travelling.
+import * as THREE from 'three';
+import { Mannequin } from './mannequin.js';
+import { PointLights } from './point-lights.js';
+
+export class Actor {
+  /**
+   * skeleton: {jointNames, parents}; motion: {positions, frameCount, frameTime, cyclic}.
+   * The root track is the first joint whose position moves (a dummy root does not).
+   */
+  constructor(skeleton, motion, { mode = 'mannequin', color, points = {} } = {}) {
+    this.skeleton = skeleton;
+    this.group = new THREE.Group();
+    this.mode = mode;
+    this.color = color;
+    this.pointOptions = { dotSize: 1.2, lines: false, ...points };
+    this.slot = new THREE.Vector3();
+    this.shift = new THREE.Vector3();
+    this.setMotion(motion);
+  }
+
+  setMotion(motion) {
+    this.motion = motion;
+    const { positions, frameCount } = motion;
+    const joints = this.skeleton.parents.length;
+    this.rootJoint = 0;
+    for (let j = 0; j < joints; ++j) {
+      const first = j * 3;
+      const last = ((frameCount - 1) * joints + j) * 3;
+      if (Math.hypot(positions[last] - positions[first], positions[last + 2] - positions[first + 2]) > 0 ||
+          Math.abs(positions[last + 1] - positions[first + 1]) > 0) { this.rootJoint = j; break; }
+    }
+    const start = this.rootJoint * 3;
+    const end = ((frameCount - 1) * joints + this.rootJoint) * 3;
+    const scale = motion.cyclic ? frameCount / Math.max(1, frameCount - 1) : 0;
+    this.travelPerLoop = new THREE.Vector3(positions[end] - positions[start], 0, positions[end + 2] - positions[start + 2]).multiplyScalar(scale);
+    this.rebuildFigure();
+  }
+
+  rebuildFigure() {
+    if (this.figure) {
+      this.group.remove(this.figure.group);
+      this.figure.dispose();
+    }
+    this.figure = this.mode === 'points'
+      ? new PointLights(this.skeleton, this.motion, this.pointOptions)
+      : new Mannequin(this.skeleton, this.motion, { color: this.color });
+    this.group.add(this.figure.group);
+  }
+
+  setMode(mode) {
+    if (mode === this.mode) return;
+    this.mode = mode;
+    this.rebuildFigure();
+  }
+
+  setPointOptions(options) {
+    Object.assign(this.pointOptions, options);
+    if (this.mode !== 'points') return;
+    this.figure.setDotSize(this.pointOptions.dotSize);
+    this.figure.setLines(this.pointOptions.lines);
+  }
+
+  /** Horizontal root position at a frame (world units). */
+  rootAt(frame) {
+    const o = (frame * this.skeleton.parents.length + this.rootJoint) * 3;
+    return new THREE.Vector3(this.motion.positions[o], 0, this.motion.positions[o + 2]);
+  }
+
+  /** Shows `frame` of loop `loop`. In place: the root stays over the slot. Returns the root's world position. */
+  show(frame, loop, inPlace) {
+    const base = frame * this.skeleton.parents.length * 3;
+    const start = this.rootAt(0);
+    if (inPlace) this.shift.copy(this.rootAt(frame)).sub(this.slot);
+    else this.shift.copy(start).sub(this.slot).addScaledVector(this.travelPerLoop, -loop);
+    this.figure.pose(this.motion.positions, base, this.shift);
+    return this.rootAt(frame).sub(this.shift);
+  }
+
+  dispose() {
+    this.figure?.dispose();
+  }
+}

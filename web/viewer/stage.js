@@ -1,0 +1,111 @@
+// The stage: actors side by side, one playback clock, camera presets relative to the
+// walking direction, and a camera that follows the walkers when they travel.
+import * as THREE from 'three';
+import { Actor } from './actor.js';
+import { Playback } from './playback.js';
+import { bodyHeight } from './body-shape.js';
+
+const presets = {
+  // direction of the camera from the target, in (forward, up, lateral) body axes
+  side: [0, 0.25, 1],
+  front: [1, 0.25, 0],
+  '45': [0.7, 0.2, 0.7],
+  top: [0.001, 1, 0],
+};
+
+export class Stage {
+  constructor(viewer) {
+    this.viewer = viewer;
+    this.actors = [];
+    this.playback = null;
+    this.inPlace = true;
+    this.mode = 'mannequin';
+    this.view = 'side';
+    this.forward = new THREE.Vector3(0, 0, 1);
+    this.height = 1;
+    this.middleY = 0.5;
+    this.lastCenter = null;
+    this.onFrame = () => {};
+    viewer.onFrame = (time) => this.#tick(time);
+  }
+
+  /** Replaces all actors. entries: [{skeleton, motion, color?}], placed side by side. */
+  setActors(entries) {
+    for (const actor of this.actors) {
+      this.viewer.scene.remove(actor.group);
+      actor.dispose();
+    }
+    this.actors = entries.map(({ skeleton, motion, color }) => new Actor(skeleton, motion, { mode: this.mode, color }));
+    const first = entries[0];
+    if (!first) {
+      this.playback = null;
+      return;
+    }
+    const joints = first.skeleton.parents.length;
+    this.height = bodyHeight(first.motion.positions, joints);
+    this.middleY = Array.from({ length: joints }, (_, j) => first.motion.positions[j * 3 + 1])
+      .reduce((a, b) => [Math.min(a[0], b), Math.max(a[1], b)], [Infinity, -Infinity]).reduce((a, b) => (a + b) / 2);
+    this.lastCenter = null;
+    const travel = this.actors[0].rootAt(first.motion.frameCount - 1).sub(this.actors[0].rootAt(0));
+    if (travel.length() > 0.05 * this.height) this.forward.copy(travel.normalize());
+    const lateral = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), this.forward).normalize();
+    this.actors.forEach((actor, i) => {
+      actor.slot.copy(lateral).multiplyScalar((i - (this.actors.length - 1) / 2) * this.height * 0.8);
+      this.viewer.scene.add(actor.group);
+    });
+    const keep = this.playback;
+    this.playback = new Playback(first.motion.frameCount, first.motion.frameTime);
+    if (keep) {
+      this.playback.playing = keep.playing;
+      this.playback.speed = keep.speed;
+    }
+    let ground = Infinity;
+    for (let i = 1; i < first.motion.positions.length; i += 3) ground = Math.min(ground, first.motion.positions[i]);
+    this.viewer.setGround(this.height, ground);
+    this.setView(this.view);
+  }
+
+  /** New motion content for one actor (same skeleton), keeping the phase of the clock. */
+  updateMotion(index, motion) {
+    this.actors[index].setMotion(motion);
+    if (index === 0) this.playback.retime(motion.frameCount, motion.frameTime);
+  }
+
+  setMode(mode) {
+    this.mode = mode;
+    for (const actor of this.actors) actor.setMode(mode);
+    this.viewer.setDarkRoom(mode === 'points');
+  }
+
+  setPointOptions(options) {
+    for (const actor of this.actors) actor.setPointOptions(options);
+  }
+
+  setView(name) {
+    this.view = name;
+    const [f, u, l] = presets[name];
+    const lateral = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), this.forward).normalize();
+    const direction = new THREE.Vector3().addScaledVector(this.forward, f).addScaledVector(new THREE.Vector3(0, 1, 0), u)
+      .addScaledVector(lateral, l).normalize();
+    const spread = this.actors.length * this.height * 0.8;
+    const distance = Math.max(this.height * 3.2, spread * 1.4);
+    const center = this.lastCenter ?? new THREE.Vector3(0, this.middleY, 0);
+    this.viewer.lookAt(center, direction, distance);
+  }
+
+  #tick(time) {
+    if (!this.playback) return;
+    this.playback.tick(time);
+    const { frame, loop } = this.playback;
+    const center = new THREE.Vector3();
+    for (const actor of this.actors) {
+      // A reconstruction may have fewer frames than the clock's motion; wrap it.
+      center.add(actor.show(frame % actor.motion.frameCount, loop, this.inPlace));
+    }
+    center.divideScalar(this.actors.length).setY(this.middleY);
+    if (this.lastCenter) this.viewer.follow(center.clone().sub(this.lastCenter));
+    this.viewer.centerGrid(center);
+    this.lastCenter = center;
+    this.onFrame(frame, this.playback);
+  }
+}
