@@ -61,9 +61,9 @@ export async function launchBrowser() {
   });
 }
 
-/** Opens the app and collects page errors; fails fast if the wasm core does not start. */
-export async function openApp(browser, url, { width = 1280, height = 720 } = {}) {
-  const page = await browser.newPage({ viewport: { width, height } });
+/** Opens the app (in a browser or a context) and collects page errors; fails fast if the wasm core does not start. */
+export async function openApp(browserOrContext, url, { width = 1280, height = 720 } = {}) {
+  const page = await browserOrContext.newPage({ viewport: { width, height } });
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
   page.on('console', (message) => { if (message.type() === 'error') errors.push(message.text()); });

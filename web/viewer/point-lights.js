@@ -2,6 +2,13 @@
 import * as THREE from 'three';
 import { rigidBones, bodyHeight } from './body-shape.js';
 
+/** The joints that carry a rigid bone (dummy roots and translation-only joints carry none). */
+export function defaultPointJoints(parents, positions, frameCount) {
+  const rigid = rigidBones(parents, positions, frameCount);
+  const onBone = (j) => rigid[j].drawn || rigid.some((bone, child) => bone.drawn && parents[child] === j);
+  return Array.from({ length: parents.length }, (_, j) => j).filter(onBone);
+}
+
 export class PointLights {
   constructor({ parents }, { positions, frameCount }, { joints = null, dotSize = 1, lines = false } = {}) {
     this.parents = parents;
@@ -10,8 +17,7 @@ export class PointLights {
     this.group = new THREE.Group();
     const rigid = rigidBones(parents, positions, frameCount);
     // Default dots: every joint that carries a rigid bone (dummy roots have none).
-    const onBone = (j) => rigid[j].drawn || rigid.some((bone, child) => bone.drawn && parents[child] === j);
-    this.selected = joints ?? Array.from({ length: this.jointCount }, (_, j) => j).filter(onBone);
+    this.selected = joints ?? defaultPointJoints(parents, positions, frameCount);
     this.dotGeometry = new THREE.SphereGeometry(1, 12, 8);
     this.dotMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff });
     this.dots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, this.selected.length);

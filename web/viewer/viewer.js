@@ -75,7 +75,26 @@ export class Viewer {
     this.camera.position.add(delta);
   }
 
+  /** Renders at exactly width x height pixels (for video) until the returned function is called. */
+  fixSize(width, height) {
+    this.fixed = { width, height };
+    const ratio = this.renderer.getPixelRatio();
+    this.renderer.setPixelRatio(1);
+    this.#resize();
+    return () => {
+      this.fixed = null;
+      this.renderer.setPixelRatio(ratio);
+      this.#resize();
+    };
+  }
+
   #resize() {
+    if (this.fixed) {
+      this.renderer.setSize(this.fixed.width, this.fixed.height, false);
+      this.camera.aspect = this.fixed.width / this.fixed.height;
+      this.camera.updateProjectionMatrix();
+      return;
+    }
     const canvas = this.renderer.domElement;
     const width = canvas.clientWidth || 1;
     const height = canvas.clientHeight || 1;
