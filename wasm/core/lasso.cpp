@@ -144,10 +144,41 @@ OneHotLassoSolution solveByCoordinateDescent(const OneHotCells& cells, double ga
         }
         return change;
     };
+    // The slow direction of the two blocks is a common shift (every mu_g + d, every observed
+    // c_k - d), which changes only the neutral predictions: minimise exactly along it too,
+    //     A d^2 - 2 B d + gamma sum_k |c_k - d|,  A = neutral count, B = neutral residual sum,
+    // a strictly convex piecewise quadratic whose kinks are the c_k.
+    const double neutralCount = styleCounts[0];
+    std::vector<double> kinks;
+    auto updateShift = [&] {
+        if (neutralCount <= 0) return 0.0;
+        const double B = styleSums[0] - cells.count.col(0).dot(x.intercepts);
+        kinks.clear();
+        for (int k = 1; k < styles; ++k)
+            if (styleCounts[k] > 0) kinks.push_back(x.effects[k]);
+        std::sort(kinks.begin(), kinks.end());
+        const int K = static_cast<int>(kinks.size());
+        double d = 0;
+        bool found = false;
+        for (int below = 0; below <= K && !found; ++below) {  // smooth piece with `below` kinks under d
+            const double candidate = (B - 0.5 * gamma * (2 * below - K)) / neutralCount;
+            const bool inside = (below == 0 || candidate >= kinks[below - 1]) && (below == K || candidate <= kinks[below]);
+            if (inside) d = candidate, found = true;
+        }
+        for (int j = 0; j < K && !found; ++j) {  // otherwise the minimum sits on a kink
+            const double left = neutralCount * kinks[j] - B + 0.5 * gamma * (2 * j - K);
+            if (left <= 0 && left + gamma >= 0) d = kinks[j], found = true;
+        }
+        if (!found || d == 0) return 0.0;
+        for (int g = 0; g < groups; ++g) x.intercepts[g] += d;
+        for (int k = 1; k < styles; ++k)
+            if (styleCounts[k] > 0) x.effects[k] = x.effects[k] == d ? 0.0 : x.effects[k] - d;
+        return std::abs(d);
+    };
     updateIntercepts();
     x.converged = false;
     for (x.sweeps = 1; x.sweeps <= options.maxSweeps; ++x.sweeps) {
-        const double change = std::max(updateEffects(), updateIntercepts());
+        const double change = std::max({updateEffects(), updateIntercepts(), updateShift()});
         if (change <= step) {
             x.converged = true;
             break;

@@ -9,9 +9,10 @@
 // actor offsets). It depends on the data only through the cell counts n_gk and sums S_gk, which
 // is what makes leave-one-out cheap (subtract one observation from its cell).
 //
-// One group: closed form (see solveSingleGroup). Several groups: exact two-block coordinate
-// descent (all c_k by soft-thresholding given mu, then all mu_g by cell means given c), run to
-// convergence. Both are exact minimisers; no sub-gradient steps anywhere.
+// One group: closed form (see solveSingleGroup). Several groups: exact block coordinate descent
+// (all c_k by soft-thresholding given mu, all mu_g by cell means given c, and an exact line
+// minimisation along the common shift mu + d, c - d that the first two blocks resolve slowly),
+// run to convergence. Both are exact minimisers; no sub-gradient steps anywhere.
 #pragma once
 
 #include <Eigen/Core>
