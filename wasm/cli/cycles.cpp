@@ -1,0 +1,97 @@
+// anechoic cycles FILES... — joint roles, gait cycles and joint-angle ranges of walking trials.
+#include "anatomy.hpp"
+#include "bvh.hpp"
+#include "command.hpp"
+#include "gait_cycles.hpp"
+#include "joint_roles.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace anechoic::cli {
+namespace {
+
+const char* const kHelp =
+    "usage: anechoic cycles [--scale METRES_PER_UNIT] [--roles] FILES...\n"
+    "For each walking trial: the gait cycles found (frames, duration, speed, left-contact phase),\n"
+    "cadence, the unit scale, the range of hip and knee flexion, or why the trial is unusable.\n"
+    "--roles also prints which joint plays which role. Exit code 1 when any file is unusable.\n";
+
+int cycles(const std::vector<std::string>& args) {
+    std::vector<std::string> files;
+    GaitOptions options;
+    bool printRoles = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--help" || args[i] == "-h") {
+            std::cout << kHelp;
+            return kSuccess;
+        } else if (args[i] == "--roles") {
+            printRoles = true;
+        } else if (args[i] == "--scale" && i + 1 < args.size()) {
+            options.unitScale = std::stod(args[++i]);
+        } else {
+            files.push_back(args[i]);
+        }
+    }
+    if (files.empty()) {
+        std::cerr << "anechoic cycles: no files given\n" << kHelp;
+        return kUsageError;
+    }
+    int status = kSuccess;
+    for (const std::string& path : files) {
+        std::string text;
+        if (!readInput(path, text)) {
+            std::cerr << path << ": error: cannot read the file\n";
+            status = kInputError;
+            continue;
+        }
+        try {
+            const Motion motion = readBvh(text, path);
+            const JointRoles roles = findJointRoles(motion);
+            if (printRoles)
+                for (int r = 0; r < kBodyRoleCount; ++r)
+                    std::cout << "  " << roleName(roleAt(r)) << " = "
+                              << (roles.joint[r] >= 0 ? motion.joints[roles.joint[r]].name : std::string("-")) << " ("
+                              << roleSourceName(roles.source[r]) << ")\n";
+            const SkeletonTrack track = sampleSkeleton(motion);
+            const JointAngles angles = computeJointAngles(motion, track, roles, path);
+            const GaitAnalysis gait = analyseGait(track, roles, angles, options);
+            std::cout << path << ": " << cycleMethodName(gait.method) << ", " << gait.keptCycles << " cycle(s) kept of "
+                      << gait.cycles.size() << ", up (" << angles.body.up.transpose() << "), leg " << angles.body.legLength
+                      << " units, scale " << gait.unitScale << " m/unit" << (gait.unitScaleInferred ? " (inferred)" : "")
+                      << (angles.positionsReplaceOffsets ? ", position channels replace offsets" : "") << '\n';
+            for (const std::string& note : gait.notes) std::cout << "  note: " << note << '\n';
+            for (const GaitCycle& c : gait.cycles) {
+                double kneeMax[2] = {-1e9, -1e9}, hipMin[2] = {1e9, 1e9}, hipMax[2] = {-1e9, -1e9};
+                for (int f = c.startFrame; f <= c.endFrame; ++f)
+                    for (int s = 0; s < 2; ++s) {
+                        const auto side = [&](AngleJoint j) { return static_cast<AngleJoint>(static_cast<int>(j) + s); };
+                        kneeMax[s] = std::max(kneeMax[s], angles.at(f, side(AngleJoint::KneeL), AngleComponent::Flexion));
+                        const double hip = angles.at(f, side(AngleJoint::HipL), AngleComponent::Flexion);
+                        hipMin[s] = std::min(hipMin[s], hip);
+                        hipMax[s] = std::max(hipMax[s], hip);
+                    }
+                std::cout << "  frames " << c.startFrame << ".." << c.endFrame << "  " << c.duration << " s  " << c.speed
+                          << " m/s  left contact at " << c.leftContactPhase << "  knee max L/R " << kneeMax[0] << "/"
+                          << kneeMax[1] << "  hip L " << hipMin[0] << ".." << hipMax[0] << "  R " << hipMin[1] << ".."
+                          << hipMax[1] << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
+            }
+            if (gait.usable)
+                std::cout << "  cycle " << gait.cycleDuration << " s, cadence " << gait.cadence << " steps/min, speed "
+                          << gait.speed << " m/s\n";
+            else {
+                std::cout << "  unusable: " << gait.reason << '\n';
+                status = kInputError;
+            }
+        } catch (const InputError& error) {
+            std::cerr << error.diagnostic().toString() << '\n';
+            status = kInputError;
+        }
+    }
+    return status;
+}
+
+const RegisterCommand registered{{"cycles", "gait cycles, cadence, speed and joint-angle ranges of walking trials", cycles}};
+
+}  // namespace
+}  // namespace anechoic::cli
