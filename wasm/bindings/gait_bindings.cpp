@@ -1,0 +1,231 @@
+// Embind: joint roles, joint angles, gait cycles and the dataset X. Conversion only.
+//
+// Every function takes Motion handles (from parseBvh/readBvh, still owned by the caller) and
+// returns plain JS values (copies), which need no deletion. Options objects may omit any field.
+//   jointRoles(motion)                  -> {roles: {pelvis: {joint, index, source}, ...}, missing, message}
+//   jointAngles(motion, options)        -> {columns, degrees: {rows, cols, data}, up, forward, left, ...}
+//   analyseGait(motion, options)        -> gait summary (cycles, cadence, speed, usable, reason, notes)
+//   buildDataset(motions, names, options) -> {X, rowMeans, rows, dofs, trials, neutralStyle}
+// options: {roles: {role: jointName}, unitScale, useLoopingClips, maxDurationDeviation,
+//           positionChannels: "auto" | "add" | "replace"}; buildDataset also takes
+//           {dofs: "paper" | "all flexion" | "all angles" | "hip_l.flexion, ...", samples,
+//            selection: "middle" | "mean" | "every" | "whole clip", labelPattern, neutralStyle,
+//            roles: [per trial {role: jointName} or null]}.
+#include "anatomy.hpp"
+#include "convert.hpp"
+#include "dataset.hpp"
+#include "gait_cycles.hpp"
+#include "joint_roles.hpp"
+
+namespace anechoic::bindings {
+namespace {
+
+bool has(const val& options, const char* key) {
+    return options.typeOf().as<std::string>() == "object" && !options.isNull() && options[key].typeOf().as<std::string>() != "undefined" &&
+           !options[key].isNull();
+}
+
+JointRoles rolesFrom(const Motion& motion, const val& edits) {
+    JointRoles roles = findJointRoles(motion);
+    if (edits.isUndefined() || edits.isNull()) return roles;
+    const val keys = val::global("Object").call<val>("keys", edits);
+    for (int i = 0; i < keys["length"].as<int>(); ++i) {
+        const std::string key = keys[i].as<std::string>();
+        BodyRole role;
+        if (!roleFromName(key, role)) throw std::invalid_argument("unknown role \"" + key + "\"");
+        assignRole(roles, motion, role, edits[key].isNull() ? std::string() : edits[key].as<std::string>());
+    }
+    return roles;
+}
+
+GaitOptions gaitOptionsFrom(const val& options) {
+    GaitOptions g;
+    if (has(options, "unitScale")) g.unitScale = options["unitScale"].as<double>();
+    if (has(options, "useLoopingClips")) g.useLoopingClips = options["useLoopingClips"].as<bool>();
+    if (has(options, "maxDurationDeviation")) g.maxDurationDeviation = options["maxDurationDeviation"].as<double>();
+    return g;
+}
+
+PositionChannels positionChannelsFrom(const val& options) {
+    if (!has(options, "positionChannels")) return PositionChannels::Auto;
+    const std::string mode = options["positionChannels"].as<std::string>();
+    if (mode == "add") return PositionChannels::AddToOffset;
+    if (mode == "replace") return PositionChannels::ReplaceOffset;
+    if (mode == "auto") return PositionChannels::Auto;
+    throw std::invalid_argument("positionChannels must be \"auto\", \"add\" or \"replace\", got \"" + mode + "\"");
+}
+
+val vectorToJs(const Eigen::Vector3d& v) {
+    val out = val::array();
+    for (int k = 0; k < 3; ++k) out.call<void>("push", v[k]);
+    return out;
+}
+val stringsToJs(const std::vector<std::string>& strings) {
+    val out = val::array();
+    for (const std::string& s : strings) out.call<void>("push", s);
+    return out;
+}
+
+val rolesToJs(const Motion& motion, const JointRoles& roles) {
+    val out = val::object(), table = val::object();
+    std::vector<std::string> missing;
+    for (int r = 0; r < kBodyRoleCount; ++r) {
+        val entry = val::object();
+        const int j = roles.joint[r];
+        entry.set("joint", j >= 0 ? val(motion.joints[j].name) : val::null());
+        entry.set("index", j);
+        entry.set("source", std::string(roleSourceName(roles.source[r])));
+        table.set(roleName(roleAt(r)), entry);
+        if (j < 0) missing.push_back(roleName(roleAt(r)));
+    }
+    out.set("roles", table);
+    out.set("missing", stringsToJs(missing));
+    out.set("message", missingRolesMessage(roles, motion, requiredGaitRoles()));
+    return out;
+}
+
+val gaitToJs(const GaitAnalysis& g) {
+    val out = val::object(), cycles = val::array();
+    for (const GaitCycle& c : g.cycles) {
+        val cycle = val::object();
+        cycle.set("startFrame", c.startFrame);
+        cycle.set("endFrame", c.endFrame);
+        cycle.set("duration", c.duration);
+        cycle.set("speed", c.speed);
+        cycle.set("leftContactPhase", c.leftContactPhase);
+        cycle.set("kept", c.kept);
+        cycle.set("rejection", c.rejection);
+        cycles.call<void>("push", cycle);
+    }
+    out.set("method", std::string(cycleMethodName(g.method)));
+    out.set("cycles", cycles);
+    out.set("keptCycles", g.keptCycles);
+    out.set("cycleDuration", g.cycleDuration);
+    out.set("cadence", g.cadence);
+    out.set("speed", g.speed);
+    out.set("unitScale", g.unitScale);
+    out.set("unitScaleInferred", g.unitScaleInferred);
+    out.set("loopPeriod", g.loopPeriod);
+    out.set("rightContacts", copyToTypedArray(g.rightContacts));
+    out.set("leftContacts", copyToTypedArray(g.leftContacts));
+    out.set("usable", g.usable);
+    out.set("reason", g.reason);
+    out.set("notes", stringsToJs(g.notes));
+    return out;
+}
+
+val jointRoles(const Motion& motion) {
+    return guarded([&] { return rolesToJs(motion, findJointRoles(motion)); });
+}
+
+val jointAngles(const Motion& motion, const val& options) {
+    return guarded([&] {
+        const JointRoles roles = rolesFrom(motion, has(options, "roles") ? options["roles"] : val::undefined());
+        const SkeletonTrack track = sampleSkeleton(motion, positionChannelsFrom(options));
+        const JointAngles a = computeJointAngles(motion, track, roles);
+        val out = val::object(), columns = val::array(), available = val::array();
+        for (int j = 0; j < kAngleJointCount; ++j) {
+            for (int c = 0; c < kAngleComponentCount; ++c)
+                columns.call<void>("push", std::string(angleJointName(static_cast<AngleJoint>(j))) + "." +
+                                               angleComponentName(static_cast<AngleComponent>(c)));
+            available.call<void>("push", static_cast<bool>(a.available[j]));
+        }
+        out.set("columns", columns);
+        out.set("available", available);
+        out.set("degrees", matrixToJs(a.degrees));
+        out.set("up", vectorToJs(a.body.up));
+        out.set("forward", vectorToJs(a.body.forward));
+        out.set("left", vectorToJs(a.body.left));
+        out.set("legLength", a.body.legLength);
+        out.set("positionsReplaceOffsets", a.positionsReplaceOffsets);
+        return out;
+    });
+}
+
+val analyseGait(const Motion& motion, const val& options) {
+    return guarded([&] {
+        const JointRoles roles = rolesFrom(motion, has(options, "roles") ? options["roles"] : val::undefined());
+        const SkeletonTrack track = sampleSkeleton(motion, positionChannelsFrom(options));
+        return gaitToJs(analyseGait(track, roles, computeJointAngles(motion, track, roles), gaitOptionsFrom(options)));
+    });
+}
+
+val buildDatasetJs(const val& motions, const val& names, const val& options) {
+    return guarded([&] {
+        DatasetOptions o;
+        if (has(options, "dofs")) o.dofs = parseDegreesOfFreedom(options["dofs"].as<std::string>());
+        if (has(options, "samples")) o.samples = options["samples"].as<int>();
+        if (has(options, "selection") && !cycleSelectionFromName(options["selection"].as<std::string>(), o.selection))
+            throw std::invalid_argument("selection must be \"middle\", \"mean\", \"every\" or \"whole clip\"");
+        if (has(options, "labelPattern")) o.labelPattern = options["labelPattern"].as<std::string>();
+        if (has(options, "neutralStyle")) o.neutralStyle = options["neutralStyle"].as<std::string>();
+        o.gait = gaitOptionsFrom(options);
+        o.positionChannels = positionChannelsFrom(options);
+        const int count = motions["length"].as<int>();
+        if (names["length"].as<int>() != count) throw std::invalid_argument("buildDataset: one name per motion is needed");
+        std::vector<TrialInput> inputs;
+        for (int i = 0; i < count; ++i) {
+            TrialInput input;
+            input.name = names[i].as<std::string>();
+            input.motion = motions[i].as<Motion*>(emscripten::allow_raw_pointers());
+            if (has(options, "roles") && !options["roles"][i].isUndefined() && !options["roles"][i].isNull())
+                input.roles = rolesFrom(*input.motion, options["roles"][i]);
+            inputs.push_back(input);
+        }
+        const Dataset d = buildDataset(inputs, o);
+        val out = val::object();
+        out.set("X", matrixToJs(d.X));
+        out.set("rowMeans", copyToTypedArray(d.rowMeans.data(), static_cast<std::size_t>(d.rowMeans.size())));
+        std::vector<int> sample, trial, cycle, dof;
+        for (const RowLabel& r : d.rows) {
+            sample.push_back(r.sample);
+            trial.push_back(r.trial);
+            cycle.push_back(r.cycle);
+            dof.push_back(r.dof);
+        }
+        val rows = val::object();
+        rows.set("sample", copyToTypedArray(sample));
+        rows.set("trial", copyToTypedArray(trial));
+        rows.set("cycle", copyToTypedArray(cycle));
+        rows.set("dof", copyToTypedArray(dof));
+        out.set("rows", rows);
+        std::vector<std::string> dofNames;
+        for (const DegreeOfFreedom& f : d.dofs) dofNames.push_back(f.name());
+        out.set("dofs", stringsToJs(dofNames));
+        out.set("sampleTrial", copyToTypedArray(d.sampleTrial));
+        out.set("neutralStyle", d.neutralStyle);
+        out.set("samples", d.samples);
+        out.set("selection", std::string(cycleSelectionName(d.selection)));
+        val trials = val::array();
+        for (std::size_t t = 0; t < d.trials.size(); ++t) {
+            const TrialSummary& s = d.trials[t];
+            val trialJs = val::object(), label = val::object();
+            label.set("actor", s.label.actor);
+            label.set("style", s.label.style);
+            label.set("take", s.label.take);
+            trialJs.set("name", s.name);
+            trialJs.set("label", label);
+            trialJs.set("usable", s.usable);
+            trialJs.set("reason", s.reason);
+            trialJs.set("notes", stringsToJs(s.notes));
+            trialJs.set("gait", gaitToJs(s.gait));
+            trialJs.set("roles", rolesToJs(*inputs[t].motion, s.roles));
+            trialJs.set("firstSample", s.firstSample);
+            trialJs.set("sampleCount", s.sampleCount);
+            trials.call<void>("push", trialJs);
+        }
+        out.set("trials", trials);
+        return out;
+    });
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(gait) {
+    emscripten::function("jointRoles", &jointRoles);
+    emscripten::function("jointAngles", &jointAngles);
+    emscripten::function("analyseGait", &analyseGait);
+    emscripten::function("buildDataset", &buildDatasetJs);
+}
+
+}  // namespace anechoic::bindings
