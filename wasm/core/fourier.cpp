@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace anechoic {
 
@@ -45,6 +46,41 @@ std::vector<double> circularDelay(const std::vector<double>& signal, double dela
             spectrum[k] *= std::polar(1.0, phase);
     }
     return inverseRealFft(spectrum, n);
+}
+
+struct FourierPlan::Kernels {
+    kissfft<double> forward, inverse;
+    explicit Kernels(std::size_t n) : forward(n, false), inverse(n, true) {}
+};
+
+FourierPlan::FourierPlan(std::size_t n) : n_(n) {
+    if (n == 0) throw std::invalid_argument("FourierPlan: the length is zero");
+    kernels_ = std::make_unique<Kernels>(n);
+}
+
+FourierPlan::~FourierPlan() = default;
+
+void FourierPlan::forward(const double* signal, std::complex<double>* halfSpectrum, Spectrum& scratch) const {
+    scratch.resize(2 * n_);
+    for (std::size_t t = 0; t < n_; ++t) scratch[t] = signal[t];
+    kernels_->forward.transform(scratch.data(), scratch.data() + n_);
+    for (std::size_t k = 0; k <= n_ / 2; ++k) halfSpectrum[k] = scratch[n_ + k];
+}
+
+void FourierPlan::inverseLowBins(const std::complex<double>* lowBins, std::size_t bins, double* signal,
+                                 Spectrum& scratch) const {
+    if (bins == 0 || 2 * (bins - 1) >= n_)
+        throw std::invalid_argument("FourierPlan::inverseLowBins: " + std::to_string(bins) +
+                                    " bins do not stay below the Nyquist bin of length " + std::to_string(n_));
+    scratch.assign(2 * n_, std::complex<double>(0.0, 0.0));
+    scratch[0] = lowBins[0];
+    for (std::size_t k = 1; k < bins; ++k) {
+        scratch[k] = lowBins[k];
+        scratch[n_ - k] = std::conj(lowBins[k]);
+    }
+    kernels_->inverse.transform(scratch.data(), scratch.data() + n_);
+    const double scale = 1.0 / static_cast<double>(n_);
+    for (std::size_t t = 0; t < n_; ++t) signal[t] = scratch[n_ + t].real() * scale;
 }
 
 }  // namespace anechoic

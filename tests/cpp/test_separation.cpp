@@ -1,0 +1,266 @@
+// The anechoic demixing engine against ground truth (data made exactly from the model) and its
+// invariants. Noise levels are the noise standard deviation relative to the clean data's RMS.
+#include "anechoic_synthetic.hpp"
+#include "fourier.hpp"
+#include "nnls.hpp"
+#include "pca.hpp"
+#include "seeded_random.hpp"
+#include "separation.hpp"
+#include "separation_recovery.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace anechoic;
+using anechoic::testing::circularDifference;
+using anechoic::testing::compare;
+
+namespace {
+SyntheticMixtureOptions truth(bool positive, double noise, std::uint64_t seed) {
+    SyntheticMixtureOptions o;
+    o.rows = 60;
+    o.samples = 100;
+    o.sources = 3;
+    o.harmonics = 6;
+    o.positive = positive;
+    o.noise = noise;
+    o.maxDelay = 15;
+    o.seed = seed;
+    return o;
+}
+SeparationOptions blindFit(bool positive) {
+    SeparationOptions o;
+    o.sources = 3;
+    o.positive = positive;
+    o.bandLimit = 12;
+    o.maxDelay = 25;  // a bound, not the truth (15)
+    o.restarts = 3;
+    o.maxIterations = 200;
+    o.seed = 42;
+    return o;
+}
+}  // namespace
+
+TEST(SeparationParts, NonNegativeLeastSquaresMatchesBruteForce) {
+    SeededRandom random(3);
+    for (int trial = 0; trial < 50; ++trial) {
+        const int n = 1 + trial % 5;
+        SmallMatrix A(8, n);
+        for (int r = 0; r < 8; ++r)
+            for (int c = 0; c < n; ++c) A(r, c) = random.normal();
+        SmallVector y(8);
+        for (int r = 0; r < 8; ++r) y(r) = random.normal();
+        const SmallMatrix G = A.transpose() * A;
+        const SmallVector b = A.transpose() * y;
+        const SmallVector x = nonNegativeLeastSquaresGram(G, b);
+        EXPECT_GE(x.minCoeff(), 0.0);
+        // Brute force: the best unconstrained solution over every support that is feasible.
+        double best = 0;  // x = 0
+        for (int mask = 1; mask < (1 << n); ++mask) {
+            SmallMatrix g(__builtin_popcount(mask), __builtin_popcount(mask));
+            SmallVector h(g.rows());
+            int idx[8], m = 0;
+            for (int c = 0; c < n; ++c)
+                if (mask & (1 << c)) idx[m++] = c;
+            for (int u = 0; u < m; ++u) {
+                h(u) = b(idx[u]);
+                for (int v = 0; v < m; ++v) g(u, v) = G(idx[u], idx[v]);
+            }
+            const SmallVector z = leastSquaresGram(g, h);
+            if (z.minCoeff() < 0) continue;
+            best = std::min(best, gramObjective(g, h, z));
+        }
+        EXPECT_NEAR(gramObjective(G, b, x), best, 1e-10) << "trial " << trial;
+    }
+}
+
+TEST(SeparationParts, FourierPlanMatchesRealFft) {
+    std::vector<double> signal(100);
+    for (int t = 0; t < 100; ++t) signal[t] = std::sin(0.3 * t) + 0.1 * t;
+    const FourierPlan plan(100);
+    Spectrum half(51), scratch;
+    plan.forward(signal.data(), half.data(), scratch);
+    const Spectrum expected = realFft(signal);
+    for (int k = 0; k <= 50; ++k) EXPECT_LT(std::abs(half[k] - expected[k]), 1e-9);
+    Spectrum low(half.begin(), half.begin() + 20);
+    std::vector<double> back(100);
+    plan.inverseLowBins(low.data(), low.size(), back.data(), scratch);
+    Spectrum truncated = expected;
+    for (int k = 20; k <= 50; ++k) truncated[k] = 0;
+    const std::vector<double> reference = inverseRealFft(truncated, 100);
+    for (int t = 0; t < 100; ++t) EXPECT_NEAR(back[t], reference[t], 1e-12);
+    EXPECT_THROW(plan.inverseLowBins(half.data(), half.size(), back.data(), scratch), std::invalid_argument);
+}
+
+// Given the true sources, the row search (step (b) alone) must find the rows' global optima:
+// delays to 1e-6 samples over the whole cycle, with and without positivity. The search is not
+// exhaustive; on this data it misses about 1% of the delays, so 98% is required.
+TEST(SeparationGroundTruth, RowSearchFindsTrueDelaysGivenTrueSources) {
+    for (bool positive : {true, false}) {
+        SyntheticMixtureOptions o = truth(positive, 0.0, 11);
+        o.rows = 100;
+        o.harmonics = 8;
+        o.maxDelay = -1;  // anywhere on the cycle
+        const SyntheticMixture m = makeSyntheticMixture(o);
+        SeparationOptions fit;
+        fit.positive = positive;
+        const RowFit rows = fitRowsToSources(m.X, m.sources, fit);
+        int within = 0;
+        for (Eigen::Index e = 0; e < m.delays.size(); ++e)
+            within += std::abs(circularDifference(rows.delays.data()[e], m.delays.data()[e], 100)) < 1e-6;
+        std::printf("[figures] rows given true sources, positive=%d: VAF %.15f, delays within 1e-6: %d/%d\n", positive,
+                    rows.vaf, within, static_cast<int>(m.delays.size()));
+        EXPECT_GT(rows.vaf, 0.998);
+        EXPECT_GE(within, 0.98 * static_cast<double>(m.delays.size()));
+    }
+}
+
+// The criterion, from a blind start (NMF + restarts, never the truth), positivity on.
+TEST(SeparationGroundTruth, BlindFitRecoversSourcesWeightsAndDelaysAtOnePercentNoise) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+        const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, seed));
+        const SeparationResult fit = separate(m.X, blindFit(true));
+        const auto r = compare(m, fit);
+        std::printf("[figures] blind, positive, 1%% noise, seed %d: VAF %.6f, worst source corr %.6f, delays within 0.5: "
+                    "%.1f%%, max delay error %.3f, iterations %zu (%s), restart %d\n",
+                    static_cast<int>(seed), fit.vaf, r.worstSourceCorrelation, 100 * r.delayFraction, r.maxDelayError,
+                    fit.history.size() - 1, stopReasonName(fit.stopReason), fit.restartUsed);
+        EXPECT_GE(fit.vaf, 0.99);
+        EXPECT_GE(r.worstSourceCorrelation, 0.99);
+        EXPECT_GE(r.delayFraction, 0.95);
+    }
+}
+
+TEST(SeparationGroundTruth, BlindFitIsExactWithoutNoise) {
+    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.0, 3));
+    const SeparationResult fit = separate(m.X, blindFit(true));
+    const auto r = compare(m, fit);
+    std::printf("[figures] blind, positive, 0%% noise, seed 3: 1 - VAF = %.3e, max delay error %.3e, max weight error %.3e\n",
+                1 - fit.vaf, r.maxDelayError, r.maxWeightError);
+    EXPECT_GT(fit.vaf, 1 - 1e-12);
+    EXPECT_LT(r.maxDelayError, 1e-5);
+    EXPECT_LT(r.maxWeightError, 1e-8);
+    EXPECT_GT(r.worstSourceCorrelation, 1 - 1e-12);
+}
+
+TEST(SeparationInvariants, CostNeverIncreasesAndHistoryIsConsistent) {
+    for (bool positive : {true, false}) {
+        const SyntheticMixture m = makeSyntheticMixture(truth(positive, 0.05, 4));
+        SeparationOptions o = blindFit(positive);
+        o.restarts = 1;
+        o.maxIterations = 40;
+        const SeparationResult fit = separate(m.X, o);
+        ASSERT_GE(fit.history.size(), 2u);
+        for (std::size_t t = 1; t < fit.history.size(); ++t) {
+            EXPECT_LE(fit.history[t].cost, fit.history[t - 1].cost * (1 + 1e-12)) << "iteration " << t;
+            EXPECT_EQ(fit.history[t].iteration, static_cast<int>(t));
+        }
+        EXPECT_NEAR(fit.history.back().vaf, fit.vaf, 1e-9);  // periodic: the fitted cost is the VAF's
+        EXPECT_EQ(fit.weights.rows(), m.X.rows());
+        if (positive) EXPECT_GE(fit.weights.minCoeff(), 0.0);
+        EXPECT_LE(fit.delays.cwiseAbs().maxCoeff(), 25.0 + 1e-9);
+        // Source evaluation at any sampling agrees with the coefficients; unit RMS.
+        const Eigen::MatrixXd s = fit.sources.sample(100);
+        for (int j = 0; j < 3; ++j) EXPECT_NEAR(std::sqrt(s.row(j).squaredNorm() / 100), 1.0, 1e-9);
+        EXPECT_NEAR(fit.sources.value(1, 12.5), fit.sources.sample(200)(1, 25), 1e-12);
+        // The reconstruction is the model evaluated at the fitted parameters.
+        const Eigen::MatrixXd again = reconstructRows(fit.sources, fit.weights, fit.delays, fit.rowMeans, 100);
+        EXPECT_LT((again - fit.reconstruction).cwiseAbs().maxCoeff(), 1e-12);
+    }
+}
+
+// Without delays the model is an instantaneous mixture: it cannot beat the SVD optimum.
+TEST(SeparationInvariants, ZeroDelayBoundIsBoundedByPca) {
+    const SyntheticMixture m = makeSyntheticMixture(truth(false, 0.01, 5));
+    SeparationOptions o = blindFit(false);
+    o.maxDelay = 0;
+    o.bandLimit = 0;
+    o.restarts = 1;
+    const SeparationResult fit = separate(m.X, o);
+    EXPECT_EQ(fit.delays.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LE(fit.vaf, pca(m.X, 3).vaf + 1e-12);
+    EXPECT_GT(fit.vaf, pca(m.X, 3).vaf - 1e-3);
+}
+
+TEST(SeparationInvariants, ThreadsGiveIdenticalResults) {
+    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, 6));
+    SeparationOptions o = blindFit(true);
+    o.restarts = 2;
+    o.maxIterations = 20;
+    const SeparationResult one = separate(m.X, o);
+    o.threads = 2;
+    const SeparationResult two = separate(m.X, o);
+    EXPECT_EQ(one.weights, two.weights);
+    EXPECT_EQ(one.delays, two.delays);
+    EXPECT_EQ(one.sources.coefficients, two.sources.coefficients);
+    ASSERT_EQ(one.history.size(), two.history.size());
+    for (std::size_t t = 0; t < one.history.size(); ++t) EXPECT_EQ(one.history[t].cost, two.history[t].cost);
+}
+
+TEST(SeparationInvariants, ProgressIsReportedAndCancelStops) {
+    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, 7));
+    SeparationOptions o = blindFit(true);
+    std::vector<FitProgress> seen;
+    o.progress = [&](const FitProgress& p) {
+        seen.push_back(p);
+        return p.iteration < 3;
+    };
+    const SeparationResult fit = separate(m.X, o);
+    EXPECT_EQ(fit.stopReason, StopReason::Cancelled);
+    ASSERT_EQ(seen.size(), 4u);  // iterations 0..3 of restart 0
+    EXPECT_EQ(seen.back().iteration, 3);
+    EXPECT_EQ(fit.history.size(), 4u);
+    EXPECT_EQ(fit.restartCosts.size(), 1u);
+    EXPECT_NEAR(seen.back().vaf, fit.vaf, 1e-9);
+}
+
+TEST(SeparationInvariants, NonPeriodicRowsAreZeroPadded) {
+    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.0, 8));
+    SeparationOptions o = blindFit(true);
+    o.periodic = false;
+    o.restarts = 1;
+    o.maxIterations = 30;
+    const SeparationResult fit = separate(m.X, o);
+    EXPECT_EQ(fit.period, 200);
+    EXPECT_EQ(fit.reconstruction.cols(), 100);
+    EXPECT_GT(fit.vaf, 0.9);
+    EXPECT_LT(std::abs(fit.vaf - (1 - fit.cost / (m.X.colwise() - fit.rowMeans).squaredNorm())), 1e-12);
+}
+
+TEST(SeparationInvariants, BadInputIsNamed) {
+    Eigen::MatrixXd X = Eigen::MatrixXd::Random(5, 20);
+    SeparationOptions o;
+    o.sources = 6;
+    EXPECT_THROW(separate(X, o), std::invalid_argument);
+    o.sources = 2;
+    o.bandLimit = 10;
+    try {
+        separate(X, o);
+        ADD_FAILURE() << "bandLimit 10 of 20 samples accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("bandLimit 10"), std::string::npos) << e.what();
+    }
+    o.bandLimit = 0;
+    X(2, 7) = std::nan("");
+    try {
+        separate(X, o);
+        ADD_FAILURE() << "NaN accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("X(2, 7)"), std::string::npos) << e.what();
+    }
+}
+
+TEST(SeparationInvariants, VafPerRowAndPerLabel) {
+    Eigen::MatrixXd X(3, 4), Xhat(3, 4);
+    X << 1, 2, 3, 4, 0, 0, 0, 0, 1, -1, 1, -1;
+    Xhat << 1, 2, 3, 5, 0, 0, 0, 0, 1, -1, 1, -1;
+    const Eigen::VectorXd perRow = vafPerRow(X, Xhat);
+    EXPECT_NEAR(perRow(0), 1 - 1.0 / 5.0, 1e-15);  // ||x - mean||^2 = 5
+    EXPECT_EQ(perRow(1), 1.0);
+    EXPECT_EQ(perRow(2), 1.0);
+    const std::vector<double> groups = vafByLabel(X, Xhat, {0, 1, 0});
+    ASSERT_EQ(groups.size(), 2u);
+    EXPECT_NEAR(groups[0], 1 - 1.0 / 9.0, 1e-15);
+    EXPECT_THROW(vafByLabel(X, Xhat, {0, 1}), std::invalid_argument);
+}
