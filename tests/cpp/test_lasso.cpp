@@ -143,7 +143,7 @@ TEST(Lasso, GammaMaxIsExactlyWhereAllEffectsVanish) {
     EXPECT_NEAR(at.intercepts[0], std::accumulate(o.y.begin(), o.y.end(), 0.0) / o.y.size(), 1e-12);  // pooled mean
     EXPECT_TRUE((solveSingleGroup(cells, 2 * gmax).effects.array() == 0).all());
     EXPECT_GT((solveSingleGroup(cells, 0.999 * gmax).effects.array() != 0).count(), 0);
-    const OneHotLassoSolution descent = solveByCoordinateDescent(cells, gmax * 1.0001, {}, {});
+    const OneHotLassoSolution descent = solveByCoordinateDescent(cells, gmax, {}, {});
     EXPECT_TRUE((descent.effects.array() == 0).all());
 }
 

@@ -36,11 +36,27 @@ void fillEmptyGroups(const OneHotCells& cells, Eigen::VectorXd& intercepts) {
         if (groupCounts[g] <= 0) intercepts[g] = mean;
 }
 
+// At or above gammaMax every effect is 0 and the intercepts are the group means. Returned
+// directly so that gamma = gammaMax gives exact zeros despite rounding in the general path.
+bool allEffectsVanish(const OneHotCells& cells, double gamma, OneHotLassoSolution& solution) {
+    if (!(gamma > 0) || gamma < gammaMax(cells)) return false;
+    const Eigen::VectorXd groupCounts = cells.count.rowwise().sum();
+    const Eigen::VectorXd groupSums = cells.sum.rowwise().sum();
+    solution.intercepts = Eigen::VectorXd::Zero(cells.groups());
+    for (int g = 0; g < cells.groups(); ++g)
+        if (groupCounts[g] > 0) solution.intercepts[g] = groupSums[g] / groupCounts[g];
+    fillEmptyGroups(cells, solution.intercepts);
+    solution.effects = Eigen::VectorXd::Zero(cells.styles());
+    return true;
+}
+
 }  // namespace
 
 OneHotLassoSolution solveSingleGroup(const OneHotCells& cells, double gamma) {
     checkCells(cells, gamma);
     if (cells.groups() != 1) throw std::invalid_argument("one-hot lasso: the closed form needs exactly one group");
+    OneHotLassoSolution zero;
+    if (allEffectsVanish(cells, gamma, zero)) return zero;
     const int styles = cells.styles();
     const Eigen::VectorXd n = cells.count.row(0).transpose();
     const Eigen::VectorXd s = cells.sum.row(0).transpose();
@@ -103,6 +119,8 @@ OneHotLassoSolution solveSingleGroup(const OneHotCells& cells, double gamma) {
 OneHotLassoSolution solveByCoordinateDescent(const OneHotCells& cells, double gamma, const CoordinateDescentOptions& options,
                                              const OneHotLassoSolution& start) {
     checkCells(cells, gamma);
+    OneHotLassoSolution zero;
+    if (allEffectsVanish(cells, gamma, zero)) return zero;
     const int groups = cells.groups(), styles = cells.styles();
     const Eigen::VectorXd groupCounts = cells.count.rowwise().sum();
     const Eigen::VectorXd styleCounts = cells.count.colwise().sum().transpose();

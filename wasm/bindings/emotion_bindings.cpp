@@ -1,0 +1,224 @@
+// Embind: the emotion model (Eq. 8-9), its readable features and the delay statistics.
+// Plain JS values in and out (copies); nothing to delete.
+#include "convert.hpp"
+#include "emotion_model.hpp"
+
+#include <stdexcept>
+
+namespace anechoic::bindings {
+namespace {
+
+val field(const val& object, const char* name, const char* function) {
+    const val value = object[name];
+    if (value.isUndefined() || value.isNull())
+        throw std::invalid_argument(std::string(function) + ": options." + name + " is required");
+    return value;
+}
+std::vector<std::string> strings(const val& array) { return emscripten::vecFromJSArray<std::string>(array); }
+val stringsToJs(const std::vector<std::string>& values) {
+    val out = val::array();
+    for (const std::string& v : values) out.call<void>("push", v);
+    return out;
+}
+val vectorToJs(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
+Eigen::VectorXd vectorFromJs(const val& array) {
+    const std::vector<double> values = toDoubles(array);
+    return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+val modelToJs(const EmotionModel& m) {
+    val out = val::object();
+    out.set("neutral", m.neutral);
+    out.set("styles", stringsToJs(m.styles));
+    out.set("actors", stringsToJs(m.actors));
+    out.set("trialsPerStyle", copyToTypedArray(m.trialsPerStyle));
+    out.set("dofs", m.dofs);
+    out.set("sources", m.sources);
+    out.set("gamma", m.gamma);
+    out.set("neutralWeights", vectorToJs(m.neutralWeights));
+    out.set("styleEffects", matrixToJs(m.styleEffects));
+    out.set("actorOffsets", matrixToJs(m.actorOffsets));
+    out.set("nonZeroCount", m.nonZeroCount());
+    return out;
+}
+EmotionModel modelFromJs(const val& js) {
+    const char* function = "emotionFeatures";
+    EmotionModel m;
+    m.neutral = field(js, "neutral", function).as<std::string>();
+    m.styles = strings(field(js, "styles", function));
+    m.dofs = field(js, "dofs", function).as<int>();
+    m.sources = field(js, "sources", function).as<int>();
+    m.gamma = field(js, "gamma", function).as<double>();
+    m.neutralWeights = vectorFromJs(field(js, "neutralWeights", function));
+    const val effects = field(js, "styleEffects", function);
+    m.styleEffects = matrixFromJs(field(effects, "data", function), field(effects, "rows", function).as<int>(),
+                                  field(effects, "cols", function).as<int>());
+    if (m.styleEffects.rows() != m.neutralWeights.size() || m.styleEffects.cols() != static_cast<Eigen::Index>(m.styles.size()) ||
+        m.neutralWeights.size() != static_cast<Eigen::Index>(m.dofs) * m.sources)
+        throw std::invalid_argument("emotionFeatures: the model's neutralWeights, styleEffects, styles, dofs and sources disagree in size");
+    return m;
+}
+
+// options: {weights, trials, dofs, sources, styles, neutral, actors?, actorOffsets?, gamma?,
+// selection?: 'minimum' | 'oneStandardError', pathLength?, pathMinRatio?, tolerance?, maxSweeps?}
+val fitEmotion(const val& options) {
+    return guarded([&] {
+        const char* function = "fitEmotionModel";
+        EmotionTrials trials;
+        trials.dofs = field(options, "dofs", function).as<int>();
+        trials.sources = field(options, "sources", function).as<int>();
+        trials.weights = matrixFromJs(field(options, "weights", function), field(options, "trials", function).as<int>(),
+                                      trials.dofs * trials.sources);
+        trials.styles = strings(field(options, "styles", function));
+        trials.neutral = field(options, "neutral", function).as<std::string>();
+        if (!options["actors"].isUndefined()) trials.actors = strings(options["actors"]);
+        EmotionModelOptions o;
+        if (!options["gamma"].isUndefined()) o.gamma = options["gamma"].as<double>();
+        if (!options["actorOffsets"].isUndefined()) o.actorOffsets = options["actorOffsets"].as<bool>();
+        if (!options["pathLength"].isUndefined()) o.pathLength = options["pathLength"].as<int>();
+        if (!options["pathMinRatio"].isUndefined()) o.pathMinRatio = options["pathMinRatio"].as<double>();
+        if (!options["tolerance"].isUndefined()) o.tolerance = options["tolerance"].as<double>();
+        if (!options["maxSweeps"].isUndefined()) o.maxSweeps = options["maxSweeps"].as<int>();
+        if (!options["selection"].isUndefined()) {
+            const std::string selection = options["selection"].as<std::string>();
+            if (selection == "minimum") o.selection = GammaSelection::MinimumError;
+            else if (selection == "oneStandardError") o.selection = GammaSelection::OneStandardError;
+            else throw std::invalid_argument("fitEmotionModel: selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
+        }
+        const EmotionFit fit = fitEmotionModel(trials, o);
+
+        const EmotionPath& p = fit.path;
+        val path = val::object();
+        path.set("gammaMax", p.gammaMax);
+        path.set("gammas", copyToTypedArray(p.gammas));
+        val effects = val::array();
+        for (const Eigen::MatrixXd& C : p.styleEffects) effects.call<void>("push", matrixToJs(C));
+        path.set("styleEffects", effects);
+        Eigen::MatrixXd neutral(static_cast<Eigen::Index>(p.neutralWeights.size()), fit.model.features());
+        for (std::size_t i = 0; i < p.neutralWeights.size(); ++i) neutral.row(static_cast<Eigen::Index>(i)) = p.neutralWeights[i].transpose();
+        path.set("neutralWeights", matrixToJs(neutral));
+        path.set("nonZeroCounts", copyToTypedArray(p.nonZeroCounts));
+        path.set("cvError", copyToTypedArray(p.cvError));
+        path.set("cvStandardError", copyToTypedArray(p.cvStandardError));
+        path.set("minimumIndex", p.minimumIndex);
+        path.set("oneStandardErrorIndex", p.oneStandardErrorIndex);
+        path.set("selectedIndex", p.selectedIndex);
+        path.set("cvUnconvergedSolves", p.cvUnconvergedSolves);
+
+        val solver = val::object();
+        solver.set("solver", std::string(emotionSolverName(fit.solver.solver)));
+        solver.set("converged", fit.solver.converged);
+        solver.set("maxSweeps", fit.solver.maxSweeps);
+        solver.set("maxKktViolation", fit.solver.maxKktViolation);
+        solver.set("stopReason", fit.solver.stopReason);
+
+        val out = val::object();
+        out.set("model", modelToJs(fit.model));
+        out.set("path", path);
+        out.set("crossValidated", fit.crossValidated);
+        out.set("solver", solver);
+        return out;
+    });
+}
+
+// (model as returned by fitEmotionModel, {dofNames, gram?: dofs x sources x sources values})
+// -> {styles: [{style, dofs: [...]}], description: string[]}
+val features(const val& modelJs, const val& options) {
+    return guarded([&] {
+        const EmotionModel model = modelFromJs(modelJs);
+        const std::vector<std::string> dofNames = strings(field(options, "dofNames", "emotionFeatures"));
+        const val gramJs = options["gram"];
+        std::vector<Eigen::MatrixXd> gram;
+        if (!gramJs.isUndefined() && !gramJs.isNull()) {
+            const std::vector<double> values = toDoubles(gramJs);
+            const std::size_t block = static_cast<std::size_t>(model.sources) * model.sources;
+            if (values.size() != block * model.dofs)
+                throw std::invalid_argument("emotionFeatures: gram needs dofs x sources x sources = " +
+                                            std::to_string(block * model.dofs) + " values, got " + std::to_string(values.size()));
+            for (int d = 0; d < model.dofs; ++d)
+                gram.push_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                    values.data() + d * block, model.sources, model.sources));
+        }
+        const std::vector<StyleFeatures> result = emotionFeatures(model, dofNames, gram);
+        val styles = val::array();
+        for (const StyleFeatures& s : result) {
+            val dofs = val::array();
+            for (const DofEffect& e : s.dofs) {
+                val d = val::object();
+                d.set("dof", e.dof);
+                d.set("name", dofNames[e.dof]);
+                d.set("neutralAmplitude", e.neutralAmplitude);
+                d.set("styleAmplitude", e.styleAmplitude);
+                d.set("changeDegrees", e.changeDegrees);
+                d.set("changePercent", e.changePercent);
+                d.set("sign", e.sign);
+                d.set("zero", e.zero);
+                d.set("sourceEffects", vectorToJs(e.sourceEffects));
+                d.set("sourceChangePercent", vectorToJs(e.sourceChangePercent));
+                val zeros = val::array();
+                for (bool z : e.sourceZero) zeros.call<void>("push", z);
+                d.set("sourceZero", zeros);
+                dofs.call<void>("push", d);
+            }
+            val style = val::object();
+            style.set("style", s.style);
+            style.set("dofs", dofs);
+            styles.call<void>("push", style);
+        }
+        val out = val::object();
+        out.set("styles", styles);
+        out.set("description", stringsToJs(describeEmotionFeatures(result, dofNames)));
+        return out;
+    });
+}
+
+// options: {delays, trials, features, period, styles, neutral, sources, weights?, weightFraction?}
+val delays(const val& options) {
+    return guarded([&] {
+        const char* function = "emotionDelayStatistics";
+        const int trials = field(options, "trials", function).as<int>();
+        const int featureCount = field(options, "features", function).as<int>();
+        const Eigen::MatrixXd d = matrixFromJs(field(options, "delays", function), trials, featureCount);
+        Eigen::MatrixXd weights;
+        if (!options["weights"].isUndefined()) weights = matrixFromJs(options["weights"], trials, featureCount);
+        const double fraction = options["weightFraction"].isUndefined() ? 0.1 : options["weightFraction"].as<double>();
+        const DelayStatistics s =
+            delayStatistics(d, field(options, "period", function).as<double>(), strings(field(options, "styles", function)),
+                            field(options, "neutral", function).as<std::string>(), field(options, "sources", function).as<int>(),
+                            weights, fraction);
+        val styles = val::array();
+        for (const StyleDelays& style : s.styles) {
+            val js = val::object();
+            js.set("style", style.style);
+            js.set("trials", style.trials);
+            js.set("mean", vectorToJs(style.mean));
+            js.set("spread", vectorToJs(style.spread));
+            styles.call<void>("push", js);
+        }
+        val summarised = val::array();
+        for (bool b : s.summarised) summarised.call<void>("push", b);
+        val out = val::object();
+        out.set("period", s.period);
+        out.set("styles", styles);
+        out.set("betweenStyleSpread", vectorToJs(s.betweenStyleSpread));
+        out.set("withinStyleSpread", vectorToJs(s.withinStyleSpread));
+        out.set("ratio", vectorToJs(s.ratio));
+        out.set("summarised", summarised);
+        out.set("medianRatio", s.medianRatio);
+        out.set("fractionAtMostOne", s.fractionAtMostOne);
+        out.set("largestBetweenSpread", s.largestBetweenSpread);
+        out.set("styleIndependent", s.styleIndependent);
+        out.set("summary", s.summary);
+        return out;
+    });
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(emotion) {
+    emscripten::function("fitEmotionModel", &fitEmotion);
+    emscripten::function("emotionFeatures", &features);
+    emscripten::function("emotionDelayStatistics", &delays);
+}
+
+}  // namespace anechoic::bindings
