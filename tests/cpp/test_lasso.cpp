@@ -203,3 +203,15 @@ TEST(Lasso, BadInputIsRefused) {
     OneHotCells mismatched{Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Ones(1, 3)};
     EXPECT_THROW(gammaMax(mismatched), std::invalid_argument);
 }
+
+TEST(Lasso, SupportNeedNotBeMonotoneInGammaForVeryUnbalancedDesigns) {
+    // One neutral trial, a large style (20 trials) barely different from it, three single-trial
+    // styles far above: shrinking those pulls a_0 up by about gamma, so the large style's effect
+    // is 0 at gamma = 0.01 yet clearly non-zero at gamma = 0.1 (documented in emotion-model.md).
+    OneHotCells cells{Eigen::MatrixXd(1, 5), Eigen::MatrixXd(1, 5)};
+    cells.count << 1, 20, 1, 1, 1;
+    cells.sum << 0, 20 * 0.01, 5, 5, 5;
+    EXPECT_EQ(solveSingleGroup(cells, 0.01).effects[1], 0.0);
+    EXPECT_LT(solveSingleGroup(cells, 0.1).effects[1], -0.05);
+    EXPECT_LT(kktViolation(cells, 0.1, solveSingleGroup(cells, 0.1)), 1e-12);
+}
