@@ -2,6 +2,7 @@
 #include "anatomy.hpp"
 #include "bvh.hpp"
 #include "command.hpp"
+#include "dataset.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
 
@@ -12,10 +13,12 @@ namespace anechoic::cli {
 namespace {
 
 const char* const kHelp =
-    "usage: anechoic cycles [--scale METRES_PER_UNIT] [--roles] FILES...\n"
+    "usage: anechoic cycles [--scale METRES_PER_UNIT] [--loops] [--roles] FILES...\n"
     "For each walking trial: the gait cycles found (frames, duration, speed, left-contact phase),\n"
     "cadence, the unit scale, the range of hip and knee flexion, or why the trial is unusable.\n"
-    "--roles also prints which joint plays which role. Exit code 1 when any file is unusable.\n";
+    "The mean cycle's peak knee flexion and hip flexion range close each file's report.\n"
+    "--loops uses a clip that loops as one cycle; --roles prints which joint plays which role.\n"
+    "Exit code 1 when any file is unusable.\n";
 
 int cycles(const std::vector<std::string>& args) {
     std::vector<std::string> files;
@@ -25,6 +28,8 @@ int cycles(const std::vector<std::string>& args) {
         if (args[i] == "--help" || args[i] == "-h") {
             std::cout << kHelp;
             return kSuccess;
+        } else if (args[i] == "--loops") {
+            options.useLoopingClips = true;
         } else if (args[i] == "--roles") {
             printRoles = true;
         } else if (args[i] == "--scale" && i + 1 < args.size()) {
@@ -76,9 +81,18 @@ int cycles(const std::vector<std::string>& args) {
                           << kneeMax[1] << "  hip L " << hipMin[0] << ".." << hipMax[0] << "  R " << hipMin[1] << ".."
                           << hipMax[1] << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
             }
-            if (gait.usable)
+            if (gait.usable) {
+                DatasetOptions mean;
+                mean.selection = CycleSelection::Mean;
+                mean.gait = options;
+                mean.dofs = parseDegreesOfFreedom("hip_l, hip_r, knee_l, knee_r");
+                TrialSummary summary;
+                const Eigen::MatrixXd m = normalisedSamples(motion, roles, mean, summary).front();
                 std::cout << "  cycle " << gait.cycleDuration << " s, cadence " << gait.cadence << " steps/min, speed "
-                          << gait.speed << " m/s\n";
+                          << gait.speed << " m/s; mean cycle: knee peak L/R " << m.row(2).maxCoeff() << "/"
+                          << m.row(3).maxCoeff() << " deg, hip L " << m.row(0).minCoeff() << ".." << m.row(0).maxCoeff()
+                          << " R " << m.row(1).minCoeff() << ".." << m.row(1).maxCoeff() << " deg\n";
+            }
             else {
                 std::cout << "  unusable: " << gait.reason << '\n';
                 status = kInputError;
