@@ -248,6 +248,14 @@ TEST(BvhGrammar, JointNamesKeepPunctuationAndSpaces) {
     EXPECT_EQ(m.frames, kBaseValues);
 }
 
+TEST(BvhGrammar, NamesAreTrimmedOfEveryKindOfSpace) {
+    // Found by fuzzing: a vertical tab before the name was kept, and the writer then refused it.
+    const Motion m = readBvh(replaceOnce(replaceOnce(kBase, "ROOT Hips", std::string("ROOT\v\f Hips\v")), "JOINT Leg\n  {", "JOINT \fLeg \v{"));
+    EXPECT_EQ(m.joints[0].name, "Hips");
+    EXPECT_EQ(m.joints[2].name, "Leg");
+    expectSameMotion(readBvh(writeBvh(m)), m);
+}
+
 TEST(BvhGrammar, AJointMayBeNamedLikeAKeyword) {
     const Motion m = readBvh(replaceOnce(kBase, "JOINT Leg", "JOINT End"));
     EXPECT_EQ(m.joints[2].name, "End");

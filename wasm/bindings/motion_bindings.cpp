@@ -44,16 +44,28 @@ val framePositions(const Motion& m, int frame) {
 }
 std::string toBvh(const Motion& m, int precision) { return guarded([&] { return writeBvh(m, precision); }); }
 
+val parseResultToJs(BvhParseResult result) {
+    val out = val::object();
+    val diagnostics = val::array();
+    for (const Diagnostic& d : result.diagnostics) diagnostics.call<void>("push", diagnosticToJs(d));
+    out.set("diagnostics", diagnostics);
+    out.set("motion", result.motion ? val(std::move(*result.motion)) : val::null());
+    return out;
+}
+
 // {motion: Motion | null, diagnostics: [...]}: never throws for bad input.
 val parse(const std::string& text, const std::string& fileName) {
+    return guarded([&] { return parseResultToJs(parseBvh(text, fileName)); });
+}
+// Same, for the file's bytes (a Uint8Array, e.g. new Uint8Array(await file.arrayBuffer())):
+// one copy into wasm memory instead of Embind's per-character string conversion, which
+// costs more than parsing.
+val parseBytes(const val& bytes, const std::string& fileName) {
     return guarded([&] {
-        BvhParseResult result = parseBvh(text, fileName);
-        val out = val::object();
-        val diagnostics = val::array();
-        for (const Diagnostic& d : result.diagnostics) diagnostics.call<void>("push", diagnosticToJs(d));
-        out.set("diagnostics", diagnostics);
-        out.set("motion", result.motion ? val(std::move(*result.motion)) : val::null());
-        return out;
+        std::string text(bytes["length"].as<std::size_t>(), '\0');
+        val(emscripten::typed_memory_view(text.size(), reinterpret_cast<unsigned char*>(text.data())))
+            .call<void>("set", bytes);
+        return parseResultToJs(parseBvh(text, fileName));
     });
 }
 // Throws a JS Error ("file:line:column: error: ...") for the first error.
@@ -80,6 +92,7 @@ EMSCRIPTEN_BINDINGS(motion) {
         .function("framePositions", &framePositions)
         .function("toBvh", &toBvh);
     function("parseBvh", &parse);
+    function("parseBvhBytes", &parseBytes);
     function("readBvh", &read);
 }
 

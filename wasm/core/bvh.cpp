@@ -144,15 +144,15 @@ public:
     // The rest of the current line, trimmed: joint names may contain spaces. A '{' that ends
     // the line ("ROOT Hips {") is left to be read as the next token.
     Token restOfLine() {
-        while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
+        while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\f' || *p_ == '\v')) ++p_;
         Token token{{}, line_, column()};
         const char* start = p_;
         while (p_ < end_ && *p_ != '\n' && *p_ != '\r') ++p_;
         const char* stop = p_;
         while (stop > start && (stop[-1] == ' ' || stop[-1] == '\t' || stop[-1] == '\f' || stop[-1] == '\v')) --stop;
-        if (stop > start && stop[-1] == '{' && (stop - 1 == start || stop[-2] == ' ' || stop[-2] == '\t')) {
+        if (stop > start && stop[-1] == '{' && (stop - 1 == start || isSpace(stop[-2]))) {
             p_ = --stop;
-            while (stop > start && (stop[-1] == ' ' || stop[-1] == '\t')) --stop;
+            while (stop > start && isSpace(stop[-1])) --stop;
         }
         token.text = std::string_view(start, static_cast<std::size_t>(stop - start));
         return token;
@@ -589,8 +589,7 @@ void checkWritable(const Motion& motion) {
         const std::string& name = joint.name;
         // The name is the rest of its line, so it must not hold a line end, start or end with
         // space, or end in a lone '{' (which would be read as the joint's opening brace).
-        const bool endsInBrace = !name.empty() && name.back() == '{' &&
-                                 (name.size() == 1 || name[name.size() - 2] == ' ' || name[name.size() - 2] == '\t');
+        const bool endsInBrace = !name.empty() && name.back() == '{' && (name.size() == 1 || isSpace(name[name.size() - 2]));
         if (name.empty() || name.find_first_of("\r\n") != std::string::npos || isSpace(name.front()) ||
             isSpace(name.back()) || endsInBrace)
             throw std::invalid_argument("writeBvh: joint name '" + joint.name + "' cannot be written to BVH");
