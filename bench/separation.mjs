@@ -1,0 +1,27 @@
+// Speed of the anechoic fit in wasm under Node: the same cases as bench/bench_separation.cpp
+// (paper scale 1,950 x 100, n = 3, positivity, fixed restarts and iterations; row scaling).
+// Prints one JSON line per measurement. Usage: node bench/separation.mjs [--quick]
+import { loadWasm } from '../tests/support/wasm.mjs';
+
+const wasm = await loadWasm();
+const quick = process.argv.includes('--quick');
+
+function measure(name, rows, restarts, iterations) {
+  const { X } = wasm.syntheticMixture({ rows, samples: 100, sources: 3, harmonics: 6, positive: true, maxDelay: 15, noise: 0.01, seed: 7 });
+  const start = performance.now();
+  const fit = wasm.separate(X, { sources: 3, positive: true, bandLimit: 12, maxDelay: 25, restarts, maxIterations: iterations, tolerance: 0 }, null);
+  const seconds = (performance.now() - start) / 1000;
+  const done = fit.history.length - 1;
+  console.log(JSON.stringify({
+    bench: 'separation', build: 'wasm', case: name, rows, samples: 100, sources: 3, positive: true, restarts,
+    iterationsPerRestart: done, threads: 1, seconds: +seconds.toFixed(4),
+    secondsPerIteration: +(seconds / (restarts * done)).toFixed(5), vaf: +fit.vaf.toFixed(6),
+    wasmHeapMB: +(wasm.HEAP8.length / 1048576).toFixed(1),
+  }));
+}
+
+measure('paper-scale', 1950, 2, 20);
+for (const rows of [100, 1000, 5000, 20000]) {
+  if (quick && rows > 5000) break;
+  measure('scaling', rows, 1, 5);
+}

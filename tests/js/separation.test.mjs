@@ -1,0 +1,34 @@
+// The anechoic fit through the wasm bindings, on data made exactly from the model.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { loadWasm } from '../support/wasm.mjs';
+
+const wasm = await loadWasm();
+
+test('separate fits ground truth and reports progress, history and copies', () => {
+  const { X } = wasm.syntheticMixture({ rows: 60, sources: 3, harmonics: 6, positive: true, maxDelay: 15, noise: 0.01, seed: 2 });
+  const seen = [];
+  const fit = wasm.separate(X, { sources: 3, positive: true, bandLimit: 12, maxDelay: 25, restarts: 3, maxIterations: 200, seed: 42 },
+    (p) => { seen.push(p); return true; });
+  assert.ok(fit.vaf >= 0.99, `VAF ${fit.vaf}`);
+  assert.equal(fit.weights.rows, 60);
+  assert.equal(fit.weights.cols, 3);
+  assert.ok(fit.weights.data instanceof Float64Array);
+  assert.ok(fit.weights.data.every((w) => w >= 0));
+  assert.equal(fit.reconstruction.cols, 100);
+  assert.equal(fit.sources.samples.rows, 3);
+  assert.equal(fit.vafDefinition, '1 - ||X - X^||^2 / ||X - row means||^2');
+  assert.ok(seen.length >= fit.history.length);
+  for (let t = 1; t < fit.history.length; t++)
+    assert.ok(fit.history[t].cost <= fit.history[t - 1].cost * (1 + 1e-12));
+  const byRow = wasm.vafByLabel(X, fit.reconstruction, Array.from({ length: 60 }, (_, i) => i % 4));
+  assert.equal(byRow.length, 4);
+});
+
+test('progress returning false cancels; bad options become JS Errors', () => {
+  const { X } = wasm.syntheticMixture({ rows: 20, sources: 2, seed: 3 });
+  const fit = wasm.separate(X, { sources: 2, maxIterations: 50, tolerance: 0, restarts: 1 }, (p) => p.iteration < 2);
+  assert.equal(fit.stopReason, 'cancelled');
+  assert.equal(fit.history.length, 3);
+  assert.throws(() => wasm.separate(X, { sources: 40 }, null), /sources = 40 must be between 1 and/);
+});
