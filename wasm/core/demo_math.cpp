@@ -1,0 +1,165 @@
+#include "demo_math.hpp"
+
+#include <cmath>
+
+namespace anechoic::demo {
+namespace {
+
+// pi/2 split so that k * kHalfPiHigh is exact for |k| < 2^20 (Cody-Waite reduction, fdlibm's constants).
+constexpr double kHalfPiHigh = 1.57079632673412561417e+00;
+constexpr double kHalfPiLow = 6.07710050650619224932e-11;
+constexpr double kLn2 = 0.693147180559945309417232121458;
+
+// Taylor series on |r| <= pi/4; the first omitted term is below 1e-17.
+double sinPolynomial(double r) {
+    const double r2 = r * r;
+    double p = 1.0 / 1307674368000.0;        // 1/15!
+    p = 1.0 / 6227020800.0 - r2 * p;         // 1/13!
+    p = 1.0 / 39916800.0 - r2 * p;           // 1/11!
+    p = 1.0 / 362880.0 - r2 * p;             // 1/9!
+    p = 1.0 / 5040.0 - r2 * p;               // 1/7!
+    p = 1.0 / 120.0 - r2 * p;                // 1/5!
+    p = 1.0 / 6.0 - r2 * p;                  // 1/3!
+    return r - r * r2 * p;
+}
+double cosPolynomial(double r) {
+    const double r2 = r * r;
+    double p = 1.0 / 20922789888000.0;       // 1/16!
+    p = 1.0 / 87178291200.0 - r2 * p;        // 1/14!
+    p = 1.0 / 479001600.0 - r2 * p;          // 1/12!
+    p = 1.0 / 3628800.0 - r2 * p;            // 1/10!
+    p = 1.0 / 40320.0 - r2 * p;              // 1/8!
+    p = 1.0 / 720.0 - r2 * p;                // 1/6!
+    p = 1.0 / 24.0 - r2 * p;                 // 1/4!
+    p = 0.5 - r2 * p;                        // 1/2!
+    return 1.0 - r2 * p;
+}
+
+// x = k pi/2 + r with |r| <= pi/4; returns k mod 4.
+int reduce(double x, double& r) {
+    const double k = std::floor(x * (2.0 / kPi) + 0.5);
+    r = (x - k * kHalfPiHigh) - k * kHalfPiLow;
+    const double quadrant = k - 4.0 * std::floor(k / 4.0);
+    return static_cast<int>(quadrant);
+}
+
+// atan on [0, 1]: two half-angle steps bring t below 0.2, where 12 series terms suffice.
+double atanUnit(double t) {
+    t = t / (1.0 + std::sqrt(1.0 + t * t));
+    t = t / (1.0 + std::sqrt(1.0 + t * t));
+    const double t2 = t * t;
+    double p = 1.0 / 23.0;
+    for (int n = 21; n >= 1; n -= 2) p = 1.0 / n - t2 * p;
+    return 4.0 * t * p;
+}
+
+}  // namespace
+
+double portableSin(double x) {
+    double r = 0;
+    switch (reduce(x, r)) {
+        case 0: return sinPolynomial(r);
+        case 1: return cosPolynomial(r);
+        case 2: return -sinPolynomial(r);
+        default: return -cosPolynomial(r);
+    }
+}
+
+double portableCos(double x) {
+    double r = 0;
+    switch (reduce(x, r)) {
+        case 0: return cosPolynomial(r);
+        case 1: return -sinPolynomial(r);
+        case 2: return -cosPolynomial(r);
+        default: return sinPolynomial(r);
+    }
+}
+
+double portableAtan2(double y, double x) {
+    if (x == 0.0 && y == 0.0) return 0.0;
+    const double ay = std::fabs(y), ax = std::fabs(x);
+    double angle = ay <= ax ? atanUnit(ay / ax) : kPi / 2 - atanUnit(ax / ay);  // angle in [0, pi/2]
+    if (x < 0) angle = kPi - angle;
+    return y < 0 ? -angle : angle;
+}
+
+double portableAsin(double x) {
+    const double clamped = x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x);
+    return portableAtan2(clamped, std::sqrt(1.0 - clamped * clamped));
+}
+
+double portableLog(double x) {
+    int exponent = 0;
+    double m = std::frexp(x, &exponent);  // exact: x = m 2^exponent, m in [0.5, 1)
+    if (m < 0.70710678118654752440) {
+        m *= 2.0;
+        --exponent;
+    }
+    // log m = 2 atanh(u), |u| <= 0.172.
+    const double u = (m - 1.0) / (m + 1.0);
+    const double u2 = u * u;
+    double p = 1.0 / 21.0;
+    for (int n = 19; n >= 1; n -= 2) p = 1.0 / n + u2 * p;
+    return 2.0 * u * p + exponent * kLn2;
+}
+
+Quat operator*(const Quat& a, const Quat& b) {
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+Vec3 rotate(const Quat& q, const Vec3& v) {
+    // v + w t + q_xyz x t with t = 2 q_xyz x v.
+    const double tx = 2.0 * (q.y * v.z - q.z * v.y);
+    const double ty = 2.0 * (q.z * v.x - q.x * v.z);
+    const double tz = 2.0 * (q.x * v.y - q.y * v.x);
+    return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
+            v.z + q.w * tz + (q.x * ty - q.y * tx)};
+}
+
+Quat axisRotation(int axis, double degrees) {
+    const double half = 0.5 * degrees * kDegree;
+    const double s = portableSin(half);
+    Quat q{portableCos(half), 0, 0, 0};
+    if (axis == 0) q.x = s;
+    else if (axis == 1) q.y = s;
+    else q.z = s;
+    return q;
+}
+
+EulerZxy toEulerZxy(const Quat& q) {
+    // Rz(a) Rx(b) Ry(c) has R21 = sin b, R01 = -sin a cos b, R11 = cos a cos b, R20 = -cos b sin c, R22 = cos b cos c.
+    const double r21 = 2.0 * (q.y * q.z + q.w * q.x);
+    const double r01 = 2.0 * (q.x * q.y - q.w * q.z);
+    const double r11 = 1.0 - 2.0 * (q.x * q.x + q.z * q.z);
+    const double r20 = 2.0 * (q.x * q.z - q.w * q.y);
+    const double r22 = 1.0 - 2.0 * (q.x * q.x + q.y * q.y);
+    return {portableAtan2(-r01, r11) / kDegree, portableAsin(r21) / kDegree, portableAtan2(-r20, r22) / kDegree};
+}
+
+double PortableRandom::uniform() { return static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0); }
+
+double PortableRandom::uniform(double low, double high) { return low + (high - low) * uniform(); }
+
+double PortableRandom::normal() {
+    if (hasSpare_) {
+        hasSpare_ = false;
+        return spare_;
+    }
+    const double u1 = 1.0 - uniform();  // (0, 1]: the logarithm stays finite
+    const double u2 = uniform();
+    const double radius = std::sqrt(-2.0 * portableLog(u1));
+    const double angle = 2.0 * kPi * u2;
+    spare_ = radius * portableSin(angle);
+    hasSpare_ = true;
+    return radius * portableCos(angle);
+}
+
+std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+}  // namespace anechoic::demo
