@@ -314,6 +314,38 @@ TEST(EmotionModel, ActorOffsetsWithOneActorEqualTheClosedForm) {
     EXPECT_LT(descent.actorOffsets.cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(EmotionModel, FoldsOfOneTrialEqualLeaveOneTrialOut) {
+    GroundTruth truth = makeGroundTruth(0.05, 12);
+    const EmotionFit loo = fitEmotionModel(truth.trials, {});
+    for (std::size_t r = 0; r < truth.trials.styles.size(); ++r) truth.trials.folds.push_back("trial" + std::to_string(r));
+    const EmotionFit folded = fitEmotionModel(truth.trials, {});
+    ASSERT_EQ(folded.path.cvError.size(), loo.path.cvError.size());
+    for (std::size_t i = 0; i < loo.path.cvError.size(); ++i) EXPECT_NEAR(folded.path.cvError[i], loo.path.cvError[i], 1e-12);
+    truth.trials.folds.pop_back();
+    EXPECT_THROW(fitEmotionModel(truth.trials, {}), std::invalid_argument);
+}
+
+TEST(EmotionModel, LeavingOutWholeClipsIsHonestAboutCorrelatedCycles) {
+    // Several gait cycles per clip share the clip's deviation: leaving out one cycle keeps its
+    // siblings in the fit (optimistic error, small gamma); leaving out the clip does not.
+    GroundTruth truth = makeGroundTruth(0.02, 13, 0, {12, 12, 12, 12, 12});
+    Draws draws(14);
+    const int cyclesPerClip = 4;
+    Eigen::VectorXd clipDeviation(30);
+    for (Eigen::Index r = 0; r < truth.trials.weights.rows(); ++r) {
+        if (r % cyclesPerClip == 0)
+            for (int p = 0; p < 30; ++p) clipDeviation[p] = 0.15 * draws.normal();
+        truth.trials.weights.row(r) += clipDeviation.transpose();
+        truth.trials.folds.push_back("clip" + std::to_string(r / cyclesPerClip));
+    }
+    const EmotionFit byClip = fitEmotionModel(truth.trials, {});
+    truth.trials.folds.clear();
+    const EmotionFit byCycle = fitEmotionModel(truth.trials, {});
+    EXPECT_GT(byClip.path.cvError[byClip.path.minimumIndex], 1.2 * byCycle.path.cvError[byCycle.path.minimumIndex]);
+    EXPECT_GT(byClip.model.gamma, byCycle.model.gamma);
+    EXPECT_LT(byClip.model.nonZeroCount(), byCycle.model.nonZeroCount());
+}
+
 TEST(EmotionModel, WeightsForBlendsStyles) {
     const GroundTruth truth = makeGroundTruth(0.05, 10);
     const EmotionModel m = fitEmotionModel(truth.trials, {}).model;

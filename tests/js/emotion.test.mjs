@@ -74,6 +74,10 @@ test('a user gamma at gammaMax gives C = 0; actor offsets use coordinate descent
   assert.equal(withActors.solver.converged, true, withActors.solver.stopReason);
   assert.equal(withActors.model.actorOffsets.cols, 3);
   assert.equal(withActors.path.selectedIndex, withActors.path.oneStandardErrorIndex);
+  // Folds of one trial each are leave-one-trial-out.
+  const loo = wasm.fitEmotionModel(trials);
+  const folded = wasm.fitEmotionModel({ ...trials, folds: trials.styles.map((_, i) => `t${i}`) });
+  assert.deepEqual(Array.from(folded.path.cvError), Array.from(loo.path.cvError));
 });
 
 test('emotionFeatures describes the non-zero changes in words', () => {

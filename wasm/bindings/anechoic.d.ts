@@ -65,6 +65,8 @@ export interface EmotionFitOptions {
   neutral: string;
   /** One label per trial; required when actorOffsets is true. */
   actors?: string[];
+  /** One label per trial: trials sharing a label (e.g. cycles of one clip) are left out together. */
+  folds?: string[];
   actorOffsets?: boolean;
   /** >= 0: use it; absent or < 0: leave-one-trial-out cross-validation. */
   gamma?: number;

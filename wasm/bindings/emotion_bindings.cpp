@@ -59,7 +59,7 @@ EmotionModel modelFromJs(const val& js) {
     return m;
 }
 
-// options: {weights, trials, dofs, sources, styles, neutral, actors?, actorOffsets?, gamma?,
+// options: {weights, trials, dofs, sources, styles, neutral, actors?, folds?, actorOffsets?, gamma?,
 // selection?: 'minimum' | 'oneStandardError', pathLength?, pathMinRatio?, tolerance?, maxSweeps?}
 val fitEmotion(const val& options) {
     return guarded([&] {
@@ -72,6 +72,7 @@ val fitEmotion(const val& options) {
         trials.styles = strings(field(options, "styles", function));
         trials.neutral = field(options, "neutral", function).as<std::string>();
         if (!options["actors"].isUndefined()) trials.actors = strings(options["actors"]);
+        if (!options["folds"].isUndefined()) trials.folds = strings(options["folds"]);
         EmotionModelOptions o;
         if (!options["gamma"].isUndefined()) o.gamma = options["gamma"].as<double>();
         if (!options["actorOffsets"].isUndefined()) o.actorOffsets = options["actorOffsets"].as<bool>();

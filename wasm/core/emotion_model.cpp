@@ -77,6 +77,9 @@ Design makeDesign(const EmotionTrials& trials, const EmotionModelOptions& option
     design.style = numberLabels(trials.styles, &trials.neutral, design.styleNames);
     design.styles = static_cast<int>(design.styleNames.size());
     design.actorOffsets = options.actorOffsets;
+    if (!trials.folds.empty() && trials.folds.size() != R)
+        throw std::invalid_argument("emotion model: " + std::to_string(trials.folds.size()) + " fold labels for " +
+                                    std::to_string(R) + " trials");
     if (options.actorOffsets) {
         if (trials.actors.size() != R)
             throw std::invalid_argument("emotion model: actor offsets need one actor label per trial, got " +
@@ -209,32 +212,45 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
     }
 
     if (crossValidate) {
-        // Leave one trial out: remove it from its cell, fit the path, predict it.
+        // Leave one fold out: remove its trials from their cells, fit the path, predict them.
+        std::vector<std::vector<int>> folds;
+        if (trials.folds.empty()) {
+            for (int r = 0; r < design.trials; ++r) folds.push_back({r});
+        } else {
+            std::vector<std::string> names;
+            const std::vector<int> fold = numberLabels(trials.folds, nullptr, names);
+            folds.resize(names.size());
+            for (int r = 0; r < design.trials; ++r) folds[fold[r]].push_back(r);
+        }
+        if (folds.size() < 2) throw std::invalid_argument("emotion model: cross-validation needs at least 2 folds");
         Eigen::MatrixXd squaredError = Eigen::MatrixXd::Zero(L, design.trials);
         std::vector<OneHotCells> cells = design.cells;
-        for (int r = 0; r < design.trials; ++r) {
-            const int g = design.group[r], s = design.style[r];
-            for (int p = 0; p < design.features; ++p) {
-                cells[p].count(g, s) -= 1;
-                cells[p].sum(g, s) -= trials.weights(r, p);
-            }
-            FeatureFits fold;
-            for (int i = 0; i < L; ++i) {
-                FeatureFits fits = solveAll(design, cells, path.gammas[i], options, i > 0 ? &fold : nullptr);
-                double error = 0;
+        auto move = [&](const std::vector<int>& fold, double sign) {
+            for (int r : fold)
                 for (int p = 0; p < design.features; ++p) {
-                    const OneHotLassoSolution& x = fits.solutions[p];
-                    if (!x.converged) ++path.cvUnconvergedSolves;
-                    const double e = trials.weights(r, p) - x.intercepts[g] - x.effects[s];
-                    error += e * e;
+                    cells[p].count(design.group[r], design.style[r]) += sign;
+                    cells[p].sum(design.group[r], design.style[r]) += sign * trials.weights(r, p);
                 }
-                squaredError(i, r) = error;
-                fold = std::move(fits);
+        };
+        for (const std::vector<int>& fold : folds) {
+            move(fold, -1);
+            FeatureFits previousFit;
+            for (int i = 0; i < L; ++i) {
+                FeatureFits fits = solveAll(design, cells, path.gammas[i], options, i > 0 ? &previousFit : nullptr);
+                for (int p = 0; p < design.features; ++p)
+                    if (!fits.solutions[p].converged) ++path.cvUnconvergedSolves;
+                for (int r : fold) {
+                    double error = 0;
+                    for (int p = 0; p < design.features; ++p) {
+                        const OneHotLassoSolution& x = fits.solutions[p];
+                        const double e = trials.weights(r, p) - x.intercepts[design.group[r]] - x.effects[design.style[r]];
+                        error += e * e;
+                    }
+                    squaredError(i, r) = error;
+                }
+                previousFit = std::move(fits);
             }
-            for (int p = 0; p < design.features; ++p) {
-                cells[p].count(g, s) += 1;
-                cells[p].sum(g, s) += trials.weights(r, p);
-            }
+            move(fold, +1);
         }
         for (int i = 0; i < L; ++i) {
             const double mean = squaredError.row(i).mean();

@@ -16,7 +16,8 @@
 // trial's DoFs x sources block of weights (the order of the separation's weight rows when the
 // rows of X are trial-major, DoF-minor).
 //
-// gamma is set by the user, or (default) chosen by leave-one-trial-out cross-validation over a
+// gamma is set by the user, or (default) chosen by leave-one-trial-out (or leave-one-fold-out)
+// cross-validation over a
 // log-spaced path from gammaMax (where C = 0) down to pathMinRatio * gammaMax. The whole path is
 // returned so the app can animate the heat map of C as gamma moves.
 #pragma once
@@ -35,6 +36,10 @@ struct EmotionTrials {
     std::vector<std::string> styles;  // one label per trial
     std::string neutral;              // the label of neutral walking; must occur
     std::vector<std::string> actors;  // one label per trial, or empty (needed for actor offsets)
+    // Cross-validation folds: one label per trial, trials sharing a label are left out together
+    // (e.g. the clip of several gait cycles, which are not independent); empty = leave one
+    // trial out.
+    std::vector<std::string> folds;
 };
 
 // Which gamma cross-validation picks: the smallest CV error (best prediction; the lasso then
@@ -87,7 +92,7 @@ struct EmotionPath {
     std::vector<Eigen::MatrixXd> styleEffects;      // C at each gamma (features x styles)
     std::vector<Eigen::VectorXd> neutralWeights;    // a_0 at each gamma
     std::vector<int> nonZeroCounts;
-    // Leave-one-trial-out: mean over trials of ||a_r - prediction without r||^2, and its
+    // Cross-validation: mean over trials of ||a_r - prediction without r's fold||^2, and its
     // standard error over trials. Empty when gamma was set by the user.
     std::vector<double> cvError, cvStandardError;
     int minimumIndex = -1;            // smallest CV error
