@@ -2,8 +2,7 @@
 // Parsed motions stay here, as Embind handles, until the page removes them; every handle
 // created here is deleted here. Only plain values and transferable typed arrays leave.
 
-let moduleReady = Promise.reject(new Error('the worker was not initialised'));
-moduleReady.catch(() => {});
+let moduleReady = null; // set by init, before any other request
 const motions = new Map(); // file id -> Motion handle
 
 // The wasm files sit in public/wasm, beside the page (not beside this bundled worker), so
@@ -12,6 +11,11 @@ async function loadModule(wasmBase) {
   const wasmBinary = await (await fetch(new URL('anechoic.wasm', wasmBase))).arrayBuffer();
   const { default: createAnechoicModule } = await import(/* @vite-ignore */ new URL('anechoic.js', wasmBase).href);
   return createAnechoicModule({ wasmBinary });
+}
+
+function wasm() {
+  if (!moduleReady) throw new Error('the worker was not initialised');
+  return moduleReady;
 }
 
 function motionOf(id) {
@@ -34,8 +38,7 @@ const handlers = {
 
   // {id, name, text} -> {id, diagnostics, summary | null}; the motion stays in the worker.
   async addFile({ id, name, text }) {
-    const wasm = await moduleReady;
-    const { motion, diagnostics } = wasm.parseBvh(text, name);
+    const { motion, diagnostics } = (await wasm()).parseBvh(text, name);
     dropMotion(id);
     if (!motion) return { id, diagnostics, summary: null };
     motions.set(id, motion);
@@ -64,7 +67,8 @@ const handlers = {
   // as extra points (named after their parent) so that feet, head and hands have tips.
   async motionForViewer({ id }) {
     const motion = motionOf(id);
-    const positions = motion.jointAndEndSitePositions();
+    // Position channels that repeat the OFFSETs (Bandai's exporter) replace them rather than add.
+    const { positions } = (await wasm()).viewerPositions(motion, {});
     const jointNames = motion.jointNames();
     const siteParents = Array.from(motion.endSiteParents());
     const parents = Int32Array.from([...motion.jointParents(), ...siteParents]);

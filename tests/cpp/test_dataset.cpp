@@ -139,6 +139,16 @@ TEST(Dataset, RowLayoutLabelsAndMeans) {
     EXPECT_EQ(clip.X.rows(), 10);
 }
 
+TEST(Dataset, AnEditedLabelOverridesTheFileName) {
+    const Motion walk = synthetic::makeWalk(3.0);
+    TrialInput edited{"take7.bvh", &walk, std::nullopt, TrialLabel{"ann", "angry", "7"}};
+    const Dataset d = buildDataset({{"bob_normal_01.bvh", &walk, std::nullopt}, edited});
+    EXPECT_EQ(d.trials[0].label.style, "normal");
+    EXPECT_EQ(d.trials[1].label.actor, "ann");
+    EXPECT_EQ(d.trials[1].label.style, "angry");
+    EXPECT_TRUE(d.trials[1].notes.empty());
+}
+
 TEST(Dataset, MissingArmsMakeATrialUnusableNamingTheRoles) {
     synthetic::Encoding e;
     e.names[synthetic::ClavL] = "Thing";

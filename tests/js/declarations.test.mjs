@@ -20,6 +20,16 @@ test('every declared function exists in the wasm module', async () => {
   for (const name of declared) assert.equal(typeof wasm[name], 'function', `${name} is declared but not exported`);
 });
 
+// Emscripten's own runtime helpers, not bindings of ours.
+const runtime = new Set(['flushPendingDeletes', 'count_emval_handles', 'get_first_emval', 'run', 'getInheritedInstanceCount',
+  'getLiveInheritedInstances', 'setDelayFunction', 'stackSave', 'stackRestore']);
+
+test('every bound function is declared', async () => {
+  const wasm = await loadWasm();
+  const bound = Object.keys(wasm).filter((k) => typeof wasm[k] === 'function' && /^[a-z]/.test(k) && !k.startsWith('dynCall_') && !runtime.has(k));
+  for (const name of bound) assert.ok(declared.includes(name), `${name} is bound but missing from anechoic.d.ts`);
+});
+
 test('every declared function is called by a JS test', () => {
   for (const name of declared) assert.match(testSources, new RegExp(`\\.${name}\\(`), `no test calls ${name}()`);
 });

@@ -157,9 +157,86 @@ export interface EmotionDelayStatistics {
   summary: string;
 }
 
+/** Options of the synthetic demo corpus; every field is optional (defaults 2007, 13, 3, 60). */
+export interface DemoCorpusOptions {
+  seed?: number;    // whole number 0..2^53-1
+  actors?: number;  // 1..99
+  takes?: number;   // 1..9
+  fps?: number;     // 60 or 120
+}
+
+export interface DemoTrial {
+  name: string;     // "a01_angry_2.bvh"
+  actor: number;    // 1-based
+  style: 'neutral' | 'happy' | 'angry' | 'sad' | 'fearful';
+  take: number;     // 1-based
+}
+
+/** Role name (pelvis, spine, neck, head, clavicle_l, shoulder_l, elbow_l, wrist_l, hip_l, knee_l, ankle_l, toe_l, ... _r) -> joint name. */
+export type RoleEdits = Record<string, string | null>;
+
+export interface GaitOptions {
+  roles?: RoleEdits;
+  /** Metres per file unit; inferred from body size when absent. */
+  unitScale?: number;
+  /** Accept a clip that is one looping cycle. */
+  useLoopingClips?: boolean;
+  maxDurationDeviation?: number;
+  positionChannels?: 'auto' | 'add' | 'replace';
+}
+
+export interface TrialLabel {
+  actor: string;
+  style: string;
+  take: string;
+}
+
+export interface DatasetOptions extends Omit<GaitOptions, 'roles'> {
+  dofs?: string;  // "paper" | "all flexion" | "all angles" | "hip_l.flexion, knee_r.abduction, ..."
+  samples?: number;
+  selection?: 'middle' | 'mean' | 'every' | 'whole clip';
+  labelPattern?: string;  // e.g. "{actor}-{style}-{take}", "*" matches anything
+  neutralStyle?: string;
+  roles?: (RoleEdits | null)[];
+  labels?: (TrialLabel | null)[];
+}
+
+/** The data matrix X: one row per (sample, DoF), DoF fastest; angles in degrees, means not removed. */
+export interface Dataset {
+  X: Matrix;
+  rowMeans: Float64Array;
+  rows: { sample: Int32Array; trial: Int32Array; cycle: Int32Array; dof: Int32Array };
+  dofs: string[];
+  trials: {
+    name: string; label: TrialLabel; usable: boolean; reason: string; notes: string[];
+    firstSample: number; sampleCount: number; gait: Record<string, unknown>; roles: Record<string, unknown>;
+  }[];
+  neutralStyle: string;
+}
+
+export interface SeparationOptions {
+  sources?: number; positive?: boolean; bandLimit?: number; maxDelay?: number; restarts?: number; seed?: number;
+  tolerance?: number; maxIterations?: number; periodic?: boolean; nmfIterations?: number; delayCandidates?: number;
+}
+
+export interface FitProgress { restart: number; iteration: number; cost: number; vaf: number }
+
+/** The anechoic model: x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij); delays in samples. */
+export interface SeparationResult {
+  sources: { period: number; bandLimit: number; coefficients: { re: Float64Array; im: Float64Array }; samples: Matrix };
+  weights: Matrix; delays: Matrix; rowMeans: Float64Array; reconstruction: Matrix;
+  vaf: number; vafPerRow: Float64Array; cost: number;
+  history: { iteration: number; cost: number; vaf: number; maxDelayChange: number }[];
+  stopReason: string; restartUsed: number; restartCosts: Float64Array;
+  /** "1 - ||X - X^||^2 / ||X - row means||^2" */
+  vafDefinition: string;
+}
+
 export interface AnechoicModule {
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
+  /** parseBvh on raw bytes (a Uint8Array of the file): one copy instead of a string conversion. */
+  parseBvhBytes(bytes: Uint8Array, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
   /** Throws an Error whose message is the first error diagnostic's text. */
   readBvh(text: string, fileName: string): Motion;
   /** x(t - delay) for a periodic signal, fractional delay in samples (KissFFT). */
@@ -175,6 +252,31 @@ export interface AnechoicModule {
     delays: Float64Array | number[]; trials: number; features: number; period: number;
     styles: string[]; neutral: string; sources: number; weights?: Float64Array | number[]; weightFraction?: number;
   }): EmotionDelayStatistics;
+  /** The demo corpus's trials in order (actor, style, take); cheap, generates nothing. */
+  demoCorpusLayout(options: DemoCorpusOptions): DemoTrial[];
+  /** BVH text of the index-th trial of the layout; equals that file of the whole corpus. */
+  generateDemoFile(options: DemoCorpusOptions, index: number): { name: string; text: string };
+  /** The anechoic fit. progress (or null) is called every iteration; returning false cancels (best so far is returned). */
+  separate(X: Matrix, options: SeparationOptions, progress: ((p: FitProgress) => boolean | void) | null): SeparationResult;
+  /** VAF of each group of rows (labels[i] = group of row i). */
+  vafByLabel(X: Matrix, Xhat: Matrix, labels: Int32Array | number[]): Float64Array;
+  /** Data made exactly from the anechoic model, for tests and demos. */
+  syntheticMixture(options: { rows?: number; samples?: number; sources?: number; harmonics?: number; positive?: boolean;
+    maxDelay?: number; noise?: number; seed?: number }): { X: Matrix; clean: Matrix; weights: Matrix; delays: Matrix };
+  /** Joint-role mapping by names and topology; `missing` lists roles not found, `message` says so in words. */
+  jointRoles(motion: Motion): { roles: Record<string, { joint: string; index: number; source: string }>; missing: string[]; message: string };
+  /** Flexion, abduction and rotation per joint and frame, in degrees, in the body frame found from the motion. */
+  jointAngles(motion: Motion, options: GaitOptions): { columns: string[]; degrees: Matrix; [key: string]: unknown };
+  /** Foot contacts, cycles, cadence, speed; usable or the reason not. Throws when roles are missing. */
+  analyseGait(motion: Motion, options: GaitOptions): Record<string, unknown> & { usable: boolean; reason: string };
+  /** X of every usable trial; unusable ones are listed with their reason and give no rows. */
+  buildDataset(motions: Motion[], names: string[], options: DatasetOptions): Dataset;
+  /** Joints then end sites, frames x (joints + end sites) x 3, with the position-channel convention of the angles. */
+  viewerPositions(motion: Motion, options: Pick<GaitOptions, 'positionChannels'>): { positions: Float64Array; positionsReplaceOffsets: boolean };
+  /** The default file-name rule, or `pattern` when given and matching. */
+  labelFromFileName(fileName: string, pattern: string): TrialLabel & { matched: boolean };
+  /** BVH texts of every trial (195 by default, about 37 MB of text). */
+  generateDemoCorpus(options: DemoCorpusOptions): { name: string; text: string }[];
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

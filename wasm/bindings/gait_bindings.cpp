@@ -10,7 +10,9 @@
 //           positionChannels: "auto" | "add" | "replace"}; buildDataset also takes
 //           {dofs: "paper" | "all flexion" | "all angles" | "hip_l.flexion, ...", samples,
 //            selection: "middle" | "mean" | "every" | "whole clip", labelPattern, neutralStyle,
-//            roles: [per trial {role: jointName} or null]}.
+//            roles: [per trial {role: jointName} or null], labels: [per trial {actor, style, take} or null]}.
+//   viewerPositions(motion, options)    -> {positions: frames x (joints + end sites) x 3, positionsReplaceOffsets}
+//   labelFromFileName(name, pattern)    -> {actor, style, take, matched}
 #include "anatomy.hpp"
 #include "convert.hpp"
 #include "dataset.hpp"
@@ -150,6 +152,40 @@ val analyseGait(const Motion& motion, const val& options) {
     });
 }
 
+// {actor, style, take}: missing fields are empty.
+TrialLabel labelFrom(const val& label) {
+    TrialLabel out;
+    if (has(label, "actor")) out.actor = label["actor"].as<std::string>();
+    if (has(label, "style")) out.style = label["style"].as<std::string>();
+    if (has(label, "take")) out.take = label["take"].as<std::string>();
+    return out;
+}
+
+val labelOfFile(const std::string& fileName, const std::string& pattern) {
+    return guarded([&] {
+        bool matched = true;
+        const TrialLabel label = labelFromFileName(fileName, pattern, &matched);
+        val out = val::object();
+        out.set("actor", label.actor);
+        out.set("style", label.style);
+        out.set("take", label.take);
+        out.set("matched", matched);
+        return out;
+    });
+}
+
+// {positions: frames x (joints + end sites) x 3, positionsReplaceOffsets}: what the viewer draws,
+// with the position-channel convention chosen as for the joint angles.
+val viewerPositions(const Motion& motion, const val& options) {
+    return guarded([&] {
+        const SkeletonTrack track = sampleSkeleton(motion, positionChannelsFrom(options));
+        val out = val::object();
+        out.set("positions", copyToTypedArray(jointAndEndSitePositions(track, motion)));
+        out.set("positionsReplaceOffsets", track.positionsReplaceOffsets);
+        return out;
+    });
+}
+
 val buildDatasetJs(const val& motions, const val& names, const val& options) {
     return guarded([&] {
         DatasetOptions o;
@@ -170,6 +206,8 @@ val buildDatasetJs(const val& motions, const val& names, const val& options) {
             input.motion = motions[i].as<Motion*>(emscripten::allow_raw_pointers());
             if (has(options, "roles") && !options["roles"][i].isUndefined() && !options["roles"][i].isNull())
                 input.roles = rolesFrom(*input.motion, options["roles"][i]);
+            if (has(options, "labels") && !options["labels"][i].isUndefined() && !options["labels"][i].isNull())
+                input.label = labelFrom(options["labels"][i]);
             inputs.push_back(input);
         }
         const Dataset d = buildDataset(inputs, o);
@@ -226,6 +264,8 @@ EMSCRIPTEN_BINDINGS(gait) {
     emscripten::function("jointAngles", &jointAngles);
     emscripten::function("analyseGait", &analyseGait);
     emscripten::function("buildDataset", &buildDatasetJs);
+    emscripten::function("viewerPositions", &viewerPositions);
+    emscripten::function("labelFromFileName", &labelOfFile);
 }
 
 }  // namespace anechoic::bindings

@@ -261,6 +261,22 @@ SkeletonTrack sampleSkeleton(const Motion& motion, PositionChannels mode) {
     return t;
 }
 
+std::vector<double> jointAndEndSitePositions(const SkeletonTrack& track, const Motion& motion) {
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(track.frameCount) * (track.jointCount + motion.endSites.size()) * 3);
+    for (int f = 0; f < track.frameCount; ++f) {
+        for (int j = 0; j < track.jointCount; ++j) {
+            const Vec& p = track.position(f, j);
+            out.insert(out.end(), {p.x(), p.y(), p.z()});
+        }
+        for (const EndSite& site : motion.endSites) {
+            const Vec p = track.position(f, site.parent) + track.rotation(f, site.parent) * site.offset;
+            out.insert(out.end(), {p.x(), p.y(), p.z()});
+        }
+    }
+    return out;
+}
+
 const char* angleJointName(AngleJoint joint) { return kAngleJointNames[static_cast<int>(joint)]; }
 const char* angleComponentName(AngleComponent component) { return kComponentNames[static_cast<int>(component)]; }
 bool angleJointFromName(const std::string& name, AngleJoint& joint) {

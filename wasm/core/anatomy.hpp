@@ -63,6 +63,9 @@ struct SkeletonTrack {
     const Eigen::Quaterniond& rotation(int frame, int joint) const { return rotations[static_cast<std::size_t>(frame) * jointCount + joint]; }
 };
 SkeletonTrack sampleSkeleton(const Motion& motion, PositionChannels mode = PositionChannels::Auto);
+// The track's joints, then the motion's end sites, in every frame: frames x (joints + end sites) x 3
+// (what a viewer draws: end sites are the tips of head, hands and feet).
+std::vector<double> jointAndEndSitePositions(const SkeletonTrack& track, const Motion& motion);
 
 // The joints that get angles, and their angle components.
 enum class AngleJoint : int {

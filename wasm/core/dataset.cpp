@@ -278,7 +278,7 @@ Dataset buildDataset(const std::vector<TrialInput>& inputs, const DatasetOptions
         TrialSummary summary;
         summary.name = input.name;
         bool matched = true;
-        summary.label = labelFromFileName(input.name, options.labelPattern, &matched);
+        summary.label = input.label ? *input.label : labelFromFileName(input.name, options.labelPattern, &matched);
         if (!matched) summary.notes.push_back("the file name does not match the label pattern: default labels used");
         if (!input.motion) {
             summary.reason = "no motion";

@@ -58,6 +58,7 @@ struct TrialInput {
     std::string name;                 // file name: labels come from it
     const Motion* motion = nullptr;   // owned by the caller, must outlive buildDataset
     std::optional<JointRoles> roles;  // edited roles; found automatically when absent
+    std::optional<TrialLabel> label;  // edited label; from the file name when absent
 };
 
 struct DatasetOptions {
