@@ -1,12 +1,12 @@
-// Page wiring: files -> worker (parse, keep) -> file list; a chosen file -> stage.
+// Page wiring: the file store (worker + IndexedDB) -> file list; a chosen file -> stage.
 import { WasmClient } from './wasm-client.js';
 import { Viewer } from './viewer/viewer.js';
 import { Stage } from './viewer/stage.js';
 import { acceptFiles } from './file-drop.js';
 import { FileList } from './panels/file-list.js';
+import { FileStore } from './file-store.js';
 import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
-import { loadSession, saveSession, clearSession } from './session-store.js';
 
 const $ = (id) => document.getElementById(id);
 const client = new WasmClient(new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }));
@@ -14,31 +14,24 @@ const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
 const avatar = wireAvatarControls(stage);
 let shownName = 'walk';
-const exports = wireExportPanel({ stage, viewer, currentName: () => shownName, setStatus });
+const exportPanel = wireExportPanel({ stage, viewer, currentName: () => shownName, setStatus });
 
-const files = [];
-let nextFileId = 1;
+const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus });
 const fileList = new FileList({
   table: $('file-table'),
   summary: $('file-summary'),
   onSelect: (id) => showFile(id),
-  onToggle: (id, included) => {
-    files.find((f) => f.id === id).included = included;
-    fileList.render(files);
-    persist();
-  },
+  onToggle: (id, included) => store.setIncluded(id, included),
+  onStyle: (id, style) => store.setStyle(id, style),
 });
-
-// Saved after every change; a reload re-parses the saved texts in the worker.
-function persist() {
-  saveSession({
-    files: files.map(({ name, text, included }) => ({ name, text, included })),
-    shown: files.find((f) => f.id === fileList.selectedId)?.name ?? null,
-  }).catch((error) => setStatus(`Could not save the session: ${error.message}`));
-}
 
 function setStatus(text) {
   $('status').textContent = text;
+}
+
+function renderFiles() {
+  fileList.render(store.files);
+  $('demo-banner').hidden = !store.demo;
 }
 
 function showErrors(lines) {
@@ -51,90 +44,81 @@ function showErrors(lines) {
 }
 
 async function showFile(id) {
-  const file = files.find((f) => f.id === id);
+  const file = store.byId(id);
   const { skeleton, motion } = await client.call('motionForViewer', { id });
   stage.setActors([{ skeleton, motion }]);
   avatar.motionChanged();
   fileList.select(id);
+  store.setShown(id);
   $('drop-hint').hidden = true;
   const s = file.summary;
   $('motion-info').textContent = `${file.name}: ${s.jointCount} joints, ${s.frameCount} frames, ` +
     `${(1 / s.frameTime).toFixed(2)} fps, ${(s.frameCount * s.frameTime).toFixed(2)} s`;
   document.body.dataset.loaded = file.name;
   shownName = file.name;
-  exports.enable(true);
-  persist();
+  exportPanel.enable(true);
 }
 
-/** sources: [{name, text(): Promise<string>, included?}] — dropped File objects or saved entries. */
-async function loadFiles(dropped, { show = null } = {}) {
-  const bvh = dropped.filter((f) => /\.bvh$/i.test(f.name));
+async function showFirstUsable(preferredName = null) {
+  const file = store.usable.find((f) => f.name === preferredName) ?? store.usable[0];
+  if (file) await showFile(file.id);
+}
+
+async function addFiles(dropped) {
+  const bvh = dropped.filter((f) => /\.bvh$/i.test(f.name))
+    .map((f) => ({ name: f.webkitRelativePath || f.name, text: () => f.text() }));
   const skipped = dropped.length - bvh.length;
-  const problems = [];
-  let firstGood = null;
-  for (const [i, handle] of bvh.entries()) {
-    setStatus(`Parsing ${handle.name} (${i + 1} of ${bvh.length})…`);
-    const id = nextFileId++;
-    const name = handle.webkitRelativePath || handle.name;
-    const file = { id, name, text: '', included: handle.included ?? true, summary: null, diagnostics: [] };
-    try {
-      file.text = await handle.text();
-      const result = await client.call('addFile', { id, name: file.name, text: file.text });
-      file.summary = result.summary;
-      file.diagnostics = result.diagnostics;
-    } catch (error) {
-      file.diagnostics = [{ severity: 'error', text: `${file.name}: ${error.message}` }];
-    }
-    files.push(file);
-    problems.push(...file.diagnostics.filter((d) => d.severity === 'error'));
-    if (file.summary && (firstGood === null || name === show)) firstGood = id;
-    fileList.render(files);
-  }
-  persist();
+  const before = store.files.length;
+  const problems = await store.addFiles(bvh);
   showErrors(problems);
-  const loaded = bvh.length - problems.length;
-  setStatus(`${loaded} of ${bvh.length} file${bvh.length === 1 ? '' : 's'} loaded` +
+  const added = store.files.slice(before).filter((f) => f.summary);
+  setStatus(`${added.length} of ${bvh.length} file${bvh.length === 1 ? '' : 's'} loaded` +
     (skipped ? `; ${skipped} non-BVH file${skipped === 1 ? '' : 's'} ignored` : ''));
-  if (firstGood !== null) await showFile(firstGood);
+  if (added.length) await showFile(added[0].id);
 }
 
-acceptFiles({ zone: document.body, inputs: [$('file-input'), $('folder-input')], onFiles: loadFiles });
-fileList.render(files);
+acceptFiles({ zone: document.body, inputs: [$('file-input'), $('folder-input')], onFiles: addFiles });
+
+$('use-own').addEventListener('click', async () => {
+  await store.removeDemo();
+  stage.setActors([]);
+  $('drop-hint').hidden = false;
+  $('file-input').click();
+});
 
 $('clear-session').addEventListener('click', async () => {
-  await clearSession();
-  await client.call('clearFiles');
-  files.length = 0;
-  fileList.render(files);
+  await store.clear();
   stage.setActors([]);
-  exports.enable(false);
+  exportPanel.enable(false);
   $('drop-hint').hidden = false;
   $('motion-info').textContent = '';
   $('errors').replaceChildren();
   delete document.body.dataset.loaded;
-  setStatus('Session cleared');
+  setStatus('Session cleared: drop BVH files or a folder');
 });
 
-async function restoreSession() {
-  const session = await loadSession();
-  if (!session?.files?.length) return false;
-  const saved = session.files.map(({ name, text, included }) => ({ name, included, text: async () => text }));
-  await loadFiles(saved, { show: session.shown });
-  return true;
+async function start() {
+  await client.call('init', { wasmBase: new URL('wasm/', document.baseURI).href });
+  document.body.dataset.wasm = 'ready';
+  let restored = false;
+  try {
+    restored = await store.restore();
+  } catch (error) {
+    setStatus(`Could not restore the last session: ${error.message}`);
+  }
+  if (restored) {
+    await showFirstUsable(store.shown);
+    setStatus('Restored your last session');
+  } else {
+    // First visit (or after "Clear session" and a reload): the built-in demo corpus.
+    const { count, milliseconds } = await store.loadDemo();
+    await showFirstUsable();
+    setStatus(`Demo corpus: ${count} synthetic walks generated in ${(milliseconds / 1000).toFixed(2)} s`);
+  }
+  document.body.dataset.session = restored ? 'restored' : 'new';
 }
 
-client.call('init', { wasmBase: new URL('wasm/', document.baseURI).href }).then(
-  async () => {
-    document.body.dataset.wasm = 'ready';
-    const restored = await restoreSession().catch((error) => {
-      setStatus(`Could not restore the last session: ${error.message}`);
-      return false;
-    });
-    if (!restored) setStatus('Ready: drop BVH files or a folder');
-    document.body.dataset.session = restored ? 'restored' : 'new';
-  },
-  (error) => {
-    setStatus(`The WebAssembly core failed to start: ${error.message}`);
-    document.body.dataset.wasm = 'failed';
-  },
-);
+start().catch((error) => {
+  setStatus(`The WebAssembly core failed to start: ${error.message}`);
+  document.body.dataset.wasm = 'failed';
+});

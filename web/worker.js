@@ -29,6 +29,10 @@ function dropMotion(id) {
   motions.delete(id);
 }
 
+function summaryOf(motion) {
+  return { jointCount: motion.jointCount(), frameCount: motion.frameCount, frameTime: motion.frameTime };
+}
+
 const handlers = {
   async init({ wasmBase }) {
     moduleReady = loadModule(wasmBase);
@@ -36,21 +40,34 @@ const handlers = {
     return { ready: true };
   },
 
-  // {id, name, text} -> {id, diagnostics, summary | null}; the motion stays in the worker.
+  // {id, name, text} -> {id, style, diagnostics, summary | null}; the motion stays in the worker.
   async addFile({ id, name, text }) {
-    const { motion, diagnostics } = (await wasm()).parseBvh(text, name);
+    const module = await wasm();
+    const { motion, diagnostics } = module.parseBvh(text, name);
+    const { style } = module.labelFromFileName(name, '');
     dropMotion(id);
-    if (!motion) return { id, diagnostics, summary: null };
+    if (!motion) return { id, style, diagnostics, summary: null };
     motions.set(id, motion);
-    return {
-      id,
-      diagnostics,
-      summary: {
-        jointCount: motion.jointCount(),
-        frameCount: motion.frameCount,
-        frameTime: motion.frameTime,
-      },
-    };
+    return { id, style, diagnostics, summary: summaryOf(motion) };
+  },
+
+  // The built-in synthetic corpus: generated and parsed here, one file at a time; only
+  // summaries leave the worker. ids: one per file of the layout, chosen by the page.
+  async loadDemo({ options, firstId }, progress) {
+    const module = await wasm();
+    const layout = module.demoCorpusLayout(options);
+    const files = [];
+    const started = performance.now();
+    for (const [i, trial] of layout.entries()) {
+      const id = firstId + i;
+      const { name, text } = module.generateDemoFile(options, i);
+      const { motion, diagnostics } = module.parseBvh(text, name);
+      dropMotion(id);
+      if (motion) motions.set(id, motion);
+      files.push({ id, name, style: trial.style, diagnostics, summary: motion && summaryOf(motion) });
+      if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
+    }
+    return { files, milliseconds: performance.now() - started };
   },
 
   async removeFile({ id }) {

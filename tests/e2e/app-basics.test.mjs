@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { startServer, launchBrowser, openApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
+import { startServer, launchBrowser, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
 import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
 
 let server;
@@ -25,6 +25,7 @@ function meanBrightness(png) {
 test('files, point lights, exports and a session that survives a reload', async () => {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, acceptDownloads: true });
   const { page, errors } = await openApp(context, server.url);
+  await clearApp(page);
   const broken = brokenBvh();
   await dropFiles(page, 'body', [
     { name: 'slow.bvh', text: walkingFigureBvh({ frames: 90, fps: 30, strideDegrees: 20 }) },
@@ -81,12 +82,11 @@ test('files, point lights, exports and a session that survives a reload', async 
   assert.equal(await page.textContent('#file-summary'), '3 files: 2 loaded (2 in use), 1 with errors');
   assert.equal(await page.evaluate(() => document.body.dataset.loaded), 'fast.bvh');
 
-  // Clear session: gone now and after another reload.
-  await page.click('#clear-session');
-  await page.waitForFunction(() => document.getElementById('file-summary').textContent === 'No files yet.');
+  // Clear session: gone now, and a reload starts afresh with the demo corpus.
+  await clearApp(page);
   await page.reload();
-  await page.waitForFunction(() => document.body.dataset.session === 'new', null, { timeout: 30_000 });
-  assert.equal(await page.textContent('#file-summary'), 'No files yet.');
+  await page.waitForFunction(() => document.body.dataset.session === 'new', null, { timeout: 60_000 });
+  assert.match(await page.textContent('#file-summary'), /^195 files: 195 loaded/);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -1,7 +1,7 @@
 // The vertical slice in a real browser: drop a BVH, the wasm worker parses it, three.js draws it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, openApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
+import { startServer, launchBrowser, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
 import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
 
 let server;
@@ -17,6 +17,8 @@ after(async () => {
 
 test('a dropped BVH is drawn and plays; a broken one shows its error and the animation keeps playing', async () => {
   const { page, errors } = await openApp(browser, server.url);
+  await clearApp(page);
+  await page.waitForTimeout(200);
   const empty = await screenshot(page, '#viewport', 'foundation-1-empty');
 
   await dropFiles(page, 'body', [{ name: 'walker.bvh', text: walkingFigureBvh({ frames: 60, fps: 30 }) }]);

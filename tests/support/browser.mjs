@@ -71,7 +71,15 @@ export async function openApp(browserOrContext, url, { width = 1280, height = 72
   await page.waitForFunction(() => ['ready', 'failed'].includes(document.body.dataset.wasm), null, { timeout: 30_000 });
   const state = await page.evaluate(() => document.body.dataset.wasm);
   if (state !== 'ready') throw new Error(`wasm core failed to start: ${await page.textContent('#status')}`);
+  // Started: the demo corpus (first visit) or the saved session is loaded.
+  await page.waitForFunction(() => document.body.dataset.session, null, { timeout: 60_000 });
   return { page, errors };
+}
+
+/** Starts from nothing loaded: "Clear session". */
+export async function clearApp(page) {
+  await page.click('#clear-session');
+  await page.waitForFunction(() => document.getElementById('file-summary').textContent === 'No files yet.');
 }
 
 /** Drops files onto an element the way a person does: a drop event with a DataTransfer. */

@@ -2,12 +2,16 @@
 // file's diagnostics under it. Everything user-supplied is set as text, never as HTML.
 
 export class FileList {
-  constructor({ table, summary, onSelect, onToggle }) {
+  constructor({ table, summary, onSelect, onToggle, onStyle }) {
     this.body = table.querySelector('tbody');
     this.summary = summary;
     this.onSelect = onSelect;
     this.onToggle = onToggle;
+    this.onStyle = onStyle;
     this.selectedId = null;
+    this.styles = document.createElement('datalist');
+    this.styles.id = 'known-styles';
+    table.after(this.styles);
   }
 
   render(files) {
@@ -27,8 +31,15 @@ export class FileList {
       name.textContent = file.name;
       name.disabled = !file.summary;
       name.addEventListener('click', () => this.onSelect(file.id));
+      const style = document.createElement('input');
+      style.type = 'text';
+      style.value = file.style ?? '';
+      style.size = 8;
+      style.setAttribute('list', 'known-styles');
+      style.setAttribute('aria-label', `style label of ${file.name}`);
+      style.addEventListener('change', () => this.onStyle(file.id, style.value));
       const s = file.summary;
-      const cells = [use, name, s?.jointCount ?? '—', s?.frameCount ?? '—',
+      const cells = [use, name, style, s?.jointCount ?? '—', s?.frameCount ?? '—',
         s ? (1 / s.frameTime).toFixed(1) : '—', s ? (s.frameCount * s.frameTime).toFixed(1) : '—'];
       cells.forEach((content, i) => {
         const cell = document.createElement('td');
@@ -42,7 +53,7 @@ export class FileList {
         const detail = document.createElement('tr');
         detail.className = 'diagnostics';
         const cell = document.createElement('td');
-        cell.colSpan = 6;
+        cell.colSpan = 7;
         for (const d of file.diagnostics) {
           const line = document.createElement('div');
           line.className = `diagnostic ${d.severity}`;
@@ -54,6 +65,8 @@ export class FileList {
       }
     }
     this.body.replaceChildren(...rows);
+    const known = [...new Set(files.map((f) => f.style).filter(Boolean))].sort();
+    this.styles.replaceChildren(...known.map((k) => Object.assign(document.createElement('option'), { value: k })));
     const usable = files.filter((f) => f.summary).length;
     const included = files.filter((f) => f.summary && f.included).length;
     const broken = files.length - usable;

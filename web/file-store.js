@@ -1,0 +1,123 @@
+// The loaded files: the demo corpus or the user's own, with labels and "use" flags, kept in
+// the worker (parsed motions) and in IndexedDB (so a reload restores them).
+import { loadSession, saveSession, clearSession } from './session-store.js';
+
+export const demoOptions = { seed: 2007, actors: 13, takes: 3, fps: 60 };
+
+export class FileStore {
+  constructor(client, { onChange, onStatus }) {
+    this.client = client;
+    this.files = [];
+    this.demo = null; // options of the loaded demo corpus, or null
+    this.shown = null;
+    this.nextId = 1;
+    this.onChange = onChange;
+    this.onStatus = onStatus;
+  }
+
+  get usable() {
+    return this.files.filter((f) => f.summary);
+  }
+
+  byId(id) {
+    return this.files.find((f) => f.id === id);
+  }
+
+  /** The built-in synthetic corpus, generated in the worker. */
+  async loadDemo(options = demoOptions) {
+    this.onStatus('Generating the demo corpus…');
+    const { files, milliseconds } = await this.client.call('loadDemo', { options, firstId: this.nextId }, {
+      onProgress: ({ done, total }) => this.onStatus(`Generating the demo corpus: ${done} of ${total} walks…`),
+    });
+    this.nextId += files.length;
+    this.demo = options;
+    for (const f of files) this.files.push({ ...f, demo: true, included: true, text: null });
+    this.onChange();
+    this.persist();
+    return { count: files.length, milliseconds };
+  }
+
+  /** Files dropped or picked: [{name, text(): Promise<string>, included?, style?}]. Returns error diagnostics. */
+  async addFiles(sources) {
+    const problems = [];
+    for (const [i, source] of sources.entries()) {
+      this.onStatus(`Parsing ${source.name} (${i + 1} of ${sources.length})…`);
+      const id = this.nextId++;
+      const file = { id, name: source.name, text: '', included: source.included ?? true, style: source.style ?? '',
+        summary: null, diagnostics: [], demo: false };
+      try {
+        file.text = await source.text();
+        const result = await this.client.call('addFile', { id, name: file.name, text: file.text });
+        file.summary = result.summary;
+        file.diagnostics = result.diagnostics;
+        file.style = source.style ?? result.style;
+      } catch (error) {
+        file.diagnostics = [{ severity: 'error', text: `${file.name}: ${error.message}` }];
+      }
+      this.files.push(file);
+      problems.push(...file.diagnostics.filter((d) => d.severity === 'error'));
+      this.onChange();
+    }
+    this.persist();
+    return problems;
+  }
+
+  async removeDemo() {
+    for (const f of this.files.filter((file) => file.demo)) await this.client.call('removeFile', { id: f.id });
+    this.files = this.files.filter((f) => !f.demo);
+    this.demo = null;
+    this.onChange();
+    this.persist();
+  }
+
+  async clear() {
+    await clearSession();
+    await this.client.call('clearFiles');
+    this.files = [];
+    this.demo = null;
+    this.shown = null;
+    this.onChange();
+  }
+
+  setIncluded(id, included) {
+    this.byId(id).included = included;
+    this.onChange();
+    this.persist();
+  }
+
+  setStyle(id, style) {
+    this.byId(id).style = style.trim();
+    this.onChange();
+    this.persist();
+  }
+
+  setShown(id) {
+    this.shown = this.byId(id)?.name ?? null;
+    this.persist();
+  }
+
+  /** Saved after every change. Demo files are regenerated from their options, so only their flags are kept. */
+  persist() {
+    saveSession({
+      demo: this.demo,
+      demoFlags: this.files.filter((f) => f.demo).map(({ name, included, style }) => ({ name, included, style })),
+      files: this.files.filter((f) => !f.demo).map(({ name, text, included, style }) => ({ name, text, included, style })),
+      shown: this.shown,
+    }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
+  }
+
+  /** True when a saved session was found and loaded. */
+  async restore() {
+    const session = await loadSession();
+    if (!session || (!session.demo && !session.files?.length)) return false;
+    if (session.demo) {
+      await this.loadDemo(session.demo);
+      const flags = new Map(session.demoFlags.map((f) => [f.name, f]));
+      for (const f of this.files) Object.assign(f, { included: flags.get(f.name)?.included ?? true, style: flags.get(f.name)?.style ?? f.style });
+    }
+    await this.addFiles(session.files.map(({ name, text, included, style }) => ({ name, included, style, text: async () => text })));
+    this.shown = session.shown;
+    this.onChange();
+    return true;
+  }
+}
