@@ -68,11 +68,14 @@ TEST(EmotionFeatures, AmplitudeChangesInPercentAndDegrees) {
 TEST(EmotionFeatures, RenderedInWords) {
     EmotionModel m = knownModel();
     m.styleEffects(2, 0) = -0.25;  // angry knee -25%: listed after the larger elbow change
+    m.styleEffects(2, 2) = 0.03;   // fear knee +3%: small changes get a decimal
     const std::vector<std::string> lines = describeEmotionFeatures(emotionFeatures(m, kDofNames), kDofNames);
     ASSERT_EQ(lines.size(), 3u);
     EXPECT_EQ(lines[0], "angry: elbow_l amplitude +20% (+1.0\u00b0), knee_r amplitude -25% (-0.2\u00b0)");
+    EXPECT_EQ(lines[2], "fear: knee_r amplitude +3.0% (+0.03\u00b0)");
     EXPECT_EQ(lines[1], "sad: knee_r amplitude -50% (-0.5\u00b0)");
-    EXPECT_EQ(lines[2], "fear: no change");
+    m.styleEffects(2, 2) = 0;
+    EXPECT_EQ(describeEmotionFeatures(emotionFeatures(m, kDofNames), kDofNames)[2], "fear: no change");
 }
 
 TEST(EmotionFeatures, GramMatricesAccountForCorrelatedDelayedSources) {

@@ -337,8 +337,9 @@ std::vector<std::string> describeEmotionFeatures(const std::vector<StyleFeatures
         for (std::size_t i = 0; i < changed.size(); ++i) {
             const DofEffect& e = *changed[i];
             char text[160];
-            if (std::isfinite(e.changePercent))
-                std::snprintf(text, sizeof text, " amplitude %+.0f%% (%+.1f\u00b0)", e.changePercent, e.changeDegrees);
+            if (std::isfinite(e.changePercent))  // one decimal below 10%, so small changes do not read as "+0%"
+                std::snprintf(text, sizeof text, std::abs(e.changePercent) < 9.95 ? " amplitude %+.1f%% (%+.2f\u00b0)" : " amplitude %+.0f%% (%+.1f\u00b0)",
+                              e.changePercent, e.changeDegrees);
             else
                 std::snprintf(text, sizeof text, " amplitude %+.1f\u00b0 (from zero)", e.changeDegrees);
             line += (i ? ", " : " ") + dofNames[e.dof] + text;
