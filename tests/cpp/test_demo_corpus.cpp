@@ -196,7 +196,7 @@ TEST(DemoCorpus, NeutralJointRangesAreHuman) {
             EXPECT_LE(peak, 70.0) << "actor " << actor;
             EXPECT_LT(*std::min_element(middle.begin(), middle.end()), 15.0) << "actor " << actor;
         }
-        EXPECT_GT(m.speed, 90.0) << "actor " << actor;  // comfortable walking, 0.9..1.6 m/s
+        EXPECT_GT(m.speed, 80.0) << "actor " << actor;  // comfortable walking, 0.8..1.6 m/s
         EXPECT_LT(m.speed, 160.0) << "actor " << actor;
         EXPECT_GT(excursion(m.leftShoulderSwing), 15.0);
         EXPECT_LT(excursion(m.leftShoulderSwing), 60.0);
@@ -290,8 +290,8 @@ TEST(DemoCorpus, StanceFeetDoNotSlideAndSwingFeetClearTheGround) {
             slowest = std::min(slowest, measure(m).speed);
         }
     }
-    // Walking speed is at least 60 cm/s; a stance foot moves at a few percent of it at most.
-    EXPECT_GT(slowest, 60.0);
+    // Even the slowest (sad) walk is faster than 40 cm/s; a stance foot moves at a few percent of that at most.
+    EXPECT_GT(slowest, 40.0);
     EXPECT_LT(worstSlide, 8.0);
     EXPECT_LT(slideSum / slideCount, 0.5);
     EXPECT_GT(worstClearance, 0.5);

@@ -275,6 +275,8 @@ export interface AnechoicModule {
   viewerPositions(motion: Motion, options: Pick<GaitOptions, 'positionChannels'>): { positions: Float64Array; positionsReplaceOffsets: boolean };
   /** The default file-name rule, or `pattern` when given and matching. */
   labelFromFileName(fileName: string, pattern: string): TrialLabel & { matched: boolean };
+  /** The index-th trial as a Motion handle (caller deletes it), no text: the fast path. */
+  generateDemoMotion(options: DemoCorpusOptions, index: number): Motion;
   /** BVH texts of every trial (195 by default, about 37 MB of text). */
   generateDemoCorpus(options: DemoCorpusOptions): { name: string; text: string }[];
 }

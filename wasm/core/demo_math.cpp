@@ -43,14 +43,30 @@ int reduce(double x, double& r) {
     return static_cast<int>(quadrant);
 }
 
-// atan on [0, 1]: two half-angle steps bring t below 0.2, where 12 series terms suffice.
-double atanUnit(double t) {
-    t = t / (1.0 + std::sqrt(1.0 + t * t));
-    t = t / (1.0 + std::sqrt(1.0 + t * t));
-    const double t2 = t * t;
-    double p = 1.0 / 23.0;
-    for (int n = 21; n >= 1; n -= 2) p = 1.0 / n - t2 * p;
-    return 4.0 * t * p;
+// atan on [0, 1]: argument reduction and minimax polynomial of fdlibm's s_atan.c
+// (Sun Microsystems, freely distributable), accurate to below 1 ulp.
+double atanUnit(double x) {
+    static const double kHigh[2] = {4.63647609000806093515e-01, 7.85398163397448278999e-01};  // atan(0.5), atan(1)
+    static const double kLow[2] = {2.26987774529616870924e-17, 3.06161699786838301793e-17};
+    static const double kT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+                                  -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+                                  6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+                                  -3.65315727442169155270e-02, 1.62858201153657823623e-02};
+    int id = -1;
+    if (x >= 0.4375) {
+        if (x < 0.6875) {
+            id = 0;
+            x = (2.0 * x - 1.0) / (2.0 + x);
+        } else {
+            id = 1;
+            x = (x - 1.0) / (x + 1.0);
+        }
+    }
+    const double z = x * x, w = z * z;
+    const double s1 = z * (kT[0] + w * (kT[2] + w * (kT[4] + w * (kT[6] + w * (kT[8] + w * kT[10])))));
+    const double s2 = w * (kT[1] + w * (kT[3] + w * (kT[5] + w * (kT[7] + w * kT[9]))));
+    if (id < 0) return x - x * (s1 + s2);
+    return kHigh[id] - ((x * (s1 + s2) - kLow[id]) - x);
 }
 
 }  // namespace
@@ -146,13 +162,17 @@ double PortableRandom::normal() {
         hasSpare_ = false;
         return spare_;
     }
-    const double u1 = 1.0 - uniform();  // (0, 1]: the logarithm stays finite
-    const double u2 = uniform();
-    const double radius = std::sqrt(-2.0 * portableLog(u1));
-    const double angle = 2.0 * kPi * u2;
-    spare_ = radius * portableSin(angle);
+    // Marsaglia's polar method: a point uniform in the unit disc gives two normals, no trigonometry.
+    double x = 0, y = 0, r2 = 0;
+    do {
+        x = 2.0 * uniform() - 1.0;
+        y = 2.0 * uniform() - 1.0;
+        r2 = x * x + y * y;
+    } while (r2 >= 1.0 || r2 == 0.0);
+    const double scale = std::sqrt(-2.0 * portableLog(r2) / r2);
+    spare_ = y * scale;
     hasSpare_ = true;
-    return radius * portableCos(angle);
+    return x * scale;
 }
 
 std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {

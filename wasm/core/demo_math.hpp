@@ -51,7 +51,7 @@ public:
     explicit PortableRandom(std::uint64_t seed) : engine_(seed) {}
     double uniform();                        // [0, 1), 53 random bits
     double uniform(double low, double high);
-    double normal();                         // standard normal (Box-Muller)
+    double normal();                         // standard normal (polar method)
     double normal(double mean, double sd) { return mean + sd * normal(); }
 
 private:

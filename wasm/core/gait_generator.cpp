@@ -441,6 +441,12 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
 
     double progress = 0;
     const double dt = 1.0 / p.fps;
+    // The walk's duration is known only roughly (cadence varies): reserve for the slowest case.
+    const std::size_t frameEstimate = static_cast<std::size_t>(totalCycles * p.cycleSeconds * 1.2 / kSlowestCadence * p.fps) + 16;
+    motion.frames.reserve(frameEstimate * static_cast<std::size_t>(motion.channelCount));
+    walk.progress.reserve(frameEstimate);
+    walk.envelope.reserve(frameEstimate);
+    walk.angles.reserve(frameEstimate);
     for (int frame = 0; progress < totalCycles; ++frame) {
         const double envelope = envelopeAt(progress);
         const double rightPhase = p.startPhase + progress;
