@@ -1,52 +1,163 @@
-// anechoic inspect FILES... — what is in each BVH file, and what is wrong with it.
+// anechoic inspect FILES... — what is in each BVH file, and what is wrong with it: skeleton,
+// frames, frame rate, joint roles, gait cycles and located diagnostics, as text or --json.
+#include "anatomy.hpp"
 #include "bvh.hpp"
 #include "command.hpp"
+#include "dataset.hpp"
+#include "inputs.hpp"
+#include "report_json.hpp"
 
 #include <iostream>
+#include <optional>
 
 namespace anechoic::cli {
 namespace {
 
 const char* const kHelp =
-    "usage: anechoic inspect FILES...   (- reads standard input)\n"
-    "Prints joints, channels, frames and frame rate of each file, and its diagnostics on stderr.\n"
-    "Exit code 1 when any file has an error.\n";
+    "usage: anechoic inspect [--json] FILES...\n"
+    "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
+    "Per file: joints, channels, frames, frame rate, joint-role mapping, gait cycles, diagnostics.\n"
+    "Text goes to stdout and diagnostics to stderr; --json prints one JSON document on stdout instead\n"
+    "(schema \"anechoic-inspect\" version 1, docs/cli.md).\n"
+    "Exit codes: 0 every file parsed, 1 some file could not be read or had an error, 2 wrong usage.\n";
+
+struct Inspection {
+    InputFile file;
+    BvhParseResult parsed;
+    JointRoles roles;
+    std::optional<GaitAnalysis> gait;
+    std::string gaitError;  // when the gait analysis itself failed (missing roles are in gait.reason)
+};
+
+Inspection inspectFile(InputFile file) {
+    Inspection out;
+    out.file = std::move(file);
+    if (!out.file.error.empty()) return out;
+    out.parsed = parseBvh(out.file.text, out.file.name);
+    if (!out.parsed.ok()) return out;
+    const Motion& m = *out.parsed.motion;
+    out.roles = findJointRoles(m);
+    try {
+        const SkeletonTrack track = sampleSkeleton(m);
+        out.gait = analyseGait(track, out.roles, computeJointAngles(m, track, out.roles, out.file.name));
+    } catch (const std::exception& error) {
+        out.gaitError = error.what();
+    }
+    return out;
+}
+
+void printText(const Inspection& in) {
+    const Motion& m = *in.parsed.motion;
+    std::cout << in.file.name << ": " << m.joints.size() << " joints, " << m.endSites.size() << " end sites, "
+              << m.channelCount << " channels, " << m.frameCount << " frames at " << m.fps() << " fps ("
+              << m.frameCount * m.frameTime << " s)\n";
+    const TrialLabel label = labelFromFileName(in.file.name);
+    std::cout << "  label: actor '" << label.actor << "', style '" << label.style << "', take '" << label.take << "'\n";
+    std::cout << "  roles:";
+    for (int r = 0; r < kBodyRoleCount; ++r)
+        std::cout << ' ' << roleName(roleAt(r)) << '='
+                  << (in.roles.joint[r] >= 0 ? m.joints[static_cast<std::size_t>(in.roles.joint[r])].name : std::string("-"));
+    std::cout << '\n';
+    if (!in.gaitError.empty()) {
+        std::cout << "  gait: not analysed: " << in.gaitError << '\n';
+        return;
+    }
+    const GaitAnalysis& g = *in.gait;
+    if (!g.usable) {
+        std::cout << "  gait: unusable: " << g.reason << '\n';
+        return;
+    }
+    std::cout << "  gait: " << cycleMethodName(g.method) << ", " << g.keptCycles << " of " << g.cycles.size()
+              << " cycles kept, cycle " << g.cycleDuration << " s, cadence " << g.cadence << " steps/min, speed "
+              << g.speed << " m/s\n";
+    for (const GaitCycle& c : g.cycles)
+        std::cout << "    frames " << c.startFrame << ".." << c.endFrame << "  " << c.duration << " s"
+                  << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
+    for (const std::string& note : g.notes) std::cout << "  note: " << note << '\n';
+}
+
+void writeJson(const std::vector<Inspection>& all) {
+    JsonWriter json(std::cout);
+    int errors = 0, unusable = 0;
+    json.beginObject().field("schema", "anechoic-inspect").field("version", 1).key("files").beginArray();
+    for (const Inspection& in : all) {
+        json.beginObject().field("file", in.file.name).field("ok", in.parsed.ok());
+        json.key("diagnostics").beginArray();
+        if (!in.file.error.empty()) writeDiagnostic(json, Diagnostic{Severity::Error, in.file.name, 0, 0, in.file.error});
+        for (const Diagnostic& d : in.parsed.diagnostics) writeDiagnostic(json, d);
+        json.endArray();
+        if (!in.parsed.ok()) {
+            ++errors;
+            json.endObject();
+            continue;
+        }
+        const Motion& m = *in.parsed.motion;
+        json.key("skeleton").beginObject().key("joints").beginArray();
+        for (const Joint& j : m.joints) {
+            std::vector<std::string> channels;
+            for (ChannelType c : j.channels) channels.push_back(channelName(c));
+            json.beginObject().field("name", j.name).field("parent", j.parent).field("channels", channels).endObject();
+        }
+        json.endArray().field("endSites", m.endSites.size()).field("channels", m.channelCount).endObject();
+        json.field("frames", m.frameCount).field("frameTime", m.frameTime).field("fps", m.fps());
+        json.field("duration", m.frameCount * m.frameTime);
+        const TrialLabel label = labelFromFileName(in.file.name);
+        json.key("label").beginObject().field("actor", label.actor).field("style", label.style).field("take", label.take).endObject();
+        json.key("roles");
+        writeRoles(json, m, in.roles);
+        json.key("gait");
+        if (in.gait) {
+            writeGait(json, *in.gait);
+            unusable += !in.gait->usable;
+        } else {
+            json.beginObject().field("usable", false).field("reason", in.gaitError).endObject();
+            ++unusable;
+        }
+        json.endObject();
+    }
+    json.endArray();
+    json.key("summary").beginObject().field("files", all.size()).field("errors", errors).field("unusableForGait", unusable).endObject();
+    json.endObject();
+    std::cout << '\n';
+}
 
 int inspect(const std::vector<std::string>& args) {
-    std::vector<std::string> files;
+    std::vector<std::string> patterns;
+    bool asJson = false;
     for (const std::string& arg : args) {
         if (arg == "--help" || arg == "-h") {
             std::cout << kHelp;
             return kSuccess;
         }
-        files.push_back(arg);
+        if (arg == "--json") {
+            asJson = true;
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            std::cerr << "anechoic inspect: unknown option '" << arg << "'\n" << kHelp;
+            return kUsageError;
+        } else {
+            patterns.push_back(arg);
+        }
     }
-    if (files.empty()) {
+    if (patterns.empty()) {
         std::cerr << "anechoic inspect: no files given\n" << kHelp;
         return kUsageError;
     }
+    std::vector<Inspection> all;
     int status = kSuccess;
-    for (const std::string& path : files) {
-        std::string text;
-        if (!readInput(path, text)) {
-            std::cerr << path << ": error: cannot read the file\n";
-            status = kInputError;
-            continue;
-        }
-        const BvhParseResult result = parseBvh(text, path);
-        for (const Diagnostic& d : result.diagnostics) std::cerr << d.toString() << '\n';
-        if (!result.ok()) {
-            status = kInputError;
-            continue;
-        }
-        const Motion& m = *result.motion;
-        std::cout << path << ": " << m.joints.size() << " joints, " << m.channelCount << " channels, " << m.frameCount
-                  << " frames at " << m.fps() << " fps (" << m.frameCount * m.frameTime << " s)\n";
+    for (InputFile& file : collectInputs(patterns)) {
+        all.push_back(inspectFile(std::move(file)));
+        const Inspection& in = all.back();
+        if (!in.file.error.empty() || !in.parsed.ok()) status = kInputError;
+        if (asJson) continue;
+        if (!in.file.error.empty()) std::cerr << in.file.name << ": error: " << in.file.error << '\n';
+        for (const Diagnostic& d : in.parsed.diagnostics) std::cerr << d.toString() << '\n';
+        if (in.parsed.ok()) printText(in);
     }
+    if (asJson) writeJson(all);
     return status;
 }
 
-const RegisterCommand registered{{"inspect", "skeleton, frames, frame rate and diagnostics of BVH files", inspect}};
+const RegisterCommand registered{{"inspect", "skeleton, frames, joint roles, gait cycles and diagnostics of BVH files", inspect}};
 
 }  // namespace
 }  // namespace anechoic::cli

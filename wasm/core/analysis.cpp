@@ -105,7 +105,9 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
     checkMatrixSize(static_cast<std::size_t>(d.X.rows()), static_cast<std::size_t>(d.X.cols()), options.maxMatrixValues);
 
     announce(options, AnalysisStage::Separation);
-    result.separation = separate(d.X, options.separation);
+    SeparationOptions separation = options.separation;
+    if (d.selection == CycleSelection::WholeClip) separation.periodic = false;  // a clip does not wrap around
+    result.separation = separate(d.X, separation);
     const SeparationResult& s = result.separation;
     if (s.stopReason == StopReason::Cancelled) {
         result.cancelled = true;

@@ -48,7 +48,9 @@ const char* analysisStageName(AnalysisStage stage);  // "dataset", "separation",
 
 struct AnalysisOptions {
     DatasetOptions dataset;
-    SeparationOptions separation;  // its progress callback is called every iteration; false cancels
+    // Its progress callback is called every iteration (false cancels). With the whole-clip
+    // selection the rows are not periodic and the fit runs with periodic = false.
+    SeparationOptions separation;
     EmotionModelOptions emotion;
     bool fitEmotions = true;
     // rows x samples of X; 0 = no limit (native callers with memory to spare).

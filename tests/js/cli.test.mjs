@@ -1,0 +1,184 @@
+// The native command-line tool (build/native/anechoic), run as a user runs it: help and exit
+// codes, inspect and analyze --json (docs/cli.md schemas), folders, globs and stdin, CSV and the
+// model file, threads giving identical results, and the size limit. Data: the demo corpus the
+// tool writes itself, and broken files made here.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync, copyFileSync, mkdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const binary = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
+const skip = existsSync(binary) ? false : `native CLI not built at ${binary} (bash scripts/build-native.sh)`;
+let dir;
+let corpus;
+
+function run(args, { input } = {}) {
+  const r = spawnSync(binary, args, { encoding: 'utf8', input, maxBuffer: 1 << 28 });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+// Small and quick: the fit's work is fixed by restarts and iterations.
+const quick = ['--restarts', '1', '--iterations', '6', '--quiet'];
+
+before(() => {
+  if (skip) return;
+  dir = mkdtempSync(join(tmpdir(), 'anechoic-cli-'));
+  corpus = join(dir, 'corpus');
+  const made = run(['demo', '--out', corpus, '--actors', '2', '--takes', '1']);
+  assert.equal(made.status, 0, made.stderr);
+});
+after(() => dir && rmSync(dir, { recursive: true, force: true }));
+
+test('every subcommand has --help; bad usage exits 2', { skip }, () => {
+  const top = run(['--help']);
+  assert.equal(top.status, 0);
+  for (const command of ['inspect', 'analyze', 'demo', 'cycles']) {
+    assert.match(top.stdout, new RegExp(`\\b${command}\\b`));
+    const help = run([command, '--help']);
+    assert.equal(help.status, 0, command);
+    assert.match(help.stdout, /^usage: anechoic /, command);
+  }
+  assert.equal(run(['analyze']).status, 2);
+  assert.equal(run(['analyze', corpus, '--sources', 'three']).status, 2);
+  assert.equal(run(['analyze', corpus, '--cycles', 'some']).status, 2);
+  assert.equal(run(['inspect', '--frobnicate', corpus]).status, 2);
+  assert.equal(run(['no-such-command']).status, 2);
+});
+
+test('inspect --json: skeleton, roles, cycles and located diagnostics per file; folders, globs, stdin', { skip }, () => {
+  const broken = join(dir, 'broken.bvh');
+  const good = readFileSync(join(corpus, 'a01_neutral_1.bvh'), 'utf8');
+  writeFileSync(broken, good.replace(/\nMOTION[\s\S]*$/, '\nMOTION\nFrames: 2\nFrame Time: 0.0166667\n1 2 x\n'));
+  const r = run(['inspect', '--json', join(corpus, 'a01_*.bvh'), broken]);
+  assert.equal(r.status, 1, 'a broken file gives exit code 1');
+  const doc = JSON.parse(r.stdout);
+  assert.equal(doc.schema, 'anechoic-inspect');
+  assert.equal(doc.version, 1);
+  assert.equal(doc.files.length, 6); // 5 styles of actor 1, then the broken file
+  const first = doc.files[0];
+  assert.equal(first.ok, true);
+  assert.equal(first.skeleton.joints.length, 21);
+  assert.equal(first.roles.knee_l, 'LeftLeg');
+  assert.equal(first.gait.usable, true);
+  assert.ok(first.gait.keptCycles >= 2, `${first.gait.keptCycles} cycles`);
+  assert.ok(first.gait.cycles.every((c) => c.endFrame > c.startFrame));
+  assert.ok(Math.abs(first.fps - 60) < 1e-3, String(first.fps));
+  const bad = doc.files.at(-1);
+  assert.equal(bad.ok, false);
+  const error = bad.diagnostics.find((d) => d.severity === 'error');
+  assert.ok(error, JSON.stringify(bad.diagnostics));
+  assert.ok(error.line > 0 && error.column > 0, JSON.stringify(error));
+  assert.equal(error.file, broken);
+  assert.deepEqual(doc.summary, { files: 6, errors: 1, unusableForGait: 0 });
+
+  const folder = JSON.parse(run(['inspect', '--json', corpus]).stdout);
+  assert.equal(folder.files.length, readdirSync(corpus).length);
+  assert.deepEqual(folder.files.map((f) => f.file), [...folder.files.map((f) => f.file)].sort());
+
+  const stdin = run(['inspect', '-'], { input: good });
+  assert.equal(stdin.status, 0, stdin.stderr);
+  assert.match(stdin.stdout, /^<stdin>: 21 joints/);
+  const none = run(['inspect', join(dir, 'nothing-*.bvh')]);
+  assert.equal(none.status, 1);
+  assert.match(none.stderr, /no file matches this pattern/);
+});
+
+test('analyze --json: VAF table per method and n, per-file cycles, emotion model; --csv and --out', { skip }, () => {
+  const csv = join(dir, 'csv');
+  const model = join(dir, 'model.json');
+  const r = run(['analyze', corpus, '--sources', '3', '--positive', '--json', '--csv', csv, '--out', model, ...quick]);
+  assert.equal(r.status, 0, r.stderr);
+  assert.equal(r.stderr, '', '--quiet keeps stderr empty');
+  const doc = JSON.parse(r.stdout);
+  assert.equal(doc.schema, 'anechoic-analyze');
+  assert.equal(doc.version, 1);
+  assert.equal(doc.analysed, true);
+  assert.equal(doc.dataset.rows, 100);
+  assert.equal(doc.dataset.cols, 100);
+  const pca = doc.vaf.filter((v) => v.method === 'pca');
+  assert.deepEqual(pca.map((v) => v.n), [1, 2, 3, 4, 5, 6, 7, 8]);
+  for (let k = 1; k < pca.length; ++k) assert.ok(pca[k].vaf >= pca[k - 1].vaf);
+  const anechoic = doc.vaf.find((v) => v.method === 'anechoic-positive');
+  assert.equal(anechoic.n, 3);
+  assert.ok(anechoic.vaf > pca[2].vaf, `anechoic ${anechoic.vaf} vs PCA ${pca[2].vaf}`);
+  assert.equal(doc.vafPerDof.length, 10);
+  assert.equal(doc.files.length, 10);
+  for (const f of doc.files) {
+    assert.equal(f.usable, true, f.file);
+    assert.ok(f.gait.cycles.length >= 2);
+    assert.equal(f.sampleCount, 1);
+  }
+  assert.equal(doc.emotion.fitted, true, doc.emotion.reason);
+  assert.equal(doc.emotion.description.length, 4);
+  assert.equal(doc.model.schema, 'anechoic-model');
+
+  const written = JSON.parse(readFileSync(model, 'utf8'));
+  assert.deepEqual(written, doc.model);
+  assert.equal(written.sources.count, 3);
+  assert.equal(written.emotion.styleEffects.length, 30);
+  assert.deepEqual(written.emotion.styles, ['angry', 'fearful', 'happy', 'sad']);
+
+  assert.deepEqual(readdirSync(csv).sort(), ['X.csv', 'delays.csv', 'emotion.csv', 'sources.csv', 'weights.csv']);
+  const X = readFileSync(join(csv, 'X.csv'), 'utf8').trim().split('\n');
+  assert.equal(X.length, 101);
+  assert.equal(X[0].split(',').length, 4 + 100);
+  assert.match(X[1], /^0,.*a01_angry_1\.bvh,-?\d+,hip_l\.flexion,/);
+  const weights = readFileSync(join(csv, 'weights.csv'), 'utf8').trim().split('\n');
+  assert.equal(weights.length, 101);
+  assert.ok(weights.slice(1).every((line) => line.split(',').slice(4).every((v) => Number(v) >= 0)), 'positive weights');
+  const emotion = readFileSync(join(csv, 'emotion.csv'), 'utf8').trim().split('\n');
+  assert.equal(emotion[0], 'dof,source,neutral,angry,fearful,happy,sad');
+  assert.equal(emotion.length, 31);
+});
+
+test('analyze: the text report, and --threads gives the same numbers as one thread', { skip }, () => {
+  const one = run(['analyze', corpus, '--threads', '1', '--restarts', '2', '--iterations', '5', '--json', '--quiet']);
+  const two = run(['analyze', corpus, '--threads', '2', '--restarts', '2', '--iterations', '5', '--json', '--quiet']);
+  assert.equal(one.status, 0, one.stderr);
+  const a = JSON.parse(one.stdout);
+  const b = JSON.parse(two.stdout);
+  assert.equal(a.options.threads, 1);
+  assert.equal(b.options.threads, 2);
+  delete a.options.threads;
+  delete b.options.threads;
+  assert.deepEqual(a, b);
+
+  const text = run(['analyze', corpus, ...quick.slice(0, 4)]);
+  assert.equal(text.status, 0, text.stderr);
+  assert.match(text.stdout, /^data: 10 usable of 10 files, X = 100 x 100/);
+  assert.match(text.stdout, /\nPCA +0\.\d{4} /);
+  assert.match(text.stdout, /\nanechoic +0\.\d{4}/);
+  assert.match(text.stdout, /\nemotion model: gamma /);
+  assert.match(text.stderr, /analyze: separation/, 'progress on stderr');
+});
+
+test('analyze: unusable and broken files are reported, the rest analysed; too large an X is refused', { skip }, () => {
+  const mixed = join(dir, 'mixed');
+  mkdirSync(mixed);
+  for (const f of readdirSync(corpus)) copyFileSync(join(corpus, f), join(mixed, f));
+  const good = readFileSync(join(corpus, 'a01_neutral_1.bvh'), 'utf8');
+  const header = good.slice(0, good.indexOf('Frames:'));
+  const firstFrame = good.split('\n').find((l) => /^-?\d/.test(l.trim()) && l.trim().split(/\s+/).length > 20);
+  writeFileSync(join(mixed, 'a03_neutral_1.bvh'), `${header}Frames: 2\nFrame Time: 0.0166667\n${firstFrame}\n${firstFrame}\n`);
+  writeFileSync(join(mixed, 'a04_neutral_1.bvh'), 'HIERARCHY\nROOT Hips\n{\n');
+  const r = run(['analyze', mixed, '--json', ...quick]);
+  assert.equal(r.status, 1);
+  const doc = JSON.parse(r.stdout);
+  assert.equal(doc.analysed, true);
+  assert.equal(doc.dataset.rows, 100);
+  const still = doc.files.find((f) => f.file.endsWith('a03_neutral_1.bvh'));
+  assert.equal(still.usable, false);
+  assert.match(still.reason, /cycle/);
+  const broken = doc.files.find((f) => f.file.endsWith('a04_neutral_1.bvh'));
+  assert.equal(broken.ok, false);
+  assert.ok(broken.diagnostics.some((d) => d.severity === 'error' && d.line > 0));
+
+  const large = run(['analyze', corpus, '--max-values', '9999', ...quick]);
+  assert.equal(large.status, 1);
+  assert.match(large.stderr, /100 rows x 100 samples = 10,000 values; the limit is 9,999 values/);
+  const largeJson = JSON.parse(run(['analyze', corpus, '--max-values', '9999', '--json', ...quick]).stdout);
+  assert.equal(largeJson.analysed, false);
+  assert.match(largeJson.error, /the limit is 9,999 values/);
+});

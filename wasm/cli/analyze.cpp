@@ -1,0 +1,532 @@
+// anechoic analyze FILES... — the whole pipeline (analysis.hpp) over a corpus: the VAF table,
+// the emotion model in words, the model file, CSV exports, or one --json document.
+#include "analysis.hpp"
+#include "bvh.hpp"
+#include "command.hpp"
+#include "inputs.hpp"
+#include "json_writer.hpp"
+#include "report_json.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace anechoic::cli {
+namespace {
+
+const char* const kHelp =
+    "usage: anechoic analyze FILES... [options]\n"
+    "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
+    "Runs parse -> gait cycles -> X -> anechoic fit -> PCA with the same n -> emotion model, and prints\n"
+    "the VAF table (1 - ||X - X^||^2 / ||X - row means||^2), VAF per DoF, the emotion effects in words and\n"
+    "the delay statistics.\n"
+    "  --sources N        sources of the anechoic model (default 3)\n"
+    "  --positive         non-negative weights (the paper's preferred variant)\n"
+    "  --dofs SPEC        paper (default) | \"all flexion\" | \"all angles\" | \"hip_l.flexion, knee_r, ...\"\n"
+    "  --samples N        samples per cycle (default 100)\n"
+    "  --cycles MODE      middle (default) | mean | every | whole   (cycles of each file used)\n"
+    "  --neutral STYLE    the neutral style (default: normal or neutral when present)\n"
+    "  --labels PATTERN   file-name pattern such as \"{actor}_{style}_{take}\" (default: dataset.hpp's rule)\n"
+    "  --restarts R       independent starts of the fit (default 3)\n"
+    "  --iterations I     iteration limit per start (default 100)\n"
+    "  --seed S           seed of the restarts (default 1); same seed, same result\n"
+    "  --threads T        threads (default: all cores); the result is identical for any T\n"
+    "  --gamma G          L1 penalty of the emotion model (default: chosen by cross-validation)\n"
+    "  --one-se           the sparser one-standard-error gamma instead of the minimum CV error\n"
+    "  --actor-offsets    per-actor offsets in the emotion model (needs actors in the file names)\n"
+    "  --no-emotion       skip the emotion model\n"
+    "  --max-values V     refuse an X with more than V values (rows x samples); default 0 = no limit\n"
+    "                     (the browser's limit is 2000000)\n"
+    "  --out FILE         write the model (sources, emotion model, delays; schema anechoic-model v1)\n"
+    "  --csv DIR          write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv\n"
+    "  --json             one JSON document on stdout instead of the tables (schema anechoic-analyze v1)\n"
+    "  --quiet            no progress on stderr\n"
+    "docs/cli.md documents both JSON schemas.\n"
+    "Exit codes: 0 every file analysed; 1 some input had an error or was unusable (the others are still\n"
+    "analysed and written; nothing is written when no file was usable or the data is too large);\n"
+    "2 wrong usage; 3 internal error.\n";
+
+struct Settings {
+    std::vector<std::string> patterns;
+    AnalysisOptions analysis;
+    std::string dofSpec = "paper";
+    std::string out, csv;
+    bool json = false, quiet = false;
+};
+
+struct Usage : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+long long wholeNumber(const std::string& option, const std::string& text, long long low, long long high) {
+    std::size_t used = 0;
+    long long v = 0;
+    try {
+        v = std::stoll(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty() || v < low || v > high)
+        throw Usage(option + " needs a whole number in " + std::to_string(low) + ".." + std::to_string(high) + ", not '" + text + "'");
+    return v;
+}
+double realNumber(const std::string& option, const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty() || !std::isfinite(v) || v < 0)
+        throw Usage(option + " needs a non-negative number, not '" + text + "'");
+    return v;
+}
+
+Settings parseArguments(const std::vector<std::string>& args) {
+    Settings s;
+    AnalysisOptions& a = s.analysis;
+    a.maxMatrixValues = 0;
+    a.separation.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        auto next = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw Usage(arg + " needs a value");
+            return args[++i];
+        };
+        if (arg == "--positive") a.separation.positive = true;
+        else if (arg == "--json") s.json = true;
+        else if (arg == "--quiet") s.quiet = true;
+        else if (arg == "--one-se") a.emotion.selection = GammaSelection::OneStandardError;
+        else if (arg == "--actor-offsets") a.emotion.actorOffsets = true;
+        else if (arg == "--no-emotion") a.fitEmotions = false;
+        else if (arg == "--sources") a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
+        else if (arg == "--samples") a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
+        else if (arg == "--restarts") a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));
+        else if (arg == "--iterations") a.separation.maxIterations = static_cast<int>(wholeNumber(arg, next(), 1, 100000));
+        else if (arg == "--seed") a.separation.seed = static_cast<std::uint64_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
+        else if (arg == "--threads") a.separation.threads = static_cast<int>(wholeNumber(arg, next(), 1, 256));
+        else if (arg == "--max-values") a.maxMatrixValues = static_cast<std::size_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
+        else if (arg == "--gamma") a.emotion.gamma = realNumber(arg, next());
+        else if (arg == "--neutral") a.dataset.neutralStyle = next();
+        else if (arg == "--labels") a.dataset.labelPattern = next();
+        else if (arg == "--dofs") s.dofSpec = next();
+        else if (arg == "--out") s.out = next();
+        else if (arg == "--csv") s.csv = next();
+        else if (arg == "--cycles") {
+            const std::string mode = next();
+            if (!cycleSelectionFromName(mode == "whole" ? "whole clip" : mode, a.dataset.selection))
+                throw Usage("--cycles must be middle, mean, every or whole, not '" + mode + "'");
+        } else if (arg.size() > 1 && arg[0] == '-') throw Usage("unknown option '" + arg + "'");
+        else s.patterns.push_back(arg);
+    }
+    if (s.patterns.empty()) throw Usage("no files given");
+    try {
+        a.dataset.dofs = parseDegreesOfFreedom(s.dofSpec);
+    } catch (const std::invalid_argument& error) {
+        throw Usage(std::string("--dofs: ") + error.what());
+    }
+    return s;
+}
+
+// A progress line on stderr: rewritten in place on a terminal, at most one line a second otherwise.
+class ProgressLine {
+public:
+    explicit ProgressLine(bool enabled) : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
+    void show(const std::string& text, bool always = false) {
+        if (!enabled_) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!always && !terminal_ && now - last_ < std::chrono::seconds(1)) return;
+        last_ = now;
+        if (terminal_) std::cerr << "\r\033[K" << text << std::flush;
+        else std::cerr << text << '\n';
+        open_ = terminal_;
+    }
+    void finish() {
+        if (open_) std::cerr << '\n';
+        open_ = false;
+    }
+
+private:
+    bool enabled_, terminal_, open_ = false;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+std::string fixed(double v, int digits = 4) {
+    if (!std::isfinite(v)) return "-";
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(digits) << v;
+    return out.str();
+}
+
+// PCA's VAF for every n from one SVD: the share of the centred energy in the first n singular values.
+std::vector<double> pcaVafSweep(const PcaResult& p, int upTo) {
+    const double total = p.singularValues.squaredNorm();
+    std::vector<double> out;
+    double sum = 0;
+    for (int k = 0; k < std::min<int>(upTo, static_cast<int>(p.singularValues.size())); ++k) {
+        sum += p.singularValues[k] * p.singularValues[k];
+        out.push_back(total > 0 ? sum / total : 1.0);
+    }
+    return out;
+}
+constexpr int kSweep = 8;
+
+struct Parsed {
+    InputFile file;
+    BvhParseResult result;
+};
+
+// One line per matrix row: the prefix (row labels), then ",value" per column.
+void writeCsvMatrix(const std::filesystem::path& path, const std::string& header,
+                    const std::function<void(std::ostream&, Eigen::Index)>& prefix, const Eigen::MatrixXd& m) {
+    std::ofstream out(path);
+    out << header << '\n' << std::setprecision(17);
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        prefix(out, i);
+        for (Eigen::Index j = 0; j < m.cols(); ++j) out << ',' << m(i, j);
+        out << '\n';
+    }
+    if (!out) throw std::runtime_error(path.string() + ": cannot write the file");
+}
+
+// RFC 4180: quoted when it holds a comma, quote or line break.
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string out = "\"";
+    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+std::string columns(const std::string& stem, Eigen::Index count) {
+    std::string out;
+    for (Eigen::Index j = 0; j < count; ++j) out += "," + stem + std::to_string(j + 1);
+    return out;
+}
+
+void writeCsv(const std::string& dir, const AnalysisResult& r) {
+    std::filesystem::create_directories(dir);
+    const Dataset& d = r.dataset;
+    const std::vector<std::string> dofNames = r.dofNames();
+    const auto rowLabels = [&](std::ostream& out, Eigen::Index i) {
+        const RowLabel& l = d.rows[static_cast<std::size_t>(i)];
+        out << l.sample << ',' << csvField(d.trials[static_cast<std::size_t>(l.trial)].name) << ',' << l.cycle << ','
+            << dofNames[static_cast<std::size_t>(l.dof)];
+    };
+    const std::string rowHeader = "sample,file,cycle,dof";
+    const std::filesystem::path folder(dir);
+    writeCsvMatrix(folder / "X.csv", rowHeader + columns("t", d.X.cols()), rowLabels, d.X);
+    writeCsvMatrix(folder / "weights.csv", rowHeader + columns("source", r.separation.weights.cols()), rowLabels, r.separation.weights);
+    writeCsvMatrix(folder / "delays.csv", rowHeader + columns("source", r.separation.delays.cols()), rowLabels, r.separation.delays);
+    const Eigen::MatrixXd sources = r.separation.sources.sample(r.separation.sources.period).transpose();
+    writeCsvMatrix(folder / "sources.csv", "t" + columns("source", sources.cols()),
+                   [](std::ostream& out, Eigen::Index i) { out << i; }, sources);
+    if (!r.emotionFitted) return;
+    const EmotionModel& m = r.emotion.model;
+    Eigen::MatrixXd emotion(m.features(), 1 + m.styleEffects.cols());
+    emotion << m.neutralWeights, m.styleEffects;
+    std::string header = "dof,source,neutral";
+    for (const std::string& style : m.styles) header += "," + style;
+    writeCsvMatrix(folder / "emotion.csv", header,
+                   [&](std::ostream& out, Eigen::Index p) { out << dofNames[static_cast<std::size_t>(p / m.sources)] << ',' << p % m.sources + 1; },
+                   emotion);
+}
+
+void writeSources(JsonWriter& json, const SourceSignals& s) {
+    Eigen::MatrixXd re = s.coefficients.real(), im = s.coefficients.imag();
+    json.beginObject()
+        .field("count", s.count())
+        .field("period", s.period)
+        .field("bandLimit", s.bandLimit())
+        .field("coefficientsRe", re)
+        .field("coefficientsIm", im)
+        .field("samples", s.sample(s.period))
+        .endObject();
+}
+
+// The model file (and the "model" member of --json): what synthesis and the app need.
+void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions& o) {
+    json.beginObject().field("schema", "anechoic-model").field("version", 1);
+    json.field("dofs", r.dofNames()).field("samples", r.dataset.samples).field("positive", o.separation.positive);
+    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2").field("vaf", r.separation.vaf);
+    json.key("sources");
+    writeSources(json, r.separation.sources);
+    // Per style, per DoF: the mean of the rows' temporal means (posture) in degrees.
+    json.key("styleMeans").beginArray();
+    std::vector<std::string> seen;
+    for (const std::string& style : r.emotionTrials.styles)
+        if (std::find(seen.begin(), seen.end(), style) == seen.end()) seen.push_back(style);
+    const int dofs = static_cast<int>(r.dataset.dofs.size());
+    for (const std::string& style : seen) {
+        std::vector<double> mean(static_cast<std::size_t>(dofs), 0.0);
+        int count = 0;
+        for (int sample = 0; sample < r.dataset.sampleCount(); ++sample) {
+            if (r.emotionTrials.styles[static_cast<std::size_t>(sample)] != style) continue;
+            ++count;
+            for (int dof = 0; dof < dofs; ++dof) mean[static_cast<std::size_t>(dof)] += r.dataset.rowMeans[r.dataset.row(sample, dof)];
+        }
+        for (double& v : mean) v /= count;
+        json.beginObject().field("style", style).field("samples", count).field("rowMeans", mean).endObject();
+    }
+    json.endArray();
+    json.key("emotion");
+    if (!r.emotionFitted) {
+        json.beginObject().field("fitted", false).field("reason", r.emotionReason).endObject();
+    } else {
+        const EmotionModel& m = r.emotion.model;
+        json.beginObject()
+            .field("fitted", true)
+            .field("neutral", m.neutral)
+            .field("styles", m.styles)
+            .field("gamma", m.gamma)
+            .field("neutralWeights", m.neutralWeights)
+            .field("styleEffects", m.styleEffects)
+            .field("actors", m.actors)
+            .field("actorOffsets", m.actorOffsets)
+            .field("nonZeroCount", m.nonZeroCount());
+        json.key("delays").beginArray();
+        for (const StyleDelays& s : r.delays.styles)
+            json.beginObject().field("style", s.style).field("trials", s.trials).field("mean", s.mean).field("spread", s.spread).endObject();
+        json.endArray().endObject();
+    }
+    json.endObject();
+}
+
+void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
+                   const std::string& failure, const Settings& s, const std::vector<double>& pcaSweep) {
+    JsonWriter json(std::cout);
+    const AnalysisOptions& o = s.analysis;
+    json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
+    json.key("options")
+        .beginObject()
+        .field("sources", o.separation.sources)
+        .field("positive", o.separation.positive)
+        .field("dofs", s.dofSpec)
+        .field("samples", o.dataset.samples)
+        .field("cycles", cycleSelectionName(o.dataset.selection))
+        .field("restarts", o.separation.restarts)
+        .field("maxIterations", o.separation.maxIterations)
+        .field("seed", static_cast<long long>(o.separation.seed))
+        .field("threads", o.separation.threads)
+        .endObject();
+    json.field("analysed", r != nullptr).field("error", failure);
+    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)");
+    json.key("files").beginArray();
+    for (std::size_t f = 0; f < parsed.size(); ++f) {
+        const Parsed& p = parsed[f];
+        json.beginObject().field("file", p.file.name).field("ok", p.result.ok());
+        json.key("diagnostics").beginArray();
+        if (!p.file.error.empty()) writeDiagnostic(json, Diagnostic{Severity::Error, p.file.name, 0, 0, p.file.error});
+        for (const Diagnostic& d : p.result.diagnostics) writeDiagnostic(json, d);
+        json.endArray();
+        const int t = trialOfFile[f];
+        if (r && t >= 0) {
+            const TrialSummary& trial = r->dataset.trials[static_cast<std::size_t>(t)];
+            json.field("usable", trial.usable).field("reason", trial.reason).field("notes", trial.notes);
+            json.key("label").beginObject().field("actor", trial.label.actor).field("style", trial.label.style).field("take", trial.label.take).endObject();
+            json.field("firstSample", trial.firstSample).field("sampleCount", trial.sampleCount);
+            if (!r->cancelled) json.field("vaf", r->vafPerTrial[static_cast<std::size_t>(t)]).field("pcaVaf", r->pcaVafPerTrial[static_cast<std::size_t>(t)]);
+            json.key("gait");
+            writeGait(json, trial.gait);
+        }
+        json.endObject();
+    }
+    json.endArray();
+    if (r) {
+        const Dataset& d = r->dataset;
+        int usable = 0;
+        for (const TrialSummary& t : d.trials) usable += t.usable;
+        json.key("dataset").beginObject().field("rows", static_cast<long long>(d.X.rows())).field("cols", static_cast<long long>(d.X.cols()))
+            .field("samples", d.sampleCount()).field("usableFiles", usable).field("dofs", r->dofNames())
+            .field("neutralStyle", d.neutralStyle).field("cycles", cycleSelectionName(d.selection)).endObject();
+        const SeparationResult& sep = r->separation;
+        json.key("separation").beginObject().field("vaf", sep.vaf).field("cost", sep.cost).field("stopReason", stopReasonName(sep.stopReason))
+            .field("iterations", static_cast<long long>(sep.history.size()) - 1).field("restartUsed", sep.restartUsed)
+            .field("restartCosts", sep.restartCosts).field("bandLimit", sep.bandLimit).field("period", sep.period).endObject();
+        json.key("vaf").beginArray();
+        for (std::size_t k = 0; k < pcaSweep.size(); ++k)
+            json.beginObject().field("method", "pca").field("n", static_cast<int>(k + 1)).field("vaf", pcaSweep[k]).endObject();
+        json.beginObject().field("method", o.separation.positive ? "anechoic-positive" : "anechoic").field("n", sep.sources.count())
+            .field("vaf", sep.vaf).endObject();
+        json.endArray();
+        json.key("vafPerDof").beginArray();
+        const std::vector<std::string> names = r->dofNames();
+        for (std::size_t k = 0; k < names.size() && !r->cancelled; ++k)
+            json.beginObject().field("dof", names[k]).field("anechoic", r->vafPerDof[k]).field("pca", r->pcaVafPerDof[k]).endObject();
+        json.endArray();
+        json.key("emotion").beginObject().field("fitted", r->emotionFitted).field("reason", r->emotionReason);
+        if (r->emotionFitted) {
+            json.field("gamma", r->emotion.model.gamma).field("crossValidated", r->emotion.crossValidated)
+                .field("nonZeroCount", r->emotion.model.nonZeroCount()).field("description", r->featureDescription);
+            json.key("features").beginArray();
+            for (const StyleFeatures& f : r->features) {
+                json.beginObject().field("style", f.style).key("dofs").beginArray();
+                for (const DofEffect& e : f.dofs)
+                    json.beginObject().field("dof", names[static_cast<std::size_t>(e.dof)]).field("neutralAmplitude", e.neutralAmplitude)
+                        .field("styleAmplitude", e.styleAmplitude).field("changeDegrees", e.changeDegrees)
+                        .field("changePercent", e.changePercent).field("zero", e.zero).endObject();
+                json.endArray().endObject();
+            }
+            json.endArray();
+            json.key("delays").beginObject().field("summary", r->delays.summary).field("styleIndependent", r->delays.styleIndependent)
+                .field("medianRatio", r->delays.medianRatio).field("largestBetweenSpread", r->delays.largestBetweenSpread).endObject();
+        }
+        json.endObject();
+        if (!r->cancelled) {
+            json.key("model");
+            writeModel(json, *r, o);
+        }
+    }
+    json.endObject();
+    std::cout << '\n';
+}
+
+void printTables(const AnalysisResult& r, const Settings& s, const std::vector<double>& pcaSweep) {
+    const Dataset& d = r.dataset;
+    int usable = 0;
+    for (const TrialSummary& t : d.trials) usable += t.usable;
+    std::cout << "data: " << usable << " usable of " << d.trials.size() << " files, X = " << d.X.rows() << " x " << d.X.cols()
+              << " (" << d.dofs.size() << " DoFs, " << cycleSelectionName(d.selection) << " cycle), neutral style '"
+              << d.neutralStyle << "'\n";
+    for (const TrialSummary& t : d.trials)
+        if (!t.usable) std::cout << "  unusable: " << t.name << ": " << t.reason << '\n';
+    std::cout << "\nVAF = 1 - ||X - X^||^2 / ||X - row means||^2\n" << std::left << std::setw(20) << "method";
+    for (std::size_t k = 0; k < pcaSweep.size(); ++k) std::cout << std::setw(8) << ("n=" + std::to_string(k + 1));
+    std::cout << '\n' << std::setw(20) << "PCA";
+    for (double v : pcaSweep) std::cout << std::setw(8) << fixed(v);
+    const int n = r.separation.sources.count();
+    std::cout << '\n' << std::setw(20) << (s.analysis.separation.positive ? "anechoic, positive" : "anechoic");
+    for (int k = 1; k <= static_cast<int>(pcaSweep.size()); ++k) std::cout << std::setw(8) << (k == n ? fixed(r.separation.vaf) : "");
+    std::cout << "\n(anechoic: " << stopReasonName(r.separation.stopReason) << " after " << r.separation.history.size() - 1
+              << " iterations, restart " << r.separation.restartUsed + 1 << " of " << r.separation.restartCosts.size() << ")\n";
+    if (r.cancelled) return;
+    std::cout << "\nVAF per DoF (n = " << n << ")\n" << std::setw(22) << "dof" << std::setw(10) << "anechoic" << "PCA\n";
+    const std::vector<std::string> names = r.dofNames();
+    for (std::size_t k = 0; k < names.size(); ++k)
+        std::cout << std::setw(22) << names[k] << std::setw(10) << fixed(r.vafPerDof[k]) << fixed(r.pcaVafPerDof[k]) << '\n';
+    std::cout << std::right;
+    if (!r.emotionFitted) {
+        std::cout << "\nemotion model: not fitted: " << r.emotionReason << '\n';
+        return;
+    }
+    std::cout << "\nemotion model: gamma " << r.emotion.model.gamma << (r.emotion.crossValidated ? " (cross-validated)" : "")
+              << ", " << r.emotion.model.nonZeroCount() << " non-zero effects of " << r.emotion.model.styleEffects.size() << '\n';
+    for (const std::string& line : r.featureDescription) std::cout << "  " << line << '\n';
+    std::cout << "delays: " << r.delays.summary << '\n';
+}
+
+int analyze(const std::vector<std::string>& args) {
+    for (const std::string& arg : args)
+        if (arg == "--help" || arg == "-h") {
+            std::cout << kHelp;
+            return kSuccess;
+        }
+    Settings s;
+    try {
+        s = parseArguments(args);
+    } catch (const Usage& error) {
+        std::cerr << "anechoic analyze: " << error.what() << "\n" << kHelp;
+        return kUsageError;
+    }
+    ProgressLine progress(!s.quiet);
+    int status = kSuccess;
+
+    std::vector<Parsed> parsed;
+    for (InputFile& file : collectInputs(s.patterns)) {
+        progress.show("analyze: reading " + file.name);
+        Parsed p{std::move(file), {}};
+        if (p.file.error.empty()) p.result = parseBvh(p.file.text, p.file.name);
+        p.file.text.clear();
+        p.file.text.shrink_to_fit();
+        if (!p.file.error.empty() || !p.result.ok()) status = kInputError;
+        if (!s.json) {
+            if (!p.file.error.empty()) std::cerr << p.file.name << ": error: " << p.file.error << '\n';
+            for (const Diagnostic& d : p.result.diagnostics) std::cerr << d.toString() << '\n';
+        }
+        parsed.push_back(std::move(p));
+    }
+    std::vector<TrialInput> inputs;
+    std::vector<int> trialOfFile;
+    for (const Parsed& p : parsed) {
+        trialOfFile.push_back(p.result.ok() ? static_cast<int>(inputs.size()) : -1);
+        if (!p.result.ok()) continue;
+        TrialInput input;
+        input.name = p.file.name;
+        input.motion = &*p.result.motion;
+        inputs.push_back(input);
+    }
+
+    const auto started = std::chrono::steady_clock::now();
+    s.analysis.stage = [&](AnalysisStage stage) { progress.show(std::string("analyze: ") + analysisStageName(stage), true); };
+    s.analysis.separation.progress = [&](const FitProgress& p) {
+        progress.show("analyze: separation, start " + std::to_string(p.restart + 1) + " of " +
+                      std::to_string(s.analysis.separation.restarts) + ", iteration " + std::to_string(p.iteration) +
+                      ", VAF " + fixed(p.vaf, 5));
+        return true;
+    };
+    std::unique_ptr<AnalysisResult> result;
+    std::string failure;
+    if (inputs.empty()) {
+        failure = "no file could be read and parsed";
+    } else {
+        try {
+            result = std::make_unique<AnalysisResult>(analyse(inputs, s.analysis));
+        } catch (const AnalysisTooLarge& error) {
+            failure = error.what();
+        } catch (const std::invalid_argument& error) {
+            failure = error.what();
+        }
+    }
+    progress.finish();
+    if (!result) {
+        if (s.json) writeDocument(parsed, trialOfFile, nullptr, failure, s, {});
+        std::cerr << "anechoic analyze: " << failure << '\n';
+        return kInputError;
+    }
+    for (const TrialSummary& t : result->dataset.trials)
+        if (!t.usable) {
+            status = kInputError;
+            if (!s.json) std::cerr << t.name << ": unusable: " << t.reason << '\n';
+        }
+    const std::vector<double> sweep = pcaVafSweep(result->pca, std::max(kSweep, result->separation.sources.count()));
+    if (s.json) writeDocument(parsed, trialOfFile, result.get(), "", s, sweep);
+    else printTables(*result, s, sweep);
+
+    if (!s.out.empty()) {
+        std::ofstream out(s.out);
+        JsonWriter json(out);
+        writeModel(json, *result, s.analysis);
+        out << '\n';
+        if (!out) {
+            std::cerr << s.out << ": error: cannot write the model file\n";
+            return kInputError;
+        }
+    }
+    if (!s.csv.empty()) {
+        try {
+            writeCsv(s.csv, *result);
+        } catch (const std::exception& error) {
+            std::cerr << s.csv << ": error: " << error.what() << '\n';
+            return kInputError;
+        }
+    }
+    if (!s.quiet)
+        std::cerr << "analyze: done in " << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1)
+                  << " s" << (s.out.empty() ? "" : ", model written to " + s.out) << (s.csv.empty() ? "" : ", CSV written to " + s.csv) << '\n';
+    return status;
+}
+
+const RegisterCommand registered{{"analyze", "the whole pipeline over a corpus: VAF table, emotion model, model file, CSV", analyze}};
+
+}  // namespace
+}  // namespace anechoic::cli
