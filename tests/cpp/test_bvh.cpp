@@ -449,6 +449,11 @@ TEST(BvhErrors, StructureRules) {
     expectError(replaceOnce(kBase, "Frames: 2", "Frames= 2"), 26, 7, "expected ':' after 'Frames'");
 }
 
+TEST(BvhErrors, TwoOpeningBracesOnTheNameLine) {
+    // Found by fuzzing: "JOINT End {   {" gave the name "End {", which no writer can write back.
+    expectError(replaceOnce(kBase, "JOINT Leg\n  {", "JOINT Leg {   {"), 15, 9, "the name 'Leg {' ends in '{'");
+}
+
 TEST(BvhErrors, ChannelsAfterChildrenAreRejected) {
     std::string text = replaceOnce(kBase, "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", "");
     text = replaceOnce(text, "  }\n}\nMOTION",

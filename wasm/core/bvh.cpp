@@ -337,6 +337,9 @@ private:
             name = expectToken("the name of the " + std::string(keyword.text));
             if (name.text == "{") fail(keyword, std::string(keyword.text) + " has no name");
         }
+        const std::string_view n = name.text;
+        if (n.size() >= 2 && n.back() == '{' && isSpace(n[n.size() - 2]))  // "JOINT A { {"
+            fail(name, "the name " + quoted(n) + " ends in '{'; a joint opens with one '{'");
         const auto [previous, fresh] = namesSeen_.emplace(std::string(name.text), keyword.line);
         if (!fresh)
             warn(name, "joint name " + quoted(name.text) + " is used again (first on line " +
