@@ -232,6 +232,51 @@ export interface SeparationResult {
   vafDefinition: string;
 }
 
+// ---- the whole analysis (wasm/core/analysis.hpp) ----
+export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, SeparationOptions {
+  gamma?: number;
+  gammaSelection?: 'minimum' | 'oneStandardError';
+  actorOffsets?: boolean;
+  fitEmotions?: boolean;  // true
+  /** rows x samples of X; refused (Error stating the limit) before the fit. Default browserMatrixValueLimit; 0 = none. */
+  maxMatrixValues?: number;
+}
+
+export type AnalysisProgress =
+  | { stage: 'dataset' | 'separation' | 'comparison' | 'emotion model' }
+  | { stage: 'separation'; restart: number; iteration: number; cost: number; vaf: number };
+
+export interface AnalysisResult {
+  dataset: Omit<Dataset, 'trials'> & { sampleTrial: Int32Array; samples: number; selection: string;
+    trials: { name: string; label: TrialLabel; usable: boolean; reason: string; notes: string[]; firstSample: number; sampleCount: number;
+      gait: { method: string; cycles: { startFrame: number; endFrame: number; duration: number; kept: boolean }[];
+        keptCycles: number; cycleDuration: number; cadence: number; speed: number } }[] };
+  separation: Omit<SeparationResult, 'vafDefinition' | 'rowMeans' | 'sources'> & {
+    sources: { period: number; bandLimit: number; coefficients: { re: Matrix; im: Matrix }; samples: Matrix } };
+  /** True when progress returned false: separation holds the best model so far, nothing below is present. */
+  cancelled: boolean;
+  vafDefinition: string;
+  pca?: { vaf: number; components: number; singularValues: Float64Array; vafPerDof: Float64Array; vafPerTrial: Float64Array };
+  /** Pooled VAF per DoF and per trial (NaN for an unusable trial). */
+  vafPerDof?: Float64Array;
+  vafPerTrial?: Float64Array;
+  /** One row per sample: weights and delays, features p = dof * sources + source. */
+  emotionTrials?: { weights: Matrix; delays: Matrix; styles: string[]; folds: string[]; neutral: string };
+  emotionFitted?: boolean;
+  emotionReason?: string;
+  emotion?: {
+    model: EmotionModel;
+    path: { gammaMax: number; gammas: Float64Array; styleEffects: Matrix[]; nonZeroCounts: Int32Array;
+      cvError: Float64Array; cvStandardError: Float64Array; selectedIndex: number };
+    crossValidated: boolean;
+    features: { style: string; dofs: Pick<EmotionDofEffect, 'dof' | 'name' | 'neutralAmplitude' | 'styleAmplitude' | 'changeDegrees' | 'changePercent' | 'sign' | 'zero'>[] }[];
+    description: string[];
+    delays: { styles: { style: string; trials: number; mean: Float64Array; spread: Float64Array }[]; medianRatio: number; styleIndependent: boolean; summary: string };
+    /** dofs x sources x sources: Gram matrices of the delayed sources at the neutral samples' delays. */
+    gram: Float64Array;
+  };
+}
+
 export interface AnechoicModule {
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
@@ -279,6 +324,10 @@ export interface AnechoicModule {
   generateDemoMotion(options: DemoCorpusOptions, index: number): Motion;
   /** BVH texts of every trial (195 by default, about 37 MB of text). */
   generateDemoCorpus(options: DemoCorpusOptions): { name: string; text: string }[];
+  /** The whole pipeline (dataset, fit, PCA, emotion model). progress: stage starts, then every iteration; false cancels. */
+  analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
+  /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
+  readonly browserMatrixValueLimit: number;
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

@@ -1,0 +1,296 @@
+// Embind: the whole analysis (wasm/core/analysis.hpp) in one call, for the app's worker.
+// Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
+//   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
+//   progress({stage}) at the start of each stage, and {stage: 'separation', restart, iteration,
+//   cost, vaf} after every iteration of the fit; returning false from the latter cancels (the
+//   result then has cancelled = true and the best model so far).
+#include "analysis.hpp"
+#include "convert.hpp"
+
+#include <stdexcept>
+
+namespace anechoic::bindings {
+namespace {
+
+bool has(const val& o, const char* key) {
+    return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
+}
+val strings(const std::vector<std::string>& values) {
+    val out = val::array();
+    for (const std::string& v : values) out.call<void>("push", v);
+    return out;
+}
+val vector(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
+
+AnalysisOptions optionsFrom(const val& o) {
+    AnalysisOptions a;
+    DatasetOptions& d = a.dataset;
+    if (has(o, "dofs")) d.dofs = parseDegreesOfFreedom(o["dofs"].as<std::string>());
+    if (has(o, "samples")) d.samples = o["samples"].as<int>();
+    if (has(o, "selection") && !cycleSelectionFromName(o["selection"].as<std::string>(), d.selection))
+        throw std::invalid_argument("analyse: selection must be \"middle\", \"mean\", \"every\" or \"whole clip\"");
+    if (has(o, "labelPattern")) d.labelPattern = o["labelPattern"].as<std::string>();
+    if (has(o, "neutralStyle")) d.neutralStyle = o["neutralStyle"].as<std::string>();
+    if (has(o, "unitScale")) d.gait.unitScale = o["unitScale"].as<double>();
+    if (has(o, "useLoopingClips")) d.gait.useLoopingClips = o["useLoopingClips"].as<bool>();
+    SeparationOptions& s = a.separation;
+    if (has(o, "sources")) s.sources = o["sources"].as<int>();
+    if (has(o, "positive")) s.positive = o["positive"].as<bool>();
+    if (has(o, "bandLimit")) s.bandLimit = o["bandLimit"].as<int>();
+    if (has(o, "maxDelay")) s.maxDelay = o["maxDelay"].as<double>();
+    if (has(o, "restarts")) s.restarts = o["restarts"].as<int>();
+    if (has(o, "seed")) s.seed = static_cast<std::uint64_t>(o["seed"].as<double>());
+    if (has(o, "tolerance")) s.tolerance = o["tolerance"].as<double>();
+    if (has(o, "maxIterations")) s.maxIterations = o["maxIterations"].as<int>();
+    if (has(o, "delayCandidates")) s.delayCandidates = o["delayCandidates"].as<int>();
+    s.threads = 1;  // the wasm build has no threads
+    EmotionModelOptions& e = a.emotion;
+    if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
+    if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();
+    if (has(o, "gammaSelection")) {
+        const std::string g = o["gammaSelection"].as<std::string>();
+        if (g == "minimum") e.selection = GammaSelection::MinimumError;
+        else if (g == "oneStandardError") e.selection = GammaSelection::OneStandardError;
+        else throw std::invalid_argument("analyse: gammaSelection must be 'minimum' or 'oneStandardError', got '" + g + "'");
+    }
+    if (has(o, "fitEmotions")) a.fitEmotions = o["fitEmotions"].as<bool>();
+    if (has(o, "maxMatrixValues")) a.maxMatrixValues = static_cast<std::size_t>(o["maxMatrixValues"].as<double>());
+    return a;
+}
+
+val datasetToJs(const Dataset& d) {
+    val out = val::object();
+    out.set("X", matrixToJs(d.X));
+    out.set("rowMeans", vector(d.rowMeans));
+    std::vector<int> sample, trial, cycle, dof;
+    for (const RowLabel& r : d.rows) {
+        sample.push_back(r.sample);
+        trial.push_back(r.trial);
+        cycle.push_back(r.cycle);
+        dof.push_back(r.dof);
+    }
+    val rows = val::object();
+    rows.set("sample", copyToTypedArray(sample));
+    rows.set("trial", copyToTypedArray(trial));
+    rows.set("cycle", copyToTypedArray(cycle));
+    rows.set("dof", copyToTypedArray(dof));
+    out.set("rows", rows);
+    std::vector<std::string> dofNames;
+    for (const DegreeOfFreedom& f : d.dofs) dofNames.push_back(f.name());
+    out.set("dofs", strings(dofNames));
+    out.set("sampleTrial", copyToTypedArray(d.sampleTrial));
+    out.set("neutralStyle", d.neutralStyle);
+    out.set("samples", d.samples);
+    out.set("selection", std::string(cycleSelectionName(d.selection)));
+    val trials = val::array();
+    for (const TrialSummary& t : d.trials) {
+        val js = val::object(), label = val::object(), gait = val::object(), cycles = val::array();
+        label.set("actor", t.label.actor);
+        label.set("style", t.label.style);
+        label.set("take", t.label.take);
+        for (const GaitCycle& c : t.gait.cycles) {
+            val cycle = val::object();
+            cycle.set("startFrame", c.startFrame);
+            cycle.set("endFrame", c.endFrame);
+            cycle.set("duration", c.duration);
+            cycle.set("kept", c.kept);
+            cycles.call<void>("push", cycle);
+        }
+        gait.set("method", std::string(cycleMethodName(t.gait.method)));
+        gait.set("cycles", cycles);
+        gait.set("keptCycles", t.gait.keptCycles);
+        gait.set("cycleDuration", t.gait.cycleDuration);
+        gait.set("cadence", t.gait.cadence);
+        gait.set("speed", t.gait.speed);
+        js.set("name", t.name);
+        js.set("label", label);
+        js.set("usable", t.usable);
+        js.set("reason", t.reason);
+        js.set("notes", strings(t.notes));
+        js.set("gait", gait);
+        js.set("firstSample", t.firstSample);
+        js.set("sampleCount", t.sampleCount);
+        trials.call<void>("push", js);
+    }
+    out.set("trials", trials);
+    return out;
+}
+
+val separationToJs(const SeparationResult& r) {
+    const Eigen::MatrixXd re = r.sources.coefficients.real(), im = r.sources.coefficients.imag();
+    val sources = val::object(), coefficients = val::object();
+    coefficients.set("re", matrixToJs(re));
+    coefficients.set("im", matrixToJs(im));
+    sources.set("period", r.sources.period);
+    sources.set("bandLimit", r.sources.bandLimit());
+    sources.set("coefficients", coefficients);
+    sources.set("samples", matrixToJs(r.sources.sample(r.sources.period)));
+    val out = val::object();
+    out.set("sources", sources);
+    out.set("weights", matrixToJs(r.weights));
+    out.set("delays", matrixToJs(r.delays));
+    out.set("reconstruction", matrixToJs(r.reconstruction));
+    out.set("vaf", r.vaf);
+    out.set("vafPerRow", vector(r.vafPerRow));
+    out.set("cost", r.cost);
+    val history = val::array();
+    for (const IterationRecord& h : r.history) {
+        val item = val::object();
+        item.set("iteration", h.iteration);
+        item.set("cost", h.cost);
+        item.set("vaf", h.vaf);
+        item.set("maxDelayChange", h.maxDelayChange);
+        history.call<void>("push", item);
+    }
+    out.set("history", history);
+    out.set("stopReason", std::string(stopReasonName(r.stopReason)));
+    out.set("restartUsed", r.restartUsed);
+    out.set("restartCosts", copyToTypedArray(r.restartCosts));
+    return out;
+}
+
+val emotionToJs(const AnalysisResult& r) {
+    const EmotionModel& m = r.emotion.model;
+    val model = val::object();
+    model.set("neutral", m.neutral);
+    model.set("styles", strings(m.styles));
+    model.set("actors", strings(m.actors));
+    model.set("trialsPerStyle", copyToTypedArray(m.trialsPerStyle));
+    model.set("dofs", m.dofs);
+    model.set("sources", m.sources);
+    model.set("gamma", m.gamma);
+    model.set("neutralWeights", vector(m.neutralWeights));
+    model.set("styleEffects", matrixToJs(m.styleEffects));
+    model.set("actorOffsets", matrixToJs(m.actorOffsets));
+    model.set("nonZeroCount", m.nonZeroCount());
+    const EmotionPath& p = r.emotion.path;
+    val path = val::object(), effects = val::array();
+    for (const Eigen::MatrixXd& C : p.styleEffects) effects.call<void>("push", matrixToJs(C));
+    path.set("gammaMax", p.gammaMax);
+    path.set("gammas", copyToTypedArray(p.gammas));
+    path.set("styleEffects", effects);
+    path.set("nonZeroCounts", copyToTypedArray(p.nonZeroCounts));
+    path.set("cvError", copyToTypedArray(p.cvError));
+    path.set("cvStandardError", copyToTypedArray(p.cvStandardError));
+    path.set("selectedIndex", p.selectedIndex);
+    val features = val::array();
+    const std::vector<std::string> names = r.dofNames();
+    for (const StyleFeatures& s : r.features) {
+        val dofs = val::array();
+        for (const DofEffect& e : s.dofs) {
+            val d = val::object();
+            d.set("dof", e.dof);
+            d.set("name", names[static_cast<std::size_t>(e.dof)]);
+            d.set("neutralAmplitude", e.neutralAmplitude);
+            d.set("styleAmplitude", e.styleAmplitude);
+            d.set("changeDegrees", e.changeDegrees);
+            d.set("changePercent", e.changePercent);
+            d.set("sign", e.sign);
+            d.set("zero", e.zero);
+            dofs.call<void>("push", d);
+        }
+        val style = val::object();
+        style.set("style", s.style);
+        style.set("dofs", dofs);
+        features.call<void>("push", style);
+    }
+    val delays = val::object(), styles = val::array();
+    for (const StyleDelays& s : r.delays.styles) {
+        val js = val::object();
+        js.set("style", s.style);
+        js.set("trials", s.trials);
+        js.set("mean", vector(s.mean));
+        js.set("spread", vector(s.spread));
+        styles.call<void>("push", js);
+    }
+    delays.set("styles", styles);
+    delays.set("medianRatio", r.delays.medianRatio);
+    delays.set("styleIndependent", r.delays.styleIndependent);
+    delays.set("summary", r.delays.summary);
+    std::vector<double> gram;
+    for (const Eigen::MatrixXd& G : r.gram) gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
+    val out = val::object();
+    out.set("model", model);
+    out.set("path", path);
+    out.set("crossValidated", r.emotion.crossValidated);
+    out.set("features", features);
+    out.set("description", strings(r.featureDescription));
+    out.set("delays", delays);
+    out.set("gram", copyToTypedArray(gram));
+    return out;
+}
+
+val analyseJs(const val& motions, const val& names, const val& options, const val& progress) {
+    return guarded([&] {
+        AnalysisOptions o = optionsFrom(options);
+        const bool report = !progress.isUndefined() && !progress.isNull();
+        if (report) {
+            o.stage = [&progress](AnalysisStage stage) {
+                val p = val::object();
+                p.set("stage", std::string(analysisStageName(stage)));
+                progress(p);
+            };
+            o.separation.progress = [&progress](const FitProgress& f) {
+                val p = val::object();
+                p.set("stage", std::string("separation"));
+                p.set("restart", f.restart);
+                p.set("iteration", f.iteration);
+                p.set("cost", f.cost);
+                p.set("vaf", f.vaf);
+                return !progress(p).isFalse();
+            };
+        }
+        const int count = motions["length"].as<int>();
+        if (names["length"].as<int>() != count) throw std::invalid_argument("analyse: one name per motion is needed");
+        const bool labels = has(options, "labels");
+        std::vector<TrialInput> inputs;
+        for (int i = 0; i < count; ++i) {
+            TrialInput input;
+            input.name = names[i].as<std::string>();
+            input.motion = motions[i].as<Motion*>(emscripten::allow_raw_pointers());
+            if (labels && !options["labels"][i].isUndefined() && !options["labels"][i].isNull()) {
+                const val l = options["labels"][i];
+                input.label = TrialLabel{l["actor"].isUndefined() ? "" : l["actor"].as<std::string>(),
+                                         l["style"].isUndefined() ? "" : l["style"].as<std::string>(),
+                                         l["take"].isUndefined() ? "" : l["take"].as<std::string>()};
+            }
+            inputs.push_back(input);
+        }
+        const AnalysisResult r = analyse(inputs, o);
+        val out = val::object();
+        out.set("dataset", datasetToJs(r.dataset));
+        out.set("separation", separationToJs(r.separation));
+        out.set("cancelled", r.cancelled);
+        out.set("vafDefinition", std::string("1 - ||X - X^||^2 / ||X - row means||^2"));
+        if (r.cancelled) return out;
+        val pca = val::object();
+        pca.set("vaf", r.pcaVaf);
+        pca.set("components", static_cast<int>(r.pca.weights.cols()));
+        pca.set("singularValues", vector(r.pca.singularValues));
+        pca.set("vafPerDof", copyToTypedArray(r.pcaVafPerDof));
+        pca.set("vafPerTrial", copyToTypedArray(r.pcaVafPerTrial));
+        out.set("pca", pca);
+        out.set("vafPerDof", copyToTypedArray(r.vafPerDof));
+        out.set("vafPerTrial", copyToTypedArray(r.vafPerTrial));
+        val trials = val::object();
+        trials.set("weights", matrixToJs(r.emotionTrials.weights));
+        trials.set("delays", matrixToJs(r.sampleDelays));
+        trials.set("styles", strings(r.emotionTrials.styles));
+        trials.set("folds", strings(r.emotionTrials.folds));
+        trials.set("neutral", r.emotionTrials.neutral);
+        out.set("emotionTrials", trials);
+        out.set("emotionFitted", r.emotionFitted);
+        out.set("emotionReason", r.emotionReason);
+        if (r.emotionFitted) out.set("emotion", emotionToJs(r));
+        return out;
+    });
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(analysis) {
+    emscripten::function("analyse", &analyseJs);
+    emscripten::constant("browserMatrixValueLimit", static_cast<double>(kBrowserMatrixValueLimit));
+}
+
+}  // namespace anechoic::bindings
