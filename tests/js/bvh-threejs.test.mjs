@@ -80,19 +80,25 @@ function compare(text, fileName, { float64 = false, perFrame = false } = {}) {
 
 const walks = skip ? [] : readdirSync(bandai).filter((f) => f.endsWith('.bvh')).sort();
 
-test('world positions agree with stock three.js on every Bandai walk to 1e-6 of the figure size', { skip }, () => {
+test('world positions agree with stock three.js on every Bandai walk to 1e-6 of the figure size', { skip }, (t) => {
   assert.equal(walks.length, 30);
+  let worst = 0;
   for (const file of walks) {
     const error = compare(readFileSync(join(bandai, file), 'utf8'), file, { perFrame: true });
     assert.ok(error <= 1e-6, `${file}: relative error ${error}`);
+    worst = Math.max(worst, error);
   }
+  t.diagnostic(`worst relative difference ${worst.toExponential(2)}`);
 });
 
-test('world positions agree with float64-keyframe three.js on every Bandai walk to 1e-9 per joint', { skip }, () => {
+test('world positions agree with float64-keyframe three.js on every Bandai walk to 1e-9 per joint', { skip }, (t) => {
+  let worst = 0;
   for (const file of walks) {
     const error = compare(readFileSync(join(bandai, file), 'utf8'), file, { float64: true });
     assert.ok(error <= 1e-9, `${file}: relative error ${error}`);
+    worst = Math.max(worst, error);
   }
+  t.diagnostic(`worst relative difference ${worst.toExponential(2)}`);
 });
 
 test('world positions agree with three.js on edge files with other rotation orders and channel sets', { skip }, () => {
