@@ -183,6 +183,33 @@ private:
     std::vector<double> values_;
 };
 
+// Motion-capture error is mostly slow (marker wobble, skin motion, solver), with a little
+// jitter on top: per channel a first-order low-pass of white noise (time constant
+// kNoiseSeconds, stationary sd `sd`) plus white noise of 15 % of that sd. Channels 0..2
+// are the root position (cm), the rest rotations (degrees).
+constexpr double kNoiseSeconds = 0.1;
+class MeasurementError {
+public:
+    MeasurementError(std::uint64_t seed, int channels, int fps, double positionSd, double angleSd)
+        : random_(seed), state_(static_cast<std::size_t>(channels)), sd_(static_cast<std::size_t>(channels), angleSd) {
+        for (int c = 0; c < 3 && c < channels; ++c) sd_[c] = positionSd;
+        keep_ = 1.0 - 1.0 / (kNoiseSeconds * fps);
+        innovation_ = std::sqrt(1.0 - keep_ * keep_);
+        for (std::size_t c = 0; c < state_.size(); ++c) state_[c] = sd_[c] * random_.normal();
+    }
+    double next(int channel) {
+        double& e = state_[static_cast<std::size_t>(channel)];
+        const double sd = sd_[static_cast<std::size_t>(channel)];
+        e = keep_ * e + innovation_ * sd * random_.normal();
+        return e + 0.15 * sd * random_.normal();
+    }
+
+private:
+    demo::PortableRandom random_;
+    std::vector<double> state_, sd_;
+    double keep_ = 0, innovation_ = 0;
+};
+
 void check(bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("gait parameters: " + what);
 }
@@ -409,7 +436,7 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
     };
 
     demo::PortableRandom variability(demo::mixSeed(p.seed, 1));
-    demo::PortableRandom noise(demo::mixSeed(p.seed, 2));
+    MeasurementError measurementError(demo::mixSeed(p.seed, 2), kDemoJointCount * 3 + 3, p.fps, p.positionNoiseCm, p.angleNoiseDegrees);
     const int knots = static_cast<int>(std::ceil(totalCycles)) + 2;
     const CycleKnots cycleAmplitude(variability, knots, 1, p.cycleAmplitudeJitter);
     const CycleKnots cyclePeriod(variability, knots, 1, p.cyclePeriodJitter);
@@ -543,16 +570,17 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
         const std::size_t row = motion.frames.size();
         motion.frames.resize(row + static_cast<std::size_t>(motion.channelCount));
         double* out = motion.frames.data() + row;
-        out[0] = root.x + p.positionNoiseCm * noise.normal();
-        out[1] = root.y + p.positionNoiseCm * noise.normal();
-        out[2] = root.z + p.positionNoiseCm * noise.normal();
+        out[0] = root.x + measurementError.next(0);
+        out[1] = root.y + measurementError.next(1);
+        out[2] = root.z + measurementError.next(2);
         for (int j = 0; j < kDemoJointCount; ++j) {
             const Quat local = j == kHips ? o.segment[j] : conjugate(o.segment[motion.joints[j].parent]) * o.segment[j];
             const demo::EulerZxy euler = demo::toEulerZxy(local);
             double* r = out + motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
-            r[0] = euler.z + p.angleNoiseDegrees * noise.normal();
-            r[1] = euler.x + p.angleNoiseDegrees * noise.normal();
-            r[2] = euler.y + p.angleNoiseDegrees * noise.normal();
+            const int column = motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
+            r[0] = euler.z + measurementError.next(column);
+            r[1] = euler.x + measurementError.next(column + 1);
+            r[2] = euler.y + measurementError.next(column + 2);
         }
         walk.progress.push_back(progress);
         walk.envelope.push_back(envelope);

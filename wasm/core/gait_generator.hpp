@@ -5,7 +5,7 @@
 // stored as 8 Fourier harmonics of the ipsilateral gait cycle. A walker bends the template:
 // gains and phase shifts of single harmonics, amplitude and offset per angle and side, and
 // a nonlinear phase warp that moves toe-off to the walker's stance fraction. Cycle-to-cycle
-// variability, a speed-up and slow-down envelope and white measurement noise follow.
+// variability, a speed-up and slow-down envelope and measurement error follow.
 // The root is not prescribed: forward kinematics finds the lowest point of the feet and
 // the stance foot is pinned to the ground, so the stride follows from leg length and
 // joint angles and the feet do not slide.
@@ -81,8 +81,10 @@ struct GaitParameters {
     double cycleAmplitudeJitter = 0.03;  // sd of a per-cycle factor on every excursion
     double cyclePeriodJitter = 0.02;     // sd of a per-cycle factor on the cycle duration
     double angleJitter = 0.04;           // sd of a per-cycle factor on each angle's excursion
-    double angleNoiseDegrees = 0.2;      // white measurement noise on every rotation channel
-    double positionNoiseCm = 0.05;       // and on the root position
+    // Measurement error on every rotation channel and on the root position: slow (low-pass,
+    // 0.1 s) error of this sd plus 15 % of it as white jitter.
+    double angleNoiseDegrees = 0.3;
+    double positionNoiseCm = 0.1;
     std::uint64_t seed = 0;              // variability and noise
 };
 
