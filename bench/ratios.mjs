@@ -1,14 +1,92 @@
-// The comparisons quoted from a benchmark run: each rule reads the records of one run.
+// The comparisons quoted from one benchmark run: each rule reads the records of that run and
+// states one comparison as a ratio (or says which side is missing, so a gap is visible).
+const MEMORY_BUDGET_MB = 512;      // issue #9: the wasm heap stays under this for 20,000 rows
+const BROWSER_LIMIT_VALUES = 2e6;  // kBrowserMatrixValueLimit in wasm/core/analysis.hpp
+
+const f = (v, digits = 2) => (Number.isFinite(v) ? v.toFixed(digits) : 'n/a');
+
 export function ratios(byBench) {
   const lines = [];
   const rows = (name) => byBench.get(name) ?? [];
-  const median = (r) => r.mb_per_s_median ?? r.median;
+  const missing = (what) => lines.push(`${what}: not measured in this run`);
+
+  // ---- BVH parsing ----
   const parse = rows('parse');
-  const native = parse.find((r) => r.parser === 'native');
-  const wasm = parse.find((r) => r.parser === 'wasm');
-  const three = parse.find((r) => r.parser === 'threejs');
-  if (native && wasm) lines.push(`BVH parsing, wasm / native throughput: ${(median(wasm) / median(native)).toFixed(2)}`);
-  if (wasm && three) lines.push(`BVH parsing, wasm / three.js BVHLoader throughput: ${(median(wasm) / median(three)).toFixed(2)}×`);
-  if (!lines.length) lines.push('(no comparable pairs in this run)');
+  const rate = (parser) => parse.find((r) => r.parser === parser)?.mb_per_s_median;
+  const [native, wasm, wasmString, three] = ['native', 'wasm', 'wasm-string', 'threejs'].map(rate);
+  if (native && wasm) lines.push(`BVH parsing: wasm (bytes) ${f(wasm, 1)} MB/s / native ${f(native, 1)} MB/s = ${f(wasm / native)}`);
+  else missing('BVH parsing wasm / native');
+  if (native && wasmString) lines.push(`BVH parsing: wasm (JS string) / native = ${f(wasmString / native)}`);
+  if (wasm && three) lines.push(`BVH parsing: wasm / three.js BVHLoader ${f(three, 1)} MB/s = ${f(wasm / three)}× (same files, same process)`);
+  else missing('BVH parsing wasm / three.js');
+  if (native && three) lines.push(`BVH parsing: native / three.js BVHLoader = ${f(native / three)}×`);
+
+  // ---- X from the Bandai walks ----
+  const dataset = rows('dataset');
+  const dn = dataset.find((r) => r.runtime === 'native');
+  const dw = dataset.find((r) => r.runtime === 'wasm');
+  if (dn && dw) lines.push(`Bandai walks to X (parse + build): wasm ${f(dw.parse_and_build_ms, 0)} ms / native ${f(dn.parse_and_build_ms, 0)} ms = ${f(dw.parse_and_build_ms / dn.parse_and_build_ms)}`);
+
+  // ---- whole pipeline ----
+  const pipeline = rows('pipeline');
+  for (const corpus of [...new Set(pipeline.map((r) => r.corpus))]) {
+    const n = pipeline.find((r) => r.corpus === corpus && r.build === 'native');
+    const w = pipeline.find((r) => r.corpus === corpus && r.build === 'wasm');
+    if (n && w) {
+      lines.push(`Whole pipeline, ${corpus} (${n.rows} rows; parse → cycles → X → anechoic n = 3 positive, ${n.iterations} iterations → emotion model): ` +
+        `wasm ${f(w.total_ms / 1000)} s / native ${f(n.total_ms / 1000)} s = ${f(w.total_ms / n.total_ms)}` +
+        ` (separation alone ${f(w.separation_ms / n.separation_ms)}; same VAF: ${n.vaf} vs ${w.vaf})`);
+    } else missing(`Whole pipeline ${corpus} wasm / native`);
+  }
+  if (!pipeline.some((r) => r.corpus === 'bandai-30')) lines.push('Whole pipeline on the Bandai walks: skipped (../shared/data absent)');
+
+  // ---- separation ----
+  const separation = rows('separation');
+  const perIteration = (build, c, rowsCount, threads = 1) =>
+    separation.find((r) => r.build === build && r.case === c && r.rows === rowsCount && r.threads === threads)?.secondsPerIteration;
+  for (const rowsCount of [...new Set(separation.map((r) => r.rows))].sort((a, b) => a - b)) {
+    const c = separation.find((r) => r.rows === rowsCount)?.case;
+    const n = perIteration('native', c, rowsCount);
+    const w = perIteration('wasm', c, rowsCount);
+    if (n && w) lines.push(`Separation, ${rowsCount} rows x 100 (${c}): wasm ${f(w * 1000, 1)} ms / native ${f(n * 1000, 1)} ms per iteration = ${f(w / n)}`);
+  }
+  for (const build of ['native', 'wasm']) {
+    const scaling = separation.filter((r) => r.build === build && r.case === 'scaling').sort((a, b) => a.rows - b.rows);
+    if (scaling.length >= 2) {
+      const small = scaling.find((r) => r.rows >= 1000) ?? scaling[0];
+      const large = scaling.at(-1);
+      const ratio = (large.secondsPerIteration / large.rows) / (small.secondsPerIteration / small.rows);
+      lines.push(`Separation scaling (${build}): cost per row and iteration at ${large.rows} rows / at ${small.rows} rows = ${f(ratio)} ` +
+        `(1 = linear in M; ${large.rows / small.rows}× the rows took ${f(large.secondsPerIteration / small.secondsPerIteration, 1)}× the time)`);
+    }
+  }
+  const one = perIteration('native', 'paper-scale', 1950, 1);
+  const two = perIteration('native', 'paper-scale', 1950, 2);
+  if (one && two) lines.push(`Separation threads (native, 1,950 rows): 1 thread / 2 threads time per iteration = ${f(one / two)}× speed-up (results identical)`);
+
+  // ---- memory ----
+  const big = separation.filter((r) => r.build === 'wasm' && r.wasmHeapMB).sort((a, b) => b.rows - a.rows)[0];
+  if (big) lines.push(`Memory: wasm heap after fitting ${big.rows} rows x 100 = ${f(big.wasmHeapMB, 0)} MB, ${f(big.wasmHeapMB / MEMORY_BUDGET_MB)} of the ${MEMORY_BUDGET_MB} MB budget` +
+    `; analyse() refuses X above ${BROWSER_LIMIT_VALUES.toLocaleString('en')} values (20,000 rows of 100 samples) before the fit, stating the limit`);
+  else missing('Memory: wasm heap at 20,000 rows');
+  const nativeBig = separation.filter((r) => r.build === 'native' && r.peakRssMB).sort((a, b) => b.rows - a.rows)[0];
+  if (big && nativeBig && nativeBig.rows === big.rows) lines.push(`Memory: wasm heap / native peak RSS at ${big.rows} rows = ${f(big.wasmHeapMB / nativeBig.peakRssMB)}`);
+
+  // ---- synthesis ----
+  const synthesis = rows('synthesis');
+  const sn = synthesis.find((r) => r.build === 'native');
+  const sw = synthesis.find((r) => r.build === 'wasm');
+  if (sn) lines.push(`Synthesis: one full-body pose ${f(sn.pose_us, 2)} µs native` + (sw ? `, ${f(sw.pose_us, 2)} µs wasm (ratio ${f(sw.pose_us / sn.pose_us)})` : ''));
+  else missing('Synthesis pose cost (no synthesis benchmark yet)');
+
+  // ---- browser ----
+  const browser = rows('browser');
+  const startup = browser.find((r) => r.measure === 'startup');
+  const drop = browser.find((r) => r.measure === 'drop');
+  const fps = browser.find((r) => r.measure === 'fps');
+  if (startup) lines.push(`Browser (headless Chromium, SwiftShader): page open → wasm ready ${startup.wasm_ready_ms} ms → demo file shown ${startup.demo_file_shown_ms} ms → first frame ${startup.first_frame_ms} ms`);
+  else missing('Browser timings');
+  if (drop) lines.push(`Browser: dropped demo BVH (${Math.round(drop.bytes / 1000)} kB) → first frame ${drop.drop_to_first_frame_ms} ms`);
+  if (fps) lines.push(`Browser: ${fps.fps_moving_input} fps while moving an input / ${fps.fps_idle} fps idle = ${f(fps.fps_moving_input / fps.fps_idle)} (${fps.note})`);
   return lines;
 }

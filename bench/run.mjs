@@ -21,6 +21,7 @@ const commands = [
 
 const records = [];
 const log = [];
+const runStarted = Date.now();
 for (const command of commands) {
   const shown = command.argv.map((a) => a.replace(root, '')).join(' ').replace(process.execPath, 'node');
   process.stderr.write(`bench: ${shown}\n`);
@@ -67,6 +68,12 @@ const out = [
   '## Machine',
   '',
   ...machine.map((m) => `- ${m}`),
+  '',
+  `Total time of the benchmarks: ${((Date.now() - runStarted) / 1000).toFixed(0)} s (builds not included).`,
+  '',
+  'Fixed work, so that native and wasm do the same: the pipeline runs one start of 20 iterations (tolerance 0, one thread);',
+  'separation scaling runs one start of 5 iterations per row count (time per iteration is what is compared), the paper-scale',
+  'case two starts of 20. VAF = 1 - ||X - X^||^2 / ||X - row means||^2.',
   '',
   '## Ratios',
   '',
