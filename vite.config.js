@@ -15,6 +15,14 @@ const contentSecurityPolicy = [
   "form-action 'none'",
 ].join('; ');
 
+// Cross-origin isolation gives the worker a SharedArrayBuffer, through which the page cancels a
+// running fit at its next iteration (without it, cancelling restarts the worker).
+const headers = {
+  'Content-Security-Policy': contentSecurityPolicy,
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
 export default defineConfig({
   root: 'web',
   publicDir: '../public',
@@ -22,6 +30,6 @@ export default defineConfig({
   // three.js alone is about 550 kB minified.
   build: { outDir: '../dist', emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 900 },
   worker: { format: 'es' },
-  server: { headers: { 'Content-Security-Policy': contentSecurityPolicy } },
-  preview: { headers: { 'Content-Security-Policy': contentSecurityPolicy } },
+  server: { headers },
+  preview: { headers },
 });

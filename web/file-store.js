@@ -106,6 +106,15 @@ export class FileStore {
     }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
   }
 
+  /** After the worker was replaced: parse everything again in the new one (ids and flags kept). */
+  async reattach(client) {
+    this.client = client;
+    if (this.demo) await client.call('loadDemo', { options: this.demo, firstId: this.files.find((f) => f.demo).id });
+    for (const f of this.files.filter((file) => !file.demo && file.summary)) {
+      await client.call('addFile', { id: f.id, name: f.name, text: f.text });
+    }
+  }
+
   /** True when a saved session was found and loaded. */
   async restore() {
     const session = await loadSession();

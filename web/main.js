@@ -7,9 +7,13 @@ import { FileList } from './panels/file-list.js';
 import { FileStore } from './file-store.js';
 import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
+import { wireTabs } from './panels/tabs.js';
+import { wireAnalysis } from './panels/analysis-controller.js';
 
 const $ = (id) => document.getElementById(id);
-const client = new WasmClient(new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }));
+const wasmBase = new URL('wasm/', document.baseURI).href;
+const newClient = () => new WasmClient(new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }));
+let client = newClient();
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
 const avatar = wireAvatarControls(stage);
@@ -97,8 +101,21 @@ $('clear-session').addEventListener('click', async () => {
   setStatus('Session cleared: drop BVH files or a folder');
 });
 
+wireTabs(document.querySelector('.tabs'));
+wireAnalysis({
+  getClient: () => client,
+  store,
+  setStatus,
+  restartWorker: async () => {
+    client.terminate();
+    client = newClient();
+    await client.call('init', { wasmBase });
+    await store.reattach(client);
+  },
+});
+
 async function start() {
-  await client.call('init', { wasmBase: new URL('wasm/', document.baseURI).href });
+  await client.call('init', { wasmBase });
   document.body.dataset.wasm = 'ready';
   let restored = false;
   try {

@@ -22,6 +22,12 @@ export class WasmClient {
     });
   }
 
+  /** Stops the worker; every pending request fails with Error('cancelled'). */
+  terminate() {
+    this.#worker.terminate();
+    this.#failAll(new Error('cancelled'));
+  }
+
   #receive({ id, kind, payload }) {
     const request = this.#pending.get(id);
     if (!request) return;

@@ -29,6 +29,47 @@ function dropMotion(id) {
   motions.delete(id);
 }
 
+let lastAnalysis = null; // {result, files}: kept for synthesis and comparisons
+
+// What the page shows of an analysis: plots' data, and the emotion features at every gamma of
+// the path (so the gamma slider redraws without asking the worker).
+function summariseAnalysis(module, result) {
+  const { dataset, separation } = result;
+  const out = {
+    cancelled: result.cancelled,
+    vafDefinition: result.vafDefinition,
+    dofs: dataset.dofs,
+    sampleCount: dataset.sampleTrial.length,
+    rowDof: dataset.rows.dof,
+    rowTrial: dataset.rows.trial,
+    trials: dataset.trials.map((t) => ({ name: t.name, usable: t.usable, reason: t.reason, style: t.label.style,
+      keptCycles: t.gait.keptCycles, cycleDuration: t.gait.cycleDuration, speed: t.gait.speed })),
+    separation: { vaf: separation.vaf, stopReason: separation.stopReason, history: separation.history,
+      sources: { period: separation.sources.period, samples: separation.sources.samples },
+      weights: separation.weights, delays: separation.delays, vafDefinition: result.vafDefinition },
+    pcaVaf: result.pca?.vaf ?? NaN,
+    emotion: null,
+    emotionReason: result.emotionReason ?? '',
+  };
+  const e = result.emotion;
+  if (result.emotionFitted && e) {
+    const featuresByGamma = Array.from(e.path.gammas, (gamma, i) => module.emotionFeatures(
+      { ...e.model, gamma, neutralWeights: e.path.neutralWeights[i], styleEffects: e.path.styleEffects[i] },
+      { dofNames: dataset.dofs, gram: e.gram }));
+    out.emotion = {
+      gammas: Array.from(e.path.gammas),
+      selectedIndex: e.path.selectedIndex,
+      nonZeroCounts: Array.from(e.path.nonZeroCounts),
+      crossValidated: e.crossValidated,
+      featuresByGamma,
+      delaySummary: e.delays.summary,
+      styles: e.model.styles,
+      neutral: e.model.neutral,
+    };
+  }
+  return out;
+}
+
 function summaryOf(motion) {
   return { jointCount: motion.jointCount(), frameCount: motion.frameCount, frameTime: motion.frameTime };
 }
@@ -68,6 +109,24 @@ const handlers = {
       if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
     }
     return { files, milliseconds: performance.now() - started };
+  },
+
+  // The whole analysis on the files in use. `labels` carry edited styles; `cancel` is a
+  // SharedArrayBuffer whose first Int32 the page sets to 1 to stop the fit at its next iteration.
+  async analyse({ files, settings, cancel }, progress) {
+    const module = await wasm();
+    const flag = cancel ? new Int32Array(cancel) : null;
+    const motionsInUse = files.map((f) => motionOf(f.id));
+    const names = files.map((f) => f.name);
+    const labels = files.map((f) => ({ ...module.labelFromFileName(f.name, ''), style: f.style }));
+    const started = performance.now();
+    const result = module.analyse(motionsInUse, names, { ...settings, labels }, (p) => {
+      progress(p);
+      return !(flag && Atomics.load(flag, 0) === 1);
+    });
+    const milliseconds = performance.now() - started;
+    lastAnalysis = { result, files };
+    return { ...summariseAnalysis(module, result), milliseconds };
   },
 
   async removeFile({ id }) {

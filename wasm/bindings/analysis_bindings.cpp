@@ -169,6 +169,9 @@ val emotionToJs(const AnalysisResult& r) {
     path.set("gammaMax", p.gammaMax);
     path.set("gammas", copyToTypedArray(p.gammas));
     path.set("styleEffects", effects);
+    val neutralWeights = val::array();  // a_0 moves along the path (a style shrunk to 0 pools into it)
+    for (const Eigen::VectorXd& a0 : p.neutralWeights) neutralWeights.call<void>("push", vector(a0));
+    path.set("neutralWeights", neutralWeights);
     path.set("nonZeroCounts", copyToTypedArray(p.nonZeroCounts));
     path.set("cvError", copyToTypedArray(p.cvError));
     path.set("cvStandardError", copyToTypedArray(p.cvStandardError));

@@ -266,7 +266,7 @@ export interface AnalysisResult {
   emotionReason?: string;
   emotion?: {
     model: EmotionModel;
-    path: { gammaMax: number; gammas: Float64Array; styleEffects: Matrix[]; nonZeroCounts: Int32Array;
+    path: { gammaMax: number; gammas: Float64Array; styleEffects: Matrix[]; neutralWeights: Float64Array[]; nonZeroCounts: Int32Array;
       cvError: Float64Array; cvStandardError: Float64Array; selectedIndex: number };
     crossValidated: boolean;
     features: { style: string; dofs: Pick<EmotionDofEffect, 'dof' | 'name' | 'neutralAmplitude' | 'styleAmplitude' | 'changeDegrees' | 'changePercent' | 'sign' | 'zero'>[] }[];

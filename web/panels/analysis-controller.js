@@ -1,0 +1,92 @@
+// Runs the analysis from the Analyse tab: settings -> worker, progress bar, cancel, results
+// into the Analyse and Emotions tabs.
+import { readSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
+import { renderEmotions } from './emotion-panel.js';
+
+export function wireAnalysis({ getClient, store, restartWorker, setStatus, onResult }) {
+  const $ = (id) => document.getElementById(id);
+  const form = $('analysis-form');
+  const run = $('run-analysis');
+  const cancel = $('cancel-analysis');
+  const bar = $('analysis-progress');
+  const status = $('analysis-status');
+  let cancelFlag = null;
+  let running = false;
+
+  const finish = () => {
+    running = false;
+    run.disabled = false;
+    cancel.disabled = true;
+    bar.hidden = true;
+    document.body.dataset.analysis = 'idle';
+  };
+
+  form.addEventListener('submit', async (event) => {
+    event.preventDefault();
+    if (running) return;
+    const settings = readSettings();
+    const problem = settingsProblem(settings);
+    if (problem) {
+      status.textContent = problem;
+      return;
+    }
+    const files = store.usable.filter((f) => f.included).map(({ id, name, style }) => ({ id, name, style }));
+    if (!files.length) {
+      status.textContent = 'No file is in use: tick some in the Files tab.';
+      return;
+    }
+    running = true;
+    run.disabled = true;
+    cancel.disabled = false;
+    bar.hidden = false;
+    bar.removeAttribute('value');
+    document.body.dataset.analysis = 'running';
+    // Cross-origin isolated pages share memory with the worker: cancel lands at the next iteration.
+    cancelFlag = globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null;
+    status.textContent = `Analysing ${files.length} files…`;
+    try {
+      const result = await getClient().call('analyse', { files, settings, cancel: cancelFlag?.buffer ?? null }, {
+        onProgress: (p) => {
+          if (p.iteration === undefined) {
+            status.textContent = `Stage: ${p.stage}…`;
+            return;
+          }
+          bar.max = 1;
+          bar.value = Math.min(1, p.iteration / 100);
+          status.textContent = `Fitting: restart ${p.restart + 1}, iteration ${p.iteration}, VAF ${(100 * p.vaf).toFixed(2)}%`;
+        },
+      });
+      renderAnalysis($('analysis-results'), result, settings);
+      if (result.emotion) {
+        $('emotions-empty').hidden = true;
+        renderEmotions($('emotion-results'), result.emotion);
+      } else {
+        $('emotions-empty').hidden = false;
+        $('emotions-empty').textContent = result.cancelled ? 'The analysis was cancelled before the emotion model.'
+          : `No emotion model: ${result.emotionReason}`;
+        $('emotion-results').replaceChildren();
+      }
+      status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.`;
+      document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
+      onResult?.(result, settings);
+    } catch (error) {
+      if (error.message !== 'cancelled') status.textContent = `Analysis failed: ${error.message}`;
+    } finally {
+      finish();
+    }
+  });
+
+  cancel.addEventListener('click', async () => {
+    if (!running) return;
+    if (cancelFlag) {
+      Atomics.store(cancelFlag, 0, 1);
+      status.textContent = 'Cancelling at the next iteration…';
+      return;
+    }
+    // Without shared memory the only way to stop a running wasm call is a new worker.
+    status.textContent = 'Cancelled; restarting the worker and reloading the files…';
+    await restartWorker();
+    status.textContent = 'Cancelled.';
+    finish();
+  });
+}

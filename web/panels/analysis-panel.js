@@ -1,0 +1,129 @@
+// The Analyse tab: settings, run with progress and cancel, and the results as plots.
+import * as Plot from '@observablehq/plot';
+import { showFigure, toCsv, palette } from '../plots/figure.js';
+
+export function readSettings() {
+  const $ = (id) => document.getElementById(id);
+  return {
+    dofs: $('set-dofs').value,
+    samples: Math.round(Number($('set-samples').value)),
+    selection: $('set-cycles').value,
+    sources: Math.round(Number($('set-sources').value)),
+    positive: $('set-positive').checked,
+  };
+}
+
+export function writeSettings(settings) {
+  const $ = (id) => document.getElementById(id);
+  if (!settings) return;
+  $('set-dofs').value = settings.dofs;
+  $('set-samples').value = String(settings.samples);
+  $('set-cycles').value = settings.selection;
+  $('set-sources').value = String(settings.sources);
+  $('set-positive').checked = settings.positive;
+}
+
+/** Checks settings before any work: a message naming the bad field, or null. */
+export function settingsProblem(s) {
+  if (!(s.samples >= 20 && s.samples <= 400)) return 'Samples per cycle must be between 20 and 400.';
+  if (!(s.sources >= 1 && s.sources <= 8)) return 'Sources must be between 1 and 8.';
+  return null;
+}
+
+const percent = (v) => `${(100 * v).toFixed(2)}%`;
+
+export function renderAnalysis(container, result, settings) {
+  container.replaceChildren();
+  const block = () => container.appendChild(document.createElement('div'));
+  const { separation: sep, dofs, samples } = result;
+  const stem = `${settings.dofs.replace(/\s+/g, '-')}_n${settings.sources}${settings.positive ? '_positive' : ''}`;
+
+  const summary = document.createElement('p');
+  summary.className = 'summary';
+  summary.textContent = `${result.sampleCount} cycles × ${dofs.length} DoFs: anechoic ${percent(sep.vaf)} of the variance ` +
+    `with ${settings.sources} source${settings.sources === 1 ? '' : 's'}, PCA ${percent(result.pcaVaf)} ` +
+    `(VAF = ${sep.vafDefinition}). Stopped: ${sep.stopReason} after ${sep.history.length} iterations.`;
+  container.append(summary);
+
+  // Source signals over one cycle.
+  const sourceRows = [];
+  for (let j = 0; j < sep.sources.samples.rows; ++j) {
+    for (let t = 0; t < sep.sources.samples.cols; ++t) {
+      sourceRows.push({ source: `s${j + 1}`, phase: (100 * t) / sep.sources.samples.cols, value: sep.sources.samples.data[j * sep.sources.samples.cols + t] });
+    }
+  }
+  showFigure(block(), {
+    title: 'Source signals',
+    help: 'The shared primitives, one gait cycle each (unit RMS).',
+    fileStem: `sources_${stem}`,
+    csv: () => toCsv(sourceRows),
+    render: () => Plot.plot({
+      width: 320, height: 180, marginLeft: 40, style: { background: 'transparent' },
+      x: { label: 'gait cycle (%)' }, y: { label: 'source', grid: true },
+      color: { range: palette, legend: true },
+      marks: [Plot.ruleY([0]), Plot.line(sourceRows, { x: 'phase', y: 'value', stroke: 'source', strokeWidth: 2 })],
+    }),
+  });
+
+  // Delays of the first source, per DoF, across trials (the paper's Fig. 2), as a fraction of the cycle.
+  const delayRows = [];
+  const period = sep.sources.period;
+  for (let r = 0; r < sep.delays.rows; ++r) {
+    delayRows.push({ dof: dofs[result.rowDof[r]], trial: result.rowTrial[r], delay: sep.delays.data[r * sep.delays.cols] / period, weight: sep.weights.data[r * sep.weights.cols] });
+  }
+  showFigure(block(), {
+    title: 'Delays of source 1 per joint (Fig. 2)',
+    help: 'One dot per trial; delays in fractions of the gait cycle. Similar profiles across trials mean shared timing.',
+    fileStem: `delays-source1_${stem}`,
+    csv: () => toCsv(delayRows),
+    render: () => Plot.plot({
+      width: 320, height: 200, marginBottom: 60, marginLeft: 40, style: { background: 'transparent' },
+      x: { label: null, tickRotate: -40 }, y: { label: 'delay (cycles)', grid: true },
+      marks: [Plot.dot(delayRows, { x: 'dof', y: 'delay', fill: palette[0], r: 2, fillOpacity: 0.6 })],
+    }),
+  });
+
+  // Mean weights per DoF and source.
+  const weightRows = [];
+  const sums = new Map();
+  for (let r = 0; r < sep.weights.rows; ++r) {
+    for (let j = 0; j < sep.weights.cols; ++j) {
+      const key = `${result.rowDof[r]}:${j}`;
+      const entry = sums.get(key) ?? { dof: dofs[result.rowDof[r]], source: `s${j + 1}`, sum: 0, count: 0 };
+      entry.sum += sep.weights.data[r * sep.weights.cols + j];
+      entry.count++;
+      sums.set(key, entry);
+    }
+  }
+  for (const e of sums.values()) weightRows.push({ dof: e.dof, source: e.source, weight: e.sum / e.count });
+  showFigure(block(), {
+    title: 'Mean weights',
+    help: 'How strongly each source drives each joint, averaged over trials (degrees per unit source).',
+    fileStem: `weights_${stem}`,
+    csv: () => toCsv(weightRows),
+    render: () => Plot.plot({
+      width: 320, height: 60 + 18 * dofs.length, marginLeft: 100, style: { background: 'transparent' },
+      x: { label: null }, y: { label: null }, color: { scheme: 'PuOr', legend: true, label: 'weight', type: 'diverging' },
+      marks: [Plot.cell(weightRows, { x: 'source', y: 'dof', fill: 'weight' }),
+        Plot.text(weightRows, { x: 'source', y: 'dof', text: (d) => d.weight.toFixed(1), fill: 'black', fontSize: 9 })],
+    }),
+  });
+  void samples;
+}
+
+export function renderSweep(container, rows, settings) {
+  const stem = `vaf-vs-sources_${settings.dofs.replace(/\s+/g, '-')}`;
+  showFigure(container, {
+    title: 'Explained variance vs number of sources (Fig. 1)',
+    help: 'Variance accounted for by each method with 1–8 sources, on the same data matrix.',
+    fileStem: stem,
+    csv: () => toCsv(rows),
+    render: () => Plot.plot({
+      width: 320, height: 220, marginLeft: 45, style: { background: 'transparent' },
+      x: { label: 'sources', ticks: 8 }, y: { label: 'VAF (%)', grid: true },
+      color: { range: palette, legend: true },
+      marks: [Plot.line(rows, { x: 'sources', y: (d) => 100 * d.vaf, stroke: 'method', strokeWidth: 2 }),
+        Plot.dot(rows, { x: 'sources', y: (d) => 100 * d.vaf, fill: 'method', r: 3 })],
+    }),
+  });
+}
