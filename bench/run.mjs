@@ -35,7 +35,8 @@ for (const command of commands) {
   const notes = (run.stderr ?? '').trim().split('\n').filter((l) => /skip|absent|note/i.test(l));
   log.push(`\`${shown}\` — exit ${run.status}, ${seconds.toFixed(1)} s, ${lines.length} result line(s)` +
     (notes.length ? `; ${notes.join('; ')}` : ''));
-  if (run.status !== 0) process.stderr.write(run.stderr ?? '');
+  // A failure's last lines, each cut short (a stack through minified Emscripten output is one huge line).
+  if (run.status !== 0) process.stderr.write(`${(run.stderr ?? '').trim().split('\n').slice(-12).map((l) => l.slice(0, 300)).join('\n')}\n`);
 }
 
 const machine = [
