@@ -2,7 +2,7 @@
 // invariants. Noise levels are the noise standard deviation relative to the clean data's RMS.
 #include "anechoic_synthetic.hpp"
 #include "fourier.hpp"
-#include "nnls.hpp"
+#include "small_solve.hpp"
 #include "pca.hpp"
 #include "seeded_random.hpp"
 #include "separation.hpp"
@@ -46,33 +46,59 @@ TEST(SeparationParts, NonNegativeLeastSquaresMatchesBruteForce) {
     SeededRandom random(3);
     for (int trial = 0; trial < 50; ++trial) {
         const int n = 1 + trial % 5;
-        SmallMatrix A(8, n);
+        double A[8 * 5], y[8];
         for (int r = 0; r < 8; ++r)
-            for (int c = 0; c < n; ++c) A(r, c) = random.normal();
-        SmallVector y(8);
-        for (int r = 0; r < 8; ++r) y(r) = random.normal();
-        const SmallMatrix G = A.transpose() * A;
-        const SmallVector b = A.transpose() * y;
-        const SmallVector x = nonNegativeLeastSquaresGram(G, b);
-        EXPECT_GE(x.minCoeff(), 0.0);
+            for (int c = 0; c < n; ++c) A[r * n + c] = random.normal();
+        for (int r = 0; r < 8; ++r) y[r] = random.normal();
+        double G[25], b[5], x[5];
+        for (int u = 0; u < n; ++u) {
+            b[u] = 0;
+            for (int r = 0; r < 8; ++r) b[u] += A[r * n + u] * y[r];
+            for (int v = 0; v < n; ++v) {
+                G[u * n + v] = 0;
+                for (int r = 0; r < 8; ++r) G[u * n + v] += A[r * n + u] * A[r * n + v];
+            }
+        }
+        const double objective = smallNonNegativeLeastSquares(n, G, b, x);
+        for (int u = 0; u < n; ++u) EXPECT_GE(x[u], 0.0);
+        EXPECT_NEAR(objective, smallObjective(n, G, b, x), 1e-12);
         // Brute force: the best unconstrained solution over every support that is feasible.
         double best = 0;  // x = 0
         for (int mask = 1; mask < (1 << n); ++mask) {
-            SmallMatrix g(__builtin_popcount(mask), __builtin_popcount(mask));
-            SmallVector h(g.rows());
-            int idx[8], m = 0;
+            int idx[5], m = 0;
             for (int c = 0; c < n; ++c)
                 if (mask & (1 << c)) idx[m++] = c;
+            double g[25], h[5], z[5];
             for (int u = 0; u < m; ++u) {
-                h(u) = b(idx[u]);
-                for (int v = 0; v < m; ++v) g(u, v) = G(idx[u], idx[v]);
+                h[u] = b[idx[u]];
+                for (int v = 0; v < m; ++v) g[u * m + v] = G[idx[u] * n + idx[v]];
             }
-            const SmallVector z = leastSquaresGram(g, h);
-            if (z.minCoeff() < 0) continue;
-            best = std::min(best, gramObjective(g, h, z));
+            const double value = smallLeastSquares(m, g, h, z);
+            bool feasible = true;
+            for (int u = 0; u < m; ++u) feasible = feasible && z[u] >= 0;
+            if (feasible) best = std::min(best, value);
         }
-        EXPECT_NEAR(gramObjective(G, b, x), best, 1e-10) << "trial " << trial;
+        EXPECT_NEAR(objective, best, 1e-10) << "trial " << trial;
     }
+}
+
+// Least squares against the normal-equation solution; a singular Gram still gives a finite minimiser.
+TEST(SeparationParts, SmallLeastSquaresAndHermitianSolve) {
+    const double G[9] = {4, 1, 0, 1, 3, 1, 0, 1, 2}, b[3] = {1, 2, 3};
+    double x[3];
+    smallLeastSquares(3, G, b, x);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(G[3 * i] * x[0] + G[3 * i + 1] * x[1] + G[3 * i + 2] * x[2], b[i], 1e-13);
+    const double singular[4] = {1, 1, 1, 1}, rhs[2] = {2, 2};
+    double y[2];
+    const double value = smallLeastSquares(2, singular, rhs, y);
+    EXPECT_NEAR(y[0] + y[1], 2.0, 1e-5);
+    EXPECT_NEAR(value, -4.0, 1e-5);
+    using cd = std::complex<double>;
+    const cd N[4] = {cd(2, 0), cd(0.5, 0.5), cd(0.5, -0.5), cd(3, 0)}, r[2] = {cd(1, 2), cd(-1, 0.5)};
+    cd s[2];
+    smallHermitianSolve(2, N, r, s);
+    EXPECT_LT(std::abs(N[0] * s[0] + N[1] * s[1] - r[0]), 1e-13);
+    EXPECT_LT(std::abs(N[2] * s[0] + N[3] * s[1] - r[1]), 1e-13);
 }
 
 TEST(SeparationParts, FourierPlanMatchesRealFft) {

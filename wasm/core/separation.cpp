@@ -1,18 +1,14 @@
 #include "separation.hpp"
 
-#include "fourier.hpp"
+#include "demo_math.hpp"
 #include "nmf.hpp"
-#include "nnls.hpp"
 #include "parallel_for.hpp"
 #include "seeded_random.hpp"
-
-#include <Eigen/Cholesky>
-#include <Eigen/QR>
+#include "small_solve.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 
 namespace anechoic {
@@ -20,10 +16,19 @@ namespace anechoic {
 namespace {
 
 using cd = std::complex<double>;
-using RowMajorComplex = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxSources = kMaxSmallSize / 2;  // the Gauss-Newton system has 2 unknowns per source
-constexpr int kSourceChunk = 64;  // rows per partial sum in step (a): fixed, so sums do not depend on threads
+constexpr int kMaxSources = kMaxSmallSolve / 2;  // the Gauss-Newton system has 2 unknowns per source
+constexpr int kRowChunk = 64;
+constexpr int kKeptConfigs = 3;  // integer configurations polished and refined per row search  // rows per partial sum in step (a): fixed, so sums do not depend on threads
+
+// Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
+// that cost more than the arithmetic in these short loops (same bits for finite values).
+inline cd mul(cd u, cd v) { return {u.real() * v.real() - u.imag() * v.imag(), u.real() * v.imag() + u.imag() * v.real()}; }
+// conj(u) v
+inline cd mulConj(cd u, cd v) { return {u.real() * v.real() + u.imag() * v.imag(), u.real() * v.imag() - u.imag() * v.real()}; }
+
+// e^{i angle} from the portable sine and cosine: the same bits in the native and the wasm build.
+cd unitPhasor(double angle) { return {demo::portableCos(angle), demo::portableSin(angle)}; }
 
 double wrapDelay(double tau, int period) {
     const double p = period;
@@ -38,9 +43,9 @@ int wrapIndex(long long d, int period) {
     return static_cast<int>(r < 0 ? r + period : r);
 }
 
-// Everything about the data that the iterations read. Spectra are scaled by sqrt(2/P) so that
-// a plain sum over bins 1..K is the time-domain inner product (every such bin stands for itself
-// and its mirror; DC and Nyquist, counted once, are outside the model and sit in outOfBand).
+// Everything about the data that the iterations read. Spectra are scaled by sqrt(2/P) so that a
+// plain sum of Re(conj(u) v) over bins 1..K is the time-domain inner product (every such bin
+// stands for itself and its mirror; DC and the bins above K are outside the model).
 struct Problem {
     int rows = 0, period = 0, bins = 0, sources = 0;
     bool positive = false;
@@ -48,44 +53,19 @@ struct Problem {
     double bound = 0;
     int threads = 1;
     int candidates = 3;
-    RowMajorComplex spectra;    // rows x bins: bin k at column k - 1
-    Eigen::VectorXd energy;     // ||x_i||^2 over the period
-    Eigen::VectorXd outOfBand;  // the part of ||x_i||^2 no band-limited model can explain
+    std::vector<cd> spectra;     // rows x bins, bin k at column k - 1
+    std::vector<double> energy;  // ||x_i||^2 over the period (the cost of zero weights)
     double totalVariance = 0;
-    std::vector<double> omega;  // 2 pi k / P, k = 1..K
-    std::vector<int> grid;      // the integer delays the coarse search may visit
-    std::unique_ptr<FourierPlan> plan;
+    std::vector<double> omega;   // 2 pi k / P, k = 1..K
+    std::vector<double> unitCos, unitSin;  // cos, sin of 2 pi m / P, m = 0..P-1
+    std::vector<int> grid;       // the integer delays the coarse search may visit
+    std::vector<double> gridCos, gridSin;  // K x grid: cos, sin of w_k d
+    std::vector<double> cycleCos, cycleSin;  // K x P: cos, sin of w_k d, d = 0..P-1
+    const cd* row(int i) const { return spectra.data() + static_cast<std::ptrdiff_t>(i) * bins; }
 };
 
-struct State {
-    RowMajorComplex S;  // sources x bins, scaled like the spectra
-    Eigen::MatrixXd A, T;
-    Eigen::VectorXd rowCost;
-    double cost() const {
-        double sum = 0;
-        for (Eigen::Index i = 0; i < rowCost.size(); ++i) sum += rowCost(i);
-        return sum;
-    }
-};
-
-struct Workspace {
-    std::vector<cd> delayed, residual, low;
-    Spectrum scratch;
-    std::vector<double> correlation, signal;
-    explicit Workspace(const Problem& p)
-        : delayed(static_cast<std::size_t>(p.sources * p.bins)),
-          residual(static_cast<std::size_t>(p.bins)),
-          low(static_cast<std::size_t>(p.bins + 1)),
-          correlation(static_cast<std::size_t>(p.sources * p.period)),
-          signal(static_cast<std::size_t>(p.period)) {}
-};
-
-// Lag tables of the current sources, shared read-only by all rows in step (b):
-// lagGram[(j n + l) P + d] = <s_j(. - tau_j), s_l(. - tau_l)> for tau_j - tau_l = d.
-struct SourceTables {
-    std::vector<double> lagGram;
-};
-
+// The DFT by the portable twiddle table (a few bins of short rows: cheaper than it sounds, and
+// bit-identical across builds, unlike the library FFT whose twiddles come from std::exp).
 Problem makeProblem(const Eigen::MatrixXd& centred, int bandLimit, const SeparationOptions& options) {
     Problem p;
     p.rows = static_cast<int>(centred.rows());
@@ -97,348 +77,491 @@ Problem makeProblem(const Eigen::MatrixXd& centred, int bandLimit, const Separat
     p.bound = p.bounded ? options.maxDelay : p.period / 2.0;
     p.threads = std::max(1, options.threads);
     p.candidates = std::max(1, options.delayCandidates);
-    p.plan = std::make_unique<FourierPlan>(static_cast<std::size_t>(p.period));
-    p.spectra.resize(p.rows, p.bins);
-    p.energy.resize(p.rows);
-    p.outOfBand.resize(p.rows);
-    const double scale = std::sqrt(2.0 / p.period);
-    Spectrum half(static_cast<std::size_t>(p.period / 2 + 1)), scratch;
-    std::vector<double> row(static_cast<std::size_t>(p.period));
-    for (int i = 0; i < p.rows; ++i) {
-        for (int t = 0; t < p.period; ++t) row[t] = centred(i, t);
-        p.plan->forward(row.data(), half.data(), scratch);
-        double outside = 0;
-        for (int k = 0; k <= p.period / 2; ++k) {
-            const double weight = (k == 0 || 2 * k == p.period) ? 1.0 : 2.0;  // half-spectrum weights
-            if (k >= 1 && k <= p.bins)
-                p.spectra(i, k - 1) = scale * half[k];
-            else
-                outside += weight * std::norm(half[k]) / p.period;
-        }
-        p.outOfBand(i) = outside;
-        p.energy(i) = centred.row(i).squaredNorm();
+    const int P = p.period, K = p.bins;
+    p.unitCos.resize(P);
+    p.unitSin.resize(P);
+    for (int m = 0; m < P; ++m) {
+        p.unitCos[m] = demo::portableCos(2.0 * kPi * m / P);
+        p.unitSin[m] = demo::portableSin(2.0 * kPi * m / P);
     }
-    p.totalVariance = p.energy.sum();
-    p.omega.resize(static_cast<std::size_t>(p.bins));
-    for (int k = 1; k <= p.bins; ++k) p.omega[k - 1] = 2.0 * kPi * k / p.period;
+    p.omega.resize(K);
+    for (int k = 1; k <= K; ++k) p.omega[k - 1] = 2.0 * kPi * k / P;
+    p.spectra.assign(static_cast<std::size_t>(p.rows) * K, cd(0, 0));
+    p.energy.resize(p.rows);
+    const double scale = std::sqrt(2.0 / P);
+    for (int i = 0; i < p.rows; ++i) {
+        double e = 0;
+        for (int t = 0; t < P; ++t) e += centred(i, t) * centred(i, t);
+        p.energy[i] = e;
+        for (int k = 1; k <= K; ++k) {
+            double re = 0, im = 0;
+            for (int t = 0; t < P; ++t) {
+                const int m = static_cast<int>((static_cast<long long>(k) * t) % P);
+                re += centred(i, t) * p.unitCos[m];
+                im -= centred(i, t) * p.unitSin[m];
+            }
+            p.spectra[static_cast<std::size_t>(i) * K + k - 1] = cd(scale * re, scale * im);
+        }
+        p.totalVariance += e;
+    }
     const int reach = static_cast<int>(std::floor(p.bound));
     if (p.bounded) {
         for (int d = -reach; d <= reach; ++d) p.grid.push_back(d);
     } else {
-        for (int d = -((p.period - 1) / 2); d <= p.period / 2; ++d) p.grid.push_back(d);
+        for (int d = -((P - 1) / 2); d <= P / 2; ++d) p.grid.push_back(d);
     }
+    p.cycleCos.resize(static_cast<std::size_t>(K) * P);
+    p.cycleSin.resize(p.cycleCos.size());
+    for (int k = 1; k <= K; ++k)
+        for (int d = 0; d < P; ++d) {
+            const int m = static_cast<int>((static_cast<long long>(k) * d) % P);
+            p.cycleCos[(k - 1) * P + d] = p.unitCos[m];
+            p.cycleSin[(k - 1) * P + d] = p.unitSin[m];
+        }
+    const int G = static_cast<int>(p.grid.size());
+    p.gridCos.resize(static_cast<std::size_t>(K) * G);
+    p.gridSin.resize(p.gridCos.size());
+    for (int k = 1; k <= K; ++k)
+        for (int g = 0; g < G; ++g) {
+            const int m = wrapIndex(static_cast<long long>(k) * p.grid[g], P);
+            p.gridCos[(k - 1) * G + g] = p.unitCos[m];
+            p.gridSin[(k - 1) * G + g] = p.unitSin[m];
+        }
     return p;
 }
 
-// out[j K + k] = e^{-i w_k tau_j} S_jk: the spectrum of s_j(t - tau_j).
-void delaySources(const Problem& p, const cd* S, const double* tau, int count, cd* out) {
-    for (int j = 0; j < count; ++j) {
-        const cd step = std::polar(1.0, -p.omega[0] * tau[j]);
-        cd phasor = step;
-        for (int k = 0; k < p.bins; ++k) {
-            out[j * p.bins + k] = phasor * S[j * p.bins + k];
-            // Re-anchor every 16 bins so rounding in the recurrence cannot accumulate.
-            if ((k & 15) == 15)
-                phasor = std::polar(1.0, -p.omega[k + 1 < p.bins ? k + 1 : k] * tau[j]);
-            else
-                phasor *= step;
-        }
+struct State {
+    std::vector<cd> S;  // sources x bins, scaled like the spectra
+    Eigen::MatrixXd A, T;
+    Eigen::VectorXd rowCost;
+    double cost() const {
+        double sum = 0;
+        for (Eigen::Index i = 0; i < rowCost.size(); ++i) sum += rowCost(i);
+        return sum;
     }
-}
+};
 
 double clampDelay(const Problem& p, double tau) {
     if (p.bounded) return std::min(p.bound, std::max(-p.bound, tau));
     return wrapDelay(tau, p.period);
 }
 
-SmallVector solveWeights(const Problem& p, const SmallMatrix& G, const SmallVector& b) {
-    return p.positive ? nonNegativeLeastSquaresGram(G, b) : leastSquaresGram(G, b);
-}
-
-// Exact cost of row i for the weights a and the delayed sources in ws.delayed.
-double residualCost(const Problem& p, int i, const SmallVector& a, Workspace& ws) {
-    const int n = p.sources, K = p.bins;
-    const cd* x = p.spectra.data() + static_cast<std::ptrdiff_t>(i) * K;
-    double sum = 0;
-    for (int k = 0; k < K; ++k) {
-        cd r = x[k];
-        for (int j = 0; j < n; ++j) r -= a(j) * ws.delayed[j * K + k];
-        ws.residual[k] = r;
-        sum += std::norm(r);
+// out[j K + k] = e^{-i w_k tau_j} S_jk: the spectrum of s_j(t - tau_j). The powers of one
+// portable phasor: K is small, so the recurrence loses only a few ulps.
+void delaySources(const Problem& p, const cd* S, const double* tau, int count, cd* out) {
+    for (int j = 0; j < count; ++j) {
+        const cd step = unitPhasor(-p.omega[0] * tau[j]);
+        cd phasor = step;
+        for (int k = 0; k < p.bins; ++k) {
+            out[j * p.bins + k] = mul(phasor, S[j * p.bins + k]);
+            phasor = mul(phasor, step);
+        }
     }
-    return sum + p.outOfBand(i);
 }
 
-// Optimal weights of row i at the delays tau; returns the exact cost.
-double solveRow(const Problem& p, const cd* S, int i, const double* tau, SmallVector& a, Workspace& ws) {
-    const int n = p.sources, K = p.bins;
-    delaySources(p, S, tau, n, ws.delayed.data());
-    const cd* x = p.spectra.data() + static_cast<std::ptrdiff_t>(i) * K;
-    SmallMatrix G(n, n);
-    SmallVector b(n);
-    for (int j = 0; j < n; ++j) {
-        const cd* dj = &ws.delayed[j * K];
-        for (int l = 0; l <= j; ++l) {
-            const cd* dl = &ws.delayed[l * K];
-            double g = 0;
-            for (int k = 0; k < K; ++k) g += dj[k].real() * dl[k].real() + dj[k].imag() * dl[k].imag();
-            G(j, l) = G(l, j) = g;
-        }
-        double c = 0;
-        for (int k = 0; k < K; ++k) c += dj[k].real() * x[k].real() + dj[k].imag() * x[k].imag();
-        b(j) = c;
-    }
-    a = solveWeights(p, G, b);
-    return residualCost(p, i, a, ws);
+double solveWeights(const Problem& p, int n, const double* G, const double* b, double* a) {
+    return p.positive ? smallNonNegativeLeastSquares(n, G, b, a) : smallLeastSquares(n, G, b, a);
 }
 
-// Gauss-Newton (Levenberg-damped) on the continuous delays of row i, the weights re-solved
-// exactly after every step (variable projection); a step is taken only if it lowers the cost.
-double refineRow(const Problem& p, const cd* S, int i, double* tau, SmallVector& a, double cost, Workspace& ws,
-                 int maxSteps) {
-    const int n = p.sources, K = p.bins;
-    double lambda = 1e-4;
-    double trialTau[kMaxSources];
-    SmallVector trialA;
-    for (int step = 0; step < maxSteps; ++step) {
-        residualCost(p, i, a, ws);  // refreshes ws.residual for (tau, a); ws.delayed is current
-        int active[kMaxSources];
-        int m = 0;
-        for (int j = 0; j < n; ++j)
-            if (a(j) != 0) active[m++] = j;
-        if (m == 0) break;
-        // Unknowns: weights of the active sources, then their delays.
-        SmallMatrix H = SmallMatrix::Zero(2 * m, 2 * m);
-        SmallVector g = SmallVector::Zero(2 * m);
-        for (int u = 0; u < m; ++u) {
-            const cd* du = &ws.delayed[active[u] * K];
-            cd q0 = 0, q1 = 0;
-            for (int k = 0; k < K; ++k) {
-                const cd z = std::conj(du[k]) * ws.residual[k];
-                q0 += z;
-                q1 += p.omega[k] * z;
-            }
-            g(u) = -q0.real();
-            g(m + u) = a(active[u]) * q1.imag();
-            for (int v = 0; v <= u; ++v) {
-                const cd* dv = &ws.delayed[active[v] * K];
-                cd p0 = 0, p1 = 0, p2 = 0, p1t = 0;
-                for (int k = 0; k < K; ++k) {
-                    const cd z = std::conj(du[k]) * dv[k];
-                    p0 += z;
-                    p1 += p.omega[k] * z;
-                    p2 += p.omega[k] * p.omega[k] * z;
-                }
-                p1t = std::conj(p1);  // sum w conj(d_v) d_u
-                const double au = a(active[u]), av = a(active[v]);
-                H(u, v) = H(v, u) = p0.real();
-                H(m + u, m + v) = H(m + v, m + u) = au * av * p2.real();
-                H(u, m + v) = H(m + v, u) = av * p1.imag();   // d weight_u, d delay_v
-                H(v, m + u) = H(m + u, v) = au * p1t.imag();  // d weight_v, d delay_u
-            }
-        }
-        bool accepted = false;
-        double largestStep = 0;
-        for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
-            SmallMatrix damped = H;
-            const double floor = 1e-12 * std::max(H.diagonal().maxCoeff(), 1e-300);
-            for (int u = 0; u < 2 * m; ++u) damped(u, u) += lambda * H(u, u) + floor;
-            const SmallVector delta = -leastSquaresGram(damped, g);
-            for (int j = 0; j < n; ++j) trialTau[j] = tau[j];
-            largestStep = 0;
-            for (int u = 0; u < m; ++u) {
-                const double change = std::max(-2.0, std::min(2.0, delta(m + u)));  // stay in the basin
-                trialTau[active[u]] = clampDelay(p, tau[active[u]] + change);
-                largestStep = std::max(largestStep, std::abs(change));
-            }
-            const double trialCost = solveRow(p, S, i, trialTau, trialA, ws);
-            if (trialCost < cost) {
-                accepted = true;
-                cost = trialCost;
-                a = trialA;
-                for (int j = 0; j < n; ++j) tau[j] = trialTau[j];
-                lambda = std::max(lambda * 0.1, 1e-12);
-            } else {
-                lambda *= 10;
-            }
-        }
-        if (!accepted) {
-            delaySources(p, S, tau, n, ws.delayed.data());  // leave ws consistent with (tau, a)
-            break;
-        }
-        if (largestStep < 1e-11) break;
-    }
-    return cost;
-}
-
-SourceTables makeTables(const Problem& p, const RowMajorComplex& S) {
+// Lag tables of the current sources, shared read-only by all rows in step (b):
+// lag[(j n + l) P + d] = <s_j(. - tau_j), s_l(. - tau_l)> for tau_j - tau_l = d (mod P).
+std::vector<double> makeLagTable(const Problem& p, const std::vector<cd>& S) {
     const int n = p.sources, K = p.bins, P = p.period;
-    SourceTables tables;
-    tables.lagGram.assign(static_cast<std::size_t>(n * n * P), 0.0);
-    Spectrum scratch;
-    std::vector<cd> low(static_cast<std::size_t>(K + 1));
-    std::vector<double> lag(static_cast<std::size_t>(P));
+    std::vector<double> lag(static_cast<std::size_t>(n * n * P), 0.0);
     for (int j = 0; j < n; ++j)
-        for (int l = 0; l < n; ++l) {
-            low[0] = 0;
-            for (int k = 0; k < K; ++k) low[k + 1] = std::conj(S(j, k)) * S(l, k);
-            p.plan->inverseLowBins(low.data(), low.size(), lag.data(), scratch);
-            // inverseLowBins gives (1/P)(2 Re sum ...); the table holds Re sum ...
-            for (int d = 0; d < P; ++d) tables.lagGram[(j * n + l) * P + d] = 0.5 * P * lag[d];
-        }
-    return tables;
+        for (int l = 0; l < n; ++l)
+            for (int d = 0; d < P; ++d) {
+                double sum = 0;
+                for (int k = 0; k < K; ++k) {
+                    const cd z = mulConj(S[j * K + k], S[l * K + k]);
+                    sum += z.real() * p.cycleCos[k * P + d] - z.imag() * p.cycleSin[k * P + d];
+                }
+                lag[(j * n + l) * P + d] = sum;
+            }
+    return lag;
 }
 
-// Step (b) for one row: global integer search, then continuous refinement. Writes the new
-// weights/delays/cost (never worse than the old ones) and returns the largest delay change.
-// Quick mode (every row, every iteration): coordinate and shift moves from the current delays and
-// refinement. Thorough mode (rows that look stuck, see updateRows): beam search, pair moves and
-// several refined candidates as well.
-double searchRow(const Problem& p, const State& state, const SourceTables& tables, int i, bool thorough,
-                 double* tauOut, double* aOut, double& costOut, Workspace& ws) {
-    const int n = p.sources, K = p.bins, P = p.period;
-    const cd* S = state.S.data();
-    const cd* x = p.spectra.data() + static_cast<std::ptrdiff_t>(i) * K;
-    // Cross-correlations c_j(d) = <s_j(. - d), x_i> for every integer d, by one inverse FFT each.
-    for (int j = 0; j < n; ++j) {
-        ws.low[0] = 0;
-        for (int k = 0; k < K; ++k) ws.low[k + 1] = std::conj(S[j * K + k]) * x[k];
-        p.plan->inverseLowBins(ws.low.data(), ws.low.size(), ws.signal.data(), ws.scratch);
-        for (int d = 0; d < P; ++d) ws.correlation[j * P + d] = 0.5 * P * ws.signal[d];
+// Step (b) for one row, with its scratch space. The row's weights and delays minimise
+// ||x_i - sum_j a_ij s_j(. - tau_ij)||^2 given the sources.
+class RowSearch {
+public:
+    RowSearch(const Problem& p, const std::vector<cd>& S, const std::vector<double>& lag)
+        : p_(p), S_(S.data()), n_(p.sources), K_(p.bins), G_(static_cast<int>(p.grid.size())),
+          delayed_(static_cast<std::size_t>(n_ * K_)), trialDelayed_(delayed_.size()), residual_(K_),
+          correlation_(static_cast<std::size_t>(n_ * G_)), product_(delayed_.size()) {
+        if (lag.empty()) return;
+        const int P = p.period, span = 2 * G_ - 1;
+        gridLag_.resize(static_cast<std::size_t>(n_ * n_ * span));
+        for (int jl = 0; jl < n_ * n_; ++jl)
+            for (int e = 0; e < span; ++e) gridLag_[jl * span + e] = lag[jl * P + wrapIndex(e - (G_ - 1), P)];
     }
-    auto lag = [&](int j, int l, long long d) { return tables.lagGram[(j * n + l) * P + wrapIndex(d, P)]; };
-    auto corr = [&](int j, long long d) { return ws.correlation[j * P + wrapIndex(d, P)]; };
-    // Profile cost of the sources marked in `use` at integer delays, the others' weights zero.
-    auto subsetCost = [&](const int* d, const bool* use, SmallVector& a) {
-        int index[kMaxSources];
-        int m = 0;
+
+    // Exact cost of the weights a at the delays tau.
+    double costAt(int i, const double* tau, const double* a) {
+        delaySources(p_, S_, tau, n_, delayed_.data());
+        return residualCost(i, a, delayed_.data());
+    }
+
+    // Optimal weights at the delays tau; returns the exact cost.
+    double solve(int i, const double* tau, double* a) { return solveAt(i, tau, a, delayed_.data()); }
+
+    // Optimal weights at the delays tau; returns the exact cost. Fills `delayed`.
+    double solveAt(int i, const double* tau, double* a, cd* delayed) {
+        delaySources(p_, S_, tau, n_, delayed);
+        const cd* x = p_.row(i);
+        double G[kMaxSources * kMaxSources], b[kMaxSources];
+        for (int j = 0; j < n_; ++j) {
+            const cd* dj = delayed + j * K_;
+            for (int l = 0; l <= j; ++l) {
+                const cd* dl = delayed + l * K_;
+                double g = 0;
+                for (int k = 0; k < K_; ++k) g += dj[k].real() * dl[k].real() + dj[k].imag() * dl[k].imag();
+                G[j * n_ + l] = G[l * n_ + j] = g;
+            }
+            double c = 0;
+            for (int k = 0; k < K_; ++k) c += dj[k].real() * x[k].real() + dj[k].imag() * x[k].imag();
+            b[j] = c;
+        }
+        solveWeights(p_, n_, G, b, a);
+        return residualCost(i, a, delayed);
+    }
+
+    // Gauss-Newton (Levenberg-damped) on the continuous delays, the weights re-solved exactly
+    // after every step (variable projection); a step is taken only if it lowers the cost.
+    double refine(int i, double* tau, double* a, double cost, int maxSteps) {
+        const int n = n_, K = K_;
+        double lambda = 1e-3;
+        double trialTau[kMaxSources], trialA[kMaxSources];
+        delaySources(p_, S_, tau, n, delayed_.data());
+        for (int step = 0; step < maxSteps; ++step) {
+            residualCost(i, a, delayed_.data());  // residual_ for (tau, a); delayed_ is current
+            int active[kMaxSources];
+            int m = 0;
+            for (int j = 0; j < n; ++j)
+                if (a[j] != 0) active[m++] = j;
+            if (m == 0) break;
+            const int u2 = 2 * m;
+            double H[kMaxSmallSolve * kMaxSmallSolve], g[kMaxSmallSolve];
+            for (int u = 0; u < m; ++u) {
+                const cd* du = &delayed_[active[u] * K];
+                double q0 = 0, q1 = 0;  // Re sum conj(d_u) r, Im sum w conj(d_u) r
+                for (int k = 0; k < K; ++k) {
+                    const cd z = mulConj(du[k], residual_[k]);
+                    q0 += z.real();
+                    q1 += p_.omega[k] * z.imag();
+                }
+                g[u] = -q0;
+                g[m + u] = a[active[u]] * q1;
+                for (int v = 0; v <= u; ++v) {
+                    const cd* dv = &delayed_[active[v] * K];
+                    double p0 = 0, p1 = 0, p2 = 0;
+                    for (int k = 0; k < K; ++k) {
+                        const cd z = mulConj(du[k], dv[k]);
+                        p0 += z.real();
+                        p1 += p_.omega[k] * z.imag();
+                        p2 += p_.omega[k] * p_.omega[k] * z.real();
+                    }
+                    const double au = a[active[u]], av = a[active[v]];
+                    H[u * u2 + v] = H[v * u2 + u] = p0;
+                    H[(m + u) * u2 + m + v] = H[(m + v) * u2 + m + u] = au * av * p2;
+                    H[u * u2 + m + v] = H[(m + v) * u2 + u] = av * p1;    // d weight_u, d delay_v
+                    H[v * u2 + m + u] = H[(m + u) * u2 + v] = -au * p1;   // d weight_v, d delay_u
+                }
+            }
+            bool accepted = false, negligible = false;
+            double largestStep = 0;
+            for (int attempt = 0; attempt < 4 && !accepted; ++attempt) {
+                double damped[kMaxSmallSolve * kMaxSmallSolve], delta[kMaxSmallSolve], rhs[kMaxSmallSolve];
+                for (int e = 0; e < u2 * u2; ++e) damped[e] = H[e];
+                for (int u = 0; u < u2; ++u) {
+                    damped[u * u2 + u] += lambda * H[u * u2 + u];
+                    rhs[u] = -g[u];
+                }
+                smallLeastSquares(u2, damped, rhs, delta);
+                for (int j = 0; j < n; ++j) trialTau[j] = tau[j];
+                largestStep = 0;
+                for (int u = 0; u < m; ++u) {
+                    const double change = std::max(-2.0, std::min(2.0, delta[m + u]));  // stay in the basin
+                    trialTau[active[u]] = clampDelay(p_, tau[active[u]] + change);
+                    largestStep = std::max(largestStep, std::abs(change));
+                }
+                const double trialCost = solveAt(i, trialTau, trialA, trialDelayed_.data());
+                if (trialCost < cost) {
+                    accepted = true;
+                    negligible = cost - trialCost <= 1e-13 * cost;
+                    cost = trialCost;
+                    for (int j = 0; j < n; ++j) {
+                        a[j] = trialA[j];
+                        tau[j] = trialTau[j];
+                    }
+                    std::swap(delayed_, trialDelayed_);
+                    lambda = std::max(lambda * 0.1, 1e-9);
+                } else {
+                    lambda *= 10;
+                }
+            }
+            if (!accepted || negligible || largestStep < 1e-10) break;
+        }
+        return cost;
+    }
+
+    // Global search over integer delays: the strongest peaks of each source's cross-correlation
+    // with the row combined jointly (every weight refitted), the best few configurations
+    // polished by coordinate moves over the whole grid and by a common shift of the row, then
+    // refined continuously. Returns the best cost found; tau, a hold its parameters.
+    double search(int i, double* tau, double* a, double cost) {
+        const int n = n_, K = K_, G = G_;
+        const cd* x = p_.row(i);
+        // c_j(d) = <s_j(. - d), x_i> on the grid.
         for (int j = 0; j < n; ++j)
-            if (use[j]) index[m++] = j;
-        SmallMatrix G(m, m);
-        SmallVector b(m);
-        for (int u = 0; u < m; ++u) {
-            b(u) = corr(index[u], d[index[u]]);
-            for (int v = 0; v < m; ++v)
-                G(u, v) = lag(index[u], index[v], static_cast<long long>(d[index[u]]) - d[index[v]]);
+            for (int k = 0; k < K; ++k) product_[j * K + k] = mulConj(S_[j * K + k], x[k]);
+        for (int j = 0; j < n; ++j) {
+            double* c = &correlation_[j * G];
+            for (int g = 0; g < G; ++g) c[g] = 0;
+            for (int k = 0; k < K; ++k) {
+                const double zr = product_[j * K + k].real(), zi = product_[j * K + k].imag();
+                const double* cs = &p_.gridCos[k * G];
+                const double* sn = &p_.gridSin[k * G];
+                for (int g = 0; g < G; ++g) c[g] += zr * cs[g] - zi * sn[g];
+            }
         }
-        const SmallVector sub = solveWeights(p, G, b);
-        a = SmallVector::Zero(n);
-        for (int u = 0; u < m; ++u) a(index[u]) = sub(u);
-        return p.energy(i) + gramObjective(G, b, sub);
-    };
-    // Correlation of source j with the residual of the other sources' fixed weights, as a
-    // score for placing j at each integer delay (the exact gain when only a_j is refitted).
-    auto placementScores = [&](int j, const int* d, const bool* use, const SmallVector& a, std::vector<double>& score) {
-        score.resize(p.grid.size());
-        for (std::size_t g = 0; g < p.grid.size(); ++g) {
-            const int e = p.grid[g];
-            double rho = corr(j, e);
-            for (int l = 0; l < n; ++l)
-                if (use[l] && l != j && a(l) != 0) rho -= a(l) * lag(j, l, static_cast<long long>(e) - d[l]);
-            score[g] = p.positive ? (rho > 0 ? rho * rho : 0.0) : rho * rho;
+        int current[kMaxSources];
+        for (int j = 0; j < n; ++j) current[j] = toGridIndex(tau[j]);
+        struct Config {
+            int g[kMaxSources];
+            double a[kMaxSources];
+            double cost;
+        };
+        Config best[kKeptConfigs];
+        int kept = 0;
+        auto offer = [&](const int* g, const double* w, double c) {
+            for (int q = 0; q < kept; ++q) {
+                bool same = true;
+                for (int j = 0; j < n && same; ++j) same = best[q].g[j] == g[j];
+                if (same) return;
+            }
+            int slot = kept;
+            if (kept == kKeptConfigs) {
+                if (c >= best[kKeptConfigs - 1].cost) return;
+                slot = kKeptConfigs - 1;
+            } else {
+                ++kept;
+            }
+            for (int j = 0; j < n; ++j) {
+                best[slot].g[j] = g[j];
+                best[slot].a[j] = w[j];
+            }
+            best[slot].cost = c;
+            for (int q = slot; q > 0 && best[q].cost < best[q - 1].cost; --q) std::swap(best[q], best[q - 1]);
+        };
+        double w[kMaxSources];
+        offer(current, w, integerCost(i, current, w));
+        beamSearch(i, offer);
+        // Polish, then refine the integer configurations that differ from the current delays:
+        // a few steps each (half a sample of grid misalignment can hide the true basin), and
+        // the winner to convergence.
+        double winnerTau[kMaxSources], winnerA[kMaxSources];
+        double winnerCost = std::numeric_limits<double>::infinity();
+        for (int q = 0; q < kept; ++q) {
+            polish(i, best[q].g, best[q].a, best[q].cost);
+            bool elsewhere = false;
+            for (int j = 0; j < n; ++j) elsewhere = elsewhere || best[q].g[j] != current[j];
+            if (!elsewhere) continue;
+            double t2[kMaxSources], a2[kMaxSources];
+            for (int j = 0; j < n; ++j) t2[j] = p_.grid[best[q].g[j]];
+            double c2 = solveAt(i, t2, a2, delayed_.data());
+            c2 = refine(i, t2, a2, c2, 2);
+            if (c2 < winnerCost) {
+                winnerCost = c2;
+                for (int j = 0; j < n; ++j) {
+                    winnerTau[j] = t2[j];
+                    winnerA[j] = a2[j];
+                }
+            }
         }
-    };
-    // The `count` highest local maxima of a score over the grid (circular unless bounded).
-    auto topPeaks = [&](const std::vector<double>& score, int count, int* out) {
-        const int G = static_cast<int>(score.size());
+        if (winnerCost < 2.0 * cost) winnerCost = refine(i, winnerTau, winnerA, winnerCost, 8);
+        if (winnerCost < cost) {
+            cost = winnerCost;
+            for (int j = 0; j < n; ++j) {
+                tau[j] = winnerTau[j];
+                a[j] = winnerA[j];
+            }
+        }
+        return cost;
+    }
+
+private:
+    double residualCost(int i, const double* a, const cd* delayed) {
+        const cd* x = p_.row(i);
+        double inBand = 0, explained = 0;
+        for (int k = 0; k < K_; ++k) {
+            cd r = x[k];
+            for (int j = 0; j < n_; ++j) r -= cd(a[j] * delayed[j * K_ + k].real(), a[j] * delayed[j * K_ + k].imag());
+            residual_[k] = r;
+            inBand += std::norm(r);
+            explained += std::norm(x[k]);
+        }
+        // ||x||^2 - ||x_band||^2 is the part outside the model; adding the in-band residual
+        // this way keeps the exact-fit cost at rounding level.
+        return std::max(0.0, p_.energy[i] - explained) + inBand;
+    }
+
+    int toGridIndex(double tau) const {
+        long long d = std::llround(tau);
+        if (p_.bounded)
+            d = std::max<long long>(p_.grid.front(), std::min<long long>(p_.grid.back(), d));
+        else
+            d = static_cast<long long>(wrapDelay(static_cast<double>(d), p_.period));
+        if (d < p_.grid.front()) d += p_.period;
+        if (d > p_.grid.back()) d -= p_.period;
+        return static_cast<int>(d - p_.grid.front());
+    }
+
+    // <s_j(. - d_j), s_l(. - d_l)> for grid indices gj, gl (the grid is consecutive integers).
+    double lag(int j, int l, int gj, int gl) const { return gridLag_[(j * n_ + l) * (2 * G_ - 1) + gj - gl + G_ - 1]; }
+
+    double integerCost(int i, const int* g, double* w) const {
+        double G[kMaxSources * kMaxSources], b[kMaxSources];
+        for (int j = 0; j < n_; ++j) {
+            b[j] = correlation_[j * G_ + g[j]];
+            for (int l = 0; l < n_; ++l) G[j * n_ + l] = lag(j, l, g[j], g[l]);
+        }
+        return p_.energy[i] + solveWeights(p_, n_, G, b, w);
+    }
+
+    // Appends the `want` highest local maxima of the score (c for positive weights, |c| else).
+    void topPeaks(const double* c, int want, int* out, int& count) const {
+        const int G = G_;
+        std::pair<double, int> top[kMaxSmallSolve];
         int found = 0;
-        std::pair<double, int> top[kMaxSmallSize];
+        auto score = [&](int g) { return p_.positive ? c[g] : std::abs(c[g]); };
         for (int g = 0; g < G; ++g) {
-            const double s = score[g];
-            const double left = g > 0 ? score[g - 1] : (p.bounded ? -1.0 : score[G - 1]);
-            const double right = g + 1 < G ? score[g + 1] : (p.bounded ? -1.0 : score[0]);
+            const double s = score(g);
+            const double left = g > 0 ? score(g - 1) : (p_.bounded ? -1.0 : score(G - 1));
+            const double right = g + 1 < G ? score(g + 1) : (p_.bounded ? -1.0 : score(0));
             if (!(s >= left && s > right) || s <= 0) continue;
-            if (found < count) {
-                top[found++] = {s, p.grid[g]};
+            if (found < want) {
+                top[found++] = {s, g};
             } else if (s > top[found - 1].first) {
-                top[found - 1] = {s, p.grid[g]};
+                top[found - 1] = {s, g};
             } else {
                 continue;
             }
             for (int q = found - 1; q > 0 && top[q].first > top[q - 1].first; --q) std::swap(top[q], top[q - 1]);
         }
-        for (int q = 0; q < found; ++q) out[q] = top[q].second;
-        return found;
-    };
-
-    int current[kMaxSources];
-    bool all[kMaxSources];
-    for (int j = 0; j < n; ++j) {
-        const double t = state.T(i, j);
-        current[j] = static_cast<int>(std::lround(t));
-        if (p.bounded) current[j] = std::max(p.grid.front(), std::min(p.grid.back(), current[j]));
-        else current[j] = static_cast<int>(wrapDelay(current[j], P));
-        all[j] = true;
-    }
-
-    // Beam search over integer delays (matching pursuit with backtracking): sources are placed
-    // one at a time; every partial placement is extended by the strongest peaks of each free
-    // source's residual correlation, the extensions are scored with all weights refitted, and the
-    // best few survive. A half-cycle shift with a sign flip, or two sources swapping roles, stays
-    // in the beam instead of being decided greedily.
-    struct Partial {
-        int delay[kMaxSources];
-        bool use[kMaxSources];
-        SmallVector a;
-        double cost;
-    };
-    const int peaks = std::min(p.candidates, kMaxSmallSize);
-    const std::size_t beamWidth = static_cast<std::size_t>(4 * peaks);
-    std::vector<Partial> beam(1), next;
-    for (int j = 0; j < n; ++j) {
-        beam[0].delay[j] = 0;
-        beam[0].use[j] = false;
-    }
-    beam[0].a = SmallVector::Zero(n);
-    beam[0].cost = p.energy(i);
-    std::vector<double> score;
-    int top[kMaxSmallSize];
-    for (int level = 0; thorough && level < n; ++level) {
-        next.clear();
-        for (const Partial& partial : beam)
-            for (int j = 0; j < n; ++j) {
-                if (partial.use[j]) continue;
-                placementScores(j, partial.delay, partial.use, partial.a, score);
-                const int count = topPeaks(score, peaks, top);
-                for (int c = 0; c < count; ++c) {
-                    Partial child = partial;
-                    child.delay[j] = top[c];
-                    child.use[j] = true;
-                    child.cost = subsetCost(child.delay, child.use, child.a);
-                    next.push_back(child);
-                }
-            }
-        if (next.empty()) break;
-        std::stable_sort(next.begin(), next.end(), [](const Partial& x, const Partial& y) { return x.cost < y.cost; });
-        beam.clear();
-        for (const Partial& candidate : next) {
+        for (int q = 0; q < found; ++q) {
             bool duplicate = false;
-            for (const Partial& kept : beam) {
-                bool same = true;
-                for (int j = 0; j < n && same; ++j)
-                    same = kept.use[j] == candidate.use[j] && (!kept.use[j] || kept.delay[j] == candidate.delay[j]);
-                if (same) {
-                    duplicate = true;
-                    break;
-                }
-            }
-            if (!duplicate) beam.push_back(candidate);
-            if (beam.size() == beamWidth) break;
+            for (int e = 0; e < count; ++e) duplicate = duplicate || out[e] == top[q].second;
+            if (!duplicate) out[count++] = top[q].second;
         }
     }
 
-    // Coordinate moves: each delay in turn over the whole grid, scored with the other weights
-    // fixed, the winner checked with all weights refitted; then the whole row shifted.
-    std::vector<double> rowJ, rowL;
-    auto polish = [&](int* d, SmallVector& a, double& cost, bool pairMoves) {
+    // Beam search over integer delays (matching pursuit with backtracking): sources are placed
+    // one at a time, every partial placement extended by the strongest peaks of each free
+    // source's correlation with the residual of the placed ones, scored with all placed weights
+    // refitted; the best few survive each level. Sequential placement finds a weak source that
+    // the raw correlation hides under a strong one; the beam keeps a half-cycle shift with a sign
+    // flip, or two sources swapping roles, alive instead of deciding greedily.
+    template <typename Offer>
+    void beamSearch(int i, const Offer& offer) {
+        const int n = n_, G = G_;
+        const int peaks = std::min(p_.candidates, kMaxSmallSolve - 1);
+        const std::size_t width = static_cast<std::size_t>(4 * peaks);
+        beam_.assign(1, Partial{});
+        Partial& root = beam_[0];
+        for (int j = 0; j < n; ++j) {
+            root.g[j] = 0;
+            root.use[j] = false;
+            root.a[j] = 0;
+        }
+        root.cost = p_.energy[i];
+        std::vector<double>& rho = score_;
+        rho.resize(static_cast<std::size_t>(G));
+        for (int level = 0; level < n; ++level) {
+            next_.clear();
+            for (const Partial& partial : beam_)
+                for (int j = 0; j < n; ++j) {
+                    if (partial.use[j]) continue;
+                    for (int e = 0; e < G; ++e) {
+                        double r = correlation_[j * G + e];
+                        for (int l = 0; l < n; ++l)
+                            if (partial.use[l] && partial.a[l] != 0) r -= partial.a[l] * lag(j, l, e, partial.g[l]);
+                        rho[e] = r;
+                    }
+                    int top[kMaxSmallSolve];
+                    int count = 0;
+                    topPeaks(rho.data(), peaks, top, count);
+                    for (int c = 0; c < count; ++c) {
+                        Partial child = partial;
+                        child.g[j] = top[c];
+                        child.use[j] = true;
+                        child.cost = subsetCost(i, child);
+                        next_.push_back(child);
+                    }
+                }
+            if (next_.empty()) break;
+            std::stable_sort(next_.begin(), next_.end(),
+                             [](const Partial& x, const Partial& y) { return x.cost < y.cost; });
+            beam_.clear();
+            for (const Partial& candidate : next_) {
+                bool duplicate = false;
+                for (const Partial& other : beam_) {
+                    bool same = true;
+                    for (int j = 0; j < n && same; ++j)
+                        same = other.use[j] == candidate.use[j] && (!other.use[j] || other.g[j] == candidate.g[j]);
+                    duplicate = duplicate || same;
+                }
+                if (!duplicate) beam_.push_back(candidate);
+                if (beam_.size() == width) break;
+            }
+        }
+        for (const Partial& partial : beam_) {
+            int g[kMaxSources];
+            double w[kMaxSources];
+            for (int j = 0; j < n; ++j) g[j] = partial.use[j] ? partial.g[j] : 0;
+            offer(g, w, integerCost(i, g, w));
+        }
+    }
+
+    struct Partial {
+        int g[kMaxSources];
+        bool use[kMaxSources];
+        double a[kMaxSources];
+        double cost;
+    };
+
+    // Cost with only the placed sources (the others' weights zero); fills partial.a.
+    double subsetCost(int i, Partial& partial) const {
+        int index[kMaxSources];
+        int m = 0;
+        for (int j = 0; j < n_; ++j)
+            if (partial.use[j]) index[m++] = j;
+        double G[kMaxSources * kMaxSources], b[kMaxSources], w[kMaxSources];
+        for (int u = 0; u < m; ++u) {
+            b[u] = correlation_[index[u] * G_ + partial.g[index[u]]];
+            for (int v = 0; v < m; ++v) G[u * m + v] = lag(index[u], index[v], partial.g[index[u]], partial.g[index[v]]);
+        }
+        const double objective = solveWeights(p_, m, G, b, w);
+        for (int j = 0; j < n_; ++j) partial.a[j] = 0;
+        for (int u = 0; u < m; ++u) partial.a[index[u]] = w[u];
+        return p_.energy[i] + objective;
+    }
+
+    // Coordinate moves: each delay over the whole grid scored on the correlation with the
+    // residual of the other sources (the exact gain with only its own weight refitted), the
+    // winner checked with all weights refitted; then the whole row shifted together.
+    void polish(int i, int* g, double* a, double& cost) {
+        const int n = n_, G = G_, P = p_.period;
         int trial[kMaxSources];
-        SmallVector trialA;
+        double tw[kMaxSources];
         auto consider = [&]() {
-            const double c = subsetCost(trial, all, trialA);
+            const double c = integerCost(i, trial, tw);
             if (c < cost) {
                 cost = c;
-                a = trialA;
-                for (int j = 0; j < n; ++j) d[j] = trial[j];
+                for (int j = 0; j < n; ++j) {
+                    g[j] = trial[j];
+                    a[j] = tw[j];
+                }
                 return true;
             }
             return false;
@@ -446,227 +569,124 @@ double searchRow(const Problem& p, const State& state, const SourceTables& table
         for (int sweep = 0; sweep < 3; ++sweep) {
             bool moved = false;
             for (int j = 0; j < n; ++j) {
-                placementScores(j, d, all, a, score);
-                const int g = static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
-                if (p.grid[g] == d[j] || score[g] <= 0) continue;
-                for (int l = 0; l < n; ++l) trial[l] = d[l];
-                trial[j] = p.grid[g];
+                const double self = lag(j, j, 0, 0);
+                if (self <= 0) continue;
+                int top = g[j];
+                double topScore = -1;
+                for (int e = 0; e < G; ++e) {
+                    double rho = correlation_[j * G + e];
+                    for (int l = 0; l < n; ++l)
+                        if (l != j && a[l] != 0) rho -= a[l] * lag(j, l, e, g[l]);
+                    const double s = p_.positive ? (rho > 0 ? rho * rho : 0.0) : rho * rho;
+                    if (s > topScore) {
+                        topScore = s;
+                        top = e;
+                    }
+                }
+                if (top == g[j] || topScore <= 0) continue;
+                for (int l = 0; l < n; ++l) trial[l] = g[l];
+                trial[j] = top;
                 moved = consider() || moved;
             }
-            // Pair moves: two delays jointly over the whole grid, their two weights refitted in
-            // closed form with the others fixed: escapes minima where no single delay can move.
-            if (pairMoves)
-                for (int j = 0; j < n; ++j)
-                    for (int l = j + 1; l < n; ++l) {
-                        const double gjj = lag(j, j, 0), gll = lag(l, l, 0);
-                        if (gjj <= 0 || gll <= 0) continue;
-                        const std::size_t G = p.grid.size();
-                        rowJ.resize(G);
-                        rowL.resize(G);
-                        for (std::size_t g = 0; g < G; ++g) {
-                            const int e = p.grid[g];
-                            double rj = corr(j, e), rl = corr(l, e);
-                            for (int m = 0; m < n; ++m)
-                                if (m != j && m != l && a(m) != 0) {
-                                    rj -= a(m) * lag(j, m, static_cast<long long>(e) - d[m]);
-                                    rl -= a(m) * lag(l, m, static_cast<long long>(e) - d[m]);
-                                }
-                            rowJ[g] = rj;
-                            rowL[g] = rl;
-                        }
-                        double topGain = -1;
-                        int topJ = d[j], topL = d[l];
-                        for (std::size_t gj = 0; gj < G; ++gj) {
-                            const double rj = rowJ[gj];
-                            for (std::size_t gl = 0; gl < G; ++gl) {
-                                const double rl = rowL[gl];
-                                const double c = lag(j, l, static_cast<long long>(p.grid[gj]) - p.grid[gl]);
-                                const double det = gjj * gll - c * c;
-                                double gain;
-                                const double wj = det > 0 ? (gll * rj - c * rl) / det : -1;
-                                const double wl = det > 0 ? (gjj * rl - c * rj) / det : -1;
-                                if (det > 1e-12 * gjj * gll && (!p.positive || (wj >= 0 && wl >= 0))) {
-                                    gain = wj * rj + wl * rl;
-                                } else {
-                                    const double sj = p.positive ? std::max(rj, 0.0) : rj;
-                                    const double sl = p.positive ? std::max(rl, 0.0) : rl;
-                                    gain = std::max(sj * sj / gjj, sl * sl / gll);
-                                }
-                                if (gain > topGain) {
-                                    topGain = gain;
-                                    topJ = p.grid[gj];
-                                    topL = p.grid[gl];
-                                }
-                            }
-                        }
-                        if (topJ == d[j] && topL == d[l]) continue;
-                        for (int m = 0; m < n; ++m) trial[m] = d[m];
-                        trial[j] = topJ;
-                        trial[l] = topL;
-                        moved = consider() || moved;
-                    }
-            if (!p.bounded) {
-                double base = 0;
-                for (int j = 0; j < n; ++j) base += a(j) * corr(j, d[j]);
+            if (!p_.bounded) {
+                // The Gram matrix is invariant under a common shift, so with the weights fixed
+                // the best shift maximises sum_j a_j c_j(d_j + shift).
                 double topGain = 0;
                 int topShift = 0;
+                double base = 0;
+                for (int j = 0; j < n; ++j) base += a[j] * correlation_[j * G + g[j]];
                 for (int shift = 1; shift < P; ++shift) {
                     double gain = -base;
-                    for (int j = 0; j < n; ++j) gain += a(j) * corr(j, static_cast<long long>(d[j]) + shift);
+                    for (int j = 0; j < n; ++j) gain += a[j] * correlation_[j * G + (g[j] + shift) % P];
                     if (gain > topGain) {
                         topGain = gain;
                         topShift = shift;
                     }
                 }
                 if (topShift != 0) {
-                    for (int j = 0; j < n; ++j) trial[j] = static_cast<int>(wrapDelay(d[j] + topShift, P));
+                    for (int j = 0; j < n; ++j) trial[j] = (g[j] + topShift) % P;
                     moved = consider() || moved;
                 }
             }
             if (!moved) break;
         }
-    };
-    // Polished integer configurations: from the current delays and from the best of the beam.
-    struct Coarse {
-        int delay[kMaxSources];
-        double cost;
-    };
-    std::vector<Coarse> coarse;
-    auto addCoarse = [&](const int* start, bool pairs) {
-        Coarse c;
-        SmallVector a;
-        for (int j = 0; j < n; ++j) c.delay[j] = start[j];
-        c.cost = subsetCost(c.delay, all, a);
-        polish(c.delay, a, c.cost, pairs);
-        for (const Coarse& other : coarse) {
-            bool same = true;
-            for (int j = 0; j < n && same; ++j) same = wrapIndex(other.delay[j] - c.delay[j], P) == 0;
-            if (same) return;
-        }
-        coarse.push_back(c);
-    };
-    addCoarse(current, thorough);
-    for (std::size_t b = 0; thorough && b < beam.size() && coarse.size() <= beamWidth; ++b) {
-        if (beam[b].cost >= p.energy(i)) continue;
-        int d[kMaxSources];
-        for (int j = 0; j < n; ++j) d[j] = beam[b].use[j] ? beam[b].delay[j] : current[j];
-        addCoarse(d, b == 0);
     }
-    std::stable_sort(coarse.begin(), coarse.end(), [](const Coarse& x, const Coarse& y) { return x.cost < y.cost; });
 
-    // Continuous refinement of the current delays, and of the best coarse configurations elsewhere:
-    // half a sample of misalignment on the grid can hide the true basin, so several are refined.
-    double tau[kMaxSources];
-    SmallVector a;
-    for (int j = 0; j < n; ++j) tau[j] = state.T(i, j);
-    double cost = solveRow(p, S, i, tau, a, ws);
-    cost = refineRow(p, S, i, tau, a, cost, ws, 3);
-    int refined = 0;
-    for (const Coarse& c : coarse) {
-        if (refined == (thorough ? p.candidates : 1)) break;
-        bool elsewhere = false;
-        for (int j = 0; j < n; ++j) elsewhere = elsewhere || wrapIndex(c.delay[j] - current[j], P) != 0;
-        if (!elsewhere) continue;
-        ++refined;
-        double tau2[kMaxSources];
-        SmallVector a2;
-        for (int j = 0; j < n; ++j) tau2[j] = c.delay[j];
-        double cost2 = solveRow(p, S, i, tau2, a2, ws);
-        cost2 = refineRow(p, S, i, tau2, a2, cost2, ws, 8);
-        if (cost2 < cost) {
-            cost = cost2;
-            a = a2;
-            for (int j = 0; j < n; ++j) tau[j] = tau2[j];
-        }
-    }
-    double change = 0;
-    if (cost < state.rowCost(i)) {
-        for (int j = 0; j < n; ++j) {
-            change = std::max(change, std::abs(wrapDelay(tau[j] - state.T(i, j), P)));
-            tauOut[j] = tau[j];
-            aOut[j] = a(j);
-        }
-        costOut = cost;
-    } else {
-        for (int j = 0; j < n; ++j) {
-            tauOut[j] = state.T(i, j);
-            aOut[j] = state.A(i, j);
-        }
-        costOut = state.rowCost(i);
-    }
-    return change;
-}
+    const Problem& p_;
+    const cd* S_;
+    int n_, K_, G_;
+    std::vector<cd> delayed_, trialDelayed_, residual_;
+    std::vector<double> correlation_, score_, gridLag_;
+    std::vector<cd> product_;
+    std::vector<Partial> beam_, next_;
+};
 
-// Rows whose residual stands out (above 3x the median row residual, at most 5% of the rows,
-// the worst first) are likely in a wrong delay basin and get the thorough search.
-std::vector<char> rowsThatLookStuck(const Problem& p, const State& state) {
-    std::vector<char> flag(static_cast<std::size_t>(p.rows), 0);
-    std::vector<double> sorted(state.rowCost.data(), state.rowCost.data() + p.rows);
-    std::nth_element(sorted.begin(), sorted.begin() + p.rows / 2, sorted.end());
-    const double threshold = 3.0 * sorted[p.rows / 2] + 1e-20 * p.totalVariance / p.rows;
-    std::vector<std::pair<double, int>> outliers;
-    for (int i = 0; i < p.rows; ++i)
-        if (state.rowCost(i) > threshold) outliers.emplace_back(-state.rowCost(i), i);
-    std::sort(outliers.begin(), outliers.end());
-    const std::size_t cap = static_cast<std::size_t>(std::max(1, p.rows / 20));
-    for (std::size_t r = 0; r < outliers.size() && r < cap; ++r) flag[outliers[r].second] = 1;
-    return flag;
-}
-
-// Step (b) over all rows; returns the largest delay change.
-double updateRows(const Problem& p, State& state, bool allThorough) {
-    const SourceTables tables = makeTables(p, state.S);
-    const std::vector<char> thorough =
-        allThorough ? std::vector<char>(static_cast<std::size_t>(p.rows), 1) : rowsThatLookStuck(p, state);
-    Eigen::MatrixXd A(p.rows, p.sources), T(p.rows, p.sources);
-    Eigen::VectorXd cost(p.rows);
+// Step (b) over all rows; a row keeps its old parameters unless the new ones cost less.
+// Returns the largest delay change.
+double updateRows(const Problem& p, State& state, const std::vector<char>& search) {
+    const int n = p.sources;
+    const std::vector<double> lag = makeLagTable(p, state.S);
     std::vector<double> change(static_cast<std::size_t>(p.rows), 0.0);
-    // Row-major scratch rows, so every row writes only its own memory.
-    std::vector<double> tauRows(static_cast<std::size_t>(p.rows * p.sources)), aRows(tauRows.size());
+    std::vector<double> tauRows(static_cast<std::size_t>(p.rows * n)), aRows(tauRows.size());
+    Eigen::VectorXd cost = state.rowCost;
     parallelFor(p.rows, p.threads, [&](int begin, int end, int) {
-        Workspace ws(p);
-        for (int i = begin; i < end; ++i)
-            change[i] = searchRow(p, state, tables, i, thorough[i] != 0, &tauRows[i * p.sources],
-                                  &aRows[i * p.sources], cost(i), ws);
+        RowSearch rows(p, state.S, lag);
+        double tau[kMaxSources], a[kMaxSources], t0[kMaxSources];
+        for (int i = begin; i < end; ++i) {
+            for (int j = 0; j < n; ++j) t0[j] = tau[j] = state.T(i, j);
+            double c = rows.solve(i, tau, a);
+            c = rows.refine(i, tau, a, c, 2);
+            if (search[i]) c = rows.search(i, tau, a, c);
+            if (c < state.rowCost(i)) {
+                cost(i) = c;
+                for (int j = 0; j < n; ++j) {
+                    change[i] = std::max(change[i], std::abs(wrapDelay(tau[j] - t0[j], p.period)));
+                    tauRows[i * n + j] = tau[j];
+                    aRows[i * n + j] = a[j];
+                }
+            } else {
+                for (int j = 0; j < n; ++j) {
+                    tauRows[i * n + j] = state.T(i, j);
+                    aRows[i * n + j] = state.A(i, j);
+                }
+            }
+        }
     });
     for (int i = 0; i < p.rows; ++i)
-        for (int j = 0; j < p.sources; ++j) {
-            T(i, j) = tauRows[i * p.sources + j];
-            A(i, j) = aRows[i * p.sources + j];
+        for (int j = 0; j < n; ++j) {
+            state.T(i, j) = tauRows[i * n + j];
+            state.A(i, j) = aRows[i * n + j];
         }
-    state.A = A;
-    state.T = T;
     state.rowCost = cost;
     return *std::max_element(change.begin(), change.end());
 }
 
-// Step (a): per bin k, S(k) = argmin sum_i |x_i(k) - sum_j a_ij e^{-i w_k tau_ij} S_j(k)|^2.
+// Step (a): per bin k, S(k) = argmin sum_i |x_i(k) - sum_j a_ij e^{-i w_k tau_ij} S_j(k)|^2,
+// the n x n normal equations accumulated over rows in fixed chunks (same sums for any thread count).
 void updateSources(const Problem& p, State& state) {
     const int n = p.sources, K = p.bins;
-    const int chunks = (p.rows + kSourceChunk - 1) / kSourceChunk;
+    const int chunks = (p.rows + kRowChunk - 1) / kRowChunk;
     const std::size_t perChunk = static_cast<std::size_t>(K * (n * n + n));
     std::vector<cd> partial(perChunk * static_cast<std::size_t>(chunks), cd(0, 0));
     parallelFor(chunks, p.threads, [&](int begin, int end, int) {
-        std::vector<cd> phasor(static_cast<std::size_t>(n * K));
-        std::vector<cd> ones(static_cast<std::size_t>(n * K), cd(1, 0));
-        double tau[kMaxSources];
         for (int c = begin; c < end; ++c) {
             cd* normal = &partial[perChunk * c];
             cd* rhs = normal + K * n * n;
-            const int first = c * kSourceChunk, last = std::min(p.rows, first + kSourceChunk);
+            const int first = c * kRowChunk, last = std::min(p.rows, first + kRowChunk);
             for (int i = first; i < last; ++i) {
-                for (int j = 0; j < n; ++j) tau[j] = state.T(i, j);
-                delaySources(p, ones.data(), tau, n, phasor.data());
-                const cd* x = p.spectra.data() + static_cast<std::ptrdiff_t>(i) * K;
+                cd step[kMaxSources], B[kMaxSources];
+                for (int j = 0; j < n; ++j) {
+                    step[j] = unitPhasor(-p.omega[0] * state.T(i, j));
+                    B[j] = state.A(i, j) * step[j];
+                }
+                const cd* x = p.row(i);
                 for (int k = 0; k < K; ++k) {
-                    cd B[kMaxSources];
-                    for (int j = 0; j < n; ++j) B[j] = state.A(i, j) * phasor[j * K + k];
                     cd* N = normal + k * n * n;
                     for (int j = 0; j < n; ++j) {
-                        const cd bj = std::conj(B[j]);
-                        for (int l = 0; l < n; ++l) N[j * n + l] += bj * B[l];
-                        rhs[k * n + j] += bj * x[k];
+                        for (int l = 0; l < n; ++l) N[j * n + l] += mulConj(B[j], B[l]);
+                        rhs[k * n + j] += mulConj(B[j], x[k]);
                     }
+                    for (int j = 0; j < n; ++j) B[j] = mul(B[j], step[j]);
                 }
             }
         }
@@ -675,40 +695,25 @@ void updateSources(const Problem& p, State& state) {
         for (std::size_t e = 0; e < perChunk; ++e) partial[e] += partial[perChunk * c + e];
     const cd* normal = partial.data();
     const cd* rhs = normal + K * n * n;
+    cd s[kMaxSources];
     for (int k = 0; k < K; ++k) {
-        Eigen::MatrixXcd N(n, n);
-        Eigen::VectorXcd r(n);
-        for (int j = 0; j < n; ++j) {
-            r(j) = rhs[k * n + j];
-            for (int l = 0; l < n; ++l) N(j, l) = normal[k * n * n + j * n + l];
-        }
-        Eigen::VectorXcd s;
-        Eigen::LDLT<Eigen::MatrixXcd> ldlt(N);
-        const double scale = N.diagonal().real().maxCoeff();
-        if (scale > 0 && ldlt.info() == Eigen::Success && ldlt.vectorD().real().minCoeff() > 1e-12 * scale) {
-            s = ldlt.solve(r);
-        } else {
-            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXcd> cod(N);
-            cod.setThreshold(1e-12);
-            s = scale > 0 ? Eigen::VectorXcd(cod.solve(r)) : Eigen::VectorXcd::Zero(n);
-        }
-        for (int j = 0; j < n; ++j) state.S(j, k) = s(j);
+        smallHermitianSolve(n, normal + k * n * n, rhs + k * n, s);
+        for (int j = 0; j < n; ++j) state.S[j * K + k] = s[j];
     }
 }
 
 void computeCosts(const Problem& p, State& state) {
     state.rowCost.resize(p.rows);
+    const std::vector<double> noLags;
     parallelFor(p.rows, p.threads, [&](int begin, int end, int) {
-        Workspace ws(p);
-        double tau[kMaxSources];
-        SmallVector a(p.sources);
+        RowSearch rows(p, state.S, noLags);
+        double tau[kMaxSources], a[kMaxSources];
         for (int i = begin; i < end; ++i) {
             for (int j = 0; j < p.sources; ++j) {
                 tau[j] = state.T(i, j);
-                a(j) = state.A(i, j);
+                a[j] = state.A(i, j);
             }
-            delaySources(p, state.S.data(), tau, p.sources, ws.delayed.data());
-            state.rowCost(i) = residualCost(p, i, a, ws);
+            state.rowCost(i) = rows.costAt(i, tau, a);
         }
     });
 }
@@ -718,7 +723,7 @@ void computeCosts(const Problem& p, State& state) {
 // middle of the shortest arc holding its delays (so a delay bound stays satisfied), scaled to
 // unit RMS, and signed so that its weights sum to >= 0.
 void normalise(const Problem& p, State& state) {
-    const int P = p.period;
+    const int P = p.period, K = p.bins;
     std::vector<double> values;
     for (int j = 0; j < p.sources; ++j) {
         values.clear();
@@ -743,43 +748,168 @@ void normalise(const Problem& p, State& state) {
             centre = wrapDelay(start + (P - gap) / 2, P);
         }
         if (centre != 0) {
-            const double shift = centre;
-            for (int k = 0; k < p.bins; ++k) state.S(j, k) *= std::polar(1.0, -p.omega[k] * shift);
-            for (int i = 0; i < p.rows; ++i) state.T(i, j) = clampDelay(p, wrapDelay(state.T(i, j) - shift, P));
+            const cd step = unitPhasor(-p.omega[0] * centre);
+            cd phasor = step;
+            for (int k = 0; k < K; ++k) {
+                state.S[j * K + k] *= phasor;
+                phasor *= step;
+            }
+            for (int i = 0; i < p.rows; ++i) state.T(i, j) = clampDelay(p, wrapDelay(state.T(i, j) - centre, P));
         }
-        const double rms = std::sqrt(state.S.row(j).squaredNorm() / P);
+        double power = 0;
+        for (int k = 0; k < K; ++k) power += std::norm(state.S[j * K + k]);
+        const double rms = std::sqrt(power / P);
         if (rms > 0) {
-            state.S.row(j) /= rms;
-            state.A.col(j) *= rms;
+            for (int k = 0; k < K; ++k) state.S[j * K + k] /= rms;
+            for (int i = 0; i < p.rows; ++i) state.A(i, j) *= rms;
         }
-        if (!p.positive && state.A.col(j).sum() < 0) {
-            state.S.row(j) *= -1.0;
-            state.A.col(j) *= -1.0;
+        double sum = 0;
+        for (int i = 0; i < p.rows; ++i) sum += state.A(i, j);
+        if (!p.positive && sum < 0) {
+            for (int k = 0; k < K; ++k) state.S[j * K + k] = -state.S[j * K + k];
+            for (int i = 0; i < p.rows; ++i) state.A(i, j) = -state.A(i, j);
         }
     }
 }
 
-// Step I: |x_i(k)|^2 ~ sum_j |a_ij|^2 |S_j(k)|^2 by NMF gives the weights' and sources'
-// magnitudes; the source phases come from step (a) at the starting delays (the paper starts at
-// tau = 0; later restarts draw random delays).
-State initialise(const Problem& p, int nmfIterations, std::uint64_t seed, bool zeroDelays) {
-    const int n = p.sources;
-    SeededRandom random(seed);
-    const NmfResult nmf = nonNegativeFactorisation(p.spectra.cwiseAbs2(), n, nmfIterations, random.next());
+// Shift-invariant greedy start: source j is the shift-aligned average of the rows' residuals
+// (each row aligned to the template by its best cross-correlation lag, sign allowed without
+// positivity, weighted by that correlation), refined a few times from one template row; every
+// row then fits it by weight and lag and subtracts it. The template is the row with the most
+// residual energy, or (random != nullptr) a row drawn with probability ~ residual energy.
+State greedyInitialise(const Problem& p, SeededRandom* random) {
+    const int n = p.sources, K = p.bins, P = p.period, M = p.rows;
+    std::vector<cd> residual = p.spectra;
+    State state;
+    state.S.assign(static_cast<std::size_t>(n * K), cd(0, 0));
+    state.A = Eigen::MatrixXd::Zero(M, n);
+    state.T = Eigen::MatrixXd::Zero(M, n);
+    // Template averages use at most ~600 evenly spaced rows; the final fit uses all.
+    const int stride = std::max(1, M / 600);
+    std::vector<double> corr(static_cast<std::size_t>(P));
+    std::vector<cd> product(static_cast<std::size_t>(K)), s(static_cast<std::size_t>(K)), sum(s.size());
+    auto bestLag = [&](int i, int& lagOut, double& valueOut) {
+        const cd* r = &residual[static_cast<std::size_t>(i) * K];
+        for (int k = 0; k < K; ++k) product[k] = std::conj(s[k]) * r[k];
+        for (int d = 0; d < P; ++d) corr[d] = 0;
+        for (int k = 0; k < K; ++k) {
+            const double zr = product[k].real(), zi = product[k].imag();
+            const double* cs = &p.cycleCos[static_cast<std::size_t>(k) * P];
+            const double* sn = &p.cycleSin[static_cast<std::size_t>(k) * P];
+            for (int d = 0; d < P; ++d) corr[d] += zr * cs[d] - zi * sn[d];
+        }
+        int top = 0;
+        double topScore = -std::numeric_limits<double>::infinity();
+        for (int d = 0; d < P; ++d) {
+            const double score = p.positive ? corr[d] : std::abs(corr[d]);
+            if (score > topScore) {
+                topScore = score;
+                top = d;
+            }
+        }
+        lagOut = top;
+        valueOut = corr[top];
+    };
+    for (int j = 0; j < n; ++j) {
+        std::vector<double> rowEnergy(static_cast<std::size_t>(M), 0.0);
+        double total = 0;
+        for (int i = 0; i < M; ++i) {
+            for (int k = 0; k < K; ++k) rowEnergy[i] += std::norm(residual[static_cast<std::size_t>(i) * K + k]);
+            total += rowEnergy[i];
+        }
+        int chosen = static_cast<int>(std::max_element(rowEnergy.begin(), rowEnergy.end()) - rowEnergy.begin());
+        if (random && total > 0) {
+            double u = random->uniform() * total;
+            for (int i = 0; i < M; ++i) {
+                u -= rowEnergy[i];
+                if (u < 0) {
+                    chosen = i;
+                    break;
+                }
+            }
+        }
+        if (rowEnergy[chosen] <= 0) break;
+        const double norm0 = std::sqrt(rowEnergy[chosen]);
+        for (int k = 0; k < K; ++k) s[k] = residual[static_cast<std::size_t>(chosen) * K + k] / norm0;
+        for (int round = 0; round < 4; ++round) {
+            std::fill(sum.begin(), sum.end(), cd(0, 0));
+            for (int i = 0; i < M; i += stride) {
+                int d;
+                double c;
+                bestLag(i, d, c);
+                if (p.positive && c <= 0) continue;
+                const cd* r = &residual[static_cast<std::size_t>(i) * K];
+                for (int k = 0; k < K; ++k) {
+                    const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
+                    sum[k] += c * cd(p.unitCos[m], p.unitSin[m]) * r[k];
+                }
+            }
+            double power = 0;
+            for (int k = 0; k < K; ++k) power += std::norm(sum[k]);
+            if (!(power > 0)) break;
+            const double scale = 1.0 / std::sqrt(power);
+            for (int k = 0; k < K; ++k) s[k] = sum[k] * scale;
+        }
+        for (int k = 0; k < K; ++k) state.S[j * K + k] = s[k];
+        for (int i = 0; i < M; ++i) {
+            int d;
+            double c;
+            bestLag(i, d, c);
+            const double a = p.positive ? std::max(c, 0.0) : c;  // ||s|| = 1
+            state.A(i, j) = a;
+            state.T(i, j) = wrapDelay(d, P);
+            cd* r = &residual[static_cast<std::size_t>(i) * K];
+            for (int k = 0; k < K; ++k) {
+                const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
+                r[k] -= a * cd(p.unitCos[m], -p.unitSin[m]) * s[k];
+            }
+        }
+    }
+    return state;
+}
+
+// Step I of the paper: |x_i(k)|^2 ~ sum_j |a_ij|^2 |S_j(k)|^2 by NMF gives the weights' and
+// sources' magnitudes; the source phases come from step (a) at the starting delays (tau = 0 as
+// in the paper, or random ones).
+State nmfInitialise(const Problem& p, int nmfIterations, SeededRandom& random, bool zeroDelays) {
+    const int n = p.sources, K = p.bins;
+    Eigen::MatrixXd power(p.rows, K);
+    for (int i = 0; i < p.rows; ++i)
+        for (int k = 0; k < K; ++k) power(i, k) = std::norm(p.row(i)[k]);
+    const NmfResult nmf = nonNegativeFactorisation(power, n, nmfIterations, random.next());
     State state;
     state.A = nmf.W.cwiseSqrt();
     state.T = Eigen::MatrixXd::Zero(p.rows, n);
     if (!zeroDelays)
         for (int i = 0; i < p.rows; ++i)
             for (int j = 0; j < n; ++j) state.T(i, j) = random.uniform(-p.bound, p.bound);
-    state.S = RowMajorComplex::Zero(n, p.bins);
+    state.S.assign(static_cast<std::size_t>(n * K), cd(0, 0));
     updateSources(p, state);
     for (int j = 0; j < n; ++j)
-        for (int k = 0; k < p.bins; ++k) {
+        for (int k = 0; k < K; ++k) {
             const double magnitude = std::sqrt(nmf.H(j, k));
-            const double phase = std::abs(state.S(j, k)) > 0 ? std::arg(state.S(j, k)) : 0.0;
-            state.S(j, k) = std::polar(magnitude, phase);
+            cd& value = state.S[j * K + k];
+            const double r = std::abs(value);
+            value = r > 0 ? value * (magnitude / r) : cd(magnitude, 0);
         }
+    return state;
+}
+
+// Restart r: 0 = greedy from the strongest rows, 1 = the paper's step I with tau = 0, then
+// alternately greedy from energy-drawn rows and step I with random delays.
+State initialise(const Problem& p, const SeparationOptions& options, int restart) {
+    SeededRandom random(SeededRandom::mix(options.seed + static_cast<std::uint64_t>(restart)));
+    State state;
+    if (restart == 0)
+        state = greedyInitialise(p, nullptr);
+    else if (restart == 1)
+        state = nmfInitialise(p, options.nmfIterations, random, true);
+    else if (restart % 2 == 0)
+        state = greedyInitialise(p, &random);
+    else
+        state = nmfInitialise(p, options.nmfIterations, random, false);
+    for (int i = 0; i < p.rows; ++i)
+        for (int j = 0; j < p.sources; ++j) state.T(i, j) = clampDelay(p, state.T(i, j));
     normalise(p, state);
     computeCosts(p, state);
     return state;
@@ -793,42 +923,36 @@ struct RestartOutcome {
 
 double vafOf(const Problem& p, double cost) { return p.totalVariance > 0 ? 1.0 - cost / p.totalVariance : 1.0; }
 
-// Every few iterations all rows get the thorough delay search: the sources have moved since the
-// rows last settled, and a basin that was best before may no longer be.
-bool thoroughIteration(int iteration) { return iteration % 8 == 0; }
-
-// Coarse-to-fine in frequency: the delay cost surface of the lowest harmonics has few, wide
-// minima, so the first iterations fit harmonics 1..k for growing k before the full band.
-void continuation(const Problem& full, const Eigen::MatrixXd& centred, const SeparationOptions& options, State& state) {
-    const int k0 = 2, perStage = 3;
-    for (int k = std::min(k0, full.bins); k < full.bins; ++k) {
-        const Problem coarse = makeProblem(centred, k, options);
-        State s;
-        s.S = state.S.leftCols(k);
-        s.A = state.A;
-        s.T = state.T;
-        updateSources(coarse, s);
-        computeCosts(coarse, s);
-        for (int it = 0; it < perStage; ++it) {
-            updateRows(coarse, s, false);
-            normalise(coarse, s);
-            updateSources(coarse, s);
-            computeCosts(coarse, s);
-        }
-        state.A = s.A;
-        state.T = s.T;
-    }
-    updateSources(full, state);
-    normalise(full, state);
-    computeCosts(full, state);
+// Rows whose residual stands out (relative to its variance, above `factor` x the median row's,
+// at most `share` of the rows, the worst first) are likely in a wrong delay basin.
+std::vector<char> rowsThatLookStuck(const Problem& p, const State& state, double factor, double share) {
+    std::vector<char> flag(static_cast<std::size_t>(p.rows), 0);
+    std::vector<double> relative(static_cast<std::size_t>(p.rows));
+    for (int i = 0; i < p.rows; ++i) relative[i] = p.energy[i] > 0 ? state.rowCost(i) / p.energy[i] : 0.0;
+    std::vector<double> sorted = relative;
+    std::nth_element(sorted.begin(), sorted.begin() + p.rows / 2, sorted.end());
+    const double threshold = factor * sorted[p.rows / 2] + 1e-20;
+    std::vector<std::pair<double, int>> outliers;
+    for (int i = 0; i < p.rows; ++i)
+        if (relative[i] > threshold) outliers.emplace_back(-relative[i], i);
+    std::sort(outliers.begin(), outliers.end());
+    const std::size_t cap = static_cast<std::size_t>(std::max(1.0, share * p.rows));
+    for (std::size_t r = 0; r < outliers.size() && r < cap; ++r) flag[outliers[r].second] = 1;
+    return flag;
 }
 
-RestartOutcome runRestart(const Problem& p, const Eigen::MatrixXd& centred, const SeparationOptions& options,
-                          int restart, bool& cancelled) {
+// Which rows get the global delay search this iteration: all in the first two, then in every
+// searchInterval-th iteration those above the median relative residual (rows already at the
+// common residual level sit in their basin), otherwise only clear outliers (3x, at most 5%).
+std::vector<char> rowsToSearch(const Problem& p, const State& state, int iteration, int interval, bool forced) {
+    if (iteration <= 2) return std::vector<char>(static_cast<std::size_t>(p.rows), 1);
+    if (forced || iteration % interval == 0) return rowsThatLookStuck(p, state, 1.0, 1.0);
+    return rowsThatLookStuck(p, state, 3.0, 0.05);
+}
+
+RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, int restart, bool& cancelled) {
     RestartOutcome out;
-    out.state = initialise(p, options.nmfIterations, SeededRandom::mix(options.seed + static_cast<std::uint64_t>(restart)),
-                           restart == 0);
-    continuation(p, centred, options, out.state);
+    out.state = initialise(p, options, restart);
     double cost = out.state.cost();
     out.history.push_back({0, cost, vafOf(p, cost), 0.0});
     if (options.progress && !options.progress({restart, 0, cost, vafOf(p, cost)})) {
@@ -838,13 +962,27 @@ RestartOutcome runRestart(const Problem& p, const Eigen::MatrixXd& centred, cons
     }
     // An exact fit leaves only rounding: ||X||^2 * (a few ulps)^2.
     const double exact = 1e-26 * p.totalVariance;
+    const int interval = std::max(1, options.searchInterval);
+    bool forceSearch = false;
     for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
         if (cost <= exact) {
             out.stop = StopReason::ExactFit;
             break;
         }
-        const double change = updateRows(p, out.state, thoroughIteration(iteration));
+        const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch;
+        const std::vector<char> search = rowsToSearch(p, out.state, iteration, interval, forceSearch);
+        const double change = updateRows(p, out.state, search);
+        // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
+        // solve on a degenerate bin raising the cost.
+        const std::vector<cd> previousS = out.state.S;
+        const Eigen::VectorXd previousRowCost = out.state.rowCost;
+        const double afterRows = out.state.cost();
         updateSources(p, out.state);
+        computeCosts(p, out.state);
+        if (out.state.cost() > afterRows) {
+            out.state.S = previousS;
+            out.state.rowCost = previousRowCost;
+        }
         normalise(p, out.state);
         computeCosts(p, out.state);
         const double previous = cost;
@@ -859,10 +997,13 @@ RestartOutcome runRestart(const Problem& p, const Eigen::MatrixXd& centred, cons
             out.stop = StopReason::ExactFit;
             break;
         }
-        if (previous - cost <= options.tolerance * previous) {
+        // Converged only when an iteration with the global search gained nothing.
+        const bool stalled = previous - cost <= options.tolerance * previous;
+        if (stalled && searchIteration) {
             out.stop = StopReason::Converged;
             break;
         }
+        forceSearch = stalled;
     }
     return out;
 }
@@ -883,6 +1024,7 @@ void validate(const Eigen::MatrixXd& X, const SeparationOptions& options, const 
     if (options.maxIterations < 0) throw std::invalid_argument(w + ": maxIterations must be >= 0");
     if (options.threads < 1) throw std::invalid_argument(w + ": threads must be >= 1");
     if (options.delayCandidates < 1) throw std::invalid_argument(w + ": delayCandidates must be >= 1");
+    if (options.searchInterval < 1) throw std::invalid_argument(w + ": searchInterval must be >= 1");
     if (!(options.tolerance >= 0)) throw std::invalid_argument(w + ": tolerance must be >= 0");
     if (!std::isfinite(options.maxDelay)) throw std::invalid_argument(w + ": maxDelay must be finite");
     if (options.nmfIterations < 0) throw std::invalid_argument(w + ": nmfIterations must be >= 0");
@@ -892,8 +1034,19 @@ void validate(const Eigen::MatrixXd& X, const SeparationOptions& options, const 
 Eigen::MatrixXd centredRows(const Eigen::MatrixXd& X, const Eigen::VectorXd& means, bool periodic) {
     const Eigen::Index N = X.cols();
     Eigen::MatrixXd centred = Eigen::MatrixXd::Zero(X.rows(), periodic ? N : 2 * N);
-    centred.leftCols(N) = X.colwise() - means;
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+        for (Eigen::Index t = 0; t < N; ++t) centred(i, t) = X(i, t) - means(i);
     return centred;
+}
+
+Eigen::VectorXd rowMeansOf(const Eigen::MatrixXd& X) {
+    Eigen::VectorXd means(X.rows());
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+        double sum = 0;
+        for (Eigen::Index t = 0; t < X.cols(); ++t) sum += X(i, t);
+        means(i) = sum / static_cast<double>(X.cols());
+    }
+    return means;
 }
 
 int chooseBandLimit(int requested, int period, const char* who) {
@@ -904,14 +1057,35 @@ int chooseBandLimit(int requested, int period, const char* who) {
     return requested == 0 ? highest : requested;
 }
 
-SourceSignals toSignals(const Problem& p, const RowMajorComplex& S) {
+SourceSignals toSignals(const Problem& p, const std::vector<cd>& S) {
     SourceSignals out;
     out.period = p.period;
     out.coefficients = Eigen::MatrixXcd::Zero(p.sources, p.bins + 1);
     const double scale = std::sqrt(p.period / 2.0);
     for (int j = 0; j < p.sources; ++j)
-        for (int k = 0; k < p.bins; ++k) out.coefficients(j, k + 1) = scale * S(j, k);
+        for (int k = 0; k < p.bins; ++k) out.coefficients(j, k + 1) = scale * S[j * p.bins + k];
     return out;
+}
+
+// sum of squares of X - Xhat and of X - row means, in a fixed order (portable bits).
+double squaredDistance(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xhat) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+        for (Eigen::Index t = 0; t < X.cols(); ++t) {
+            const double d = X(i, t) - Xhat(i, t);
+            sum += d * d;
+        }
+    return sum;
+}
+
+double centredEnergy(const Eigen::MatrixXd& X, const Eigen::VectorXd& means) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+        for (Eigen::Index t = 0; t < X.cols(); ++t) {
+            const double d = X(i, t) - means(i);
+            sum += d * d;
+        }
+    return sum;
 }
 
 }  // namespace
@@ -931,8 +1105,12 @@ double SourceSignals::value(int source, double t) const {
         throw std::out_of_range("SourceSignals::value: source " + std::to_string(source) + " is outside 0.." +
                                 std::to_string(count() - 1));
     double sum = coefficients(source, 0).real();
-    for (int k = 1; k <= bandLimit(); ++k)
-        sum += 2.0 * (coefficients(source, k) * std::polar(1.0, 2.0 * kPi * k * t / period)).real();
+    const cd step = unitPhasor(2.0 * kPi * t / period);
+    cd phasor = step;
+    for (int k = 1; k <= bandLimit(); ++k) {
+        sum += 2.0 * (coefficients(source, k) * phasor).real();
+        phasor *= step;
+    }
     return sum / period;
 }
 
@@ -952,28 +1130,45 @@ Eigen::MatrixXd reconstructRows(const SourceSignals& sources, const Eigen::Matri
         throw std::invalid_argument("reconstructRows: weights, delays and row means do not match the sources");
     if (samples < 1 || samples > P || 2 * K >= P)
         throw std::invalid_argument("reconstructRows: samples must be 1.." + std::to_string(P));
-    FourierPlan plan(static_cast<std::size_t>(P));
-    Spectrum scratch;
+    std::vector<double> unitCos(static_cast<std::size_t>(P)), unitSin(unitCos.size());
+    for (int m = 0; m < P; ++m) {
+        unitCos[m] = demo::portableCos(2.0 * kPi * m / P);
+        unitSin[m] = demo::portableSin(2.0 * kPi * m / P);
+    }
     std::vector<cd> low(static_cast<std::size_t>(K + 1));
-    std::vector<double> signal(static_cast<std::size_t>(P));
     Eigen::MatrixXd out(weights.rows(), samples);
     for (Eigen::Index i = 0; i < weights.rows(); ++i) {
         std::fill(low.begin(), low.end(), cd(0, 0));
-        for (int j = 0; j < n; ++j)
-            for (int k = 0; k <= K; ++k)
-                low[k] += weights(i, j) * std::polar(1.0, -2.0 * kPi * k * delays(i, j) / P) * sources.coefficients(j, k);
-        plan.inverseLowBins(low.data(), low.size(), signal.data(), scratch);
-        for (int t = 0; t < samples; ++t) out(i, t) = signal[t] + rowMeans(i);
+        for (int j = 0; j < n; ++j) {
+            const cd step = unitPhasor(-2.0 * kPi * delays(i, j) / P);
+            cd phasor(1, 0);
+            for (int k = 0; k <= K; ++k) {
+                low[k] += weights(i, j) * phasor * sources.coefficients(j, k);
+                phasor *= step;
+            }
+        }
+        // x(t) = (1/P) (C_0 + 2 Re sum_k C_k e^{2 pi i k t / P})
+        for (int t = 0; t < samples; ++t) {
+            double sum = low[0].real();
+            int m = 0;
+            for (int k = 1; k <= K; ++k) {
+                m += t;
+                if (m >= P) m %= P;
+                sum += 2.0 * (low[k].real() * unitCos[m] - low[k].imag() * unitSin[m]);
+            }
+            out(i, t) = sum / P + rowMeans(i);
+        }
     }
     return out;
 }
 
 Eigen::VectorXd vafPerRow(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xhat) {
     if (X.rows() != Xhat.rows() || X.cols() != Xhat.cols()) throw std::invalid_argument("vafPerRow: shapes differ");
+    const Eigen::VectorXd means = rowMeansOf(X);
     Eigen::VectorXd out(X.rows());
     for (Eigen::Index i = 0; i < X.rows(); ++i) {
-        const double total = (X.row(i).array() - X.row(i).mean()).square().sum();
-        out(i) = total > 0 ? 1.0 - (X.row(i) - Xhat.row(i)).squaredNorm() / total : 1.0;
+        const double total = centredEnergy(X.row(i), means.segment(i, 1));
+        out(i) = total > 0 ? 1.0 - squaredDistance(X.row(i), Xhat.row(i)) / total : 1.0;
     }
     return out;
 }
@@ -988,10 +1183,11 @@ std::vector<double> vafByLabel(const Eigen::MatrixXd& X, const Eigen::MatrixXd& 
         if (labels[i] < 0) throw std::invalid_argument("vafByLabel: label of row " + std::to_string(i) + " is negative");
         groups = std::max(groups, labels[i] + 1);
     }
+    const Eigen::VectorXd means = rowMeansOf(X);
     std::vector<double> residual(static_cast<std::size_t>(groups), 0.0), total(residual.size(), 0.0);
     for (Eigen::Index i = 0; i < X.rows(); ++i) {
-        residual[labels[i]] += (X.row(i) - Xhat.row(i)).squaredNorm();
-        total[labels[i]] += (X.row(i).array() - X.row(i).mean()).square().sum();
+        residual[labels[i]] += squaredDistance(X.row(i), Xhat.row(i));
+        total[labels[i]] += centredEnergy(X.row(i), means.segment(i, 1));
     }
     std::vector<double> out(residual.size());
     for (std::size_t g = 0; g < out.size(); ++g) out[g] = total[g] > 0 ? 1.0 - residual[g] / total[g] : 1.0;
@@ -1002,7 +1198,7 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
     validate(X, options, "separate");
     const int N = static_cast<int>(X.cols());
     SeparationResult result;
-    result.rowMeans = X.rowwise().mean();
+    result.rowMeans = rowMeansOf(X);
     const Eigen::MatrixXd centred = centredRows(X, result.rowMeans, options.periodic);
     const int period = static_cast<int>(centred.cols());
     const Problem problem = makeProblem(centred, chooseBandLimit(options.bandLimit, period, "separate"), options);
@@ -1010,7 +1206,7 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
     bool cancelled = false;
     RestartOutcome best;
     for (int restart = 0; restart < options.restarts && !cancelled; ++restart) {
-        RestartOutcome outcome = runRestart(problem, centred, options, restart, cancelled);
+        RestartOutcome outcome = runRestart(problem, options, restart, cancelled);
         const double cost = outcome.state.cost();
         result.restartCosts.push_back(cost);
         if (restart == 0 || cost < best.state.cost()) {
@@ -1026,9 +1222,9 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
     result.bandLimit = problem.bins;
     result.period = period;
     result.reconstruction = reconstructRows(result.sources, result.weights, result.delays, result.rowMeans, N);
-    result.cost = (X - result.reconstruction).squaredNorm();
+    result.cost = squaredDistance(X, result.reconstruction);
     result.vafPerRow = vafPerRow(X, result.reconstruction);
-    const double total = (X.colwise() - result.rowMeans).squaredNorm();
+    const double total = centredEnergy(X, result.rowMeans);
     result.vaf = total > 0 ? 1.0 - result.cost / total : 1.0;
     return result;
 }
@@ -1037,6 +1233,8 @@ RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, 
     SeparationOptions rowOptions = options;
     rowOptions.sources = sources.count();
     validate(X, rowOptions, "fitRowsToSources");
+    // One pass over fixed sources, not one of many iterations: search more peaks per source.
+    rowOptions.delayCandidates = std::max(options.delayCandidates, 8);
     const int N = static_cast<int>(X.cols());
     const int period = options.periodic ? N : 2 * N;
     if (sources.period != period)
@@ -1044,25 +1242,26 @@ RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, 
                                     ", the rows need " + std::to_string(period) +
                                     (options.periodic ? " (periodic)" : " (zero-padded)"));
     RowFit fit;
-    fit.rowMeans = X.rowwise().mean();
+    fit.rowMeans = rowMeansOf(X);
     const Problem problem =
         makeProblem(centredRows(X, fit.rowMeans, options.periodic), sources.bandLimit(), rowOptions);
     State state;
-    state.S.resize(problem.sources, problem.bins);
+    state.S.resize(static_cast<std::size_t>(problem.sources * problem.bins));
     const double scale = std::sqrt(2.0 / period);
     for (int j = 0; j < problem.sources; ++j)
-        for (int k = 0; k < problem.bins; ++k) state.S(j, k) = scale * sources.coefficients(j, k + 1);
+        for (int k = 0; k < problem.bins; ++k) state.S[j * problem.bins + k] = scale * sources.coefficients(j, k + 1);
     state.A = Eigen::MatrixXd::Zero(problem.rows, problem.sources);
     state.T = Eigen::MatrixXd::Zero(problem.rows, problem.sources);
-    state.rowCost = problem.energy;  // zero weights explain nothing
-    // Two passes of the row search: the first finds the basin, the second finishes the refinement.
-    for (int pass = 0; pass < 2; ++pass) updateRows(problem, state, pass == 0);
+    state.rowCost = Eigen::Map<const Eigen::VectorXd>(problem.energy.data(), problem.rows);  // zero weights
+    // Two passes of the global row search: the first finds the basin, the second polishes.
+    const std::vector<char> everyRow(static_cast<std::size_t>(problem.rows), 1);
+    for (int pass = 0; pass < 2; ++pass) updateRows(problem, state, everyRow);
     fit.weights = state.A;
     fit.delays = state.T;
     fit.reconstruction = reconstructRows(sources, fit.weights, fit.delays, fit.rowMeans, N);
     fit.vafPerRow = vafPerRow(X, fit.reconstruction);
-    const double total = (X.colwise() - fit.rowMeans).squaredNorm();
-    fit.vaf = total > 0 ? 1.0 - (X - fit.reconstruction).squaredNorm() / total : 1.0;
+    const double total = centredEnergy(X, fit.rowMeans);
+    fit.vaf = total > 0 ? 1.0 - squaredDistance(X, fit.reconstruction) / total : 1.0;
     return fit;
 }
 

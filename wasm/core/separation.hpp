@@ -3,14 +3,20 @@
 //
 //     x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij)
 //
-// Fit: step I factorises the power spectra (Eq. 5, NMF) for |a_ij| and |S_j(w)|; step II
-// alternates (a) the source spectra by per-frequency least squares given weights and delays and
-// (b) per row the delays and weights (Eq. 7): a global search over integer delays on FFT
-// cross-correlation tables (several peaks per source, joint combinations, coordinate moves with
-// all weights refitted, a common shift of the row), then Gauss-Newton refinement of the
-// continuous delays with the weights re-solved exactly (least squares, or NNLS with positivity).
+// Fit: restarts alternate two starts: a shift-invariant greedy one (each source the
+// lag-aligned average of the rows' residuals, then subtracted) and the paper's step I (NMF of the
+// power spectra, Eq. 5, for |a_ij| and |S_j(w)|, tau = 0 or random). Step II alternates (a) the
+// source spectra by per-frequency n x n least squares given weights and delays and (b) per row the
+// delays and weights (Eq. 7): Gauss-Newton on the continuous delays with the weights re-solved
+// exactly (least squares, or NNLS with positivity), and on scheduled rows (searchInterval) a
+// global integer search on cross-correlation tables (beam search over the strongest peaks of each
+// source's residual correlation, coordinate moves, a common shift of the row; the source lag
+// tables are computed once per iteration, so every candidate costs O(n^2) lookups).
 // A row only accepts a move that lowers its cost, and step (a) is an exact minimiser, so the cost
 // never increases; the ambiguities (shift, scale, sign) are normalised every iteration.
+// Portability: all trigonometry comes from demo_math's portable sine/cosine and every sum runs in
+// a fixed order without Eigen's SIMD paths, so native and wasm fits agree to the bit (the NMF
+// start, Eigen-based, is the exception).
 //
 // VAF everywhere: 1 - ||X - X^||^2 / ||X - row means||^2 (row means are removed before the fit
 // and added back in the reconstruction).
@@ -63,6 +69,10 @@ struct SeparationOptions {
     int threads = 1;           // native only; the result is identical for any value
     int nmfIterations = 100;   // step I sweeps
     int delayCandidates = 3;   // cross-correlation peaks per source tried in the delay search
+    int searchInterval = 4;    // the global delay search runs on every row in iterations 1-2, on rows
+                               // above the median relative residual every searchInterval-th
+                               // iteration, otherwise on clear outliers only (the other rows get
+                               // the continuous refinement)
     ProgressCallback progress;
 };
 
@@ -104,7 +114,8 @@ struct RowFit {
 };
 
 // Weights and delays of new rows given fixed sources (held-out trials, new recordings): the
-// step (b) search alone. Uses positive, maxDelay, delayCandidates and threads of the options;
+// step (b) search alone (at least 8 cross-correlation peaks per source). Uses positive, maxDelay,
+// delayCandidates and threads of the options;
 // X must have the sources' period (or half of it when the sources came from a non-periodic fit
 // and options.periodic is false).
 RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, const SeparationOptions& options);
