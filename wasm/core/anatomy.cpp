@@ -296,16 +296,13 @@ bool angleComponentFromName(const std::string& name, AngleComponent& component) 
     return false;
 }
 
-JointAngles computeJointAngles(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles,
-                               const std::string& fileName) {
+AnatomicalFrames anatomicalFrames(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles,
+                                  const std::string& fileName) {
     const std::string missing = missingRolesMessage(roles, motion, requiredGaitRoles());
     if (!missing.empty()) throw InputError({Severity::Error, fileName, 0, 0, "cannot compute joint angles: " + missing});
     if (track.frameCount < 1) throw InputError({Severity::Error, fileName, 0, 0, "cannot compute joint angles: no frames"});
 
-    JointAngles out;
-    out.frameCount = track.frameCount;
-    out.frameTime = track.frameTime;
-    out.positionsReplaceOffsets = track.positionsReplaceOffsets;
+    AnatomicalFrames out;
     BodyAxes& body = out.body;
 
     // Up: legs swing about the vertical, so pelvis-above-ankles is vertical on average.
@@ -350,13 +347,22 @@ JointAngles computeJointAngles(const Motion& motion, const SkeletonTrack& track,
     }
     body.left = body.up.cross(body.forward);
 
+    const auto store = [&](AngleJoint joint, const SegmentFrame& parent, const SegmentFrame& child, double side) {
+        if (!parent.valid() || !child.valid()) return;
+        AngleJointFrames& frames = out.joints[static_cast<int>(joint)];
+        frames.available = true;
+        frames.parentJoint = parent.joint;
+        frames.childJoint = child.joint;
+        frames.parentLocal = parent.local;
+        frames.childLocal = child.local;
+        frames.side = side;
+    };
     auto joint = [&](BodyRole r) { return roles[r]; };
     // Segment frames per side; a missing role leaves its frames (and angles) out.
-    out.degrees = Eigen::MatrixXd::Constant(track.frameCount, kAngleJointCount * kAngleComponentCount,
-                                            std::numeric_limits<double>::quiet_NaN());
     for (int side = 0; side < 2; ++side) {
         const double s = side == 0 ? 1.0 : -1.0;
         const auto r = [&](BodyRole left) { return roleAt(static_cast<int>(left) + side); };
+        const auto a = [&](AngleJoint left) { return static_cast<AngleJoint>(static_cast<int>(left) + side); };
         const int hip = joint(r(BodyRole::HipL)), knee = joint(r(BodyRole::KneeL)), ankle = joint(r(BodyRole::AnkleL));
         const int toe = joint(r(BodyRole::ToeL));
         const int shoulder = joint(r(BodyRole::ShoulderL)), elbow = joint(r(BodyRole::ElbowL)), wrist = joint(r(BodyRole::WristL));
@@ -366,36 +372,48 @@ JointAngles computeJointAngles(const Motion& motion, const SkeletonTrack& track,
         const SegmentFrame upperArm = limbFrame(c, shoulder, elbow, {shoulder, elbow, wrist}, chest, false);
         const SegmentFrame forearm = limbFrame(c, elbow, wrist, {shoulder, elbow, wrist}, chest, false);
         const SegmentFrame clavicle = clavicleFrame(c, r(BodyRole::ClavicleL), r(BodyRole::ShoulderL), chest, s);
-        const struct {
-            AngleJoint joint;
-            const SegmentFrame& parent;
-            const SegmentFrame& child;
-        } pairs[] = {
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::HipL) + side), pelvis, thigh},
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::KneeL) + side), thigh, shank},
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::AnkleL) + side), shank, foot},
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::ShoulderL) + side), chest, upperArm},
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::ElbowL) + side), upperArm, forearm},
-            {static_cast<AngleJoint>(static_cast<int>(AngleJoint::ClavicleL) + side), chest, clavicle},
-        };
-        for (const auto& pair : pairs) {
-            if (!pair.parent.valid() || !pair.child.valid()) continue;
-            const JointSpec spec = specFor(pair.joint);
-            for (int f = 0; f < track.frameCount; ++f)
-                out.degrees.block<1, 3>(f, angleColumn(pair.joint, AngleComponent::Flexion)) =
-                    decompose(globalAxes(track, f, pair.parent), globalAxes(track, f, pair.child), spec, s).transpose();
-            out.available[static_cast<int>(pair.joint)] = true;
-        }
+        store(a(AngleJoint::HipL), pelvis, thigh, s);
+        store(a(AngleJoint::KneeL), thigh, shank, s);
+        store(a(AngleJoint::AnkleL), shank, foot, s);
+        store(a(AngleJoint::ShoulderL), chest, upperArm, s);
+        store(a(AngleJoint::ElbowL), upperArm, forearm, s);
+        store(a(AngleJoint::ClavicleL), chest, clavicle, s);
     }
-    if (chest.valid()) {
-        const JointSpec spec = specFor(AngleJoint::Spine);
-        for (int f = 0; f < track.frameCount; ++f)
-            out.degrees.block<1, 3>(f, angleColumn(AngleJoint::Spine, AngleComponent::Flexion)) =
-                decompose(globalAxes(track, f, pelvis), globalAxes(track, f, chest), spec, 1.0).transpose();
-        out.available[static_cast<int>(AngleJoint::Spine)] = true;
-    }
+    store(AngleJoint::Spine, pelvis, chest, 1.0);
+    return out;
+}
+
+Eigen::Vector3d anglesBetweenFrames(AngleJoint joint, const Eigen::Matrix3d& parentGlobal, const Eigen::Matrix3d& childGlobal,
+                                    double side) {
+    return decompose(parentGlobal, childGlobal, specFor(joint), side);
+}
+
+Eigen::Vector3d flexionAxis(AngleJoint joint, const Eigen::Matrix3d& parentGlobal, double side) {
+    const Eigen::Vector3d axial(side, side, 1);
+    return parentGlobal * specFor(joint).flexionAxis.cwiseProduct(axial);
+}
+
+JointAngles computeJointAngles(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles,
+                               const std::string& fileName) {
+    const AnatomicalFrames frames = anatomicalFrames(motion, track, roles, fileName);
+    JointAngles out;
+    out.frameCount = track.frameCount;
+    out.frameTime = track.frameTime;
+    out.positionsReplaceOffsets = track.positionsReplaceOffsets;
+    out.body = frames.body;
+    out.degrees = Eigen::MatrixXd::Constant(track.frameCount, kAngleJointCount * kAngleComponentCount,
+                                            std::numeric_limits<double>::quiet_NaN());
     for (int j = 0; j < kAngleJointCount; ++j) {
-        if (!out.available[j]) continue;
+        const AngleJointFrames& pair = frames.joints[j];
+        if (!pair.available) continue;
+        const AngleJoint angleJoint = static_cast<AngleJoint>(j);
+        for (int f = 0; f < track.frameCount; ++f) {
+            const Mat parent = track.rotation(f, pair.parentJoint).toRotationMatrix() * pair.parentLocal;
+            const Mat child = track.rotation(f, pair.childJoint).toRotationMatrix() * pair.childLocal;
+            out.degrees.block<1, 3>(f, angleColumn(angleJoint, AngleComponent::Flexion)) =
+                anglesBetweenFrames(angleJoint, parent, child, pair.side).transpose();
+        }
+        out.available[j] = true;
         unwrapColumn(out.degrees, j * kAngleComponentCount + static_cast<int>(AngleComponent::Flexion));
         unwrapColumn(out.degrees, j * kAngleComponentCount + static_cast<int>(AngleComponent::Rotation));
     }

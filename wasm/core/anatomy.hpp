@@ -106,6 +106,29 @@ struct JointAngles {
     double at(int frame, AngleJoint joint, AngleComponent component) const { return degrees(frame, angleColumn(joint, component)); }
 };
 
+// The two segment frames a joint's angles are measured between, each fixed in the local frame of
+// the BVH joint that carries it (columns u, f, l): what computeJointAngles uses, exposed so that
+// synthesis can set a flexion exactly on a new pose of the same skeleton.
+struct AngleJointFrames {
+    bool available = false;
+    int parentJoint = -1, childJoint = -1;
+    Eigen::Matrix3d parentLocal = Eigen::Matrix3d::Identity(), childLocal = Eigen::Matrix3d::Identity();
+    double side = 1;  // +1 left (and spine), -1 right
+};
+struct AnatomicalFrames {
+    BodyAxes body;
+    std::array<AngleJointFrames, kAngleJointCount> joints{};
+};
+// Body axes and segment frames estimated from the whole motion. Throws like computeJointAngles.
+AnatomicalFrames anatomicalFrames(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles,
+                                  const std::string& fileName = "");
+// Flexion, abduction, rotation (degrees; flexion and rotation not unwrapped) of `joint` from the
+// global axes of its parent and child segment frames.
+Eigen::Vector3d anglesBetweenFrames(AngleJoint joint, const Eigen::Matrix3d& parentGlobal, const Eigen::Matrix3d& childGlobal,
+                                    double side);
+// The global axis about which turning the child segment by +x (right hand) raises the flexion by x.
+Eigen::Vector3d flexionAxis(AngleJoint joint, const Eigen::Matrix3d& parentGlobal, double side);
+
 // Throws InputError (naming the missing roles) when the roles needed for the pelvis and the
 // legs are absent; arm, clavicle and spine angles are computed when their roles exist.
 JointAngles computeJointAngles(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles,
