@@ -23,18 +23,25 @@ export class FileStore {
     return this.files.find((f) => f.id === id);
   }
 
-  /** The built-in synthetic corpus, generated in the worker. */
-  async loadDemo(options = demoOptions) {
+  /** The built-in synthetic corpus, generated in the worker; onFirst(file) runs as soon as the first walk exists. */
+  async loadDemo(options = demoOptions, { onFirst } = {}) {
     this.onStatus('Generating the demo corpus…');
-    const { files, milliseconds } = await this.client.call('loadDemo', { options, firstId: this.nextId }, {
+    const firstId = this.nextId;
+    const add = (files) => {
+      for (const f of files) this.files.push({ ...f, demo: true, included: true, text: null });
+      this.onChange();
+    };
+    this.demo = options;
+    const first = await this.client.call('loadDemo', { options, firstId, from: 0, to: 1 });
+    this.nextId = firstId + first.total; // reserved at once: files dropped meanwhile get other ids
+    add(first.files);
+    await onFirst?.(this.files[this.files.length - 1]);
+    const rest = await this.client.call('loadDemo', { options, firstId, from: 1 }, {
       onProgress: ({ done, total }) => this.onStatus(`Generating the demo corpus: ${done} of ${total} walks…`),
     });
-    this.nextId += files.length;
-    this.demo = options;
-    for (const f of files) this.files.push({ ...f, demo: true, included: true, text: null });
-    this.onChange();
+    add(rest.files);
     this.persist();
-    return { count: files.length, milliseconds };
+    return { count: first.total, milliseconds: first.milliseconds + rest.milliseconds };
   }
 
   /** Files dropped or picked: [{name, text(): Promise<string>, included?, style?}]. Returns error diagnostics. */

@@ -128,8 +128,7 @@ async function start() {
     setStatus('Restored your last session');
   } else {
     // First visit (or after "Clear session" and a reload): the built-in demo corpus.
-    const { count, milliseconds } = await store.loadDemo();
-    await showFirstUsable();
+    const { count, milliseconds } = await store.loadDemo(undefined, { onFirst: (file) => showFile(file.id) });
     setStatus(`Demo corpus: ${count} synthetic walks generated in ${(milliseconds / 1000).toFixed(2)} s`);
   }
   document.body.dataset.session = restored ? 'restored' : 'new';

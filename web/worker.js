@@ -92,41 +92,24 @@ const handlers = {
     return { id, style, diagnostics, summary: summaryOf(motion) };
   },
 
-  // The built-in synthetic corpus: generated and parsed here, one file at a time; only
-  // summaries leave the worker. ids: one per file of the layout, chosen by the page.
-  async loadDemo({ options, firstId }, progress) {
+  // The built-in synthetic corpus, generated here straight into Motion handles (its BVH text
+  // is only written when a file is exported); only summaries leave the worker. ids: one per
+  // file of the layout, from firstId on. Files from..to-1 of the layout (default: all).
+  async loadDemo({ options, firstId, from = 0, to = Infinity }, progress) {
     const module = await wasm();
     const layout = module.demoCorpusLayout(options);
     const files = [];
     const started = performance.now();
-    for (const [i, trial] of layout.entries()) {
+    for (let i = from; i < Math.min(to, layout.length); ++i) {
+      const trial = layout[i];
       const id = firstId + i;
-      const { name, text } = module.generateDemoFile(options, i);
-      const { motion, diagnostics } = module.parseBvh(text, name);
       dropMotion(id);
-      if (motion) motions.set(id, motion);
-      files.push({ id, name, style: trial.style, diagnostics, summary: motion && summaryOf(motion) });
+      const motion = module.generateDemoMotion(options, i);
+      motions.set(id, motion);
+      files.push({ id, name: trial.name, style: trial.style, diagnostics: [], summary: summaryOf(motion) });
       if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
     }
-    return { files, milliseconds: performance.now() - started };
-  },
-
-  // The whole analysis on the files in use. `labels` carry edited styles; `cancel` is a
-  // SharedArrayBuffer whose first Int32 the page sets to 1 to stop the fit at its next iteration.
-  async analyse({ files, settings, cancel }, progress) {
-    const module = await wasm();
-    const flag = cancel ? new Int32Array(cancel) : null;
-    const motionsInUse = files.map((f) => motionOf(f.id));
-    const names = files.map((f) => f.name);
-    const labels = files.map((f) => ({ ...module.labelFromFileName(f.name, ''), style: f.style }));
-    const started = performance.now();
-    const result = module.analyse(motionsInUse, names, { ...settings, labels }, (p) => {
-      progress(p);
-      return !(flag && Atomics.load(flag, 0) === 1);
-    });
-    const milliseconds = performance.now() - started;
-    lastAnalysis = { result, files };
-    return { ...summariseAnalysis(module, result), milliseconds };
+    return { files, total: layout.length, milliseconds: performance.now() - started };
   },
 
   async removeFile({ id }) {
