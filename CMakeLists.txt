@@ -21,6 +21,8 @@ find_path(KISSFFT_DIR kissfft.hh PATHS /usr/include/kissfft /usr/local/include/k
           NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
 find_path(FAST_FLOAT_DIR fast_float.h PATHS /usr/include/fast_float /usr/local/include/fast_float
           NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+find_path(NLOHMANN_JSON_DIR json.hpp PATHS /usr/include/nlohmann /usr/local/include/nlohmann
+          NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
 file(STRINGS ${EIGEN3_INCLUDE_DIR}/Eigen/src/Core/util/Macros.h EIGEN_WORLD LIMIT_COUNT 1
      REGEX "#define EIGEN_WORLD_VERSION")
 file(STRINGS ${EIGEN3_INCLUDE_DIR}/Eigen/src/Core/util/Macros.h EIGEN_MAJOR LIMIT_COUNT 1
@@ -32,6 +34,7 @@ set(ANECHOIC_DEPS_DIR ${CMAKE_BINARY_DIR}/deps/include)
 file(MAKE_DIRECTORY ${ANECHOIC_DEPS_DIR})
 file(CREATE_LINK ${KISSFFT_DIR} ${ANECHOIC_DEPS_DIR}/kissfft SYMBOLIC)
 file(CREATE_LINK ${FAST_FLOAT_DIR} ${ANECHOIC_DEPS_DIR}/fast_float SYMBOLIC)
+file(CREATE_LINK ${NLOHMANN_JSON_DIR} ${ANECHOIC_DEPS_DIR}/nlohmann SYMBOLIC)
 
 if(ANECHOIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

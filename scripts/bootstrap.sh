@@ -7,10 +7,10 @@ cd "$(dirname "$0")/.."
 say() { printf 'bootstrap: %s\n' "$*"; }
 die() { printf 'bootstrap: error: %s\n' "$*" >&2; exit 1; }
 
-# What each package is for: build (cmake, ninja, g++), core (Eigen, KissFFT, fast_float),
+# What each package is for: build (cmake, ninja, g++), core (Eigen, KissFFT, fast_float, nlohmann JSON),
 # tests (GoogleTest; clang + compiler-rt for the fuzzer and sanitizers), wasm (emscripten,
 # whose optimiser needs Debian's acorn), browser tests (chromium).
-packages=(cmake ninja-build g++ libeigen3-dev libkissfft-dev libfast-float-dev libgtest-dev
+packages=(cmake ninja-build g++ libeigen3-dev libkissfft-dev libfast-float-dev nlohmann-json3-dev libgtest-dev
           clang libclang-rt-14-dev emscripten node-acorn chromium)
 
 missing=()
