@@ -32,3 +32,28 @@ test('progress returning false cancels; bad options become JS Errors', () => {
   assert.equal(fit.history.length, 3);
   assert.throws(() => wasm.separate(X, { sources: 40 }, null), /sources = 40 must be between 1 and/);
 });
+
+test('baselineSweep gives the Fig. 1 table with progress; crossValidateSources gives held-out VAF', () => {
+  const { X } = wasm.syntheticMixture({ rows: 40, sources: 2, harmonics: 4, positive: true, maxDelay: 10, noise: 0.01, seed: 5 });
+  const seen = [];
+  const sweep = wasm.baselineSweep(X, { minSources: 1, maxSources: 3, methods: ['pca', 'fastica', 'anechoic-positive'], bandLimit: 8,
+    maxDelay: 20, restarts: 2, maxIterations: 40 }, (p) => { seen.push(p); return true; });
+  assert.deepEqual(Array.from(sweep.sources), [1, 2, 3]);
+  assert.deepEqual(sweep.methods, ['pca', 'fastica', 'anechoic-positive']);
+  assert.equal(sweep.cancelled, false);
+  for (let c = 0; c < 3; c++) assert.ok(Math.abs(sweep.vaf[0][c] - sweep.vaf[1][c]) < 1e-9);
+  assert.ok(sweep.vaf[2][1] > 0.999, `anechoic n=2 VAF ${sweep.vaf[2][1]}`);
+  assert.ok(sweep.vaf[2][1] > sweep.vaf[0][1]);
+  assert.equal(seen.filter((p) => p.iteration < 0).length, 9);
+  assert.throws(() => wasm.baselineSweep(X, { methods: ['svd'] }, null), /unknown method "svd"/);
+  const cancelled = wasm.baselineSweep(X, { maxSources: 3 }, (p) => p.cell < 2);
+  assert.equal(cancelled.cancelled, true);
+  assert.ok(Number.isNaN(cancelled.vaf[3][2]));
+
+  const trials = Array.from({ length: 40 }, (_, i) => Math.floor(i / 4));
+  const cv = wasm.crossValidateSources(X, trials, { folds: 5, minSources: 2, maxSources: 2, positive: true, bandLimit: 8, maxDelay: 20,
+    restarts: 2, maxIterations: 40 }, null);
+  assert.deepEqual(Array.from(cv.sources), [2]);
+  assert.ok(cv.heldOutVaf[0] > 0.99, `held-out VAF ${cv.heldOutVaf[0]}`);
+  assert.equal(cv.foldOfTrial.length, 10);
+});

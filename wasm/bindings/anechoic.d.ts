@@ -216,7 +216,7 @@ export interface Dataset {
 
 export interface SeparationOptions {
   sources?: number; positive?: boolean; bandLimit?: number; maxDelay?: number; restarts?: number; seed?: number;
-  tolerance?: number; maxIterations?: number; periodic?: boolean; nmfIterations?: number; delayCandidates?: number;
+  tolerance?: number; maxIterations?: number; periodic?: boolean; nmfIterations?: number; delayCandidates?: number; searchInterval?: number;
 }
 
 export interface FitProgress { restart: number; iteration: number; cost: number; vaf: number }
@@ -230,6 +230,20 @@ export interface SeparationResult {
   stopReason: string; restartUsed: number; restartCosts: Float64Array;
   /** "1 - ||X - X^||^2 / ||X - row means||^2" */
   vafDefinition: string;
+}
+
+/** The paper's Fig. 1: VAF per method (rows of vaf, in the order of methods) and n. NaN = not run (cancelled). */
+export type BaselineMethodName = 'pca' | 'fastica' | 'anechoic' | 'anechoic-positive';
+export interface SweepOptions extends SeparationOptions {
+  minSources?: number; maxSources?: number; methods?: BaselineMethodName[]; fastIcaSeed?: number;
+}
+export interface SweepProgress { method: BaselineMethodName; sources: number; cell: number; cells: number; iteration: number; vaf: number }
+export interface SweepResult { sources: Int32Array; methods: BaselineMethodName[]; vaf: Float64Array[]; cancelled: boolean }
+/** Held-out VAF across trials: sources learned on the other folds' trials, weights and delays fitted on the held-out ones. */
+export interface CrossValidationOptions extends SeparationOptions { folds?: number; minSources?: number; maxSources?: number; foldSeed?: number }
+export interface CrossValidationProgress { sources: number; fold: number; step: number; steps: number }
+export interface CrossValidationResult {
+  sources: Int32Array; trainingVaf: Float64Array; heldOutVaf: Float64Array; foldOfTrial: Int32Array; cancelled: boolean;
 }
 
 // ---- the whole analysis (wasm/core/analysis.hpp) ----
@@ -277,6 +291,29 @@ export interface AnalysisResult {
   };
 }
 
+/** A synthesis model (wasm/core/synthesis.hpp). Style values: one number per styles() entry, any real (blends, exaggerations). Caller deletes. */
+export interface Synthesizer {
+  styles(): string[];
+  neutral(): string;
+  /** Joints, then end sites: the points of pointPositions. */
+  pointCount(): number;
+  pointNames(): string[];
+  /** Parent point per point, -1 for the root. */
+  pointParents(): Int32Array;
+  /** One cycle: framesPerCycle x pointCount x 3, the root travelling one stride. Fast: for every slider move. */
+  pointPositions(styleValues: ArrayLike<number>, framesPerCycle: number): Float64Array;
+  cycleSeconds(styleValues: ArrayLike<number>): number;
+  /** Root displacement per cycle (x, y, z in file units). */
+  stride(styleValues: ArrayLike<number>): Float64Array;
+  toBvh(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** Header frame,time,<point>_x,_y,_z...; one row per frame. */
+  pointsCsv(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** The model as an anechoic-lab-model version 1 JSON document. */
+  toJson(): string;
+  notes(): string[];
+  delete(): void;
+}
+
 export interface AnechoicModule {
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
@@ -303,6 +340,8 @@ export interface AnechoicModule {
   generateDemoFile(options: DemoCorpusOptions, index: number): { name: string; text: string };
   /** The anechoic fit. progress (or null) is called every iteration; returning false cancels (best so far is returned). */
   separate(X: Matrix, options: SeparationOptions, progress: ((p: FitProgress) => boolean | void) | null): SeparationResult;
+  baselineSweep(X: Matrix, options: SweepOptions, progress: ((p: SweepProgress) => boolean | void) | null): SweepResult;
+  crossValidateSources(X: Matrix, trialOfRow: ArrayLike<number>, options: CrossValidationOptions, progress: ((p: CrossValidationProgress) => boolean | void) | null): CrossValidationResult;
   /** VAF of each group of rows (labels[i] = group of row i). */
   vafByLabel(X: Matrix, Xhat: Matrix, labels: Int32Array | number[]): Float64Array;
   /** Data made exactly from the anechoic model, for tests and demos. */
@@ -328,6 +367,10 @@ export interface AnechoicModule {
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
+  /** A saved model; refuses other formats and newer versions. Caller deletes the result. */
+  synthesizerFromJson(text: string): Synthesizer;
+  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics). Caller deletes. */
+  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number }): Synthesizer;
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

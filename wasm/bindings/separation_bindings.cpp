@@ -6,9 +6,17 @@
 //   progress({restart, iteration, cost, vaf}) is called every iteration; returning false cancels.
 //   vafByLabel({data, rows, cols}, {data, rows, cols}, labels) -> Float64Array
 //   syntheticMixture(options) -> {X, clean, weights, delays}
+//   baselineSweep(X, {minSources, maxSources, methods: ["pca", "fastica", "anechoic", "anechoic-positive"],
+//       fastIcaSeed, ...separation options}, progress or null) -> {sources: Int32Array, methods: string[],
+//       vaf: Float64Array[] (per method, per n; NaN = not run), cancelled}
+//       progress({method, sources, cell, cells, iteration, vaf}); returning false cancels.
+//   crossValidateSources(X, trialOfRow, {folds, minSources, maxSources, foldSeed, ...separation options},
+//       progress or null) -> {sources: Int32Array, trainingVaf, heldOutVaf: Float64Array, foldOfTrial, cancelled}
 // options may omit any field (defaults of SeparationOptions / SyntheticMixtureOptions).
 #include "anechoic_synthetic.hpp"
+#include "baselines.hpp"
 #include "convert.hpp"
+#include "cross_validation.hpp"
 #include "separation.hpp"
 
 namespace anechoic::bindings {
@@ -35,6 +43,7 @@ SeparationOptions separationOptions(const val& o) {
     if (has(o, "periodic")) s.periodic = o["periodic"].as<bool>();
     if (has(o, "delayCandidates")) s.delayCandidates = o["delayCandidates"].as<int>();
     if (has(o, "nmfIterations")) s.nmfIterations = o["nmfIterations"].as<int>();
+    if (has(o, "searchInterval")) s.searchInterval = o["searchInterval"].as<int>();
     s.threads = 1;  // the wasm build has no threads
     return s;
 }
@@ -129,9 +138,102 @@ val syntheticMixtureJs(const val& o) {
     });
 }
 
+val intsToJs(const std::vector<int>& v) {
+    val out = val::global("Int32Array").new_(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out.set(i, v[i]);
+    return out;
+}
+
+bool methodFromName(const std::string& name, BaselineMethod& method) {
+    for (BaselineMethod m : {BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic,
+                             BaselineMethod::AnechoicPositive})
+        if (name == baselineMethodName(m)) {
+            method = m;
+            return true;
+        }
+    return false;
+}
+
+val baselineSweepJs(const val& X, const val& options, const val& progress) {
+    return guarded([&] {
+        SweepOptions o;
+        o.separation = separationOptions(options);
+        if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
+        if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
+        if (has(options, "fastIcaSeed")) o.fastIcaSeed = static_cast<std::uint64_t>(options["fastIcaSeed"].as<double>());
+        if (has(options, "methods")) {
+            o.methods.clear();
+            const int count = options["methods"]["length"].as<int>();
+            for (int m = 0; m < count; ++m) {
+                const std::string name = options["methods"][m].as<std::string>();
+                BaselineMethod method;
+                if (!methodFromName(name, method))
+                    throw std::invalid_argument("baselineSweep: unknown method \"" + name +
+                                                "\" (pca, fastica, anechoic, anechoic-positive)");
+                o.methods.push_back(method);
+            }
+        }
+        if (!progress.isUndefined() && !progress.isNull())
+            o.progress = [&progress](const SweepProgress& p) {
+                val report = val::object();
+                report.set("method", std::string(baselineMethodName(p.method)));
+                report.set("sources", p.sources);
+                report.set("cell", p.cell);
+                report.set("cells", p.cells);
+                report.set("iteration", p.iteration);
+                report.set("vaf", p.vaf);
+                return !progress(report).isFalse();
+            };
+        const SweepResult r = baselineSweep(matrixArgument(X), o);
+        val out = val::object();
+        out.set("sources", intsToJs(r.sources));
+        val methods = val::array(), vaf = val::array();
+        for (std::size_t m = 0; m < r.methods.size(); ++m) {
+            methods.call<void>("push", std::string(baselineMethodName(r.methods[m])));
+            vaf.call<void>("push", copyToTypedArray(r.vaf[m]));
+        }
+        out.set("methods", methods);
+        out.set("vaf", vaf);
+        out.set("cancelled", r.cancelled);
+        return out;
+    });
+}
+
+val crossValidateSourcesJs(const val& X, const val& trialOfRow, const val& options, const val& progress) {
+    return guarded([&] {
+        CrossValidationOptions o;
+        o.separation = separationOptions(options);
+        if (has(options, "folds")) o.folds = options["folds"].as<int>();
+        if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
+        if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
+        if (has(options, "foldSeed")) o.seed = static_cast<std::uint64_t>(options["foldSeed"].as<double>());
+        if (!progress.isUndefined() && !progress.isNull())
+            o.progress = [&progress](const CrossValidationProgress& p) {
+                val report = val::object();
+                report.set("sources", p.sources);
+                report.set("fold", p.fold);
+                report.set("step", p.step);
+                report.set("steps", p.steps);
+                return !progress(report).isFalse();
+            };
+        const std::vector<double> raw = toDoubles(trialOfRow);
+        const CrossValidationResult r =
+            crossValidateSources(matrixArgument(X), std::vector<int>(raw.begin(), raw.end()), o);
+        val out = val::object();
+        out.set("sources", intsToJs(r.sources));
+        out.set("trainingVaf", copyToTypedArray(r.trainingVaf));
+        out.set("heldOutVaf", copyToTypedArray(r.heldOutVaf));
+        out.set("foldOfTrial", intsToJs(r.foldOfTrial));
+        out.set("cancelled", r.cancelled);
+        return out;
+    });
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(separation) {
+    emscripten::function("baselineSweep", &baselineSweepJs);
+    emscripten::function("crossValidateSources", &crossValidateSourcesJs);
     emscripten::function("separate", &separateJs);
     emscripten::function("vafByLabel", &vafByLabelJs);
     emscripten::function("syntheticMixture", &syntheticMixtureJs);
