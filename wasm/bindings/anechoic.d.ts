@@ -291,6 +291,29 @@ export interface AnalysisResult {
   };
 }
 
+/** A synthesis model (wasm/core/synthesis.hpp). Style values: one number per styles() entry, any real (blends, exaggerations). Caller deletes. */
+export interface Synthesizer {
+  styles(): string[];
+  neutral(): string;
+  /** Joints, then end sites: the points of pointPositions. */
+  pointCount(): number;
+  pointNames(): string[];
+  /** Parent point per point, -1 for the root. */
+  pointParents(): Int32Array;
+  /** One cycle: framesPerCycle x pointCount x 3, the root travelling one stride. Fast: for every slider move. */
+  pointPositions(styleValues: ArrayLike<number>, framesPerCycle: number): Float64Array;
+  cycleSeconds(styleValues: ArrayLike<number>): number;
+  /** Root displacement per cycle (x, y, z in file units). */
+  stride(styleValues: ArrayLike<number>): Float64Array;
+  toBvh(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** Header frame,time,<point>_x,_y,_z...; one row per frame. */
+  pointsCsv(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** The model as an anechoic-lab-model version 1 JSON document. */
+  toJson(): string;
+  notes(): string[];
+  delete(): void;
+}
+
 export interface AnechoicModule {
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
@@ -344,6 +367,10 @@ export interface AnechoicModule {
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
+  /** A saved model; refuses other formats and newer versions. Caller deletes the result. */
+  synthesizerFromJson(text: string): Synthesizer;
+  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics). Caller deletes. */
+  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number }): Synthesizer;
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

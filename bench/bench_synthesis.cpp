@@ -1,0 +1,77 @@
+// Cost of one full-body pose of the synthesis (target <= 20 µs native), of blending a new slider
+// vector, and of the viewer's one-cycle point call, on a model of the demo corpus (5 actors x 5
+// styles x 2 takes, n = 3, positive). One JSON line per measurement.
+#include "analysis.hpp"
+#include "bvh.hpp"
+#include "demo_corpus.hpp"
+#include "synthesis.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+using namespace anechoic;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+template <typename F>
+double microsecondsPerCall(int calls, F&& f) {
+    const auto start = Clock::now();
+    for (int i = 0; i < calls; ++i) f(i);
+    return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls;
+}
+}  // namespace
+
+int main() {
+    DemoCorpusOptions corpus;
+    corpus.actors = 5;
+    corpus.takes = 2;
+    std::vector<std::unique_ptr<Motion>> motions;
+    std::vector<TrialInput> inputs;
+    for (const DemoTrialId& id : demoCorpusLayout(corpus)) {
+        const DemoFile file = generateDemoFile(corpus, id);
+        motions.push_back(std::make_unique<Motion>(readBvh(file.text, file.name)));
+        inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, std::nullopt});
+    }
+    AnalysisOptions options;
+    options.separation.positive = true;
+    options.separation.restarts = 1;
+    options.separation.maxIterations = 30;
+    const auto buildStart = Clock::now();
+    const AnalysisResult analysis = analyse(inputs, options);
+    const double analysisSeconds = std::chrono::duration<double>(Clock::now() - buildStart).count();
+    const auto modelStart = Clock::now();
+    const Synthesizer synthesizer(buildSynthesisModel(analysis, inputs));
+    const double modelSeconds = std::chrono::duration<double>(Clock::now() - modelStart).count();
+    const SynthesisModel& m = synthesizer.model();
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(m.styleCount());
+    e[1] = 1.2;
+    e[2] = -0.4;
+    const BlendedStyle blended = synthesizer.blend(e);
+    std::vector<double> channels(m.channelCount());
+    double sink = 0;
+    const int poses = 200000;
+    const double pose = microsecondsPerCall(poses, [&](int i) {
+        synthesizer.pose(blended, i * 0.00731, channels.data());
+        sink += channels[3];
+    });
+    const double blend = microsecondsPerCall(2000, [&](int i) {
+        Eigen::VectorXd v = e;
+        v[0] = 0.001 * i;
+        sink += synthesizer.blend(v).cycleSeconds;
+    });
+    const double cycle = microsecondsPerCall(500, [&](int i) {
+        Eigen::VectorXd v = e;
+        v[0] = 0.001 * i;
+        sink += synthesizer.pointPositions(v, 60)[5];
+    });
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
+                inputs.size(), analysisSeconds, modelSeconds);
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f}\n",
+                m.channelCount(), m.dofs.size(), pose);
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f}\n", blend);
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
+                cycle, cycle / 60);
+    std::fprintf(stderr, "(checksum %g)\n", sink);
+    return 0;
+}

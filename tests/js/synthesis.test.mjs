@@ -1,0 +1,81 @@
+// Whole-body synthesis in wasm: a Synthesizer built from a small demo corpus, one cycle of
+// points for the viewer, BVH that our parser and three.js BVHLoader read, CSV, model JSON round
+// trip with identical points, a newer model version refused, bad style values refused.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { loadWasm } from '../support/wasm.mjs';
+
+let wasm;
+let motions;
+let synth;
+const demo = { actors: 2, takes: 1 };
+
+before(async () => {
+  wasm = await loadWasm();
+  const layout = wasm.demoCorpusLayout(demo);
+  motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
+  synth = wasm.buildSynthesizer(motions, layout.map((t) => t.name),
+    { sources: 2, positive: true, restarts: 1, maxIterations: 10, seed: 5 });
+});
+
+after(() => {
+  synth.delete();
+  for (const m of motions) m.delete();
+});
+
+test('styles and one cycle of points for the viewer', () => {
+  assert.deepEqual(synth.styles(), ['happy', 'angry', 'sad', 'fearful']);
+  assert.equal(synth.neutral(), 'neutral');
+  assert.equal(synth.pointCount(), 26);
+  assert.equal(synth.pointNames().length, 26);
+  assert.equal(synth.pointParents()[0], -1);
+  const e = [0, 1, 0, 0];
+  const points = synth.pointPositions(e, 30);
+  assert.ok(points instanceof Float64Array);
+  assert.equal(points.length, 30 * 26 * 3);
+  assert.ok(points.every(Number.isFinite));
+  // The root walks one stride (along +Z in the demo) over the cycle.
+  const stride = synth.stride(e);
+  assert.ok(stride[2] > 50, `stride ${stride[2]}`);
+  const seconds = synth.cycleSeconds(e);
+  assert.ok(seconds > 0.5 && seconds < 2, `${seconds} s`);
+  assert.notEqual(synth.cycleSeconds([0, 0, 1, 0]), seconds);
+});
+
+test('BVH export parses with our parser and three.js; CSV has a row per frame', () => {
+  const e = [0.5, 0, 1.5, -0.5];
+  const bvh = synth.toBvh(e, 3, 60);
+  const { motion, diagnostics } = wasm.parseBvh(bvh, 'walk.bvh');
+  assert.deepEqual(diagnostics, []);
+  const frames = Math.floor(3 * synth.cycleSeconds(e) * 60 + 1e-9) + 1;
+  assert.equal(motion.frameCount, frames);
+  assert.equal(motion.jointCount(), 21);
+  motion.delete();
+  const { skeleton, clip } = new BVHLoader().parse(bvh);
+  assert.equal(skeleton.bones.length, 26);
+  assert.ok(Math.abs(clip.duration - (frames - 1) / 60) < 1e-6);
+  const csv = synth.pointsCsv(e, 1, 30).trim().split('\n');
+  assert.ok(csv[0].startsWith('frame,time,Hips_x') || csv[0].startsWith('frame,time,'));
+  assert.equal(csv[0].split(',').length, 2 + 26 * 3);
+  assert.equal(csv.length, 1 + Math.floor(synth.cycleSeconds(e) * 30 + 1e-9) + 1);
+});
+
+test('model JSON round trip gives identical points; newer versions are refused', () => {
+  const json = synth.toJson();
+  assert.equal(JSON.parse(json).format, 'anechoic-lab-model');
+  const loaded = wasm.synthesizerFromJson(json);
+  const e = [0.2, -1, 2, 0];
+  assert.deepEqual(loaded.pointPositions(e, 12), synth.pointPositions(e, 12));
+  assert.equal(loaded.toJson(), json);
+  loaded.delete();
+  const newer = JSON.stringify({ ...JSON.parse(json), version: 2 });
+  assert.throws(() => wasm.synthesizerFromJson(newer), /version 2 is newer/);
+  assert.throws(() => wasm.synthesizerFromJson('{"format": "other"}'), /not an Anechoic Lab model/);
+});
+
+test('bad style values and frame counts are refused with a message', () => {
+  assert.throws(() => synth.pointPositions([1, 0], 30), /2 style values given, the model has 4/);
+  assert.throws(() => synth.pointPositions([0, 0, 0, 0], 0), /frames per cycle/);
+  assert.throws(() => synth.toBvh([0, 0, 0, 0], 0, 60), /cycles and fps must be positive/);
+});

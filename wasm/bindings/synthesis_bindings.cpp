@@ -1,0 +1,133 @@
+// Embind: whole-body synthesis (wasm/core/synthesis.hpp) and model files (model_file.hpp).
+// Conversion only.
+//   synthesizerFromJson(text) -> Synthesizer       a saved model (anechoic-lab-model JSON)
+//   buildSynthesizer(motions, names, options) -> Synthesizer   runs the analysis and builds the model
+// Ownership: each returned Synthesizer belongs to the caller, who must call .delete() on it.
+// Style values: one number per entry of styles(), in that order (neutral = all zeros).
+#include "analysis.hpp"
+#include "convert.hpp"
+#include "model_file.hpp"
+#include "synthesis.hpp"
+
+#include <memory>
+#include <stdexcept>
+
+namespace anechoic::bindings {
+namespace {
+
+bool has(const val& o, const char* key) {
+    return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
+}
+
+class SynthesizerHandle {
+public:
+    explicit SynthesizerHandle(SynthesisModel model) : synthesizer_(std::move(model)) {}
+
+    val styles() const {
+        val out = val::array();
+        for (const std::string& s : synthesizer_.model().styles) out.call<void>("push", s);
+        return out;
+    }
+    std::string neutral() const { return synthesizer_.model().neutral; }
+    int pointCount() const { return synthesizer_.model().pointCount(); }
+    // Joint names, then "<parent joint>_end" per end site: the points of pointPositions.
+    val pointNames() const {
+        val out = val::array();
+        const Motion& s = synthesizer_.model().skeleton;
+        for (const Joint& j : s.joints) out.call<void>("push", j.name);
+        for (const EndSite& e : s.endSites) out.call<void>("push", s.joints[e.parent].name + "_end");
+        return out;
+    }
+    // Parent point of each point (-1 for the root): the bones to draw.
+    val pointParents() const {
+        const Motion& s = synthesizer_.model().skeleton;
+        std::vector<int> parents;
+        for (const Joint& j : s.joints) parents.push_back(j.parent);
+        for (const EndSite& e : s.endSites) parents.push_back(e.parent);
+        return copyToTypedArray(parents);
+    }
+    val pointPositions(const val& styleValues, int framesPerCycle) const {
+        return guarded([&] { return copyToTypedArray(synthesizer_.pointPositions(values(styleValues), framesPerCycle)); });
+    }
+    double cycleSeconds(const val& styleValues) const { return guarded([&] { return synthesizer_.cycleSeconds(values(styleValues)); }); }
+    val stride(const val& styleValues) const {
+        return guarded([&] {
+            const Eigen::Vector3d s = synthesizer_.stride(values(styleValues));
+            return copyToTypedArray(s.data(), 3);
+        });
+    }
+    std::string toBvh(const val& styleValues, double cycles, double fps) const {
+        return guarded([&] { return synthesisBvh(synthesizer_, values(styleValues), cycles, fps); });
+    }
+    std::string pointsCsv(const val& styleValues, double cycles, double fps) const {
+        return guarded([&] { return synthesisPointsCsv(synthesizer_, values(styleValues), cycles, fps); });
+    }
+    std::string toJson() const { return guarded([&] { return synthesisModelToJson(synthesizer_.model()); }); }
+    val notes() const {
+        val out = val::array();
+        for (const std::string& n : synthesizer_.model().notes) out.call<void>("push", n);
+        return out;
+    }
+
+private:
+    static Eigen::VectorXd values(const val& styleValues) {
+        const std::vector<double> v = toDoubles(styleValues);
+        return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    }
+    Synthesizer synthesizer_;
+};
+
+SynthesizerHandle* synthesizerFromJson(const std::string& text) {
+    return guarded([&] { return new SynthesizerHandle(synthesisModelFromJson(text, "model.json")); });
+}
+
+// options: the analysis' dofs, samples, labelPattern, neutralStyle, sources, positive, restarts,
+// maxIterations, seed, gamma; plus referenceTrial and harmonics of the synthesis. Roles and labels
+// are found automatically (labels from the names).
+SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const val& o) {
+    return guarded([&] {
+        AnalysisOptions a;
+        if (has(o, "dofs")) a.dataset.dofs = parseDegreesOfFreedom(o["dofs"].as<std::string>());
+        if (has(o, "samples")) a.dataset.samples = o["samples"].as<int>();
+        if (has(o, "labelPattern")) a.dataset.labelPattern = o["labelPattern"].as<std::string>();
+        if (has(o, "neutralStyle")) a.dataset.neutralStyle = o["neutralStyle"].as<std::string>();
+        if (has(o, "sources")) a.separation.sources = o["sources"].as<int>();
+        if (has(o, "positive")) a.separation.positive = o["positive"].as<bool>();
+        if (has(o, "restarts")) a.separation.restarts = o["restarts"].as<int>();
+        if (has(o, "maxIterations")) a.separation.maxIterations = o["maxIterations"].as<int>();
+        if (has(o, "seed")) a.separation.seed = static_cast<std::uint64_t>(o["seed"].as<double>());
+        if (has(o, "gamma")) a.emotion.gamma = o["gamma"].as<double>();
+        a.separation.threads = 1;
+        SynthesisOptions s;
+        if (has(o, "referenceTrial")) s.referenceTrial = o["referenceTrial"].as<int>();
+        if (has(o, "harmonics")) s.harmonics = o["harmonics"].as<int>();
+        const int count = motions["length"].as<int>();
+        if (names["length"].as<int>() != count) throw std::invalid_argument("buildSynthesizer: one name per motion is needed");
+        std::vector<TrialInput> inputs;
+        for (int i = 0; i < count; ++i)
+            inputs.push_back(TrialInput{names[i].as<std::string>(), motions[i].as<Motion*>(emscripten::allow_raw_pointers()), std::nullopt, std::nullopt});
+        return new SynthesizerHandle(buildSynthesisModel(analyse(inputs, a), inputs, s));
+    });
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(synthesis) {
+    emscripten::class_<SynthesizerHandle>("Synthesizer")
+        .function("styles", &SynthesizerHandle::styles)
+        .function("neutral", &SynthesizerHandle::neutral)
+        .function("pointCount", &SynthesizerHandle::pointCount)
+        .function("pointNames", &SynthesizerHandle::pointNames)
+        .function("pointParents", &SynthesizerHandle::pointParents)
+        .function("pointPositions", &SynthesizerHandle::pointPositions)
+        .function("cycleSeconds", &SynthesizerHandle::cycleSeconds)
+        .function("stride", &SynthesizerHandle::stride)
+        .function("toBvh", &SynthesizerHandle::toBvh)
+        .function("pointsCsv", &SynthesizerHandle::pointsCsv)
+        .function("toJson", &SynthesizerHandle::toJson)
+        .function("notes", &SynthesizerHandle::notes);
+    emscripten::function("synthesizerFromJson", &synthesizerFromJson, emscripten::allow_raw_pointers());
+    emscripten::function("buildSynthesizer", &buildSynthesizer, emscripten::allow_raw_pointers());
+}
+
+}  // namespace anechoic::bindings
