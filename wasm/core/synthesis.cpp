@@ -477,9 +477,15 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
     if (dofOrder_.empty()) return;
 
     const auto& joints = m.skeleton.joints;
-    thread_local std::vector<Eigen::Quaterniond> rotations;
-    rotations.resize(joints.size());
-    forwardKinematics(channels, rotations, nullptr, 0);
+    const int jointCount = static_cast<int>(joints.size());
+    // Local rotations once (the trigonometry); after a joint is turned only products are redone.
+    thread_local std::vector<Eigen::Quaterniond> locals, rotations;
+    locals.resize(jointCount);
+    rotations.resize(jointCount);
+    for (int j = 0; j < jointCount; ++j) {
+        locals[j] = localRotation(joints[j], channels);
+        rotations[j] = joints[j].parent < 0 ? locals[j] : rotations[joints[j].parent] * locals[j];
+    }
     for (int d : dofOrder_) {
         const SynthesisDof& dof = m.dofs[d];
         const AngleJointFrames& f = dof.frames;
@@ -493,14 +499,15 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
         const Eigen::Vector3d axis = flexionAxis(dof.dof.joint, parentAxes, f.side);
         const Eigen::Quaterniond turned = Eigen::Quaterniond(Eigen::AngleAxisd(delta * kDegToRad, axis)) * rotations[child];
         const int parent = joints[child].parent;
-        const Eigen::Quaterniond local = parent < 0 ? turned : rotations[parent].conjugate() * turned;
+        locals[child] = parent < 0 ? turned : rotations[parent].conjugate() * turned;
         EulerOrder order;
         std::array<int, 3> columns;
         eulerChannels(joints[child], order, columns);
         const Eigen::Vector3d near(channels[columns[0]], channels[columns[1]], channels[columns[2]]);
-        const Eigen::Vector3d angles = quaternionToEuler(local, order, near);
+        const Eigen::Vector3d angles = quaternionToEuler(locals[child], order, near);
         for (int i = 0; i < 3; ++i) channels[columns[i]] = angles[i];
-        forwardKinematics(channels, rotations, nullptr, child);
+        for (int j = child; j < jointCount; ++j)
+            rotations[j] = joints[j].parent < 0 ? locals[j] : rotations[joints[j].parent] * locals[j];
     }
 }
 
