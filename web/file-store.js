@@ -58,6 +58,9 @@ export class FileStore {
         file.summary = result.summary;
         file.diagnostics = result.diagnostics;
         file.style = source.style ?? result.style;
+        file.roles = result.roles;
+        file.jointNames = result.jointNames;
+        file.roleEdits = source.roleEdits ?? null;
       } catch (error) {
         file.diagnostics = [{ severity: 'error', text: `${file.name}: ${error.message}` }];
       }
@@ -98,6 +101,13 @@ export class FileStore {
     this.persist();
   }
 
+  /** Edited joint roles {role: jointName}, used by the analysis instead of the automatic ones. */
+  setRoleEdits(id, edits) {
+    this.byId(id).roleEdits = edits;
+    this.onChange();
+    this.persist();
+  }
+
   setShown(id) {
     this.shown = this.byId(id)?.name ?? null;
     this.persist();
@@ -108,7 +118,7 @@ export class FileStore {
     saveSession({
       demo: this.demo,
       demoFlags: this.files.filter((f) => f.demo).map(({ name, included, style }) => ({ name, included, style })),
-      files: this.files.filter((f) => !f.demo).map(({ name, text, included, style }) => ({ name, text, included, style })),
+      files: this.files.filter((f) => !f.demo).map(({ name, text, included, style, roleEdits }) => ({ name, text, included, style, roleEdits })),
       shown: this.shown,
     }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
   }
@@ -131,7 +141,7 @@ export class FileStore {
       const flags = new Map(session.demoFlags.map((f) => [f.name, f]));
       for (const f of this.files) Object.assign(f, { included: flags.get(f.name)?.included ?? true, style: flags.get(f.name)?.style ?? f.style });
     }
-    await this.addFiles(session.files.map(({ name, text, included, style }) => ({ name, included, style, text: async () => text })));
+    await this.addFiles(session.files.map(({ name, text, included, style, roleEdits }) => ({ name, included, style, roleEdits, text: async () => text })));
     this.shown = session.shown;
     this.onChange();
     return true;

@@ -9,6 +9,7 @@ import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
 import { wireTabs } from './panels/tabs.js';
 import { wireAnalysis } from './panels/analysis-controller.js';
+import { RoleEditor } from './panels/role-editor.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -27,7 +28,9 @@ const fileList = new FileList({
   onSelect: (id) => showFile(id),
   onToggle: (id, included) => store.setIncluded(id, included),
   onStyle: (id, style) => store.setStyle(id, style),
+  onMapRoles: (id) => roleEditor.open(store.byId(id)),
 });
+const roleEditor = new RoleEditor($('role-dialog'), (id, edits) => store.setRoleEdits(id, edits));
 
 function setStatus(text) {
   $('status').textContent = text;
@@ -68,12 +71,18 @@ async function showFirstUsable(preferredName = null) {
   if (file) await showFile(file.id);
 }
 
+// Larger files would not fit the worker's memory next to their parsed values.
+const maxFileBytes = 200 * 2 ** 20;
+
 async function addFiles(dropped) {
-  const bvh = dropped.filter((f) => /\.bvh$/i.test(f.name))
+  const tooLarge = dropped.filter((f) => /\.bvh$/i.test(f.name) && f.size > maxFileBytes);
+  const bvh = dropped.filter((f) => /\.bvh$/i.test(f.name) && f.size <= maxFileBytes)
     .map((f) => ({ name: f.webkitRelativePath || f.name, text: () => f.text() }));
-  const skipped = dropped.length - bvh.length;
+  const skipped = dropped.length - bvh.length - tooLarge.length;
   const before = store.files.length;
   const problems = await store.addFiles(bvh);
+  problems.push(...tooLarge.map((f) => ({ severity: 'error',
+    text: `${f.name}: error: the file is ${(f.size / 2 ** 20).toFixed(0)} MB; the browser app reads BVH files up to 200 MB (use the command-line tool for larger ones)` })));
   showErrors(problems);
   const added = store.files.slice(before).filter((f) => f.summary);
   setStatus(`${added.length} of ${bvh.length} file${bvh.length === 1 ? '' : 's'} loaded` +

@@ -81,7 +81,7 @@ const handlers = {
     return { ready: true };
   },
 
-  // {id, name, text} -> {id, style, diagnostics, summary | null}; the motion stays in the worker.
+  // {id, name, text} -> {id, style, diagnostics, summary | null, roles, jointNames}; the motion stays in the worker.
   async addFile({ id, name, text }) {
     const module = await wasm();
     const { motion, diagnostics } = module.parseBvh(text, name);
@@ -89,7 +89,7 @@ const handlers = {
     dropMotion(id);
     if (!motion) return { id, style, diagnostics, summary: null };
     motions.set(id, motion);
-    return { id, style, diagnostics, summary: summaryOf(motion) };
+    return { id, style, diagnostics, summary: summaryOf(motion), roles: module.jointRoles(motion), jointNames: motion.jointNames() };
   },
 
   // The built-in synthetic corpus, generated here straight into Motion handles (its BVH text

@@ -46,3 +46,25 @@ test('buildDataset on demo walks honours edited labels', () => {
     for (const m of motions) m.delete();
   }
 });
+
+test('edited joint roles make an unmappable skeleton usable (the app\'s role editor)', () => {
+  const { name, text } = wasm.generateDemoFile(demo, 0);
+  // Names no preset knows, for both arms.
+  const renamed = text.replace(/\bLeftArm\b/g, 'Bone17').replace(/\bLeftForeArm\b/g, 'Bone18').replace(/\bRightArm\b/g, 'Bone21').replace(/\bRightForeArm\b/g, 'Bone22');
+  const motion = wasm.readBvh(renamed, name);
+  try {
+    const found = wasm.jointRoles(motion);
+    const unmapped = ['shoulder_l', 'elbow_l', 'shoulder_r', 'elbow_r'].filter((r) => found.missing.includes(r));
+    if (unmapped.length) {
+      const before = wasm.buildDataset([motion], [name], { dofs: 'paper' });
+      assert.equal(before.trials[0].usable, false);
+      assert.match(before.trials[0].reason, /shoulder|elbow/);
+    }
+    const roles = [{ clavicle_l: 'LeftShoulder', shoulder_l: 'Bone17', elbow_l: 'Bone18', clavicle_r: 'RightShoulder', shoulder_r: 'Bone21', elbow_r: 'Bone22' }];
+    const after = wasm.buildDataset([motion], [name], { dofs: 'paper', roles });
+    assert.equal(after.trials[0].usable, true, after.trials[0].reason);
+    assert.throws(() => wasm.buildDataset([motion], [name], { roles: [{ elbow_l: 'NoSuchJoint' }] }), /no joint of that name/);
+  } finally {
+    motion.delete();
+  }
+});

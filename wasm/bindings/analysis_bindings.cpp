@@ -6,6 +6,7 @@
 //   result then has cancelled = true and the best model so far).
 #include "analysis.hpp"
 #include "convert.hpp"
+#include "trial_input.hpp"
 
 #include <stdexcept>
 
@@ -243,22 +244,7 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
                 return !progress(p).isFalse();
             };
         }
-        const int count = motions["length"].as<int>();
-        if (names["length"].as<int>() != count) throw std::invalid_argument("analyse: one name per motion is needed");
-        const bool labels = has(options, "labels");
-        std::vector<TrialInput> inputs;
-        for (int i = 0; i < count; ++i) {
-            TrialInput input;
-            input.name = names[i].as<std::string>();
-            input.motion = motions[i].as<Motion*>(emscripten::allow_raw_pointers());
-            if (labels && !options["labels"][i].isUndefined() && !options["labels"][i].isNull()) {
-                const val l = options["labels"][i];
-                input.label = TrialLabel{l["actor"].isUndefined() ? "" : l["actor"].as<std::string>(),
-                                         l["style"].isUndefined() ? "" : l["style"].as<std::string>(),
-                                         l["take"].isUndefined() ? "" : l["take"].as<std::string>()};
-            }
-            inputs.push_back(input);
-        }
+        const std::vector<TrialInput> inputs = trialInputsFrom(motions, names, options);
         const AnalysisResult r = analyse(inputs, o);
         val out = val::object();
         out.set("dataset", datasetToJs(r.dataset));

@@ -15,6 +15,7 @@
 //   labelFromFileName(name, pattern)    -> {actor, style, take, matched}
 #include "anatomy.hpp"
 #include "convert.hpp"
+#include "trial_input.hpp"
 #include "dataset.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
@@ -25,19 +26,6 @@ namespace {
 bool has(const val& options, const char* key) {
     return options.typeOf().as<std::string>() == "object" && !options.isNull() && options[key].typeOf().as<std::string>() != "undefined" &&
            !options[key].isNull();
-}
-
-JointRoles rolesFrom(const Motion& motion, const val& edits) {
-    JointRoles roles = findJointRoles(motion);
-    if (edits.isUndefined() || edits.isNull()) return roles;
-    const val keys = val::global("Object").call<val>("keys", edits);
-    for (int i = 0; i < keys["length"].as<int>(); ++i) {
-        const std::string key = keys[i].as<std::string>();
-        BodyRole role;
-        if (!roleFromName(key, role)) throw std::invalid_argument("unknown role \"" + key + "\"");
-        assignRole(roles, motion, role, edits[key].isNull() ? std::string() : edits[key].as<std::string>());
-    }
-    return roles;
 }
 
 GaitOptions gaitOptionsFrom(const val& options) {
@@ -152,15 +140,6 @@ val analyseGait(const Motion& motion, const val& options) {
     });
 }
 
-// {actor, style, take}: missing fields are empty.
-TrialLabel labelFrom(const val& label) {
-    TrialLabel out;
-    if (has(label, "actor")) out.actor = label["actor"].as<std::string>();
-    if (has(label, "style")) out.style = label["style"].as<std::string>();
-    if (has(label, "take")) out.take = label["take"].as<std::string>();
-    return out;
-}
-
 val labelOfFile(const std::string& fileName, const std::string& pattern) {
     return guarded([&] {
         bool matched = true;
@@ -197,19 +176,7 @@ val buildDatasetJs(const val& motions, const val& names, const val& options) {
         if (has(options, "neutralStyle")) o.neutralStyle = options["neutralStyle"].as<std::string>();
         o.gait = gaitOptionsFrom(options);
         o.positionChannels = positionChannelsFrom(options);
-        const int count = motions["length"].as<int>();
-        if (names["length"].as<int>() != count) throw std::invalid_argument("buildDataset: one name per motion is needed");
-        std::vector<TrialInput> inputs;
-        for (int i = 0; i < count; ++i) {
-            TrialInput input;
-            input.name = names[i].as<std::string>();
-            input.motion = motions[i].as<Motion*>(emscripten::allow_raw_pointers());
-            if (has(options, "roles") && !options["roles"][i].isUndefined() && !options["roles"][i].isNull())
-                input.roles = rolesFrom(*input.motion, options["roles"][i]);
-            if (has(options, "labels") && !options["labels"][i].isUndefined() && !options["labels"][i].isNull())
-                input.label = labelFrom(options["labels"][i]);
-            inputs.push_back(input);
-        }
+        const std::vector<TrialInput> inputs = trialInputsFrom(motions, names, options);
         const Dataset d = buildDataset(inputs, o);
         val out = val::object();
         out.set("X", matrixToJs(d.X));

@@ -30,7 +30,7 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
       status.textContent = problem;
       return;
     }
-    const files = store.usable.filter((f) => f.included).map(({ id, name, style }) => ({ id, name, style }));
+    const files = store.usable.filter((f) => f.included).map(({ id, name, style, roleEdits }) => ({ id, name, style, roleEdits }));
     if (!files.length) {
       status.textContent = 'No file is in use: tick some in the Files tab.';
       return;

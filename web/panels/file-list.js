@@ -1,8 +1,11 @@
+import { needsRoles } from './role-editor.js';
+
 // The Files panel: one row per file with what the parser found, a "use" checkbox, and the
 // file's diagnostics under it. Everything user-supplied is set as text, never as HTML.
 
 export class FileList {
-  constructor({ table, summary, onSelect, onToggle, onStyle }) {
+  constructor({ table, summary, onSelect, onToggle, onStyle, onMapRoles }) {
+    this.onMapRoles = onMapRoles;
     this.body = table.querySelector('tbody');
     this.summary = summary;
     this.onSelect = onSelect;
@@ -46,6 +49,15 @@ export class FileList {
         if (i === 1) cell.className = 'name';
         if (content instanceof Node) cell.append(content);
         else cell.textContent = String(content);
+        if (i === 1 && (needsRoles(file) || file.roleEdits)) {
+          const map = document.createElement('button');
+          map.type = 'button';
+          map.className = 'map-roles';
+          map.textContent = file.roleEdits ? 'Roles edited' : 'Map joints…';
+          map.setAttribute('aria-label', `map the joints of ${file.name}`);
+          map.addEventListener('click', () => this.onMapRoles(file.id));
+          cell.append(map);
+        }
         row.append(cell);
       });
       rows.push(row);
