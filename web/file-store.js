@@ -10,6 +10,7 @@ export class FileStore {
     this.files = [];
     this.demo = null; // options of the loaded demo corpus, or null
     this.shown = null;
+    this.results = null; // {settings, summary, modelText} of the last analysis
     this.nextId = 1;
     this.onChange = onChange;
     this.onStatus = onStatus;
@@ -86,6 +87,7 @@ export class FileStore {
     this.files = [];
     this.demo = null;
     this.shown = null;
+    this.results = null;
     this.onChange();
   }
 
@@ -108,6 +110,11 @@ export class FileStore {
     this.persist();
   }
 
+  setResults(results) {
+    this.results = results;
+    this.persist();
+  }
+
   setShown(id) {
     this.shown = this.byId(id)?.name ?? null;
     this.persist();
@@ -120,6 +127,7 @@ export class FileStore {
       demoFlags: this.files.filter((f) => f.demo).map(({ name, included, style }) => ({ name, included, style })),
       files: this.files.filter((f) => !f.demo).map(({ name, text, included, style, roleEdits }) => ({ name, text, included, style, roleEdits })),
       shown: this.shown,
+      results: this.results,
     }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
   }
 
@@ -143,6 +151,7 @@ export class FileStore {
     }
     await this.addFiles(session.files.map(({ name, text, included, style, roleEdits }) => ({ name, included, style, roleEdits, text: async () => text })));
     this.shown = session.shown;
+    this.results = session.results ?? null;
     this.onChange();
     return true;
   }

@@ -8,8 +8,11 @@ import { FileStore } from './file-store.js';
 import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
 import { wireTabs } from './panels/tabs.js';
-import { wireAnalysis } from './panels/analysis-controller.js';
+import { wireAnalysis, writeSettings } from './panels/analysis-controller.js';
 import { RoleEditor } from './panels/role-editor.js';
+import { StyleSliders, coalesce } from './panels/style-sliders.js';
+import { makeShareLink, readShareLink } from './exports/share-link.js';
+import { download, describeStyles } from './exports/download.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -50,7 +53,98 @@ function showErrors(lines) {
   }));
 }
 
+// ---- synthesis: the sliders drive a walker made by the model ----
+let synth = null; // {styles, skeleton} of the current model
+let showingSynth = false;
+const framesPerCycle = 90;
+const sliders = new StyleSliders({
+  container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-empty'),
+  onValues: (values) => resynthesise(values),
+});
+const resynthesise = coalesce(async (styleValues) => {
+  const { motion } = await client.call('synthCycle', { styleValues, framesPerCycle });
+  if (showingSynth) stage.updateMotion(0, motion);
+  else {
+    stage.setActors([{ skeleton: synth.skeleton, motion }]);
+    avatar.motionChanged();
+    showingSynth = true;
+    fileList.select(null);
+  }
+  const named = describeStyles(sliders.named);
+  $('motion-info').textContent = `Synthesised walk (${named.replace(/_/g, ', ')}): ${(motion.frameCount * motion.frameTime).toFixed(2)} s per cycle`;
+  document.body.dataset.loaded = 'synthesis';
+  document.body.dataset.synthStyles = named;
+  shownName = `synth_${named}`;
+  exportPanel.enable(true);
+});
+
+function useModel(model, values = null) {
+  synth = model;
+  sliders.build(model.styles, values);
+  for (const id of ['export-bvh', 'export-synth-csv', 'export-model', 'share-link']) $(id).disabled = false;
+  return resynthesise(sliders.values);
+}
+
+const synthExport = () => ({
+  styleValues: sliders.values,
+  cycles: Math.max(1, Math.min(50, Math.round(Number($('synth-cycles').value) || 4))),
+  fps: Math.max(10, Math.min(240, Math.round(Number($('synth-fps').value) || 60))),
+});
+$('export-bvh').addEventListener('click', async () => {
+  const o = synthExport();
+  const { text } = await client.call('synthBvh', o);
+  download(text, `synth_${describeStyles(sliders.named)}_${o.cycles}cycles_${o.fps}fps.bvh`);
+});
+$('export-synth-csv').addEventListener('click', async () => {
+  const o = synthExport();
+  const { text } = await client.call('synthCsv', o);
+  download(text, `synth_${describeStyles(sliders.named)}_${o.cycles}cycles_${o.fps}fps_joint-positions.csv`, 'text/csv');
+});
+$('export-model').addEventListener('click', async () => {
+  const { text } = await client.call('modelJson');
+  download(text, `anechoic-model_${synth.styles.length + 1}-styles.json`, 'application/json');
+});
+$('model-input').addEventListener('change', async (event) => {
+  const file = event.target.files?.[0];
+  event.target.value = '';
+  if (!file) return;
+  try {
+    const { model } = await client.call('loadModel', { text: await file.text() });
+    await useModel(model);
+    setStatus(`Loaded the model ${file.name}`);
+  } catch (error) {
+    showErrors([{ severity: 'error', text: `${file.name}: ${error.message}` }]);
+  }
+});
+$('share-link').addEventListener('click', async () => {
+  const { text } = await client.call('modelJson');
+  const link = makeShareLink({
+    model: text, styles: sliders.named,
+    view: { mode: stage.mode, view: stage.view, inPlace: stage.inPlace, speed: stage.playback?.speed ?? 1 },
+  });
+  await navigator.clipboard?.writeText(link).catch(() => {});
+  $('share-output').textContent = `Link of ${(link.length / 1024).toFixed(1)} kB copied: ${link.slice(0, 80)}…`;
+  $('share-output').dataset.link = link;
+});
+
+async function openShareLink() {
+  const state = readShareLink();
+  if (!state) return false;
+  const { model } = await client.call('loadModel', { text: state.model });
+  const values = model.styles.map((s) => state.styles?.[s] ?? 0);
+  await useModel(model, values);
+  const { mode = 'mannequin', view = 'side', inPlace = true } = state.view ?? {};
+  stage.setMode(mode);
+  stage.inPlace = inPlace;
+  stage.setView(view);
+  document.querySelector(`input[name=display][value="${mode}"]`).checked = true;
+  document.querySelector(`input[name=travel][value="${inPlace ? 'in-place' : 'travel'}"]`).checked = true;
+  setStatus('Opened a shared stimulus');
+  return true;
+}
+
 async function showFile(id) {
+  showingSynth = false;
   const file = store.byId(id);
   const { skeleton, motion } = await client.call('motionForViewer', { id });
   stage.setActors([{ skeleton, motion }]);
@@ -111,10 +205,20 @@ $('clear-session').addEventListener('click', async () => {
 });
 
 wireTabs(document.querySelector('.tabs'));
-wireAnalysis({
+const analysis = wireAnalysis({
   getClient: () => client,
   store,
   setStatus,
+  onResult: async (result, settings) => {
+    if (result.model) {
+      await useModel(result.model);
+      const { text } = await client.call('modelJson');
+      store.setResults({ settings, summary: result, modelText: text });
+    } else {
+      if (!result.cancelled) $('styles-empty').textContent = `No synthesis model: ${result.synthesisReason || result.emotionReason}`;
+      store.setResults({ settings, summary: result, modelText: null });
+    }
+  },
   restartWorker: async () => {
     client.terminate();
     client = newClient();
@@ -126,6 +230,14 @@ wireAnalysis({
 async function start() {
   await client.call('init', { wasmBase });
   document.body.dataset.wasm = 'ready';
+  try {
+    if (await openShareLink()) {
+      document.body.dataset.session = 'shared';
+      return;
+    }
+  } catch (error) {
+    showErrors([{ severity: 'error', text: `Share link: ${error.message}` }]);
+  }
   let restored = false;
   try {
     restored = await store.restore();
@@ -134,6 +246,11 @@ async function start() {
   }
   if (restored) {
     await showFirstUsable(store.shown);
+    if (store.results) {
+      writeSettings(store.results.settings);
+      analysis.showResults(store.results.summary, store.results.settings);
+      if (store.results.modelText) await useModel((await client.call('loadModel', { text: store.results.modelText })).model);
+    }
     setStatus('Restored your last session');
   } else {
     // First visit (or after "Clear session" and a reload): the built-in demo corpus.

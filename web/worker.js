@@ -29,7 +29,27 @@ function dropMotion(id) {
   motions.delete(id);
 }
 
-let lastAnalysis = null; // {result, files}: kept for synthesis and comparisons
+let lastAnalysis = null; // {result, files}: kept for comparisons
+let synthesizer = null;   // the Synthesizer handle the sliders drive; replaced (and deleted) by a new model
+
+function synthesizerOrThrow() {
+  if (!synthesizer) throw new Error('no synthesis model yet: run the analysis or load a model');
+  return synthesizer;
+}
+
+// Makes `text` the current model; returns what the page needs to build its sliders.
+function useModel(module, text) {
+  const next = module.synthesizerFromJson(text);
+  synthesizer?.delete();
+  synthesizer = next;
+  return {
+    styles: next.styles(),
+    neutral: next.neutral(),
+    skeleton: { jointNames: next.pointNames(), parents: next.pointParents() },
+    notes: next.notes(),
+    bytes: text.length,
+  };
+}
 
 // What the page shows of an analysis: plots' data, and the emotion features at every gamma of
 // the path (so the gamma slider redraws without asking the worker).
@@ -110,6 +130,52 @@ const handlers = {
       if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
     }
     return { files, total: layout.length, milliseconds: performance.now() - started };
+  },
+
+  // The whole analysis on the files in use. `labels` carry edited styles, `roles` edited joint
+  // roles; `cancel` is a SharedArrayBuffer whose first Int32 the page sets to 1 to stop the fit
+  // at its next iteration.
+  async analyse({ files, settings, cancel }, progress) {
+    const module = await wasm();
+    const flag = cancel ? new Int32Array(cancel) : null;
+    const motionsInUse = files.map((f) => motionOf(f.id));
+    const names = files.map((f) => f.name);
+    const labels = files.map((f) => ({ ...module.labelFromFileName(f.name, ''), style: f.style }));
+    const roles = files.map((f) => f.roleEdits ?? null);
+    const started = performance.now();
+    const result = module.analyse(motionsInUse, names, { ...settings, labels, roles, synthesis: true }, (p) => {
+      progress(p);
+      return !(flag && Atomics.load(flag, 0) === 1);
+    });
+    const milliseconds = performance.now() - started;
+    lastAnalysis = { result, files };
+    const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
+    return { ...summariseAnalysis(module, result), milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
+  },
+
+  // A saved model (anechoic-lab-model JSON): the sliders run on it without any data loaded.
+  async loadModel({ text }) {
+    return { model: useModel(await wasm(), text) };
+  },
+
+  // One synthesised cycle for the viewer: framesPerCycle x points x 3.
+  async synthCycle({ styleValues, framesPerCycle }) {
+    const s = synthesizerOrThrow();
+    const positions = s.pointPositions(styleValues, framesPerCycle);
+    const seconds = s.cycleSeconds(styleValues);
+    return { motion: { positions, frameCount: framesPerCycle, frameTime: seconds / framesPerCycle, cyclic: true }, transfer: [positions.buffer] };
+  },
+
+  async synthBvh({ styleValues, cycles, fps }) {
+    return { text: synthesizerOrThrow().toBvh(styleValues, cycles, fps) };
+  },
+
+  async synthCsv({ styleValues, cycles, fps }) {
+    return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
+  },
+
+  async modelJson() {
+    return { text: synthesizerOrThrow().toJson() };
   },
 
   async removeFile({ id }) {

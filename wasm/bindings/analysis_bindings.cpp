@@ -6,6 +6,8 @@
 //   result then has cancelled = true and the best model so far).
 #include "analysis.hpp"
 #include "convert.hpp"
+#include "model_file.hpp"
+#include "synthesis.hpp"
 #include "trial_input.hpp"
 
 #include <stdexcept>
@@ -271,6 +273,14 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
         out.set("emotionFitted", r.emotionFitted);
         out.set("emotionReason", r.emotionReason);
         if (r.emotionFitted) out.set("emotion", emotionToJs(r));
+        // The synthesis model (anechoic-lab-model JSON) for the sliders, or why there is none.
+        if (has(options, "synthesis") && options["synthesis"].as<bool>()) {
+            try {
+                out.set("synthesisModel", synthesisModelToJson(buildSynthesisModel(r, inputs)));
+            } catch (const std::exception& error) {
+                out.set("synthesisReason", std::string(error.what()));
+            }
+        }
         return out;
     });
 }

@@ -252,6 +252,8 @@ export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, Separati
   gammaSelection?: 'minimum' | 'oneStandardError';
   actorOffsets?: boolean;
   fitEmotions?: boolean;  // true
+  /** Also build the synthesis model (anechoic-lab-model JSON) in the result. */
+  synthesis?: boolean;
   /** rows x samples of X; refused (Error stating the limit) before the fit. Default browserMatrixValueLimit; 0 = none. */
   maxMatrixValues?: number;
 }
@@ -278,6 +280,9 @@ export interface AnalysisResult {
   emotionTrials?: { weights: Matrix; delays: Matrix; styles: string[]; folds: string[]; neutral: string };
   emotionFitted?: boolean;
   emotionReason?: string;
+  /** With options.synthesis: the model for synthesizerFromJson, or the reason there is none. */
+  synthesisModel?: string;
+  synthesisReason?: string;
   emotion?: {
     model: EmotionModel;
     path: { gammaMax: number; gammas: Float64Array; styleEffects: Matrix[]; neutralWeights: Float64Array[]; nonZeroCounts: Int32Array;

@@ -1,6 +1,7 @@
 // Runs the analysis from the Analyse tab: settings -> worker, progress bar, cancel, results
 // into the Analyse and Emotions tabs.
 import { readSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
+export { writeSettings } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
 
 export function wireAnalysis({ getClient, store, restartWorker, setStatus, onResult }) {
@@ -20,6 +21,19 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
     bar.hidden = true;
     document.body.dataset.analysis = 'idle';
   };
+
+  function showResults(result, settings) {
+    renderAnalysis($('analysis-results'), result, settings);
+    if (result.emotion) {
+      $('emotions-empty').hidden = true;
+      renderEmotions($('emotion-results'), result.emotion);
+    } else {
+      $('emotions-empty').hidden = false;
+      $('emotions-empty').textContent = result.cancelled ? 'The analysis was cancelled before the emotion model.'
+        : `No emotion model: ${result.emotionReason}`;
+      $('emotion-results').replaceChildren();
+    }
+  }
 
   form.addEventListener('submit', async (event) => {
     event.preventDefault();
@@ -56,16 +70,7 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
           status.textContent = `Fitting: restart ${p.restart + 1}, iteration ${p.iteration}, VAF ${(100 * p.vaf).toFixed(2)}%`;
         },
       });
-      renderAnalysis($('analysis-results'), result, settings);
-      if (result.emotion) {
-        $('emotions-empty').hidden = true;
-        renderEmotions($('emotion-results'), result.emotion);
-      } else {
-        $('emotions-empty').hidden = false;
-        $('emotions-empty').textContent = result.cancelled ? 'The analysis was cancelled before the emotion model.'
-          : `No emotion model: ${result.emotionReason}`;
-        $('emotion-results').replaceChildren();
-      }
+      showResults(result, settings);
       status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.`;
       document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
       onResult?.(result, settings);
@@ -89,4 +94,6 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
     status.textContent = 'Cancelled.';
     finish();
   });
+
+  return { showResults };
 }
