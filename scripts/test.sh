@@ -12,6 +12,7 @@ stage() {
 
 stage "native build" bash scripts/build-native.sh
 stage "C++ tests (ctest)" ctest --preset native -j 2
+stage "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh
 stage "wasm build" bash scripts/build-wasm.sh
 stage "wasm module under Node" node --test tests/js/
 stage "front-end build" npx vite build --logLevel warn

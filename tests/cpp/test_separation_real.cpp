@@ -34,8 +34,10 @@ TEST(SeparationRealData, BandaiWalksVafTable) {
     const Dataset d = buildDataset(inputs);
     ASSERT_GT(d.X.rows(), 100);
     SweepOptions o;
-    o.separation.restarts = 3;
-    o.separation.maxIterations = 150;
+    // Bounded work so the suite stays quick; more restarts and iterations raise the anechoic
+    // columns in the fourth decimal (3 x 150 gave .99745 / .99646 at n = 3).
+    o.separation.restarts = 2;
+    o.separation.maxIterations = 60;
     const SweepResult r = baselineSweep(d.X, o);
     std::printf("[figures] Bandai walks: %d rows x %d samples (%d trials x %d DoFs)\n", static_cast<int>(d.X.rows()),
                 static_cast<int>(d.X.cols()), d.sampleCount(), static_cast<int>(d.dofs.size()));
