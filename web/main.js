@@ -9,6 +9,7 @@ import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
 import { wireTabs } from './panels/tabs.js';
 import { wireAnalysis, writeSettings } from './panels/analysis-controller.js';
+import { renderSweep } from './panels/analysis-panel.js';
 import { RoleEditor } from './panels/role-editor.js';
 import { StyleSliders, coalesce } from './panels/style-sliders.js';
 import { makeShareLink, readShareLink } from './exports/share-link.js';
@@ -205,11 +206,43 @@ $('clear-session').addEventListener('click', async () => {
 });
 
 wireTabs(document.querySelector('.tabs'));
+// Fig. 1 in the background after each analysis, in its own worker (restarted for each run).
+let sweepClient = null;
+async function runSweep(settings) {
+  sweepClient?.terminate();
+  const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }));
+  sweepClient = mine;
+  const holder = document.createElement('div');
+  holder.id = 'sweep-figure';
+  const note = Object.assign(document.createElement('p'), { className: 'help', textContent: 'Explained variance for 1–8 sources: computing in the background…' });
+  holder.append(note);
+  $('analysis-results').prepend(holder);
+  try {
+    const { X } = await client.call('datasetMatrix');
+    await mine.call('init', { wasmBase });
+    const options = { maxSources: 8, restarts: 1, maxIterations: 30, seed: 1 };
+    const { rows } = await mine.call('sweep', { X, options }, {
+      onProgress: (p) => { note.textContent = `Explained variance for 1–8 sources: ${p.method}, ${p.sources} source(s) (${p.cell} of ${p.cells})…`; },
+      transfer: [X.data.buffer],
+    });
+    renderSweep(holder, rows, settings);
+    document.body.dataset.sweep = 'done';
+  } catch (error) {
+    if (error.message !== 'cancelled') note.textContent = `The sweep failed: ${error.message}`;
+  } finally {
+    if (sweepClient === mine) {
+      mine.terminate();
+      sweepClient = null;
+    }
+  }
+}
+
 const analysis = wireAnalysis({
   getClient: () => client,
   store,
   setStatus,
   onResult: async (result, settings) => {
+    if (!result.cancelled) runSweep(settings);
     if (result.model) {
       await useModel(result.model);
       const { text } = await client.call('modelJson');

@@ -1,17 +1,12 @@
-// The only place the wasm module lives. Requests come from WasmClient (wasm-client.js).
+// The worker that owns the session: parsed files, the analysis, the synthesis model. Requests
+// come from WasmClient (wasm-client.js); the background sweep has its own worker (sweep-worker.js).
 // Parsed motions stay here, as Embind handles, until the page removes them; every handle
 // created here is deleted here. Only plain values and transferable typed arrays leave.
 
+import { serve, loadModule } from './worker-protocol.js';
+
 let moduleReady = null; // set by init, before any other request
 const motions = new Map(); // file id -> Motion handle
-
-// The wasm files sit in public/wasm, beside the page (not beside this bundled worker), so
-// the page tells the worker where they are.
-async function loadModule(wasmBase) {
-  const wasmBinary = await (await fetch(new URL('anechoic.wasm', wasmBase))).arrayBuffer();
-  const { default: createAnechoicModule } = await import(/* @vite-ignore */ new URL('anechoic.js', wasmBase).href);
-  return createAnechoicModule({ wasmBinary });
-}
 
 function wasm() {
   if (!moduleReady) throw new Error('the worker was not initialised');
@@ -174,6 +169,14 @@ const handlers = {
     return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
   },
 
+  // X of the last analysis (rows x samples, row-major), for the background sweep.
+  async datasetMatrix() {
+    if (!lastAnalysis) throw new Error('no analysis yet');
+    const { X } = lastAnalysis.result.dataset;
+    const data = X.data.slice();
+    return { X: { rows: X.rows, cols: X.cols, data }, transfer: [data.buffer] };
+  },
+
   async modelJson() {
     return { text: synthesizerOrThrow().toJson() };
   },
@@ -205,14 +208,4 @@ const handlers = {
   },
 };
 
-self.addEventListener('message', async ({ data: { id, method, args } }) => {
-  const handler = handlers[method];
-  try {
-    if (!handler) throw new Error(`unknown worker method '${method}'`);
-    const progress = (payload) => self.postMessage({ id, kind: 'progress', payload });
-    const { transfer = [], ...payload } = (await handler(args, progress)) ?? {};
-    self.postMessage({ id, kind: 'result', payload }, transfer);
-  } catch (error) {
-    self.postMessage({ id, kind: 'error', payload: error instanceof Error ? error.message : String(error) });
-  }
-});
+serve(handlers);

@@ -99,6 +99,12 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.setInputFiles('#model-input', { name: 'model.json', mimeType: 'application/json', buffer: Buffer.from(modelText) });
   await page.waitForFunction(() => document.body.dataset.loaded === 'synthesis');
 
+  // Fig. 1, computed in the background meanwhile: four methods, n = 1..8, anechoic above PCA at n = 3.
+  await page.click('#tab-analysis');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 240_000 });
+  assert.equal(await page.locator('#analysis-results figure.plot').count(), 4);
+  await screenshot(page, '#sweep-figure', 'workflow-8-vaf-vs-sources');
+
   // A share link opens the same stimulus in a fresh page with no data loaded.
   await angry.fill('0.5');
   await page.locator('#style-sliders input[data-style=sad]').fill('0.75');
@@ -111,7 +117,7 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await shared.waitForFunction(() => document.body.dataset.session === 'shared', null, { timeout: 60_000 });
   await shared.waitForFunction(() => document.body.dataset.synthStyles === 'angry-0.50_sad-0.75');
   assert.equal(await shared.inputValue('#style-sliders input[data-style=sad]'), '0.75');
-  await screenshot(shared, 'body', 'workflow-8-shared-link');
+  await screenshot(shared, 'body', 'workflow-9-shared-link');
   await shared.close();
 
   // Reload: files, settings and results are still there.
