@@ -100,8 +100,13 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   const pca = doc.vaf.filter((v) => v.method === 'pca');
   assert.deepEqual(pca.map((v) => v.n), [1, 2, 3, 4, 5, 6, 7, 8]);
   for (let k = 1; k < pca.length; ++k) assert.ok(pca[k].vaf >= pca[k - 1].vaf);
-  const anechoic = doc.vaf.find((v) => v.method === 'anechoic-positive');
-  assert.equal(anechoic.n, 3);
+  // The full table: every method refitted for n = 1..8 (the paper's Fig. 1).
+  for (const method of ['fastica', 'anechoic', 'anechoic-positive']) {
+    assert.deepEqual(doc.vaf.filter((v) => v.method === method).map((v) => v.n), [1, 2, 3, 4, 5, 6, 7, 8], method);
+  }
+  const fastica = doc.vaf.filter((v) => v.method === 'fastica');
+  for (let k = 0; k < 8; ++k) assert.ok(Math.abs(fastica[k].vaf - pca[k].vaf) < 1e-6, 'FastICA with LS weights spans the PCA subspace');
+  const anechoic = doc.vaf.find((v) => v.method === 'anechoic-positive' && v.n === 3);
   assert.ok(anechoic.vaf > pca[2].vaf, `anechoic ${anechoic.vaf} vs PCA ${pca[2].vaf}`);
   assert.equal(doc.vafPerDof.length, 10);
   assert.equal(doc.files.length, 10);

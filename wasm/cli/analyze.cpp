@@ -1,6 +1,7 @@
 // anechoic analyze FILES... — the whole pipeline (analysis.hpp) over a corpus: the VAF table,
 // the emotion model in words, the model file, CSV exports, or one --json document.
 #include "analysis.hpp"
+#include "baselines.hpp"
 #include "bvh.hpp"
 #include "command.hpp"
 #include "inputs.hpp"
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -45,6 +47,7 @@ const char* const kHelp =
     "  --one-se           the sparser one-standard-error gamma instead of the minimum CV error\n"
     "  --actor-offsets    per-actor offsets in the emotion model (needs actors in the file names)\n"
     "  --no-emotion       skip the emotion model\n"
+    "  --no-sweep         VAF table of PCA (n = 1..8) and the fitted model only, without refitting every n\n"
     "  --max-values V     refuse an X with more than V values (rows x samples); default 0 = no limit\n"
     "                     (the browser's limit is 2000000)\n"
     "  --out FILE         write the model (sources, emotion model, delays; schema anechoic-model v1)\n"
@@ -62,6 +65,7 @@ struct Settings {
     std::string dofSpec = "paper";
     std::string out, csv;
     bool json = false, quiet = false;
+    bool sweep = true;  // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
 };
 
 struct Usage : std::invalid_argument {
@@ -110,6 +114,7 @@ Settings parseArguments(const std::vector<std::string>& args) {
         else if (arg == "--one-se") a.emotion.selection = GammaSelection::OneStandardError;
         else if (arg == "--actor-offsets") a.emotion.actorOffsets = true;
         else if (arg == "--no-emotion") a.fitEmotions = false;
+        else if (arg == "--no-sweep") s.sweep = false;
         else if (arg == "--sources") a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
         else if (arg == "--samples") a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
         else if (arg == "--restarts") a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));
@@ -181,6 +186,29 @@ std::vector<double> pcaVafSweep(const PcaResult& p, int upTo) {
     return out;
 }
 constexpr int kSweep = 8;
+
+// The VAF table of every method and n. With --no-sweep: PCA from the one SVD and the fitted
+// model at its own n (the other cells NaN); otherwise every method refitted for every n.
+SweepResult vafTable(const AnalysisResult& r, const Settings& s) {
+    const int upTo = std::max(kSweep, r.separation.sources.count());
+    if (s.sweep && !r.cancelled) {
+        SweepOptions o;
+        o.maxSources = std::min<int>(upTo, static_cast<int>(std::min(r.dataset.X.rows(), r.dataset.X.cols())));
+        o.separation = s.analysis.separation;
+        o.separation.progress = nullptr;
+        return baselineSweep(r.dataset.X, o);
+    }
+    SweepResult t;
+    const std::vector<double> pca = pcaVafSweep(r.pca, upTo);
+    for (int n = 1; n <= static_cast<int>(pca.size()); ++n) t.sources.push_back(n);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const BaselineMethod fitted = s.analysis.separation.positive ? BaselineMethod::AnechoicPositive : BaselineMethod::Anechoic;
+    t.methods = {BaselineMethod::Pca, fitted};
+    t.vaf = {pca, std::vector<double>(pca.size(), nan)};
+    const std::size_t n = static_cast<std::size_t>(r.separation.sources.count());
+    if (n >= 1 && n <= pca.size()) t.vaf[1][n - 1] = r.separation.vaf;
+    return t;
+}
 
 struct Parsed {
     InputFile file;
@@ -303,7 +331,7 @@ void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions
 }
 
 void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
-                   const std::string& failure, const Settings& s, const std::vector<double>& pcaSweep) {
+                   const std::string& failure, const Settings& s, const SweepResult& table) {
     JsonWriter json(std::cout);
     const AnalysisOptions& o = s.analysis;
     json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
@@ -354,10 +382,11 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
             .field("iterations", static_cast<long long>(sep.history.size()) - 1).field("restartUsed", sep.restartUsed)
             .field("restartCosts", sep.restartCosts).field("bandLimit", sep.bandLimit).field("period", sep.period).endObject();
         json.key("vaf").beginArray();
-        for (std::size_t k = 0; k < pcaSweep.size(); ++k)
-            json.beginObject().field("method", "pca").field("n", static_cast<int>(k + 1)).field("vaf", pcaSweep[k]).endObject();
-        json.beginObject().field("method", o.separation.positive ? "anechoic-positive" : "anechoic").field("n", sep.sources.count())
-            .field("vaf", sep.vaf).endObject();
+        for (std::size_t m = 0; m < table.methods.size(); ++m)
+            for (std::size_t k = 0; k < table.sources.size(); ++k)
+                if (std::isfinite(table.vaf[m][k]))
+                    json.beginObject().field("method", baselineMethodName(table.methods[m])).field("n", table.sources[k])
+                        .field("vaf", table.vaf[m][k]).endObject();
         json.endArray();
         json.key("vafPerDof").beginArray();
         const std::vector<std::string> names = r->dofNames();
@@ -391,7 +420,7 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
     std::cout << '\n';
 }
 
-void printTables(const AnalysisResult& r, const Settings& s, const std::vector<double>& pcaSweep) {
+void printTables(const AnalysisResult& r, const SweepResult& table) {
     const Dataset& d = r.dataset;
     int usable = 0;
     for (const TrialSummary& t : d.trials) usable += t.usable;
@@ -401,13 +430,14 @@ void printTables(const AnalysisResult& r, const Settings& s, const std::vector<d
     for (const TrialSummary& t : d.trials)
         if (!t.usable) std::cout << "  unusable: " << t.name << ": " << t.reason << '\n';
     std::cout << "\nVAF = 1 - ||X - X^||^2 / ||X - row means||^2\n" << std::left << std::setw(20) << "method";
-    for (std::size_t k = 0; k < pcaSweep.size(); ++k) std::cout << std::setw(8) << ("n=" + std::to_string(k + 1));
-    std::cout << '\n' << std::setw(20) << "PCA";
-    for (double v : pcaSweep) std::cout << std::setw(8) << fixed(v);
+    for (int n : table.sources) std::cout << std::setw(8) << ("n=" + std::to_string(n));
+    for (std::size_t m = 0; m < table.methods.size(); ++m) {
+        static const char* const labels[] = {"PCA", "FastICA", "anechoic", "anechoic, positive"};
+        std::cout << '\n' << std::setw(20) << labels[static_cast<int>(table.methods[m])];
+        for (double v : table.vaf[m]) std::cout << std::setw(8) << (std::isfinite(v) ? fixed(v) : "");
+    }
     const int n = r.separation.sources.count();
-    std::cout << '\n' << std::setw(20) << (s.analysis.separation.positive ? "anechoic, positive" : "anechoic");
-    for (int k = 1; k <= static_cast<int>(pcaSweep.size()); ++k) std::cout << std::setw(8) << (k == n ? fixed(r.separation.vaf) : "");
-    std::cout << "\n(anechoic: " << stopReasonName(r.separation.stopReason) << " after " << r.separation.history.size() - 1
+    std::cout << "\n(fitted model, n = " << n << ": VAF " << fixed(r.separation.vaf) << "; " << stopReasonName(r.separation.stopReason) << " after " << r.separation.history.size() - 1
               << " iterations, restart " << r.separation.restartUsed + 1 << " of " << r.separation.restartCosts.size() << ")\n";
     if (r.cancelled) return;
     std::cout << "\nVAF per DoF (n = " << n << ")\n" << std::setw(22) << "dof" << std::setw(10) << "anechoic" << "PCA\n";
@@ -489,7 +519,7 @@ int analyze(const std::vector<std::string>& args) {
     }
     progress.finish();
     if (!result) {
-        if (s.json) writeDocument(parsed, trialOfFile, nullptr, failure, s, {});
+        if (s.json) writeDocument(parsed, trialOfFile, nullptr, failure, s, SweepResult{});
         std::cerr << "anechoic analyze: " << failure << '\n';
         return kInputError;
     }
@@ -498,9 +528,10 @@ int analyze(const std::vector<std::string>& args) {
             status = kInputError;
             if (!s.json) std::cerr << t.name << ": unusable: " << t.reason << '\n';
         }
-    const std::vector<double> sweep = pcaVafSweep(result->pca, std::max(kSweep, result->separation.sources.count()));
-    if (s.json) writeDocument(parsed, trialOfFile, result.get(), "", s, sweep);
-    else printTables(*result, s, sweep);
+    if (!s.quiet && s.sweep) std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << "\n";
+    const SweepResult table = vafTable(*result, s);
+    if (s.json) writeDocument(parsed, trialOfFile, result.get(), "", s, table);
+    else printTables(*result, table);
 
     if (!s.out.empty()) {
         std::ofstream out(s.out);
