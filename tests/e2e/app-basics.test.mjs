@@ -39,7 +39,7 @@ test('files, point lights, exports and a session that survives a reload', async 
   assert.equal(await page.evaluate(() => document.body.dataset.loaded), 'slow.bvh');
 
   // Another file plays when its name is clicked.
-  await page.getByRole('button', { name: 'fast.bvh' }).click();
+  await page.getByRole('button', { name: 'fast.bvh', exact: true }).click();
   await page.waitForFunction(() => document.body.dataset.loaded === 'fast.bvh');
   assert.match(await page.textContent('#motion-info'), /fast\.bvh: 9 joints, 40 frames, 60\.00 fps/);
 
