@@ -5,8 +5,8 @@
 // drawn frame; and frames per second of the avatar while an input is moved. Median of repeated
 // page loads, one JSON line per measurement.
 //
-// Emotion sliders: when the page has range inputs inside an element whose id mentions "emotion",
-// those are moved; otherwise the playback-speed slider is (the note field says which).
+// Style sliders (#style-sliders, after an analysis of the demo corpus) are moved at 30 Hz; each
+// move re-synthesises a cycle in the worker.
 //   node bench/browser.mjs [repeats]
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -77,6 +77,11 @@ try {
     await page.waitForFunction(() => window.__bench.marks.firstFrame, null, { timeout: 60_000 });
     const marks = await page.evaluate(() => window.__bench.marks);
     for (const key of Object.keys(startup)) startup[key].push(marks[key]);
+    // The rest of the corpus, then an analysis, so that the style sliders exist.
+    await page.waitForFunction(() => document.body.dataset.session, null, { timeout: 120_000 });
+    await page.click('#tab-analysis');
+    await page.click('#run-analysis');
+    await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 300_000 });
 
     // A dropped demo file: from the drop to its first drawn frame.
     const t0 = await page.evaluate(() => {
@@ -92,7 +97,7 @@ try {
 
     // Frames per second over 3 s, idle and while an input moves at 30 Hz.
     const measured = await page.evaluate(async () => {
-      const emotion = [...document.querySelectorAll('[id*="emotion"] input[type="range"]')].filter((i) => !i.disabled);
+      const emotion = [...document.querySelectorAll('#style-sliders input[type="range"]')].filter((i) => !i.disabled);
       const inputs = emotion.length ? emotion : [document.getElementById('speed')];
       const count = async (move) => {
         const start = window.__bench.frames;

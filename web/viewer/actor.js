@@ -20,7 +20,8 @@ export class Actor {
     this.setMotion(motion);
   }
 
-  setMotion(motion) {
+  /** keepFigure: same skeleton, new poses (a re-synthesised cycle) — the meshes stay. */
+  setMotion(motion, { keepFigure = false } = {}) {
     this.motion = motion;
     const { positions, frameCount } = motion;
     const joints = this.skeleton.parents.length;
@@ -35,7 +36,7 @@ export class Actor {
     const end = ((frameCount - 1) * joints + this.rootJoint) * 3;
     const scale = motion.cyclic ? frameCount / Math.max(1, frameCount - 1) : 0;
     this.travelPerLoop = new THREE.Vector3(positions[end] - positions[start], 0, positions[end + 2] - positions[start + 2]).multiplyScalar(scale);
-    this.rebuildFigure();
+    if (!keepFigure || !this.figure) this.rebuildFigure();
   }
 
   rebuildFigure() {

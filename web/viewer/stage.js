@@ -67,7 +67,7 @@ export class Stage {
 
   /** New motion content for one actor (same skeleton), keeping the phase of the clock. */
   updateMotion(index, motion) {
-    this.actors[index].setMotion(motion);
+    this.actors[index].setMotion(motion, { keepFigure: true });
     if (index === 0) this.playback.retime(motion.frameCount, motion.frameTime);
   }
 
