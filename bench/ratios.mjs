@@ -74,10 +74,11 @@ export function ratios(byBench) {
 
   // ---- synthesis ----
   const synthesis = rows('synthesis');
-  const sn = synthesis.find((r) => r.build === 'native');
-  const sw = synthesis.find((r) => r.build === 'wasm');
-  if (sn) lines.push(`Synthesis: one full-body pose ${f(sn.pose_us, 2)} µs native` + (sw ? `, ${f(sw.pose_us, 2)} µs wasm (ratio ${f(sw.pose_us / sn.pose_us)})` : ''));
-  else missing('Synthesis pose cost (no synthesis benchmark yet)');
+  const pose = synthesis.find((r) => r.what === 'one full-body pose');
+  const cycle = synthesis.find((r) => r.what?.startsWith('pointPositions'));
+  if (pose) lines.push(`Synthesis (native): one full-body pose ${f(pose.microseconds, 2)} µs (target 20 µs)` +
+    (cycle ? `; a viewer cycle costs ${f(cycle.microsecondsPerFrame, 2)} µs per frame including forward kinematics` : '') + '; no wasm pose benchmark yet');
+  else missing('Synthesis pose cost');
 
   // ---- browser ----
   const browser = rows('browser');
