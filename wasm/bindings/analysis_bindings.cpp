@@ -6,6 +6,7 @@
 //   result then has cancelled = true and the best model so far).
 #include "analysis.hpp"
 #include "convert.hpp"
+#include "dataset_to_js.hpp"
 #include "model_file.hpp"
 #include "synthesis.hpp"
 #include "trial_input.hpp"
@@ -62,29 +63,7 @@ AnalysisOptions optionsFrom(const val& o) {
 }
 
 val datasetToJs(const Dataset& d) {
-    val out = val::object();
-    out.set("X", matrixToJs(d.X));
-    out.set("rowMeans", vector(d.rowMeans));
-    std::vector<int> sample, trial, cycle, dof;
-    for (const RowLabel& r : d.rows) {
-        sample.push_back(r.sample);
-        trial.push_back(r.trial);
-        cycle.push_back(r.cycle);
-        dof.push_back(r.dof);
-    }
-    val rows = val::object();
-    rows.set("sample", copyToTypedArray(sample));
-    rows.set("trial", copyToTypedArray(trial));
-    rows.set("cycle", copyToTypedArray(cycle));
-    rows.set("dof", copyToTypedArray(dof));
-    out.set("rows", rows);
-    std::vector<std::string> dofNames;
-    for (const DegreeOfFreedom& f : d.dofs) dofNames.push_back(f.name());
-    out.set("dofs", strings(dofNames));
-    out.set("sampleTrial", copyToTypedArray(d.sampleTrial));
-    out.set("neutralStyle", d.neutralStyle);
-    out.set("samples", d.samples);
-    out.set("selection", std::string(cycleSelectionName(d.selection)));
+    val out = datasetMatrixToJs(d);
     val trials = val::array();
     for (const TrialSummary& t : d.trials) {
         val js = val::object(), label = val::object(), gait = val::object(), cycles = val::array();

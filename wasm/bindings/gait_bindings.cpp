@@ -15,6 +15,7 @@
 //   labelFromFileName(name, pattern)    -> {actor, style, take, matched}
 #include "anatomy.hpp"
 #include "convert.hpp"
+#include "dataset_to_js.hpp"
 #include "trial_input.hpp"
 #include "dataset.hpp"
 #include "gait_cycles.hpp"
@@ -178,29 +179,7 @@ val buildDatasetJs(const val& motions, const val& names, const val& options) {
         o.positionChannels = positionChannelsFrom(options);
         const std::vector<TrialInput> inputs = trialInputsFrom(motions, names, options);
         const Dataset d = buildDataset(inputs, o);
-        val out = val::object();
-        out.set("X", matrixToJs(d.X));
-        out.set("rowMeans", copyToTypedArray(d.rowMeans.data(), static_cast<std::size_t>(d.rowMeans.size())));
-        std::vector<int> sample, trial, cycle, dof;
-        for (const RowLabel& r : d.rows) {
-            sample.push_back(r.sample);
-            trial.push_back(r.trial);
-            cycle.push_back(r.cycle);
-            dof.push_back(r.dof);
-        }
-        val rows = val::object();
-        rows.set("sample", copyToTypedArray(sample));
-        rows.set("trial", copyToTypedArray(trial));
-        rows.set("cycle", copyToTypedArray(cycle));
-        rows.set("dof", copyToTypedArray(dof));
-        out.set("rows", rows);
-        std::vector<std::string> dofNames;
-        for (const DegreeOfFreedom& f : d.dofs) dofNames.push_back(f.name());
-        out.set("dofs", stringsToJs(dofNames));
-        out.set("sampleTrial", copyToTypedArray(d.sampleTrial));
-        out.set("neutralStyle", d.neutralStyle);
-        out.set("samples", d.samples);
-        out.set("selection", std::string(cycleSelectionName(d.selection)));
+        val out = datasetMatrixToJs(d);
         val trials = val::array();
         for (std::size_t t = 0; t < d.trials.size(); ++t) {
             const TrialSummary& s = d.trials[t];
