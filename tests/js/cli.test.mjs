@@ -119,11 +119,21 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   assert.equal(doc.emotion.description.length, 4);
   assert.equal(doc.model.schema, 'anechoic-model');
 
+  assert.equal(doc.model.sources.count, 3);
+  assert.equal(doc.model.emotion.styleEffects.length, 30);
+  assert.deepEqual(doc.model.emotion.styles, ['angry', 'fearful', 'happy', 'sad']);
+
+  // --out writes the synthesis model, the file `synth` reads and the app loads.
   const written = JSON.parse(readFileSync(model, 'utf8'));
-  assert.deepEqual(written, doc.model);
-  assert.equal(written.sources.count, 3);
-  assert.equal(written.emotion.styleEffects.length, 30);
-  assert.deepEqual(written.emotion.styles, ['angry', 'fearful', 'happy', 'sad']);
+  assert.equal(written.format, 'anechoic-lab-model');
+  assert.equal(written.version, 1);
+  assert.deepEqual(written.styles, ['angry', 'fearful', 'happy', 'sad']);
+  const walk = join(dir, 'angry.bvh');
+  const synth = run(['synth', model, '--style', 'angry=1', '--cycles', '2', '--fps', '30', '--out', walk]);
+  assert.equal(synth.status, 0, synth.stderr);
+  const bvh = readFileSync(walk, 'utf8');
+  assert.match(bvh, /^HIERARCHY\n/);
+  assert.ok(Number(/Frames:\s*(\d+)/.exec(bvh)[1]) > 30, 'two cycles at 30 fps');
 
   assert.deepEqual(readdirSync(csv).sort(), ['X.csv', 'delays.csv', 'emotion.csv', 'sources.csv', 'weights.csv']);
   const X = readFileSync(join(csv, 'X.csv'), 'utf8').trim().split('\n');

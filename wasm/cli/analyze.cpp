@@ -6,7 +6,9 @@
 #include "command.hpp"
 #include "inputs.hpp"
 #include "json_writer.hpp"
+#include "model_file.hpp"
 #include "report_json.hpp"
+#include "synthesis.hpp"
 
 #include <unistd.h>
 
@@ -50,7 +52,10 @@ const char* const kHelp =
     "  --no-sweep         VAF table of PCA (n = 1..8) and the fitted model only, without refitting every n\n"
     "  --max-values V     refuse an X with more than V values (rows x samples); default 0 = no limit\n"
     "                     (the browser's limit is 2000000)\n"
-    "  --out FILE         write the model (sources, emotion model, delays; schema anechoic-model v1)\n"
+    "  --out FILE         write the synthesis model (anechoic-lab-model v1, docs/synthesis.md): the file\n"
+    "                     `anechoic synth` reads and the app loads; needs the emotion model and cycles\n"
+    "  --reference I      the trial (index among the files, from 0) whose skeleton the model walks on\n"
+    "                     (default: the first usable neutral trial)\n"
     "  --csv DIR          write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv\n"
     "  --json             one JSON document on stdout instead of the tables (schema anechoic-analyze v1)\n"
     "  --quiet            no progress on stderr\n"
@@ -64,6 +69,7 @@ struct Settings {
     AnalysisOptions analysis;
     std::string dofSpec = "paper";
     std::string out, csv;
+    SynthesisOptions synthesis;
     bool json = false, quiet = false;
     bool sweep = true;  // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
 };
@@ -128,6 +134,7 @@ Settings parseArguments(const std::vector<std::string>& args) {
         else if (arg == "--dofs") s.dofSpec = next();
         else if (arg == "--out") s.out = next();
         else if (arg == "--csv") s.csv = next();
+        else if (arg == "--reference") s.synthesis.referenceTrial = static_cast<int>(wholeNumber(arg, next(), 0, 1 << 30));
         else if (arg == "--cycles") {
             const std::string mode = next();
             if (!cycleSelectionFromName(mode == "whole" ? "whole clip" : mode, a.dataset.selection))
@@ -282,7 +289,7 @@ void writeSources(JsonWriter& json, const SourceSignals& s) {
         .endObject();
 }
 
-// The model file (and the "model" member of --json): what synthesis and the app need.
+// The "model" member of --json: the fitted primitives and emotion model as plain numbers.
 void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions& o) {
     json.beginObject().field("schema", "anechoic-model").field("version", 1);
     json.field("dofs", r.dofNames()).field("samples", r.dataset.samples).field("positive", o.separation.positive);
@@ -534,10 +541,15 @@ int analyze(const std::vector<std::string>& args) {
     else printTables(*result, table);
 
     if (!s.out.empty()) {
-        std::ofstream out(s.out);
-        JsonWriter json(out);
-        writeModel(json, *result, s.analysis);
-        out << '\n';
+        std::string modelText;
+        try {
+            modelText = synthesisModelToJson(buildSynthesisModel(*result, inputs, s.synthesis));
+        } catch (const std::invalid_argument& error) {
+            std::cerr << s.out << ": error: no synthesis model to write: " << error.what() << '\n';
+            return kInputError;
+        }
+        std::ofstream out(s.out, std::ios::binary);
+        out << modelText;
         if (!out) {
             std::cerr << s.out << ": error: cannot write the model file\n";
             return kInputError;
