@@ -144,12 +144,38 @@ std::vector<std::string> realWalks() {
     return files;
 }
 
+// The knee's peak bend as the plain 3-D angle between thigh (hip to knee) and shank (knee to
+// ankle) joint positions, averaged over the kept cycles: a measure independent of the anatomical
+// frames and projections of anatomy.hpp, to tell a wrong flexion from a knee that really bends far.
+double kneePeak3d(const Motion& motion, const GaitAnalysis& gait, bool left) {
+    const SkeletonTrack track = sampleSkeleton(motion);
+    const JointRoles roles = findJointRoles(motion);
+    const int hip = roles[left ? BodyRole::HipL : BodyRole::HipR], knee = roles[left ? BodyRole::KneeL : BodyRole::KneeR],
+              ankle = roles[left ? BodyRole::AnkleL : BodyRole::AnkleR];
+    double sum = 0;
+    int cycles = 0;
+    for (const GaitCycle& c : gait.cycles) {
+        if (!c.kept) continue;
+        double peak = 0;
+        for (int f = c.startFrame; f <= c.endFrame; ++f) {
+            const int frame = gait.loopPeriod > 0 ? f % gait.loopPeriod : f;
+            const Eigen::Vector3d thigh = track.position(frame, knee) - track.position(frame, hip);
+            const Eigen::Vector3d shank = track.position(frame, ankle) - track.position(frame, knee);
+            peak = std::max(peak, std::acos(std::clamp(thigh.normalized().dot(shank.normalized()), -1.0, 1.0)) * 180 / M_PI);
+        }
+        sum += peak;
+        ++cycles;
+    }
+    return sum / cycles;
+}
+
 bool sharedDataPresent() { return std::ifstream(std::string(ANECHOIC_SHARED_DATA) + "/bandai-d1-walk/dataset-1_walk_normal_001.bvh").good(); }
 
 }  // namespace
 
 TEST(GaitRealData, EveryRealWalkHasPlausibleCyclesAndAngles) {
     if (!sharedDataPresent()) GTEST_SKIP() << "shared data not found at " << ANECHOIC_SHARED_DATA;
+    int kneesBeyond80 = 0;
     for (const std::string& path : realWalks()) {
         SCOPED_TRACE(path);
         const Motion motion = readBvh(readText(path), path);
@@ -169,10 +195,20 @@ TEST(GaitRealData, EveryRealWalkHasPlausibleCyclesAndAngles) {
         EXPECT_GT(summary.gait.speed, 0.2);
         EXPECT_LT(summary.gait.speed, 2.5);
         for (int side = 0; side < 2; ++side) {
-            // Knee: peak flexion in swing. Three stylised Bandai walks (feminine_002,
-            // not-confident_002, childish_002) reach 79-84 deg, hence 85 rather than 80.
-            EXPECT_GT(mean.row(2 + side).maxCoeff(), 40.0);
-            EXPECT_LT(mean.row(2 + side).maxCoeff(), 85.0);
+            const double kneePeak = mean.row(2 + side).maxCoeff();
+            const double independent = kneePeak3d(motion, summary.gait, side == 0);
+            // Knee: peak flexion in swing, 40..80 deg, and never more than the joint positions
+            // show (the mean cycle's peak is at most the mean of the cycles' peaks). Two stylised
+            // Bandai walks (feminine_002, not-confident_002: 150 steps/min) bend their knees
+            // beyond 80 deg in the joint positions themselves; there the flexion must agree with them.
+            EXPECT_GT(kneePeak, 40.0);
+            EXPECT_LE(kneePeak, independent + 3.0);
+            if (independent <= 80.0) {
+                EXPECT_LT(kneePeak, 80.0);
+            } else {
+                EXPECT_NEAR(kneePeak, independent, 3.0);
+                ++kneesBeyond80;
+            }
             // Hip: a range of 15..65 deg within -35..60 deg.
             const double hipRange = mean.row(side).maxCoeff() - mean.row(side).minCoeff();
             EXPECT_GT(hipRange, 15.0);
@@ -204,6 +240,7 @@ TEST(GaitRealData, EveryRealWalkHasPlausibleCyclesAndAngles) {
             EXPECT_NEAR(phases[phases.size() / 2], 0.5, 0.1);
         }
     }
+    EXPECT_EQ(kneesBeyond80, 3) << "feminine_002 left, not-confident_002 both knees";
 }
 
 TEST(GaitRealData, BandaiNormal002IsUnusableWithItsReason) {

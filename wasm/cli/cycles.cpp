@@ -4,9 +4,11 @@
 #include "command.hpp"
 #include "dataset.hpp"
 #include "gait_cycles.hpp"
+#include "inputs.hpp"
 #include "joint_roles.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace anechoic::cli {
@@ -32,8 +34,17 @@ int cycles(const std::vector<std::string>& args) {
             options.useLoopingClips = true;
         } else if (args[i] == "--roles") {
             printRoles = true;
-        } else if (args[i] == "--scale" && i + 1 < args.size()) {
-            options.unitScale = std::stod(args[++i]);
+        } else if (args[i] == "--scale") {
+            const std::string value = i + 1 < args.size() ? args[++i] : "";
+            char* end = nullptr;
+            options.unitScale = std::strtod(value.c_str(), &end);
+            if (value.empty() || *end != '\0' || !(options.unitScale > 0) || !std::isfinite(options.unitScale)) {
+                std::cerr << "anechoic cycles: --scale needs a positive number of metres per unit, not '" << value << "'\n" << kHelp;
+                return kUsageError;
+            }
+        } else if (args[i].size() > 1 && args[i][0] == '-') {
+            std::cerr << "anechoic cycles: unknown option '" << args[i] << "'\n" << kHelp;
+            return kUsageError;
         } else {
             files.push_back(args[i]);
         }
@@ -43,13 +54,14 @@ int cycles(const std::vector<std::string>& args) {
         return kUsageError;
     }
     int status = kSuccess;
-    for (const std::string& path : files) {
-        std::string text;
-        if (!readInput(path, text)) {
-            std::cerr << path << ": error: cannot read the file\n";
+    for (InputFile& file : collectInputs(files)) {
+        if (!file.error.empty()) {
+            std::cerr << file.name << ": error: " << file.error << '\n';
             status = kInputError;
             continue;
         }
+        const std::string& path = file.name;
+        const std::string& text = file.text;
         try {
             const Motion motion = readBvh(text, path);
             const JointRoles roles = findJointRoles(motion);
