@@ -319,6 +319,23 @@ export interface Synthesizer {
   delete(): void;
 }
 
+export interface CycleReconstruction {
+  /** Viewer positions of the trial's selected cycle: frameCount x (joints + end sites) x 3. */
+  original: Float64Array;
+  /** The same cycle with its modelled flexions set to measured + (X^ - X), one per X^ given. */
+  reconstructions: Float64Array[];
+  frameCount: number;
+  frameTime: number;
+  cycle: number;
+  startFrame: number;
+  endFrame: number;
+  /** DoFs x samples: the trial's rows of X for this sample. */
+  measured: Matrix;
+  /** Per DoF: 1 when the walk sets it. */
+  applied: Int32Array;
+  notes: string[];
+}
+
 export interface AnechoicModule {
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
@@ -372,6 +389,10 @@ export interface AnechoicModule {
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
+  /** X^ of PCA with `components` components (row means added back). */
+  pcaReconstruction(X: Matrix, components: number): Matrix;
+  /** Sample `sampleOfTrial` of one trial, cut with the analysis' dataset settings, as walks: original and one per X^ (DoFs x samples). */
+  reconstructCycle(motion: Motion, name: string, options: Partial<Pick<DatasetOptions, 'dofs' | 'samples' | 'selection'>> & { unitScale?: number; useLoopingClips?: boolean; roles?: Record<string, string | null> | null }, sampleOfTrial: number, reconstructions: Matrix[]): CycleReconstruction;
   /** A saved model; refuses other formats and newer versions. Caller deletes the result. */
   synthesizerFromJson(text: string): Synthesizer;
   /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics). Caller deletes. */
