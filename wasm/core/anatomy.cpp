@@ -236,27 +236,8 @@ SkeletonTrack sampleSkeleton(const Motion& motion, PositionChannels mode) {
     t.positions.resize(static_cast<std::size_t>(t.frameCount) * t.jointCount);
     t.rotations.resize(t.positions.size());
     for (int f = 0; f < t.frameCount; ++f) {
-        const double* values = motion.frame(f);
-        for (int j = 0; j < t.jointCount; ++j) {
-            const Joint& joint = motion.joints[j];
-            Vec translation = joint.offset;
-            for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-                if (isRotation(joint.channels[c])) continue;
-                const int axis = channelAxis(joint.channels[c]);
-                const double value = values[joint.firstChannel + c];
-                translation[axis] = (t.positionsReplaceOffsets && joint.parent >= 0) ? value : translation[axis] + value;
-            }
-            const Eigen::Quaterniond rotation = localRotation(joint, values);
-            const std::size_t i = static_cast<std::size_t>(f) * t.jointCount + j;
-            if (joint.parent < 0) {
-                t.positions[i] = translation;
-                t.rotations[i] = rotation;
-            } else {
-                const std::size_t p = static_cast<std::size_t>(f) * t.jointCount + joint.parent;
-                t.positions[i] = t.positions[p] + t.rotations[p] * translation;
-                t.rotations[i] = t.rotations[p] * rotation;
-            }
-        }
+        const std::size_t first = static_cast<std::size_t>(f) * t.jointCount;
+        forwardKinematics(motion, f, t.positionsReplaceOffsets, t.positions.data() + first, t.rotations.data() + first);
     }
     return t;
 }

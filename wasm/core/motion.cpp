@@ -44,35 +44,43 @@ Eigen::Quaterniond localRotation(const Joint& joint, const double* frameValues) 
     return rotation;
 }
 
-Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues) {
+Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues, bool positionsReplaceOffsets) {
+    const bool replace = positionsReplaceOffsets && joint.parent >= 0;
     Eigen::Vector3d translation = joint.offset;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
         const ChannelType type = joint.channels[c];
-        if (!isRotation(type)) translation[channelAxis(type)] += frameValues[joint.firstChannel + c];
+        if (isRotation(type)) continue;
+        const double value = frameValues[joint.firstChannel + c];
+        translation[channelAxis(type)] = replace ? value : translation[channelAxis(type)] + value;
     }
     return translation;
 }
 
-Pose forwardKinematics(const Motion& motion, int frameIndex) {
+void forwardKinematics(const Motion& motion, int frameIndex, bool positionsReplaceOffsets, Eigen::Vector3d* positions,
+                       Eigen::Quaterniond* rotations) {
     if (frameIndex < 0 || frameIndex >= motion.frameCount)
         throw std::out_of_range("frame " + std::to_string(frameIndex) + " is outside 0.." +
                                 std::to_string(motion.frameCount - 1));
     const double* values = motion.frame(frameIndex);
+    for (std::size_t j = 0; j < motion.joints.size(); ++j) {
+        const Joint& joint = motion.joints[j];
+        const Eigen::Vector3d translation = localTranslation(joint, values, positionsReplaceOffsets);
+        const Eigen::Quaterniond rotation = localRotation(joint, values);
+        if (joint.parent < 0) {
+            positions[j] = translation;
+            rotations[j] = rotation;
+        } else {
+            positions[j] = positions[joint.parent] + rotations[joint.parent] * translation;
+            rotations[j] = rotations[joint.parent] * rotation;
+        }
+    }
+}
+
+Pose forwardKinematics(const Motion& motion, int frameIndex) {
     Pose pose;
     pose.positions.resize(motion.joints.size());
     pose.rotations.resize(motion.joints.size());
-    for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-        const Joint& joint = motion.joints[j];
-        const Eigen::Vector3d translation = localTranslation(joint, values);
-        const Eigen::Quaterniond rotation = localRotation(joint, values);
-        if (joint.parent < 0) {
-            pose.positions[j] = translation;
-            pose.rotations[j] = rotation;
-        } else {
-            pose.positions[j] = pose.positions[joint.parent] + pose.rotations[joint.parent] * translation;
-            pose.rotations[j] = pose.rotations[joint.parent] * rotation;
-        }
-    }
+    forwardKinematics(motion, frameIndex, false, pose.positions.data(), pose.rotations.data());
     return pose;
 }
 

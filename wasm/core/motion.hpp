@@ -55,8 +55,13 @@ struct Pose {
 };
 
 Eigen::Quaterniond localRotation(const Joint& joint, const double* frameValues);
-Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues);
+// OFFSET plus the position channels; with positionsReplaceOffsets a non-root joint's position
+// channels replace the OFFSET components instead (the convention of exporters such as Bandai's).
+Eigen::Vector3d localTranslation(const Joint& joint, const double* frameValues, bool positionsReplaceOffsets = false);
 Pose forwardKinematics(const Motion& motion, int frameIndex);
+// The same into caller-owned arrays of joints.size() entries each (no allocation per frame).
+void forwardKinematics(const Motion& motion, int frameIndex, bool positionsReplaceOffsets, Eigen::Vector3d* positions,
+                       Eigen::Quaterniond* rotations);
 // Positions of all joints in all frames: frameCount x joints x 3, row-major.
 std::vector<double> allJointPositions(const Motion& motion);
 // Positions of all joints, then all end sites, in all frames: frameCount x (joints + end sites) x 3.
