@@ -12,6 +12,7 @@ import { wireAnalysis, writeSettings } from './panels/analysis-controller.js';
 import { renderSweep } from './panels/analysis-panel.js';
 import { RoleEditor } from './panels/role-editor.js';
 import { StyleSliders, coalesce } from './panels/style-sliders.js';
+import { wireCompare } from './panels/compare-panel.js';
 import { makeShareLink, readShareLink } from './exports/share-link.js';
 import { download, describeStyles } from './exports/download.js';
 
@@ -206,6 +207,22 @@ $('clear-session').addEventListener('click', async () => {
 });
 
 wireTabs(document.querySelector('.tabs'));
+const compare = wireCompare({
+  getClient: () => client,
+  stage,
+  setStatus,
+  onShown: (r) => {
+    showingSynth = false;
+    avatar.motionChanged();
+    fileList.select(null);
+    $('drop-hint').hidden = true;
+    $('motion-info').textContent = `Compare ${r.name}: recorded, anechoic and PCA reconstructions of one gait cycle ` +
+      `(${(r.motions[0].frameCount * r.motions[0].frameTime).toFixed(2)} s)`;
+    document.body.dataset.loaded = 'compare';
+    shownName = `compare_${r.name.replace(/\.bvh$/i, '')}_recorded-anechoic-pca`;
+    exportPanel.enable(true);
+  },
+});
 // Fig. 1 in the background after each analysis, in its own worker (restarted for each run).
 let sweepClient = null;
 async function runSweep(settings) {
@@ -243,6 +260,7 @@ const analysis = wireAnalysis({
   setStatus,
   onResult: async (result, settings) => {
     if (!result.cancelled) runSweep(settings);
+    compare.setTrials(result);
     if (result.model) {
       await useModel(result.model);
       const { text } = await client.call('modelJson');

@@ -24,7 +24,7 @@ function dropMotion(id) {
   motions.delete(id);
 }
 
-let lastAnalysis = null; // {result, files}: kept for comparisons
+let lastAnalysis = null; // {result, files, settings, pcaReconstruction}: kept for the compare view and the sweep
 let synthesizer = null;   // the Synthesizer handle the sliders drive; replaced (and deleted) by a new model
 
 function synthesizerOrThrow() {
@@ -143,7 +143,7 @@ const handlers = {
       return !(flag && Atomics.load(flag, 0) === 1);
     });
     const milliseconds = performance.now() - started;
-    lastAnalysis = { result, files };
+    lastAnalysis = { result, files, settings, pcaReconstruction: null };
     const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
     return { ...summariseAnalysis(module, result), milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
   },
@@ -167,6 +167,41 @@ const handlers = {
 
   async synthCsv({ styleValues, cycles, fps }) {
     return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
+  },
+
+  // The compare view: trial `trial` of the last analysis (its first sample's cycle) as three walks,
+  // the recorded cycle, its anechoic reconstruction and its PCA reconstruction with as many sources.
+  async compareTrial({ trial }) {
+    if (!lastAnalysis) throw new Error('no analysis in this session yet: run the analysis (tab 2) to compare reconstructions');
+    const module = await wasm();
+    const { result, files, settings } = lastAnalysis;
+    const summary = result.dataset.trials[trial];
+    if (!summary) throw new Error(`no trial ${trial} in the last analysis`);
+    if (!summary.usable) throw new Error(`${summary.name} was not analysed: ${summary.reason}`);
+    const { X } = result.dataset;
+    const sources = result.separation.weights.cols;
+    lastAnalysis.pcaReconstruction ??= module.pcaReconstruction(X, sources);
+    const dofs = result.dataset.dofs.length;
+    const rowsOfSample = (matrix) => ({ rows: dofs, cols: matrix.cols,
+      data: matrix.data.slice(summary.firstSample * dofs * matrix.cols, (summary.firstSample + 1) * dofs * matrix.cols) });
+    const file = files[trial];
+    const motion = motionOf(file.id);
+    const walks = module.reconstructCycle(motion, file.name, { ...settings, roles: file.roleEdits ?? null }, 0,
+      [rowsOfSample(result.separation.reconstruction), rowsOfSample(lastAnalysis.pcaReconstruction)]);
+    const jointNames = motion.jointNames();
+    const siteParents = Array.from(motion.endSiteParents());
+    const parents = Int32Array.from([...motion.jointParents(), ...siteParents]);
+    const positions = [walks.original, ...walks.reconstructions];
+    return {
+      name: file.name,
+      sources,
+      cycle: { index: walks.cycle, startFrame: walks.startFrame, endFrame: walks.endFrame },
+      vaf: { anechoic: result.vafPerTrial[trial], pca: result.pca?.vafPerTrial[trial] ?? NaN },
+      notes: walks.notes,
+      skeleton: { jointNames: [...jointNames, ...siteParents.map((p) => `${jointNames[p]} end`)], parents },
+      motions: positions.map((p) => ({ positions: p, frameCount: walks.frameCount, frameTime: walks.frameTime, cyclic: true })),
+      transfer: [...positions.map((p) => p.buffer), parents.buffer],
+    };
   },
 
   // X of the last analysis (rows x samples, row-major), for the background sweep.

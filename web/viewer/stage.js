@@ -26,16 +26,27 @@ export class Stage {
     this.middleY = 0.5;
     this.lastCenter = null;
     this.onFrame = () => {};
+    // Captions over the actors (the compare view's "original / anechoic / PCA"), as text.
+    this.labels = document.createElement('div');
+    this.labels.className = 'actor-labels';
+    viewer.renderer.domElement.after(this.labels);
     viewer.onFrame = (time) => this.#tick(time);
   }
 
-  /** Replaces all actors. entries: [{skeleton, motion, color?}], placed side by side. */
+  /** Replaces all actors. entries: [{skeleton, motion, color?, label?}], placed side by side across the view. */
   setActors(entries) {
     for (const actor of this.actors) {
       this.viewer.scene.remove(actor.group);
       actor.dispose();
     }
     this.actors = entries.map(({ skeleton, motion, color }) => new Actor(skeleton, motion, { mode: this.mode, color }));
+    this.labels.replaceChildren(...entries.filter((e) => e.label).map(({ label }) => {
+      const caption = document.createElement('div');
+      caption.className = 'actor-label';
+      caption.textContent = label;
+      return caption;
+    }));
+    this.labelled = entries.map((e) => Boolean(e.label));
     const first = entries[0];
     if (!first) {
       this.playback = null;
@@ -48,11 +59,7 @@ export class Stage {
     this.lastCenter = null;
     const travel = this.actors[0].rootAt(first.motion.frameCount - 1).sub(this.actors[0].rootAt(0));
     if (travel.length() > 0.05 * this.height) this.forward.copy(travel.normalize());
-    const lateral = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), this.forward).normalize();
-    this.actors.forEach((actor, i) => {
-      actor.slot.copy(lateral).multiplyScalar((i - (this.actors.length - 1) / 2) * this.height * 0.8);
-      this.viewer.scene.add(actor.group);
-    });
+    for (const actor of this.actors) this.viewer.scene.add(actor.group);
     const keep = this.playback;
     this.playback = new Playback(first.motion.frameCount, first.motion.frameTime);
     if (keep) {
@@ -87,8 +94,15 @@ export class Stage {
     const lateral = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), this.forward).normalize();
     const direction = new THREE.Vector3().addScaledVector(this.forward, f).addScaledVector(new THREE.Vector3(0, 1, 0), u)
       .addScaledVector(lateral, l).normalize();
-    const spread = this.actors.length * this.height * 0.8;
-    const distance = Math.max(this.height * 3.2, spread * 1.4);
+    // Actors stand in a row across the screen (left to right in entry order), whatever the preset.
+    const across = new THREE.Vector3(direction.x, 0, direction.z);
+    if (across.lengthSq() < 1e-4) across.copy(this.forward);
+    across.normalize().applyAxisAngle(new THREE.Vector3(0, 1, 0), Math.PI / 2);
+    this.actors.forEach((actor, i) => actor.slot.copy(across).multiplyScalar((i - (this.actors.length - 1) / 2) * this.height * 0.8));
+    // Far enough for the whole row (and a body's width each side) to fit the view's width.
+    const { fov, aspect } = this.viewer.camera;
+    const halfWidth = (this.actors.length - 1) * this.height * 0.4 + this.height * 0.6;
+    const distance = Math.max(this.height * 3.2, halfWidth / (Math.tan(THREE.MathUtils.degToRad(fov / 2)) * aspect));
     const center = this.lastCenter ?? new THREE.Vector3(0, this.middleY, 0);
     this.viewer.lookAt(center, direction, distance);
   }
@@ -98,14 +112,27 @@ export class Stage {
     this.playback.tick(time);
     const { frame, loop } = this.playback;
     const center = new THREE.Vector3();
-    for (const actor of this.actors) {
-      // A reconstruction may have fewer frames than the clock's motion; wrap it.
-      center.add(actor.show(frame % actor.motion.frameCount, loop, this.inPlace));
-    }
+    const roots = this.actors.map((actor) => actor.show(frame % actor.motion.frameCount, loop, this.inPlace));
+    for (const root of roots) center.add(root);
+    this.#placeLabels(roots);
     center.divideScalar(this.actors.length).setY(this.middleY);
     if (this.lastCenter) this.viewer.follow(center.clone().sub(this.lastCenter));
     this.viewer.centerGrid(center);
     this.lastCenter = center;
     this.onFrame(frame, this.playback);
+  }
+
+  // Each caption just above its actor's head, in CSS pixels of the canvas.
+  #placeLabels(roots) {
+    if (!this.labels.childElementCount) return;
+    const canvas = this.viewer.renderer.domElement;
+    let next = 0;
+    roots.forEach((root, i) => {
+      if (!this.labelled[i]) return;
+      const caption = this.labels.children[next++];
+      const p = new THREE.Vector3(root.x, this.middleY + this.height * 0.62, root.z).project(this.viewer.camera);
+      caption.style.left = `${((p.x + 1) / 2) * canvas.clientWidth}px`;
+      caption.style.top = `${((1 - p.y) / 2) * canvas.clientHeight}px`;
+    });
   }
 }
