@@ -76,6 +76,19 @@ if(EMSCRIPTEN)
     -sFILESYSTEM=0
     # No eval or new Function: the page's Content-Security-Policy forbids them.
     -sDYNAMIC_EXECUTION=0)
+
+  # The benchmarks of pure core work (no files) also as Node programs, build/wasm/bench_*.cjs, so
+  # native and wasm are timed on the very same code. Built by scripts/bench.sh only.
+  foreach(name bench_synthesis bench_emotion)
+    add_executable(${name}_wasm EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/${name}.cpp)
+    target_link_libraries(${name}_wasm PRIVATE anechoic_core)
+    target_compile_options(${name}_wasm PRIVATE -Wall -Wextra -fexceptions)
+    set_target_properties(${name}_wasm PROPERTIES OUTPUT_NAME ${name} SUFFIX ".cjs")
+    target_link_options(${name}_wasm PRIVATE -fexceptions $<$<CONFIG:Release>:-O3>
+      # SINGLE_FILE: Node 20 has fetch, which 3.1.6 would try on a file path.
+      -sENVIRONMENT=node -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=1073741824)
+  endforeach()
+  add_custom_target(wasm_benchmarks DEPENDS bench_synthesis_wasm bench_emotion_wasm)
 else()
   # ---- native: tests, CLI -------------------------------------------------
   enable_testing()

@@ -72,13 +72,22 @@ export function ratios(byBench) {
   const nativeBig = separation.filter((r) => r.build === 'native' && r.peakRssMB).sort((a, b) => b.rows - a.rows)[0];
   if (big && nativeBig && nativeBig.rows === big.rows) lines.push(`Memory: wasm heap / native peak RSS at ${big.rows} rows = ${f(big.wasmHeapMB / nativeBig.peakRssMB)}`);
 
-  // ---- synthesis ----
+  // ---- synthesis and the emotion model ----
   const synthesis = rows('synthesis');
-  const pose = synthesis.find((r) => r.what === 'one full-body pose');
-  const cycle = synthesis.find((r) => r.what?.startsWith('pointPositions'));
-  if (pose) lines.push(`Synthesis (native): one full-body pose ${f(pose.microseconds, 2)} µs (target 20 µs)` +
-    (cycle ? `; a viewer cycle costs ${f(cycle.microsecondsPerFrame, 2)} µs per frame including forward kinematics` : '') + '; no wasm pose benchmark yet');
-  else missing('Synthesis pose cost');
+  const poseOf = (build) => synthesis.find((r) => r.what === 'one full-body pose' && (r.build ?? 'native') === build);
+  const cycleOf = (build) => synthesis.find((r) => r.what?.startsWith('pointPositions') && (r.build ?? 'native') === build);
+  const [poseNative, poseWasm] = [poseOf('native'), poseOf('wasm')];
+  if (poseNative && poseWasm) {
+    lines.push(`Synthesis: one full-body pose, wasm ${f(poseWasm.microseconds, 2)} µs (target 50) / native ${f(poseNative.microseconds, 2)} µs (target 20) = ${f(poseWasm.microseconds / poseNative.microseconds)}`);
+    const [cn, cw] = [cycleOf('native'), cycleOf('wasm')];
+    if (cn && cw) lines.push(`Synthesis: viewer cycle per frame including forward kinematics, wasm ${f(cw.microsecondsPerFrame, 2)} µs / native ${f(cn.microsecondsPerFrame, 2)} µs = ${f(cw.microsecondsPerFrame / cn.microsecondsPerFrame)}`);
+  } else missing('Synthesis pose cost, wasm / native');
+  for (const model of ['pooled', 'actor offsets']) {
+    const cv = (build) => rows('emotion_cv').find((r) => r.model === model && r.trials === 195 && (r.build ?? 'native') === build);
+    const [n, w] = [cv('native'), cv('wasm')];
+    if (n && w) lines.push(`Emotion model with leave-one-trial-out CV, 195 trials (${model}, ${n.solver}): wasm ${f(w.ms_median, 0)} ms / native ${f(n.ms_median, 0)} ms = ${f(w.ms_median / n.ms_median)}`);
+    else missing(`Emotion model CV (${model}), wasm / native`);
+  }
 
   // ---- browser ----
   const browser = rows('browser');

@@ -12,9 +12,13 @@ import { ratios } from './ratios.mjs';
 const root = fileURLToPath(new URL('../', import.meta.url));
 const only = process.argv.slice(2);
 
+// Native bench_* executables, their wasm twins where built (build/wasm/bench_*.cjs: the same C++
+// under Node), then the JS benchmarks. Records without a "build" field get the command's.
+const wasmTwins = existsSync(join(root, 'build/wasm')) ? readdirSync(join(root, 'build/wasm')).filter((f) => /^bench_.*\.cjs$/.test(f)).sort() : [];
 const commands = [
   ...readdirSync(join(root, 'bench')).filter((f) => /^bench_.*\.cpp$/.test(f)).sort()
-    .map((f) => ({ name: f.replace(/\.cpp$/, ''), argv: [join(root, 'build/native', f.replace(/\.cpp$/, ''))] })),
+    .map((f) => ({ name: f.replace(/\.cpp$/, ''), build: 'native', argv: [join(root, 'build/native', f.replace(/\.cpp$/, ''))] })),
+  ...wasmTwins.map((f) => ({ name: `${f} (wasm)`, build: 'wasm', argv: [process.execPath, join(root, 'build/wasm', f)] })),
   ...readdirSync(join(root, 'bench')).filter((f) => f.endsWith('.mjs') && !['run.mjs', 'ratios.mjs'].includes(f)).sort()
     .map((f) => ({ name: f, argv: [process.execPath, join(root, 'bench', f)] })),
 ].filter((c) => !only.length || only.some((o) => c.name.includes(o)));
@@ -30,7 +34,7 @@ for (const command of commands) {
   const seconds = (Date.now() - started) / 1000;
   const lines = (run.stdout ?? '').split('\n').filter((l) => l.trim().startsWith('{'));
   for (const line of lines) {
-    try { records.push(JSON.parse(line)); } catch { log.push(`${shown}: unparsable line: ${line}`); }
+    try { records.push({ build: command.build, ...JSON.parse(line) }); } catch { log.push(`${shown}: unparsable line: ${line}`); }
   }
   const notes = (run.stderr ?? '').trim().split('\n').filter((l) => /skip|absent|note/i.test(l));
   log.push(`\`${shown}\` — exit ${run.status}, ${seconds.toFixed(1)} s, ${lines.length} result line(s)` +

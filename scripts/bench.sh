@@ -4,5 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build-native.sh >/dev/null
 bash scripts/build-wasm.sh >/dev/null
+# The wasm twins of the pure-core benchmarks (bench_synthesis, bench_emotion), same lock as the module.
+(flock 9; NODE_PATH=/usr/share/nodejs cmake --build --preset wasm --target wasm_benchmarks >/dev/null) 9>build/.wasm.lock
 npx vite build --logLevel warn
 node bench/run.mjs "$@"
