@@ -18,8 +18,9 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxSources = kMaxSmallSolve / 2;  // the Gauss-Newton system has 2 unknowns per source
-constexpr int kRowChunk = 64;
-constexpr int kKeptConfigs = 3;  // integer configurations polished and refined per row search  // rows per partial sum in step (a): fixed, so sums do not depend on threads
+constexpr int kRowChunk = 64;  // rows per partial sum in step (a): fixed, so sums do not depend on threads
+constexpr double kNegligibleGain = 1e-13;  // relative cost decrease below which a row's refinement stops
+constexpr int kKeptConfigs = 3;  // integer configurations polished and refined per row search
 
 // Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
 // that cost more than the arithmetic in these short loops (same bits for finite values).
@@ -188,7 +189,7 @@ public:
     RowSearch(const Problem& p, const std::vector<cd>& S, const std::vector<double>& lag)
         : p_(p), S_(S.data()), n_(p.sources), K_(p.bins), G_(static_cast<int>(p.grid.size())),
           delayed_(static_cast<std::size_t>(n_ * K_)), trialDelayed_(delayed_.size()), residual_(K_),
-          correlation_(static_cast<std::size_t>(n_ * G_)), product_(delayed_.size()) {
+          correlation_(static_cast<std::size_t>(n_ * G_)), score_(static_cast<std::size_t>(G_)), product_(delayed_.size()) {
         if (lag.empty()) return;
         const int P = p.period, span = 2 * G_ - 1;
         gridLag_.resize(static_cast<std::size_t>(n_ * n_ * span));
@@ -278,6 +279,21 @@ public:
                     rhs[u] = -g[u];
                 }
                 smallLeastSquares(u2, damped, rhs, delta);
+                if (attempt == 0) {
+                    // The quadratic model's gain, -(2 g.delta + delta' H delta): when even that is
+                    // negligible the row sits at its optimum, and trying the step (and its damped
+                    // retries) would only spend exact cost evaluations to learn so.
+                    double predicted = 0;
+                    for (int u = 0; u < u2; ++u) {
+                        double hd = 0;
+                        for (int v = 0; v < u2; ++v) hd += H[u * u2 + v] * delta[v];
+                        predicted -= delta[u] * (2.0 * g[u] + hd);
+                    }
+                    if (!(predicted > kNegligibleGain * cost)) {
+                        negligible = true;
+                        break;
+                    }
+                }
                 for (int j = 0; j < n; ++j) trialTau[j] = tau[j];
                 largestStep = 0;
                 for (int u = 0; u < m; ++u) {
@@ -288,7 +304,7 @@ public:
                 const double trialCost = solveAt(i, trialTau, trialA, trialDelayed_.data());
                 if (trialCost < cost) {
                     accepted = true;
-                    negligible = cost - trialCost <= 1e-13 * cost;
+                    negligible = cost - trialCost <= kNegligibleGain * cost;
                     cost = trialCost;
                     for (int j = 0; j < n; ++j) {
                         a[j] = trialA[j];
@@ -420,6 +436,21 @@ private:
     // <s_j(. - d_j), s_l(. - d_l)> for grid indices gj, gl (the grid is consecutive integers).
     double lag(int j, int l, int gj, int gl) const { return gridLag_[(j * n_ + l) * (2 * G_ - 1) + gj - gl + G_ - 1]; }
 
+    // rho(e) = c_j(e) - sum_{l in use, a_l != 0} a_l <s_j(. - e), s_l(. - g_l)> over the grid: the
+    // correlation of source j with the row's residual after the other placed sources. One
+    // contiguous pass per placed source (the lags of a fixed g_l are consecutive in gridLag_),
+    // subtracting in source order as a per-element loop would.
+    void residualCorrelation(int j, const bool* use, const double* a, const int* g, double* rho) const {
+        const double* c = &correlation_[j * G_];
+        for (int e = 0; e < G_; ++e) rho[e] = c[e];
+        for (int l = 0; l < n_; ++l) {
+            if (!use[l] || a[l] == 0) continue;
+            const double w = a[l];
+            const double* row = &gridLag_[(j * n_ + l) * (2 * G_ - 1) - g[l] + G_ - 1];  // row[e] = lag(j, l, e, g_l)
+            for (int e = 0; e < G_; ++e) rho[e] -= w * row[e];
+        }
+    }
+
     double integerCost(int i, const int* g, double* w) const {
         double G[kMaxSources * kMaxSources], b[kMaxSources];
         for (int j = 0; j < n_; ++j) {
@@ -456,6 +487,15 @@ private:
         }
     }
 
+    // A partial placement of the beam search: the delays of the placed sources (use) and their
+    // refitted weights.
+    struct Partial {
+        int g[kMaxSources];
+        bool use[kMaxSources];
+        double a[kMaxSources];
+        double cost;
+    };
+
     // Beam search over integer delays (matching pursuit with backtracking): sources are placed
     // one at a time, every partial placement extended by the strongest peaks of each free
     // source's correlation with the residual of the placed ones, scored with all placed weights
@@ -479,15 +519,11 @@ private:
         rho.resize(static_cast<std::size_t>(G));
         for (int level = 0; level < n; ++level) {
             next_.clear();
+            keys_.clear();
             for (const Partial& partial : beam_)
                 for (int j = 0; j < n; ++j) {
                     if (partial.use[j]) continue;
-                    for (int e = 0; e < G; ++e) {
-                        double r = correlation_[j * G + e];
-                        for (int l = 0; l < n; ++l)
-                            if (partial.use[l] && partial.a[l] != 0) r -= partial.a[l] * lag(j, l, e, partial.g[l]);
-                        rho[e] = r;
-                    }
+                    residualCorrelation(j, partial.use, partial.a, partial.g, rho.data());
                     int top[kMaxSmallSolve];
                     int count = 0;
                     topPeaks(rho.data(), peaks, top, count);
@@ -495,27 +531,40 @@ private:
                         Partial child = partial;
                         child.g[j] = top[c];
                         child.use[j] = true;
+                        // The same placement reached in another order has the same cost and
+                        // weights (the sums run in source order): evaluate it once.
+                        const std::uint64_t key = placementKey(child);
+                        bool seen = false;
+                        for (std::size_t q = 0; q < next_.size() && !seen; ++q)
+                            seen = keys_[q] == key && samePlacement(next_[q], child);
+                        if (seen) continue;
                         child.cost = subsetCost(i, child);
                         next_.push_back(child);
+                        keys_.push_back(key);
                     }
                 }
             if (next_.empty()) break;
-            std::stable_sort(next_.begin(), next_.end(),
-                             [](const Partial& x, const Partial& y) { return x.cost < y.cost; });
+            // Stable insertion sort of indices by cost (a few dozen children: no allocation,
+            // no moves of whole partials).
+            order_.resize(next_.size());
+            for (std::size_t q = 0; q < next_.size(); ++q) {
+                std::size_t at = q;
+                for (; at > 0 && next_[q].cost < next_[order_[at - 1]].cost; --at) order_[at] = order_[at - 1];
+                order_[at] = static_cast<int>(q);
+            }
             beam_.clear();
-            for (const Partial& candidate : next_) {
-                bool duplicate = false;
-                for (const Partial& other : beam_) {
-                    bool same = true;
-                    for (int j = 0; j < n && same; ++j)
-                        same = other.use[j] == candidate.use[j] && (!other.use[j] || other.g[j] == candidate.g[j]);
-                    duplicate = duplicate || same;
-                }
-                if (!duplicate) beam_.push_back(candidate);
+            for (int index : order_) {
+                beam_.push_back(next_[index]);
                 if (beam_.size() == width) break;
             }
         }
         for (const Partial& partial : beam_) {
+            bool complete = true;
+            for (int j = 0; j < n; ++j) complete = complete && partial.use[j];
+            if (complete) {
+                offer(partial.g, partial.a, partial.cost);  // subsetCost of all sources is integerCost
+                continue;
+            }
             int g[kMaxSources];
             double w[kMaxSources];
             for (int j = 0; j < n; ++j) g[j] = partial.use[j] ? partial.g[j] : 0;
@@ -523,12 +572,17 @@ private:
         }
     }
 
-    struct Partial {
-        int g[kMaxSources];
-        bool use[kMaxSources];
-        double a[kMaxSources];
-        double cost;
-    };
+    std::uint64_t placementKey(const Partial& partial) const {
+        std::uint64_t key = 1469598103934665603ull;
+        for (int j = 0; j < n_; ++j) key = (key ^ static_cast<std::uint64_t>(partial.use[j] ? partial.g[j] + 1 : 0)) * 1099511628211ull;
+        return key;
+    }
+
+    bool samePlacement(const Partial& x, const Partial& y) const {
+        for (int j = 0; j < n_; ++j)
+            if (x.use[j] != y.use[j] || (x.use[j] && x.g[j] != y.g[j])) return false;
+        return true;
+    }
 
     // Cost with only the placed sources (the others' weights zero); fills partial.a.
     double subsetCost(int i, Partial& partial) const {
@@ -573,11 +627,12 @@ private:
                 if (self <= 0) continue;
                 int top = g[j];
                 double topScore = -1;
+                bool others[kMaxSources];
+                for (int l = 0; l < n; ++l) others[l] = l != j;
+                double* rho = score_.data();
+                residualCorrelation(j, others, a, g, rho);
                 for (int e = 0; e < G; ++e) {
-                    double rho = correlation_[j * G + e];
-                    for (int l = 0; l < n; ++l)
-                        if (l != j && a[l] != 0) rho -= a[l] * lag(j, l, e, g[l]);
-                    const double s = p_.positive ? (rho > 0 ? rho * rho : 0.0) : rho * rho;
+                    const double s = p_.positive ? (rho[e] > 0 ? rho[e] * rho[e] : 0.0) : rho[e] * rho[e];
                     if (s > topScore) {
                         topScore = s;
                         top = e;
@@ -619,6 +674,8 @@ private:
     std::vector<double> correlation_, score_, gridLag_;
     std::vector<cd> product_;
     std::vector<Partial> beam_, next_;
+    std::vector<int> order_;
+    std::vector<std::uint64_t> keys_;
 };
 
 // Step (b) over all rows; a row keeps its old parameters unless the new ones cost less.

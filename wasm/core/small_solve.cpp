@@ -14,9 +14,13 @@ void checkSize(int n, const char* who) {
                                     std::to_string(kMaxSmallSolve));
 }
 
-// Cholesky of G + ridge I; false when a pivot is not clearly positive.
-bool choleskySolve(int n, const double* G, double ridge, double scale, const double* b, double* x) {
-    double L[kMaxSmallSolve * kMaxSmallSolve];
+// Cholesky of G + ridge I; false when a pivot is not clearly positive. Sizes <= 6 (the
+// separation engine's weights and Gauss-Newton systems) get a compile-time n, so the loops unroll:
+// the same operations in the same order, hence the same bits.
+template <int Fixed>
+bool choleskySolveSized(int dynamicN, const double* G, double ridge, double scale, const double* b, double* x) {
+    const int n = Fixed > 0 ? Fixed : dynamicN;
+    double L[(Fixed > 0 ? Fixed * Fixed : kMaxSmallSolve * kMaxSmallSolve)];
     for (int j = 0; j < n; ++j) {
         double d = G[j * n + j] + ridge;
         for (int k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
@@ -41,6 +45,18 @@ bool choleskySolve(int n, const double* G, double ridge, double scale, const dou
         x[i] = v / L[i * n + i];
     }
     return true;
+}
+
+bool choleskySolve(int n, const double* G, double ridge, double scale, const double* b, double* x) {
+    switch (n) {
+        case 1: return choleskySolveSized<1>(n, G, ridge, scale, b, x);
+        case 2: return choleskySolveSized<2>(n, G, ridge, scale, b, x);
+        case 3: return choleskySolveSized<3>(n, G, ridge, scale, b, x);
+        case 4: return choleskySolveSized<4>(n, G, ridge, scale, b, x);
+        case 5: return choleskySolveSized<5>(n, G, ridge, scale, b, x);
+        case 6: return choleskySolveSized<6>(n, G, ridge, scale, b, x);
+        default: return choleskySolveSized<0>(n, G, ridge, scale, b, x);
+    }
 }
 
 }  // namespace
