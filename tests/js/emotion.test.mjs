@@ -53,7 +53,8 @@ test('fitEmotionModel recovers the known effects and returns the gamma path', ()
   assert.equal(path.gammas[0], path.gammaMax);
   assert.equal(path.nonZeroCounts[0], 0);
   assert.equal(path.styleEffects.length, 40);
-  assert.equal(path.neutralWeights.rows, 40);
+  assert.equal(path.neutralWeights.length, 40);
+  assert.deepEqual([...path.neutralWeights[path.selectedIndex]], [...model.neutralWeights], 'a_0 at the chosen gamma');
   assert.equal(path.cvError.length, 40);
   assert.equal(path.selectedIndex, path.minimumIndex);
   assert.equal(model.gamma, path.gammas[path.selectedIndex]);

@@ -7,6 +7,7 @@
 #include "analysis.hpp"
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
+#include "results_to_js.hpp"
 #include "model_file.hpp"
 #include "synthesis.hpp"
 #include "trial_input.hpp"
@@ -19,12 +20,6 @@ namespace {
 bool has(const val& o, const char* key) {
     return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
 }
-val strings(const std::vector<std::string>& values) {
-    val out = val::array();
-    for (const std::string& v : values) out.call<void>("push", v);
-    return out;
-}
-val vector(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
 
 AnalysisOptions optionsFrom(const val& o) {
     AnalysisOptions a;
@@ -88,7 +83,7 @@ val datasetToJs(const Dataset& d) {
         js.set("label", label);
         js.set("usable", t.usable);
         js.set("reason", t.reason);
-        js.set("notes", strings(t.notes));
+        js.set("notes", stringsToJs(t.notes));
         js.set("gait", gait);
         js.set("firstSample", t.firstSample);
         js.set("sampleCount", t.sampleCount);
@@ -98,108 +93,20 @@ val datasetToJs(const Dataset& d) {
     return out;
 }
 
-val separationToJs(const SeparationResult& r) {
-    const Eigen::MatrixXd re = r.sources.coefficients.real(), im = r.sources.coefficients.imag();
-    val sources = val::object(), coefficients = val::object();
-    coefficients.set("re", matrixToJs(re));
-    coefficients.set("im", matrixToJs(im));
-    sources.set("period", r.sources.period);
-    sources.set("bandLimit", r.sources.bandLimit());
-    sources.set("coefficients", coefficients);
-    sources.set("samples", matrixToJs(r.sources.sample(r.sources.period)));
-    val out = val::object();
-    out.set("sources", sources);
-    out.set("weights", matrixToJs(r.weights));
-    out.set("delays", matrixToJs(r.delays));
-    out.set("reconstruction", matrixToJs(r.reconstruction));
-    out.set("vaf", r.vaf);
-    out.set("vafPerRow", vector(r.vafPerRow));
-    out.set("cost", r.cost);
-    val history = val::array();
-    for (const IterationRecord& h : r.history) {
-        val item = val::object();
-        item.set("iteration", h.iteration);
-        item.set("cost", h.cost);
-        item.set("vaf", h.vaf);
-        item.set("maxDelayChange", h.maxDelayChange);
-        history.call<void>("push", item);
-    }
-    out.set("history", history);
-    out.set("stopReason", std::string(stopReasonName(r.stopReason)));
-    out.set("restartUsed", r.restartUsed);
-    out.set("restartCosts", copyToTypedArray(r.restartCosts));
-    return out;
-}
-
 val emotionToJs(const AnalysisResult& r) {
-    const EmotionModel& m = r.emotion.model;
-    val model = val::object();
-    model.set("neutral", m.neutral);
-    model.set("styles", strings(m.styles));
-    model.set("actors", strings(m.actors));
-    model.set("trialsPerStyle", copyToTypedArray(m.trialsPerStyle));
-    model.set("dofs", m.dofs);
-    model.set("sources", m.sources);
-    model.set("gamma", m.gamma);
-    model.set("neutralWeights", vector(m.neutralWeights));
-    model.set("styleEffects", matrixToJs(m.styleEffects));
-    model.set("actorOffsets", matrixToJs(m.actorOffsets));
-    model.set("nonZeroCount", m.nonZeroCount());
-    const EmotionPath& p = r.emotion.path;
-    val path = val::object(), effects = val::array();
-    for (const Eigen::MatrixXd& C : p.styleEffects) effects.call<void>("push", matrixToJs(C));
-    path.set("gammaMax", p.gammaMax);
-    path.set("gammas", copyToTypedArray(p.gammas));
-    path.set("styleEffects", effects);
-    val neutralWeights = val::array();  // a_0 moves along the path (a style shrunk to 0 pools into it)
-    for (const Eigen::VectorXd& a0 : p.neutralWeights) neutralWeights.call<void>("push", vector(a0));
-    path.set("neutralWeights", neutralWeights);
-    path.set("nonZeroCounts", copyToTypedArray(p.nonZeroCounts));
-    path.set("cvError", copyToTypedArray(p.cvError));
-    path.set("cvStandardError", copyToTypedArray(p.cvStandardError));
-    path.set("selectedIndex", p.selectedIndex);
-    val features = val::array();
-    const std::vector<std::string> names = r.dofNames();
-    for (const StyleFeatures& s : r.features) {
-        val dofs = val::array();
-        for (const DofEffect& e : s.dofs) {
-            val d = val::object();
-            d.set("dof", e.dof);
-            d.set("name", names[static_cast<std::size_t>(e.dof)]);
-            d.set("neutralAmplitude", e.neutralAmplitude);
-            d.set("styleAmplitude", e.styleAmplitude);
-            d.set("changeDegrees", e.changeDegrees);
-            d.set("changePercent", e.changePercent);
-            d.set("sign", e.sign);
-            d.set("zero", e.zero);
-            dofs.call<void>("push", d);
-        }
-        val style = val::object();
-        style.set("style", s.style);
-        style.set("dofs", dofs);
-        features.call<void>("push", style);
-    }
-    val delays = val::object(), styles = val::array();
-    for (const StyleDelays& s : r.delays.styles) {
-        val js = val::object();
-        js.set("style", s.style);
-        js.set("trials", s.trials);
-        js.set("mean", vector(s.mean));
-        js.set("spread", vector(s.spread));
-        styles.call<void>("push", js);
-    }
-    delays.set("styles", styles);
+    val delays = val::object();
+    delays.set("styles", styleDelaysToJs(r.delays.styles));
     delays.set("medianRatio", r.delays.medianRatio);
     delays.set("styleIndependent", r.delays.styleIndependent);
     delays.set("summary", r.delays.summary);
     std::vector<double> gram;
     for (const Eigen::MatrixXd& G : r.gram) gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
     val out = val::object();
-    out.set("model", model);
-    out.set("path", path);
+    out.set("model", emotionModelToJs(r.emotion.model));
+    out.set("path", emotionPathToJs(r.emotion.path));
     out.set("crossValidated", r.emotion.crossValidated);
-    out.set("features", features);
-    out.set("description", strings(r.featureDescription));
+    out.set("features", emotionFeaturesToJs(r.features, r.dofNames()));
+    out.set("description", stringsToJs(r.featureDescription));
     out.set("delays", delays);
     out.set("gram", copyToTypedArray(gram));
     return out;
@@ -229,14 +136,14 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
         const AnalysisResult r = analyse(inputs, o);
         val out = val::object();
         out.set("dataset", datasetToJs(r.dataset));
-        out.set("separation", separationToJs(r.separation));
+        out.set("separation", separationResultToJs(r.separation));
         out.set("cancelled", r.cancelled);
         out.set("vafDefinition", std::string("1 - ||X - X^||^2 / ||X - row means||^2"));
         if (r.cancelled) return out;
         val pca = val::object();
         pca.set("vaf", r.pcaVaf);
         pca.set("components", static_cast<int>(r.pca.weights.cols()));
-        pca.set("singularValues", vector(r.pca.singularValues));
+        pca.set("singularValues", vectorToJs(r.pca.singularValues));
         pca.set("vafPerDof", copyToTypedArray(r.pcaVafPerDof));
         pca.set("vafPerTrial", copyToTypedArray(r.pcaVafPerTrial));
         out.set("pca", pca);
@@ -245,8 +152,8 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
         val trials = val::object();
         trials.set("weights", matrixToJs(r.emotionTrials.weights));
         trials.set("delays", matrixToJs(r.sampleDelays));
-        trials.set("styles", strings(r.emotionTrials.styles));
-        trials.set("folds", strings(r.emotionTrials.folds));
+        trials.set("styles", stringsToJs(r.emotionTrials.styles));
+        trials.set("folds", stringsToJs(r.emotionTrials.folds));
         trials.set("neutral", r.emotionTrials.neutral);
         out.set("emotionTrials", trials);
         out.set("emotionFitted", r.emotionFitted);

@@ -96,25 +96,27 @@ export interface EmotionModel {
   nonZeroCount: number;
 }
 
+export interface EmotionPath {
+  gammaMax: number;
+  /** Descending, log-spaced from gammaMax (C = 0). */
+  gammas: Float64Array;
+  /** C at each gamma. */
+  styleEffects: Matrix[];
+  /** a_0 at each gamma (features). */
+  neutralWeights: Float64Array[];
+  nonZeroCounts: Int32Array;
+  /** Empty when gamma was given. */
+  cvError: Float64Array;
+  cvStandardError: Float64Array;
+  minimumIndex: number;
+  oneStandardErrorIndex: number;
+  selectedIndex: number;
+  cvUnconvergedSolves: number;
+}
+
 export interface EmotionFit {
   model: EmotionModel;
-  path: {
-    gammaMax: number;
-    /** Descending, log-spaced from gammaMax (C = 0). */
-    gammas: Float64Array;
-    /** C at each gamma. */
-    styleEffects: Matrix[];
-    /** gammas x features. */
-    neutralWeights: Matrix;
-    nonZeroCounts: Int32Array;
-    /** Empty when gamma was given. */
-    cvError: Float64Array;
-    cvStandardError: Float64Array;
-    minimumIndex: number;
-    oneStandardErrorIndex: number;
-    selectedIndex: number;
-    cvUnconvergedSolves: number;
-  };
+  path: EmotionPath;
   crossValidated: boolean;
   solver: { solver: 'closed form' | 'coordinate descent'; converged: boolean; maxSweeps: number; maxKktViolation: number; stopReason: string };
 }
@@ -223,7 +225,8 @@ export interface FitProgress { restart: number; iteration: number; cost: number;
 
 /** The anechoic model: x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij); delays in samples. */
 export interface SeparationResult {
-  sources: { period: number; bandLimit: number; coefficients: { re: Float64Array; im: Float64Array }; samples: Matrix };
+  /** coefficients: S_j(k), count x (bandLimit + 1); samples: count x period, unit RMS. */
+  sources: { period: number; bandLimit: number; coefficients: { re: Matrix; im: Matrix }; samples: Matrix };
   weights: Matrix; delays: Matrix; rowMeans: Float64Array; reconstruction: Matrix;
   vaf: number; vafPerRow: Float64Array; cost: number;
   history: { iteration: number; cost: number; vaf: number; maxDelayChange: number }[];
@@ -267,8 +270,7 @@ export interface AnalysisResult {
     trials: { name: string; label: TrialLabel; usable: boolean; reason: string; notes: string[]; firstSample: number; sampleCount: number;
       gait: { method: string; cycles: { startFrame: number; endFrame: number; duration: number; kept: boolean }[];
         keptCycles: number; cycleDuration: number; cadence: number; speed: number } }[] };
-  separation: Omit<SeparationResult, 'vafDefinition' | 'rowMeans' | 'sources'> & {
-    sources: { period: number; bandLimit: number; coefficients: { re: Matrix; im: Matrix }; samples: Matrix } };
+  separation: SeparationResult;
   /** True when progress returned false: separation holds the best model so far, nothing below is present. */
   cancelled: boolean;
   vafDefinition: string;
@@ -285,10 +287,9 @@ export interface AnalysisResult {
   synthesisReason?: string;
   emotion?: {
     model: EmotionModel;
-    path: { gammaMax: number; gammas: Float64Array; styleEffects: Matrix[]; neutralWeights: Float64Array[]; nonZeroCounts: Int32Array;
-      cvError: Float64Array; cvStandardError: Float64Array; selectedIndex: number };
+    path: EmotionPath;
     crossValidated: boolean;
-    features: { style: string; dofs: Pick<EmotionDofEffect, 'dof' | 'name' | 'neutralAmplitude' | 'styleAmplitude' | 'changeDegrees' | 'changePercent' | 'sign' | 'zero'>[] }[];
+    features: EmotionFeatures['styles'];
     description: string[];
     delays: { styles: { style: string; trials: number; mean: Float64Array; spread: Float64Array }[]; medianRatio: number; styleIndependent: boolean; summary: string };
     /** dofs x sources x sources: Gram matrices of the delayed sources at the neutral samples' delays. */

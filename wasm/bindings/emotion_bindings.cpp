@@ -2,6 +2,7 @@
 // Plain JS values in and out (copies); nothing to delete.
 #include "convert.hpp"
 #include "emotion_model.hpp"
+#include "results_to_js.hpp"
 
 #include <stdexcept>
 
@@ -15,32 +16,11 @@ val field(const val& object, const char* name, const char* function) {
     return value;
 }
 std::vector<std::string> strings(const val& array) { return emscripten::vecFromJSArray<std::string>(array); }
-val stringsToJs(const std::vector<std::string>& values) {
-    val out = val::array();
-    for (const std::string& v : values) out.call<void>("push", v);
-    return out;
-}
-val vectorToJs(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
 Eigen::VectorXd vectorFromJs(const val& array) {
     const std::vector<double> values = toDoubles(array);
     return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-val modelToJs(const EmotionModel& m) {
-    val out = val::object();
-    out.set("neutral", m.neutral);
-    out.set("styles", stringsToJs(m.styles));
-    out.set("actors", stringsToJs(m.actors));
-    out.set("trialsPerStyle", copyToTypedArray(m.trialsPerStyle));
-    out.set("dofs", m.dofs);
-    out.set("sources", m.sources);
-    out.set("gamma", m.gamma);
-    out.set("neutralWeights", vectorToJs(m.neutralWeights));
-    out.set("styleEffects", matrixToJs(m.styleEffects));
-    out.set("actorOffsets", matrixToJs(m.actorOffsets));
-    out.set("nonZeroCount", m.nonZeroCount());
-    return out;
-}
 EmotionModel modelFromJs(const val& js) {
     const char* function = "emotionFeatures";
     EmotionModel m;
@@ -88,24 +68,6 @@ val fitEmotion(const val& options) {
         }
         const EmotionFit fit = fitEmotionModel(trials, o);
 
-        const EmotionPath& p = fit.path;
-        val path = val::object();
-        path.set("gammaMax", p.gammaMax);
-        path.set("gammas", copyToTypedArray(p.gammas));
-        val effects = val::array();
-        for (const Eigen::MatrixXd& C : p.styleEffects) effects.call<void>("push", matrixToJs(C));
-        path.set("styleEffects", effects);
-        Eigen::MatrixXd neutral(static_cast<Eigen::Index>(p.neutralWeights.size()), fit.model.features());
-        for (std::size_t i = 0; i < p.neutralWeights.size(); ++i) neutral.row(static_cast<Eigen::Index>(i)) = p.neutralWeights[i].transpose();
-        path.set("neutralWeights", matrixToJs(neutral));
-        path.set("nonZeroCounts", copyToTypedArray(p.nonZeroCounts));
-        path.set("cvError", copyToTypedArray(p.cvError));
-        path.set("cvStandardError", copyToTypedArray(p.cvStandardError));
-        path.set("minimumIndex", p.minimumIndex);
-        path.set("oneStandardErrorIndex", p.oneStandardErrorIndex);
-        path.set("selectedIndex", p.selectedIndex);
-        path.set("cvUnconvergedSolves", p.cvUnconvergedSolves);
-
         val solver = val::object();
         solver.set("solver", std::string(emotionSolverName(fit.solver.solver)));
         solver.set("converged", fit.solver.converged);
@@ -114,8 +76,8 @@ val fitEmotion(const val& options) {
         solver.set("stopReason", fit.solver.stopReason);
 
         val out = val::object();
-        out.set("model", modelToJs(fit.model));
-        out.set("path", path);
+        out.set("model", emotionModelToJs(fit.model));
+        out.set("path", emotionPathToJs(fit.path));
         out.set("crossValidated", fit.crossValidated);
         out.set("solver", solver);
         return out;
@@ -141,33 +103,8 @@ val features(const val& modelJs, const val& options) {
                     values.data() + d * block, model.sources, model.sources));
         }
         const std::vector<StyleFeatures> result = emotionFeatures(model, dofNames, gram);
-        val styles = val::array();
-        for (const StyleFeatures& s : result) {
-            val dofs = val::array();
-            for (const DofEffect& e : s.dofs) {
-                val d = val::object();
-                d.set("dof", e.dof);
-                d.set("name", dofNames[e.dof]);
-                d.set("neutralAmplitude", e.neutralAmplitude);
-                d.set("styleAmplitude", e.styleAmplitude);
-                d.set("changeDegrees", e.changeDegrees);
-                d.set("changePercent", e.changePercent);
-                d.set("sign", e.sign);
-                d.set("zero", e.zero);
-                d.set("sourceEffects", vectorToJs(e.sourceEffects));
-                d.set("sourceChangePercent", vectorToJs(e.sourceChangePercent));
-                val zeros = val::array();
-                for (bool z : e.sourceZero) zeros.call<void>("push", z);
-                d.set("sourceZero", zeros);
-                dofs.call<void>("push", d);
-            }
-            val style = val::object();
-            style.set("style", s.style);
-            style.set("dofs", dofs);
-            styles.call<void>("push", style);
-        }
         val out = val::object();
-        out.set("styles", styles);
+        out.set("styles", emotionFeaturesToJs(result, dofNames));
         out.set("description", stringsToJs(describeEmotionFeatures(result, dofNames)));
         return out;
     });
@@ -187,24 +124,13 @@ val delays(const val& options) {
             delayStatistics(d, field(options, "period", function).as<double>(), strings(field(options, "styles", function)),
                             field(options, "neutral", function).as<std::string>(), field(options, "sources", function).as<int>(),
                             weights, fraction);
-        val styles = val::array();
-        for (const StyleDelays& style : s.styles) {
-            val js = val::object();
-            js.set("style", style.style);
-            js.set("trials", style.trials);
-            js.set("mean", vectorToJs(style.mean));
-            js.set("spread", vectorToJs(style.spread));
-            styles.call<void>("push", js);
-        }
-        val summarised = val::array();
-        for (bool b : s.summarised) summarised.call<void>("push", b);
         val out = val::object();
         out.set("period", s.period);
-        out.set("styles", styles);
+        out.set("styles", styleDelaysToJs(s.styles));
         out.set("betweenStyleSpread", vectorToJs(s.betweenStyleSpread));
         out.set("withinStyleSpread", vectorToJs(s.withinStyleSpread));
         out.set("ratio", vectorToJs(s.ratio));
-        out.set("summarised", summarised);
+        out.set("summarised", boolsToJs(s.summarised));
         out.set("medianRatio", s.medianRatio);
         out.set("fractionAtMostOne", s.fractionAtMostOne);
         out.set("largestBetweenSpread", s.largestBetweenSpread);

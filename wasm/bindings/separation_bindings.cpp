@@ -1,6 +1,6 @@
 // Embind: the anechoic fit and its ground-truth generator. Conversion only.
 //   separate({data, rows, cols}, options, progress or null) -> {sources: {period, bandLimit, coefficients: {re, im}
-//       (row-major count x (bandLimit+1)), samples: {rows, cols, data}}, weights, delays, rowMeans,
+//       (count x (bandLimit+1) matrices), samples: {rows, cols, data}}, weights, delays, rowMeans,
 //       reconstruction, vaf, vafPerRow, cost, history: [{iteration, cost, vaf, maxDelayChange}],
 //       stopReason, restartUsed, restartCosts, vafDefinition}
 //   progress({restart, iteration, cost, vaf}) is called every iteration; returning false cancels.
@@ -17,6 +17,7 @@
 #include "baselines.hpp"
 #include "convert.hpp"
 #include "cross_validation.hpp"
+#include "results_to_js.hpp"
 #include "separation.hpp"
 
 namespace anechoic::bindings {
@@ -48,26 +49,6 @@ SeparationOptions separationOptions(const val& o) {
     return s;
 }
 
-val vectorToJs(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
-
-val sourcesToJs(const SourceSignals& s) {
-    const Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c = s.coefficients;
-    std::vector<double> re(static_cast<std::size_t>(c.size())), im(re.size());
-    for (Eigen::Index e = 0; e < c.size(); ++e) {
-        re[e] = c.data()[e].real();
-        im[e] = c.data()[e].imag();
-    }
-    val out = val::object();
-    out.set("period", s.period);
-    out.set("bandLimit", s.bandLimit());
-    val coefficients = val::object();
-    coefficients.set("re", copyToTypedArray(re));
-    coefficients.set("im", copyToTypedArray(im));
-    out.set("coefficients", coefficients);
-    out.set("samples", matrixToJs(s.sample(s.period)));
-    return out;
-}
-
 val separateJs(const val& X, const val& options, const val& progress) {
     return guarded([&] {
         SeparationOptions o = separationOptions(options);
@@ -81,31 +62,7 @@ val separateJs(const val& X, const val& options, const val& progress) {
                 const val answer = progress(report);
                 return !(answer.isFalse());
             };
-        const SeparationResult r = separate(matrixArgument(X), o);
-        val out = val::object();
-        out.set("sources", sourcesToJs(r.sources));
-        out.set("weights", matrixToJs(r.weights));
-        out.set("delays", matrixToJs(r.delays));
-        out.set("rowMeans", vectorToJs(r.rowMeans));
-        out.set("reconstruction", matrixToJs(r.reconstruction));
-        out.set("vaf", r.vaf);
-        out.set("vafPerRow", vectorToJs(r.vafPerRow));
-        out.set("cost", r.cost);
-        val history = val::array();
-        for (const IterationRecord& h : r.history) {
-            val item = val::object();
-            item.set("iteration", h.iteration);
-            item.set("cost", h.cost);
-            item.set("vaf", h.vaf);
-            item.set("maxDelayChange", h.maxDelayChange);
-            history.call<void>("push", item);
-        }
-        out.set("history", history);
-        out.set("stopReason", std::string(stopReasonName(r.stopReason)));
-        out.set("restartUsed", r.restartUsed);
-        out.set("restartCosts", copyToTypedArray(r.restartCosts));
-        out.set("vafDefinition", std::string("1 - ||X - X^||^2 / ||X - row means||^2"));
-        return out;
+        return separationResultToJs(separate(matrixArgument(X), o));
     });
 }
 
