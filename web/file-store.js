@@ -11,6 +11,7 @@ export class FileStore {
     this.demo = null; // options of the loaded demo corpus, or null
     this.shown = null;
     this.results = null; // {settings, summary, modelText} of the last analysis
+    this.view = {}; // view settings kept with the session: {pointJoints: names | null}
     this.nextId = 1;
     this.onChange = onChange;
     this.onStatus = onStatus;
@@ -42,6 +43,7 @@ export class FileStore {
     });
     add(rest.files);
     this.persist();
+    this.scanGait(this.files.filter((f) => f.demo));
     return { count: first.total, milliseconds: first.milliseconds + rest.milliseconds };
   }
 
@@ -70,7 +72,31 @@ export class FileStore {
       this.onChange();
     }
     this.persist();
+    this.scanGait(this.files.slice(-sources.length));
     return problems;
+  }
+
+  /**
+   * Gait cycles found in each file (file.gait = {found, kept, usable, reason}), asked of the
+   * worker a few files at a time in the background; the file list shows them as they come.
+   */
+  async scanGait(files, batch = 8) {
+    const pending = files.filter((f) => f.summary);
+    for (let i = 0; i < pending.length; i += batch) {
+      const chunk = pending.slice(i, i + batch).filter((f) => this.byId(f.id) === f);
+      if (!chunk.length) continue;
+      let results;
+      try {
+        ({ results } = await this.client.call('gaitSummary', { files: chunk.map(({ id, roleEdits }) => ({ id, roleEdits })) }));
+      } catch {
+        return; // the worker was replaced or the files cleared: the next load scans again
+      }
+      for (const { id, ...gait } of results) {
+        const file = this.byId(id);
+        if (file) file.gait = gait;
+      }
+      this.onChange();
+    }
   }
 
   async removeDemo() {
@@ -88,6 +114,7 @@ export class FileStore {
     this.demo = null;
     this.shown = null;
     this.results = null;
+    this.view = {};
     this.onChange();
   }
 
@@ -105,8 +132,16 @@ export class FileStore {
 
   /** Edited joint roles {role: jointName}, used by the analysis instead of the automatic ones. */
   setRoleEdits(id, edits) {
-    this.byId(id).roleEdits = edits;
+    const file = this.byId(id);
+    file.roleEdits = edits;
+    file.gait = null;
     this.onChange();
+    this.persist();
+    this.scanGait([file]);
+  }
+
+  setView(settings) {
+    Object.assign(this.view, settings);
     this.persist();
   }
 
@@ -128,6 +163,7 @@ export class FileStore {
       files: this.files.filter((f) => !f.demo).map(({ name, text, included, style, roleEdits }) => ({ name, text, included, style, roleEdits })),
       shown: this.shown,
       results: this.results,
+      view: this.view,
     }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
   }
 
@@ -144,6 +180,7 @@ export class FileStore {
   async restore() {
     const session = await loadSession();
     if (!session || (!session.demo && !session.files?.length)) return false;
+    this.view = session.view ?? {};
     if (session.demo) {
       await this.loadDemo(session.demo);
       const flags = new Map(session.demoFlags.map((f) => [f.name, f]));

@@ -22,7 +22,7 @@ const newClient = () => new WasmClient(new Worker(new URL('./worker.js', import.
 let client = newClient();
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
-const avatar = wireAvatarControls(stage);
+const avatar = wireAvatarControls(stage, { onPointJoints: (names) => store.setView({ pointJoints: names }) });
 let shownName = 'walk';
 const exportPanel = wireExportPanel({ stage, viewer, currentName: () => shownName, setStatus });
 
@@ -69,6 +69,7 @@ const resynthesise = coalesce(async (styleValues) => {
   else {
     stage.setActors([{ skeleton: synth.skeleton, motion }]);
     avatar.motionChanged();
+    $('drop-hint').hidden = true;
     showingSynth = true;
     fileList.select(null);
   }
@@ -122,7 +123,8 @@ $('share-link').addEventListener('click', async () => {
   const { text } = await client.call('modelJson');
   const link = makeShareLink({
     model: text, styles: sliders.named,
-    view: { mode: stage.mode, view: stage.view, inPlace: stage.inPlace, speed: stage.playback?.speed ?? 1 },
+    view: { mode: stage.mode, view: stage.view, inPlace: stage.inPlace, speed: stage.playback?.speed ?? 1,
+      dotSize: stage.pointOptions.dotSize, lines: stage.pointOptions.lines, pointJoints: stage.pointOptions.joints },
   });
   await navigator.clipboard?.writeText(link).catch(() => {});
   $('share-output').textContent = `Link of ${(link.length / 1024).toFixed(1)} kB copied: ${link.slice(0, 80)}…`;
@@ -135,7 +137,11 @@ async function openShareLink() {
   const { model } = await client.call('loadModel', { text: state.model });
   const values = model.styles.map((s) => state.styles?.[s] ?? 0);
   await useModel(model, values);
-  const { mode = 'mannequin', view = 'side', inPlace = true } = state.view ?? {};
+  const { mode = 'mannequin', view = 'side', inPlace = true, dotSize = 1.2, lines = false, pointJoints = null } = state.view ?? {};
+  stage.setPointOptions({ dotSize, lines });
+  avatar.setPointJoints(pointJoints);
+  $('dot-size').value = String(dotSize);
+  $('dot-lines').checked = lines;
   stage.setMode(mode);
   stage.inPlace = inPlace;
   stage.setView(view);
@@ -296,6 +302,7 @@ async function start() {
     setStatus(`Could not restore the last session: ${error.message}`);
   }
   if (restored) {
+    if (store.view.pointJoints !== undefined) avatar.setPointJoints(store.view.pointJoints);
     await showFirstUsable(store.shown);
     if (store.results) {
       writeSettings(store.results.settings);

@@ -32,10 +32,22 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   const wasm = await loadWasm();
   const demo = { actors: 2, takes: 1 };
   const files = wasm.demoCorpusLayout(demo).map((_, i) => wasm.generateDemoFile(demo, i));
+  // A valid file too short for a gait cycle: listed, with the reason it gives no cycles.
+  const [header, motion] = files[0].text.split(/MOTION\r?\n/);
+  const [, frameTime, ...frames] = motion.trim().split(/\r?\n/);
+  const short = { name: 'too_short.bvh', text: `${header}MOTION\nFrames: 12\n${frameTime}\n${frames.slice(0, 12).join('\n')}\n` };
   const { page, errors } = await openApp(browser, server.url);
   await clearApp(page);
-  await dropFiles(page, 'body', files);
-  await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('10 files: 10 loaded'), null, { timeout: 60_000 });
+  await dropFiles(page, 'body', [...files, short]);
+  await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('11 files: 11 loaded'), null, { timeout: 60_000 });
+  // The Cycles column fills in the background: a count per walk, "none" and the reason for the short file.
+  await page.waitForFunction(() => [...document.querySelectorAll('#file-table td.cycles')].every((c) => c.textContent !== '…'), null, { timeout: 60_000 });
+  const cycles = await page.locator('#file-table td.cycles').allTextContents();
+  assert.equal(cycles.length, 11);
+  for (const c of cycles.slice(0, 10)) assert.ok(Number(c) >= 2, cycles.join(', '));
+  assert.equal(cycles[10], 'none');
+  assert.match(await page.textContent('#file-table .diagnostic.warning'), /^too_short\.bvh: no usable gait cycle: ./);
+  await screenshot(page, 'body', 'compare-0-files-with-cycles');
 
   await page.click('#tab-compare');
   assert.equal(await page.isDisabled('#compare-show'), true);
@@ -83,6 +95,47 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   await page.click('button[data-view=front]');
   await page.waitForTimeout(200);
   await screenshot(page, 'body', 'compare-3-front-view-page');
+
+  // Point lights at joints the user picks with the keyboard; the choice survives a reload and travels in the share link.
+  await page.click('#play'); // pause: only the joint choice changes the picture
+  await page.check('input[name=display][value=points]');
+  await page.click('.point-joints summary');
+  const jointBoxes = page.locator('#point-joint-list input[type=checkbox]');
+  const total = await jointBoxes.count();
+  assert.ok(total >= 20, `${total} joints listed`);
+  const defaultChecked = await page.locator('#point-joint-list input:checked').count();
+  assert.match(await page.textContent('#point-joint-count'), new RegExp(`\\(${defaultChecked} of ${total}\\)`));
+  const allDots = await screenshot(page, '#viewport', 'compare-4-point-lights-default-joints');
+  const checkedNames = await page.locator('#point-joint-list input:checked').evaluateAll((list) => list.map((b) => b.dataset.joint));
+  const keep = checkedNames.filter((name) => /head|hand|foot|ankle|knee|elbow|wrist|leg|arm/i.test(name)).slice(0, 6);
+  assert.ok(keep.length >= 4, checkedNames.join(', '));
+  for (const name of checkedNames.filter((n) => !keep.includes(n))) {
+    await page.focus(`#point-joint-list input[data-joint="${name}"]`);
+    await page.keyboard.press('Space');
+  }
+  assert.equal(await page.locator('#point-joint-list input:checked').count(), keep.length);
+  await page.waitForTimeout(150);
+  const fewDots = await screenshot(page, '#viewport', 'compare-5-point-lights-chosen-joints');
+  const brightAll = figureFraction(allDots, 0, allDots.width), brightFew = figureFraction(fewDots, 0, fewDots.width);
+  assert.ok(brightFew > 0 && brightFew < 0.8 * brightAll, `dots: ${brightAll} -> ${brightFew}`);
+
+  await page.click('#share-link');
+  const link = await page.locator('#share-output').getAttribute('data-link');
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
+  await page.click('.point-joints summary');
+  const restored = await page.locator('#point-joint-list input:checked').evaluateAll((list) => list.map((b) => b.dataset.joint));
+  assert.deepEqual(restored, keep);
+
+  const shared = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await shared.goto(link);
+  await shared.waitForFunction(() => document.body.dataset.session === 'shared', null, { timeout: 60_000 });
+  await shared.click('.point-joints summary');
+  const sharedJoints = await shared.locator('#point-joint-list input:checked').evaluateAll((list) => list.map((b) => b.dataset.joint));
+  assert.deepEqual(sharedJoints, keep);
+  assert.equal(await shared.isChecked('input[name=display][value=points]'), true);
+  await screenshot(shared, 'body', 'compare-6-shared-link-point-lights');
+  await shared.close();
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -1,6 +1,37 @@
 // The Avatar panel and the transport bar: display mode, dots, camera, travel, speed, play/scrub.
-export function wireAvatarControls(stage) {
+export function wireAvatarControls(stage, { onPointJoints = () => {} } = {}) {
   const $ = (id) => document.getElementById(id);
+  // Point-light joints: one checkbox per point of the skeleton shown; the choice (joint names) is kept across files.
+  const jointList = $('point-joint-list');
+  const jointCount = $('point-joint-count');
+  const chooseJoints = (names) => {
+    stage.setPointOptions({ joints: names });
+    onPointJoints(names);
+    renderJoints();
+  };
+  function renderJoints() {
+    const choices = stage.pointJointChoices();
+    if (!choices) {
+      jointList.replaceChildren();
+      jointCount.textContent = '';
+      return;
+    }
+    const selected = new Set(choices.selected);
+    jointList.replaceChildren(...choices.names.map((name, i) => {
+      const label = document.createElement('label');
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.checked = selected.has(i);
+      box.dataset.joint = name;
+      box.addEventListener('change', () => {
+        chooseJoints([...jointList.querySelectorAll('input:checked')].map((b) => b.dataset.joint));
+      });
+      label.append(box, document.createTextNode(` ${name}`));
+      return label;
+    }));
+    jointCount.textContent = `(${selected.size} of ${choices.names.length})`;
+  }
+  $('point-joints-default').addEventListener('click', () => chooseJoints(null));
   for (const radio of document.querySelectorAll('input[name=display]')) {
     radio.addEventListener('change', () => radio.checked && stage.setMode(radio.value));
   }
@@ -39,8 +70,14 @@ export function wireAvatarControls(stage) {
     frameLabel.textContent = `${frame + 1} / ${playback.frameCount}`;
   };
   return {
+    /** Joints with dots by name (null = default), e.g. from a saved session or a share link. */
+    setPointJoints(names) {
+      stage.setPointOptions({ joints: names });
+      renderJoints();
+    },
     /** Call after the stage got a new motion to play. */
     motionChanged() {
+      renderJoints();
       const playback = stage.playback;
       scrubber.max = String(playback.frameCount - 1);
       scrubber.disabled = false;

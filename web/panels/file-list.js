@@ -42,11 +42,17 @@ export class FileList {
       style.setAttribute('aria-label', `style label of ${file.name}`);
       style.addEventListener('change', () => this.onStyle(file.id, style.value));
       const s = file.summary;
+      const g = file.gait;
+      const cycles = !s ? '—' : !g ? '…' : g.usable ? String(g.kept) : 'none';
       const cells = [use, name, style, s?.jointCount ?? '—', s?.frameCount ?? '—',
-        s ? (1 / s.frameTime).toFixed(1) : '—', s ? (s.frameCount * s.frameTime).toFixed(1) : '—'];
+        s ? (1 / s.frameTime).toFixed(1) : '—', s ? (s.frameCount * s.frameTime).toFixed(1) : '—', cycles];
       cells.forEach((content, i) => {
         const cell = document.createElement('td');
         if (i === 1) cell.className = 'name';
+        if (i === 7) {
+          cell.className = g && !g.usable ? 'cycles unusable' : 'cycles';
+          cell.title = !g ? 'looking for gait cycles…' : g.usable ? `${g.kept} of ${g.found} gait cycles kept` : g.reason;
+        }
         if (content instanceof Node) cell.append(content);
         else cell.textContent = String(content);
         if (i === 1 && (needsRoles(file) || file.roleEdits)) {
@@ -61,12 +67,14 @@ export class FileList {
         row.append(cell);
       });
       rows.push(row);
-      if (file.diagnostics.length) {
+      const notes = [...file.diagnostics];
+      if (g && !g.usable) notes.push({ severity: 'warning', text: `${file.name}: no usable gait cycle: ${g.reason}` });
+      if (notes.length) {
         const detail = document.createElement('tr');
         detail.className = 'diagnostics';
         const cell = document.createElement('td');
-        cell.colSpan = 7;
-        for (const d of file.diagnostics) {
+        cell.colSpan = 8;
+        for (const d of notes) {
           const line = document.createElement('div');
           line.className = `diagnostic ${d.severity}`;
           line.textContent = d.text;

@@ -45,7 +45,7 @@ export class Actor {
       this.figure.dispose();
     }
     this.figure = this.mode === 'points'
-      ? new PointLights(this.skeleton, this.motion, this.pointOptions)
+      ? new PointLights(this.skeleton, this.motion, { ...this.pointOptions, joints: this.pointJoints() })
       : new Mannequin(this.skeleton, this.motion, { color: this.color });
     this.group.add(this.figure.group);
   }
@@ -56,9 +56,25 @@ export class Actor {
     this.rebuildFigure();
   }
 
+  /**
+   * Indices of the points that get dots: pointOptions.joints names them (null = the default
+   * joints; names of another skeleton that match none of this one's also give the default).
+   */
+  pointJoints() {
+    const names = this.pointOptions.joints;
+    if (!names) return null;
+    const indices = names.map((name) => this.skeleton.jointNames.indexOf(name)).filter((i) => i >= 0);
+    return indices.length || !names.length ? indices : null;
+  }
+
   setPointOptions(options) {
+    const jointsChanged = 'joints' in options && options.joints !== this.pointOptions.joints;
     Object.assign(this.pointOptions, options);
     if (this.mode !== 'points') return;
+    if (jointsChanged) {
+      this.rebuildFigure();
+      return;
+    }
     this.figure.setDotSize(this.pointOptions.dotSize);
     this.figure.setLines(this.pointOptions.lines);
   }

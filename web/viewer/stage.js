@@ -4,6 +4,7 @@ import * as THREE from 'three';
 import { Actor } from './actor.js';
 import { Playback } from './playback.js';
 import { bodyHeight } from './body-shape.js';
+import { defaultPointJoints } from './point-lights.js';
 
 const presets = {
   // direction of the camera from the target, in (forward, up, lateral) body axes
@@ -20,6 +21,7 @@ export class Stage {
     this.playback = null;
     this.inPlace = true;
     this.mode = 'mannequin';
+    this.pointOptions = { dotSize: 1.2, lines: false, joints: null }; // joints: names with dots, null = default
     this.view = 'side';
     this.forward = new THREE.Vector3(0, 0, 1);
     this.height = 1;
@@ -39,7 +41,7 @@ export class Stage {
       this.viewer.scene.remove(actor.group);
       actor.dispose();
     }
-    this.actors = entries.map(({ skeleton, motion, color }) => new Actor(skeleton, motion, { mode: this.mode, color }));
+    this.actors = entries.map(({ skeleton, motion, color }) => new Actor(skeleton, motion, { mode: this.mode, color, points: this.pointOptions }));
     this.labels.replaceChildren(...entries.filter((e) => e.label).map(({ label }) => {
       const caption = document.createElement('div');
       caption.className = 'actor-label';
@@ -85,7 +87,17 @@ export class Stage {
   }
 
   setPointOptions(options) {
+    Object.assign(this.pointOptions, options);
     for (const actor of this.actors) actor.setPointOptions(options);
+  }
+
+  /** The first actor's points: {names, defaults, selected} (indices), for the joint checkboxes; null with no actor. */
+  pointJointChoices() {
+    const actor = this.actors[0];
+    if (!actor) return null;
+    const { skeleton, motion } = actor;
+    const defaults = defaultPointJoints(skeleton.parents, motion.positions, motion.frameCount);
+    return { names: skeleton.jointNames, defaults, selected: actor.pointJoints() ?? defaults };
   }
 
   setView(name) {
