@@ -21,6 +21,10 @@ constexpr int kMaxSources = kMaxSmallSolve / 2;  // the Gauss-Newton system has 
 constexpr int kRowChunk = 64;  // rows per partial sum in step (a): fixed, so sums do not depend on threads
 constexpr double kNegligibleGain = 1e-13;  // relative cost decrease below which a row's refinement stops
 constexpr int kKeptConfigs = 3;  // integer configurations polished and refined per row search
+constexpr int kReplacementRounds = 4;     // source replacements tried after convergence (each tries every source)
+constexpr double kReplacementGain = 1e-6;  // relative cost decrease a replacement must bring to be kept
+constexpr std::size_t kPlateauWindow = 25;  // iterations over which a fit must gain kPlateauGain (relative)
+constexpr double kPlateauGain = 1e-3;
 
 // Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
 // that cost more than the arithmetic in these short loops (same bits for finite values).
@@ -829,18 +833,15 @@ void normalise(const Problem& p, State& state) {
     }
 }
 
-// Shift-invariant greedy start: source j is the shift-aligned average of the rows' residuals
-// (each row aligned to the template by its best cross-correlation lag, sign allowed without
-// positivity, weighted by that correlation), refined a few times from one template row; every
-// row then fits it by weight and lag and subtracts it. The template is the row with the most
-// residual energy, or (random != nullptr) a row drawn with probability ~ residual energy.
-State greedyInitialise(const Problem& p, SeededRandom* random) {
-    const int n = p.sources, K = p.bins, P = p.period, M = p.rows;
-    std::vector<cd> residual = p.spectra;
-    State state;
-    state.S.assign(static_cast<std::size_t>(n * K), cd(0, 0));
-    state.A = Eigen::MatrixXd::Zero(M, n);
-    state.T = Eigen::MatrixXd::Zero(M, n);
+// One shift-invariant greedy source grown from the residual spectra (rows x bins): the
+// shift-aligned average of the rows' residuals (each row aligned to the template by its best
+// cross-correlation lag, sign allowed without positivity, weighted by that correlation), refined
+// a few times from one template row; every row then fits it by weight and lag and subtracts it
+// from its residual. The template is the row with the most residual energy, or (random !=
+// nullptr) a row drawn with probability ~ residual energy. Writes source j of `state`; returns
+// false when no residual is left.
+bool growSource(const Problem& p, std::vector<cd>& residual, SeededRandom* random, int j, State& state) {
+    const int K = p.bins, P = p.period, M = p.rows;
     // Template averages use at most ~600 evenly spaced rows; the final fit uses all.
     const int stride = std::max(1, M / 600);
     std::vector<double> corr(static_cast<std::size_t>(P));
@@ -867,61 +868,73 @@ State greedyInitialise(const Problem& p, SeededRandom* random) {
         lagOut = top;
         valueOut = corr[top];
     };
-    for (int j = 0; j < n; ++j) {
-        std::vector<double> rowEnergy(static_cast<std::size_t>(M), 0.0);
-        double total = 0;
+    std::vector<double> rowEnergy(static_cast<std::size_t>(M), 0.0);
+    double total = 0;
+    for (int i = 0; i < M; ++i) {
+        for (int k = 0; k < K; ++k) rowEnergy[i] += std::norm(residual[static_cast<std::size_t>(i) * K + k]);
+        total += rowEnergy[i];
+    }
+    int chosen = static_cast<int>(std::max_element(rowEnergy.begin(), rowEnergy.end()) - rowEnergy.begin());
+    if (random && total > 0) {
+        double u = random->uniform() * total;
         for (int i = 0; i < M; ++i) {
-            for (int k = 0; k < K; ++k) rowEnergy[i] += std::norm(residual[static_cast<std::size_t>(i) * K + k]);
-            total += rowEnergy[i];
-        }
-        int chosen = static_cast<int>(std::max_element(rowEnergy.begin(), rowEnergy.end()) - rowEnergy.begin());
-        if (random && total > 0) {
-            double u = random->uniform() * total;
-            for (int i = 0; i < M; ++i) {
-                u -= rowEnergy[i];
-                if (u < 0) {
-                    chosen = i;
-                    break;
-                }
-            }
-        }
-        if (rowEnergy[chosen] <= 0) break;
-        const double norm0 = std::sqrt(rowEnergy[chosen]);
-        for (int k = 0; k < K; ++k) s[k] = residual[static_cast<std::size_t>(chosen) * K + k] / norm0;
-        for (int round = 0; round < 4; ++round) {
-            std::fill(sum.begin(), sum.end(), cd(0, 0));
-            for (int i = 0; i < M; i += stride) {
-                int d;
-                double c;
-                bestLag(i, d, c);
-                if (p.positive && c <= 0) continue;
-                const cd* r = &residual[static_cast<std::size_t>(i) * K];
-                for (int k = 0; k < K; ++k) {
-                    const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
-                    sum[k] += c * cd(p.unitCos[m], p.unitSin[m]) * r[k];
-                }
-            }
-            double power = 0;
-            for (int k = 0; k < K; ++k) power += std::norm(sum[k]);
-            if (!(power > 0)) break;
-            const double scale = 1.0 / std::sqrt(power);
-            for (int k = 0; k < K; ++k) s[k] = sum[k] * scale;
-        }
-        for (int k = 0; k < K; ++k) state.S[j * K + k] = s[k];
-        for (int i = 0; i < M; ++i) {
-            int d;
-            double c;
-            bestLag(i, d, c);
-            const double a = p.positive ? std::max(c, 0.0) : c;  // ||s|| = 1
-            state.A(i, j) = a;
-            state.T(i, j) = wrapDelay(d, P);
-            cd* r = &residual[static_cast<std::size_t>(i) * K];
-            for (int k = 0; k < K; ++k) {
-                const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
-                r[k] -= a * cd(p.unitCos[m], -p.unitSin[m]) * s[k];
+            u -= rowEnergy[i];
+            if (u < 0) {
+                chosen = i;
+                break;
             }
         }
     }
+    if (rowEnergy[chosen] <= 0) return false;
+    const double norm0 = std::sqrt(rowEnergy[chosen]);
+    for (int k = 0; k < K; ++k) s[k] = residual[static_cast<std::size_t>(chosen) * K + k] / norm0;
+    for (int round = 0; round < 4; ++round) {
+        std::fill(sum.begin(), sum.end(), cd(0, 0));
+        for (int i = 0; i < M; i += stride) {
+            int d;
+            double c;
+            bestLag(i, d, c);
+            if (p.positive && c <= 0) continue;
+            const cd* r = &residual[static_cast<std::size_t>(i) * K];
+            for (int k = 0; k < K; ++k) {
+                const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
+                sum[k] += c * cd(p.unitCos[m], p.unitSin[m]) * r[k];
+            }
+        }
+        double power = 0;
+        for (int k = 0; k < K; ++k) power += std::norm(sum[k]);
+        if (!(power > 0)) break;
+        const double scale = 1.0 / std::sqrt(power);
+        for (int k = 0; k < K; ++k) s[k] = sum[k] * scale;
+    }
+    for (int k = 0; k < K; ++k) state.S[j * K + k] = s[k];
+    for (int i = 0; i < M; ++i) {
+        int d;
+        double c;
+        bestLag(i, d, c);
+        const double a = p.positive ? std::max(c, 0.0) : c;  // ||s|| = 1
+        state.A(i, j) = a;
+        state.T(i, j) = wrapDelay(d, P);
+        cd* r = &residual[static_cast<std::size_t>(i) * K];
+        for (int k = 0; k < K; ++k) {
+            const int m = static_cast<int>((static_cast<long long>(k + 1) * d) % P);
+            r[k] -= a * cd(p.unitCos[m], -p.unitSin[m]) * s[k];
+        }
+    }
+    return true;
+}
+
+// Shift-invariant greedy start: the sources grown one after the other, each from the residual
+// the previous ones leave.
+State greedyInitialise(const Problem& p, SeededRandom* random) {
+    const int n = p.sources, K = p.bins, M = p.rows;
+    std::vector<cd> residual = p.spectra;
+    State state;
+    state.S.assign(static_cast<std::size_t>(n * K), cd(0, 0));
+    state.A = Eigen::MatrixXd::Zero(M, n);
+    state.T = Eigen::MatrixXd::Zero(M, n);
+    for (int j = 0; j < n; ++j)
+        if (!growSource(p, residual, random, j, state)) break;
     return state;
 }
 
@@ -1007,60 +1020,151 @@ std::vector<char> rowsToSearch(const Problem& p, const State& state, int iterati
     return rowsThatLookStuck(p, state, 3.0, 0.05);
 }
 
+// Step II from `state` until convergence or `maxIterations`; appends one record per iteration,
+// numbered on from the last record of `history`. `reportFloor` caps the cost the progress
+// callback sees (a trial from a worse point reports the best model so far).
+// With `plateau` set, it also returns early (IterationLimit, *plateau = true) once the cost has
+// fallen by less than kPlateauGain over the last kPlateauWindow iterations: a fit creeping
+// through a shallow valley, where a source replacement is worth trying before spending the rest.
+StopReason iterate(const Problem& p, const SeparationOptions& options, int restart, int maxIterations,
+                   double reportFloor, State& state, std::vector<IterationRecord>& history, bool& cancelled,
+                   bool* plateau = nullptr) {
+    if (plateau) *plateau = false;
+    const std::size_t start = history.size();
+    double cost = state.cost();
+    // An exact fit leaves only rounding: ||X||^2 * (a few ulps)^2.
+    const double exact = 1e-26 * p.totalVariance;
+    const int interval = std::max(1, options.searchInterval);
+    const int first = history.empty() ? 0 : history.back().iteration;
+    bool forceSearch = false;
+    for (int iteration = 1; iteration <= maxIterations; ++iteration) {
+        if (cost <= exact) return StopReason::ExactFit;
+        const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch;
+        const std::vector<char> search = rowsToSearch(p, state, iteration, interval, forceSearch);
+        const double change = updateRows(p, state, search);
+        // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
+        // solve on a degenerate bin raising the cost.
+        const std::vector<cd> previousS = state.S;
+        const Eigen::VectorXd previousRowCost = state.rowCost;
+        const double afterRows = state.cost();
+        updateSources(p, state);
+        computeCosts(p, state);
+        if (state.cost() > afterRows) {
+            state.S = previousS;
+            state.rowCost = previousRowCost;
+        }
+        normalise(p, state);
+        computeCosts(p, state);
+        const double previous = cost;
+        cost = state.cost();
+        history.push_back({first + iteration, cost, vafOf(p, cost), change});
+        const double reported = std::min(cost, reportFloor);
+        if (options.progress && !options.progress({restart, first + iteration, reported, vafOf(p, reported)})) {
+            cancelled = true;
+            return StopReason::Cancelled;
+        }
+        if (cost <= exact) return StopReason::ExactFit;
+        // Converged only when an iteration with the global search gained nothing.
+        const bool stalled = previous - cost <= options.tolerance * previous;
+        if (stalled && searchIteration) return StopReason::Converged;
+        forceSearch = stalled;
+        if (plateau && history.size() >= start + kPlateauWindow &&
+            history[history.size() - kPlateauWindow].cost - cost <= kPlateauGain * cost) {
+            *plateau = true;
+            return StopReason::IterationLimit;
+        }
+    }
+    return StopReason::IterationLimit;
+}
+
+// The same model with source j taken out and grown afresh from the residual the others leave.
+State replaceSource(const Problem& p, const State& state, int j) {
+    const int n = p.sources, K = p.bins;
+    State trial = state;
+    trial.A.col(j).setZero();
+    std::vector<cd> residual = p.spectra;
+    std::vector<cd> delayed(static_cast<std::size_t>(n * K));
+    double tau[kMaxSources];
+    for (int i = 0; i < p.rows; ++i) {
+        for (int l = 0; l < n; ++l) tau[l] = trial.T(i, l);
+        delaySources(p, trial.S.data(), tau, n, delayed.data());
+        cd* r = &residual[static_cast<std::size_t>(i) * K];
+        for (int l = 0; l < n; ++l)
+            for (int k = 0; k < K; ++k) r[k] -= trial.A(i, l) * delayed[l * K + k];
+    }
+    growSource(p, residual, nullptr, j, trial);
+    for (int i = 0; i < p.rows; ++i) trial.T(i, j) = clampDelay(p, trial.T(i, j));
+    normalise(p, trial);
+    computeCosts(p, trial);
+    return trial;
+}
+
+// How much each source explains: the cost with its weights zeroed, minus the cost.
+std::vector<double> sourceContributions(const Problem& p, const State& state) {
+    std::vector<double> out(static_cast<std::size_t>(p.sources));
+    for (int j = 0; j < p.sources; ++j) {
+        State without = state;
+        without.A.col(j).setZero();
+        computeCosts(p, without);
+        out[j] = without.cost() - state.cost();
+    }
+    return out;
+}
+
 RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, int restart, bool& cancelled) {
     RestartOutcome out;
     out.state = initialise(p, options, restart);
-    double cost = out.state.cost();
+    const double cost = out.state.cost();
     out.history.push_back({0, cost, vafOf(p, cost), 0.0});
     if (options.progress && !options.progress({restart, 0, cost, vafOf(p, cost)})) {
         cancelled = true;
         out.stop = StopReason::Cancelled;
         return out;
     }
-    // An exact fit leaves only rounding: ||X||^2 * (a few ulps)^2.
-    const double exact = 1e-26 * p.totalVariance;
-    const int interval = std::max(1, options.searchInterval);
-    bool forceSearch = false;
-    for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
-        if (cost <= exact) {
-            out.stop = StopReason::ExactFit;
-            break;
+    bool plateau = false;
+    out.stop = iterate(p, options, restart, options.maxIterations, cost, out.state, out.history, cancelled, &plateau);
+    // A converged fit can be a local minimum where two fitted sources share one true source and
+    // another true source is spread over all of them (with signed weights especially, where a
+    // sign flip plus a shift nearly reproduces a near-sinusoidal source). Source replacement
+    // escapes it: the least useful source is grown afresh from the others' residual and the fit
+    // rerun; the move is kept only if it ends lower. Each accepted move is one history record.
+    for (int round = 0; round < kReplacementRounds && (out.stop == StopReason::Converged || plateau); ++round) {
+        const std::vector<double> contribution = sourceContributions(p, out.state);
+        std::vector<int> order(static_cast<std::size_t>(p.sources));
+        for (int j = 0; j < p.sources; ++j) order[j] = j;
+        std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return contribution[x] < contribution[y]; });
+        bool accepted = false;
+        for (int j : order) {
+            State trial = replaceSource(p, out.state, j);
+            std::vector<IterationRecord> trialHistory{out.history.back()};
+            const double best = out.state.cost();
+            bool trialPlateau = false;
+            const StopReason stop = iterate(p, options, restart, options.maxIterations, best, trial, trialHistory,
+                                            cancelled, &trialPlateau);
+            if (cancelled) {
+                out.stop = StopReason::Cancelled;
+                return out;
+            }
+            if (trial.cost() < best * (1 - kReplacementGain)) {
+                double change = 0;
+                for (const IterationRecord& record : trialHistory) change = std::max(change, record.maxDelayChange);
+                IterationRecord record{out.history.back().iteration + 1, trial.cost(), vafOf(p, trial.cost()), change};
+                record.replacedSource = j;
+                out.history.push_back(record);
+                out.state = std::move(trial);
+                out.stop = stop;
+                plateau = trialPlateau;
+                accepted = true;
+                break;
+            }
         }
-        const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch;
-        const std::vector<char> search = rowsToSearch(p, out.state, iteration, interval, forceSearch);
-        const double change = updateRows(p, out.state, search);
-        // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
-        // solve on a degenerate bin raising the cost.
-        const std::vector<cd> previousS = out.state.S;
-        const Eigen::VectorXd previousRowCost = out.state.rowCost;
-        const double afterRows = out.state.cost();
-        updateSources(p, out.state);
-        computeCosts(p, out.state);
-        if (out.state.cost() > afterRows) {
-            out.state.S = previousS;
-            out.state.rowCost = previousRowCost;
-        }
-        normalise(p, out.state);
-        computeCosts(p, out.state);
-        const double previous = cost;
-        cost = out.state.cost();
-        out.history.push_back({iteration, cost, vafOf(p, cost), change});
-        if (options.progress && !options.progress({restart, iteration, cost, vafOf(p, cost)})) {
-            cancelled = true;
-            out.stop = StopReason::Cancelled;
-            return out;
-        }
-        if (cost <= exact) {
-            out.stop = StopReason::ExactFit;
-            break;
-        }
-        // Converged only when an iteration with the global search gained nothing.
-        const bool stalled = previous - cost <= options.tolerance * previous;
-        if (stalled && searchIteration) {
-            out.stop = StopReason::Converged;
-            break;
-        }
-        forceSearch = stalled;
+        if (!accepted) break;
+    }
+    // A plateau that no replacement improved: spend the rest of the budget where it is.
+    if (plateau) {
+        const int used = static_cast<int>(out.history.size()) - 1;
+        out.stop = iterate(p, options, restart, std::max(0, options.maxIterations - used), out.state.cost(), out.state,
+                           out.history, cancelled);
     }
     return out;
 }

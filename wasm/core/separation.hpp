@@ -84,6 +84,10 @@ struct IterationRecord {
     double cost = 0;
     double vaf = 0;
     double maxDelayChange = 0;  // largest |change| of a delay in this iteration's step (b), samples
+    // >= 0: not one iteration but a source replacement after convergence (that source grown afresh
+    // from the others' residual and the fit rerun, kept because it ended lower); maxDelayChange
+    // is then the largest of that rerun.
+    int replacedSource = -1;
 };
 
 struct SeparationResult {
