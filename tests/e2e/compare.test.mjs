@@ -120,7 +120,10 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   assert.ok(brightFew > 0 && brightFew < 0.8 * brightAll, `dots: ${brightAll} -> ${brightFew}`);
 
   await page.click('#share-link');
+  await page.waitForFunction(() => document.getElementById('share-output').dataset.link);
   const link = await page.locator('#share-output').getAttribute('data-link');
+  // The model travels packed: a 5-style model of this size was 224 kB as deflated JSON.
+  assert.ok(link.length < 20_000, `share link of ${link.length} characters`);
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
   await page.click('.point-joints summary');

@@ -110,6 +110,7 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.locator('#style-sliders input[data-style=sad]').fill('0.75');
   await page.waitForFunction(() => document.body.dataset.synthStyles === 'angry-0.50_sad-0.75');
   await page.click('#share-link');
+  await page.waitForFunction(() => document.getElementById('share-output').dataset.link);
   const link = await page.locator('#share-output').getAttribute('data-link');
   assert.ok(link.startsWith(`${server.url}#share=`));
   const shared = await browser.newPage({ viewport: { width: 1280, height: 720 } });

@@ -1,8 +1,12 @@
-// A share link: the URL fragment holds the slider values, the view settings and, deflated,
-// the synthesis model itself. Nothing goes to a server: the fragment never leaves the browser.
+// A share link: the URL fragment holds the slider values, the view settings and the synthesis
+// model itself, packed (model-pack.js) and deflated. Nothing goes to a server: the fragment
+// never leaves the browser. Version 2 packs the model (a few per cent of the JSON's size);
+// version 1 links (the model's JSON deflated) still open.
 import { deflateSync, inflateSync, strToU8, strFromU8 } from 'fflate';
+import { packModel, unpackModel } from './model-pack.js';
 
 const prefix = '#share=';
+const version = 2;
 
 function toBase64Url(bytes) {
   let binary = '';
@@ -16,20 +20,39 @@ function fromBase64Url(text) {
 }
 
 /** {model: JSON text, styles: {name: value}, view: {...}} -> a full URL of this page. */
-export function makeShareLink(state, base = location.href) {
-  const packed = toBase64Url(deflateSync(strToU8(JSON.stringify({ v: 1, ...state })), { level: 9 }));
-  return `${base.replace(/#.*$/, '')}${prefix}${packed}`;
+export function makeShareLink({ model, ...state }, base = location.href) {
+  // [version byte][state JSON length, 4 bytes][state JSON][packed model]
+  const head = strToU8(JSON.stringify(state));
+  const packed = packModel(model);
+  const bytes = new Uint8Array(5 + head.length + packed.length);
+  bytes[0] = version;
+  new DataView(bytes.buffer).setUint32(1, head.length);
+  bytes.set(head, 5);
+  bytes.set(packed, 5 + head.length);
+  return `${base.replace(/#.*$/, '')}${prefix}${toBase64Url(deflateSync(bytes, { level: 9 }))}`;
 }
 
-/** The state in this page's fragment, null when there is none; throws with a reason when it is broken. */
+/** The state ({model: JSON text, styles, view}) in this page's fragment, null when there is none; throws with a reason when it is broken. */
 export function readShareLink(hash = location.hash) {
   if (!hash.startsWith(prefix)) return null;
-  let state;
+  let bytes;
   try {
-    state = JSON.parse(strFromU8(inflateSync(fromBase64Url(hash.slice(prefix.length)))));
+    bytes = inflateSync(fromBase64Url(hash.slice(prefix.length)));
   } catch {
     throw new Error('the share link is damaged (it may have been cut short when copied)');
   }
-  if (state.v !== 1) throw new Error(`the share link is of version ${state.v}; this app reads version 1`);
-  return state;
+  // Version 1: the whole state as deflated JSON text (it starts with '{').
+  if (bytes[0] === '{'.charCodeAt(0)) {
+    const state = JSON.parse(strFromU8(bytes));
+    if (state.v !== 1) throw new Error(`the share link is of version ${state.v}; this app reads versions 1 and 2`);
+    return state;
+  }
+  if (bytes[0] !== version) throw new Error(`the share link is of version ${bytes[0]}; this app reads versions 1 and 2`);
+  try {
+    const length = new DataView(bytes.buffer, bytes.byteOffset).getUint32(1);
+    const state = JSON.parse(strFromU8(bytes.subarray(5, 5 + length)));
+    return { ...state, model: unpackModel(bytes.subarray(5 + length)) };
+  } catch {
+    throw new Error('the share link is damaged (it may have been cut short when copied)');
+  }
 }
