@@ -11,6 +11,7 @@ namespace anechoic {
 SyntheticMixture makeSyntheticMixture(const SyntheticMixtureOptions& o) {
     if (o.rows < 1 || o.samples < 3 || o.sources < 1 || o.harmonics < 1 || 2 * o.harmonics >= o.samples)
         throw std::invalid_argument("makeSyntheticMixture: need rows >= 1, sources >= 1 and 1 <= harmonics < samples / 2");
+    if (o.cycles < 1) throw std::invalid_argument("makeSyntheticMixture: cycles must be >= 1");
     SeededRandom random(o.seed);
     const double pi = 3.14159265358979323846;
     SyntheticMixture m;
@@ -31,11 +32,18 @@ SyntheticMixture makeSyntheticMixture(const SyntheticMixtureOptions& o) {
     m.delays.resize(o.rows, o.sources);
     m.rowMeans.resize(o.rows);
     for (int i = 0; i < o.rows; ++i) {
+        const int first = i - i % o.cycles;  // the trial's first cycle
+        const bool firstCycle = i == first;
         for (int j = 0; j < o.sources; ++j) {
-            double w = random.uniform(o.minWeight, 1.0);
-            if (!o.positive && random.uniform() < 0.5) w = -w;
-            m.weights(i, j) = w;
-            m.delays(i, j) = random.uniform(-reach, reach);
+            if (firstCycle) {
+                double w = random.uniform(o.minWeight, 1.0);
+                if (!o.positive && random.uniform() < 0.5) w = -w;
+                m.weights(i, j) = w;
+                m.delays(i, j) = random.uniform(-reach, reach);
+            } else {
+                m.weights(i, j) = m.weights(first, j) * (1 + o.weightJitter * random.uniform(-1.0, 1.0));
+                m.delays(i, j) = m.delays(first, j) + o.delayJitter * random.uniform(-1.0, 1.0);
+            }
         }
         m.rowMeans(i) = random.uniform(-o.rowMeanScale, o.rowMeanScale);
     }

@@ -21,6 +21,12 @@ struct SyntheticMixtureOptions {
     double maxDelay = -1;       // delays uniform in [-maxDelay, maxDelay]; < 0: the whole cycle
     double noise = 0;           // white noise, standard deviation = noise x RMS of the clean data
     double rowMeanScale = 10;   // rows get random offsets in [-scale, scale] (the fit must remove them)
+    // Every gait cycle as its own sample: rows come in groups of `cycles` consecutive rows (one
+    // trial's cycles) sharing weights and delays up to a per-cycle jitter (weights times
+    // 1 + u * weightJitter, delays + u * delayJitter samples, u uniform in [-1, 1]).
+    int cycles = 1;
+    double weightJitter = 0.05;
+    double delayJitter = 0.5;
     std::uint64_t seed = 1;
 };
 

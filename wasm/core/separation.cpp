@@ -1128,19 +1128,25 @@ RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, in
     // sign flip plus a shift nearly reproduces a near-sinusoidal source). Source replacement
     // escapes it: the least useful source is grown afresh from the others' residual and the fit
     // rerun; the move is kept only if it ends lower. Each accepted move is one history record.
-    for (int round = 0; round < kReplacementRounds && (out.stop == StopReason::Converged || plateau); ++round) {
+    // The replacement trials share one budget of options.maxIterations iterations, so a restart
+    // costs at most twice its iteration cap.
+    int budget = options.maxIterations;
+    for (int round = 0; round < kReplacementRounds && budget > 0 && (out.stop == StopReason::Converged || plateau);
+         ++round) {
         const std::vector<double> contribution = sourceContributions(p, out.state);
         std::vector<int> order(static_cast<std::size_t>(p.sources));
         for (int j = 0; j < p.sources; ++j) order[j] = j;
         std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return contribution[x] < contribution[y]; });
         bool accepted = false;
         for (int j : order) {
+            if (budget <= 0) break;
             State trial = replaceSource(p, out.state, j);
             std::vector<IterationRecord> trialHistory{out.history.back()};
             const double best = out.state.cost();
             bool trialPlateau = false;
-            const StopReason stop = iterate(p, options, restart, options.maxIterations, best, trial, trialHistory,
-                                            cancelled, &trialPlateau);
+            const StopReason stop =
+                iterate(p, options, restart, budget, best, trial, trialHistory, cancelled, &trialPlateau);
+            budget -= static_cast<int>(trialHistory.size()) - 1;
             if (cancelled) {
                 out.stop = StopReason::Cancelled;
                 return out;
