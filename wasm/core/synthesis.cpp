@@ -2,6 +2,7 @@
 
 #include "bvh.hpp"
 #include "euler.hpp"
+#include "flexion_setting.hpp"
 #include "fourier.hpp"
 #include "time_normalise.hpp"
 
@@ -17,7 +18,6 @@ namespace {
 
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 // Exported walks are refused beyond this many frames (a typo in --cycles must not hang the tool).
 constexpr double kMaxExportFrames = 1e6;
 
@@ -51,25 +51,6 @@ double legLength(const Motion& motion, const JointRoles& roles, bool positionsRe
             sum += (p(BodyRole::KneeL) - p(BodyRole::HipL)).norm() + (p(BodyRole::AnkleL) - p(BodyRole::KneeL)).norm();
         }
     return track.frameCount > 0 ? sum / (2.0 * track.frameCount) : 0.0;
-}
-
-bool isStrictAncestor(const Motion& motion, int ancestor, int joint) {
-    for (int j = motion.joints[joint].parent; j >= 0; j = motion.joints[j].parent)
-        if (j == ancestor) return true;
-    return false;
-}
-
-// Rotation channel columns of a joint when it has exactly three distinct rotation axes.
-bool eulerChannels(const Joint& joint, EulerOrder& order, std::array<int, 3>& columns) {
-    int n = 0;
-    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-        if (!isRotation(joint.channels[c])) continue;
-        if (n == 3) return false;
-        order[n] = channelAxis(joint.channels[c]);
-        columns[n] = joint.firstChannel + static_cast<int>(c);
-        ++n;
-    }
-    return n == 3 && order[0] != order[1] && order[1] != order[2] && order[0] != order[2];
 }
 
 }  // namespace
@@ -135,7 +116,7 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
             model.notes.push_back(dof.name() + ": only flexions are set by the model; this DoF follows the mean cycles");
         } else if (!s.frames.available) {
             model.notes.push_back(dof.name() + ": the reference skeleton has no segment frames for it; it follows the mean cycles");
-        } else if (!isStrictAncestor(reference, s.frames.parentJoint, s.frames.childJoint)) {
+        } else if (!isStrictAncestor(reference.joints, s.frames.parentJoint, s.frames.childJoint)) {
             model.notes.push_back(dof.name() + ": its child segment's joint is not below the parent segment's; it follows the mean cycles");
         } else if (!eulerChannels(reference.joints[s.frames.childJoint], order, columns)) {
             model.notes.push_back(dof.name() + ": joint '" + reference.joints[s.frames.childJoint].name +
@@ -358,7 +339,7 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
         const SynthesisDof& dof = m.dofs[d];
         if (!dof.applied) continue;
         if (dof.frames.parentJoint < 0 || dof.frames.parentJoint >= jointCount || dof.frames.childJoint < 0 ||
-            dof.frames.childJoint >= jointCount || !isStrictAncestor(m.skeleton, dof.frames.parentJoint, dof.frames.childJoint))
+            dof.frames.childJoint >= jointCount || !isStrictAncestor(m.skeleton.joints, dof.frames.parentJoint, dof.frames.childJoint))
             throw std::invalid_argument("synthesis model: DoF " + dof.dof.name() + " has invalid segment joints");
         EulerOrder order;
         std::array<int, 3> columns;
@@ -476,38 +457,14 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
         channels[c] = seriesValue(b.channelCoefficients.col(c).data(), H, powers.data()) + b.displacement[c] * (whole + phase);
     if (dofOrder_.empty()) return;
 
-    const auto& joints = m.skeleton.joints;
-    const int jointCount = static_cast<int>(joints.size());
     // Local rotations once (the trigonometry); after a joint is turned only products are redone.
     thread_local std::vector<Eigen::Quaterniond> locals, rotations;
-    locals.resize(jointCount);
-    rotations.resize(jointCount);
-    for (int j = 0; j < jointCount; ++j) {
-        locals[j] = localRotation(joints[j], channels);
-        rotations[j] = joints[j].parent < 0 ? locals[j] : rotations[joints[j].parent] * locals[j];
-    }
+    jointRotations(m.skeleton.joints, channels, locals, rotations);
     for (int d : dofOrder_) {
         const SynthesisDof& dof = m.dofs[d];
-        const AngleJointFrames& f = dof.frames;
-        const int child = f.childJoint;
-        const Eigen::Matrix3d parentAxes = rotations[f.parentJoint].toRotationMatrix() * f.parentLocal;
-        const Eigen::Matrix3d childAxes = rotations[child].toRotationMatrix() * f.childLocal;
-        const double base = anglesBetweenFrames(dof.dof.joint, parentAxes, childAxes, f.side)[0];
         const double target = seriesValue(b.dofCoefficients.col(d).data(), K, powers.data()) +
                               seriesValue(b.flexionCalibration.col(d).data(), H, powers.data());
-        const double delta = wrap180(target - base);
-        const Eigen::Vector3d axis = flexionAxis(dof.dof.joint, parentAxes, f.side);
-        const Eigen::Quaterniond turned = Eigen::Quaterniond(Eigen::AngleAxisd(delta * kDegToRad, axis)) * rotations[child];
-        const int parent = joints[child].parent;
-        locals[child] = parent < 0 ? turned : rotations[parent].conjugate() * turned;
-        EulerOrder order;
-        std::array<int, 3> columns;
-        eulerChannels(joints[child], order, columns);
-        const Eigen::Vector3d near(channels[columns[0]], channels[columns[1]], channels[columns[2]]);
-        const Eigen::Vector3d angles = quaternionToEuler(locals[child], order, near);
-        for (int i = 0; i < 3; ++i) channels[columns[i]] = angles[i];
-        for (int j = child; j < jointCount; ++j)
-            rotations[j] = joints[j].parent < 0 ? locals[j] : rotations[joints[j].parent] * locals[j];
+        setFlexion(m.skeleton.joints, dof.dof.joint, dof.frames, target, channels, locals, rotations);
     }
 }
 
