@@ -151,11 +151,26 @@ double clampDelay(const Problem& p, double tau) {
     return wrapDelay(tau, p.period);
 }
 
+// e^{-i w_1 tau}: the table entry of the nearest integer delay times a Taylor series of the
+// fractional rest (|w_1 f| <= pi / P; ten terms are exact to rounding for P >= 32). Cheaper than
+// the portable sine and cosine in the inner loops, and as portable (only +, -, *).
+cd delayPhasor(const Problem& p, double tau) {
+    const int P = p.period;
+    if (P < 32) return unitPhasor(-p.omega[0] * tau);
+    const double whole = std::floor(tau + 0.5);
+    const double x = -p.omega[0] * (tau - whole);
+    const int m = wrapIndex(-static_cast<long long>(whole), P);
+    const double x2 = x * x;
+    const double cosRest = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+    const double sinRest = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72 * (1 - x2 / 110)))));
+    return mul(cd(p.unitCos[m], p.unitSin[m]), cd(cosRest, sinRest));
+}
+
 // out[j K + k] = e^{-i w_k tau_j} S_jk: the spectrum of s_j(t - tau_j). The powers of one
 // portable phasor: K is small, so the recurrence loses only a few ulps.
 void delaySources(const Problem& p, const cd* S, const double* tau, int count, cd* out) {
     for (int j = 0; j < count; ++j) {
-        const cd step = unitPhasor(-p.omega[0] * tau[j]);
+        const cd step = delayPhasor(p, tau[j]);
         cd phasor = step;
         for (int k = 0; k < p.bins; ++k) {
             out[j * p.bins + k] = mul(phasor, S[j * p.bins + k]);
@@ -193,7 +208,7 @@ public:
     RowSearch(const Problem& p, const std::vector<cd>& S, const std::vector<double>& lag)
         : p_(p), S_(S.data()), n_(p.sources), K_(p.bins), G_(static_cast<int>(p.grid.size())),
           delayed_(static_cast<std::size_t>(n_ * K_)), trialDelayed_(delayed_.size()), residual_(K_),
-          correlation_(static_cast<std::size_t>(n_ * G_)), score_(static_cast<std::size_t>(G_)), product_(delayed_.size()) {
+          correlation_(static_cast<std::size_t>(n_ * G_)), score_(static_cast<std::size_t>(G_)), peakScore_(score_.size()), product_(delayed_.size()) {
         if (lag.empty()) return;
         const int P = p.period, span = 2 * G_ - 1;
         gridLag_.resize(static_cast<std::size_t>(n_ * n_ * span));
@@ -446,13 +461,19 @@ private:
     // subtracting in source order as a per-element loop would.
     void residualCorrelation(int j, const bool* use, const double* a, const int* g, double* rho) const {
         const double* c = &correlation_[j * G_];
-        for (int e = 0; e < G_; ++e) rho[e] = c[e];
+        bool first = true;
         for (int l = 0; l < n_; ++l) {
             if (!use[l] || a[l] == 0) continue;
             const double w = a[l];
             const double* row = &gridLag_[(j * n_ + l) * (2 * G_ - 1) - g[l] + G_ - 1];  // row[e] = lag(j, l, e, g_l)
-            for (int e = 0; e < G_; ++e) rho[e] -= w * row[e];
+            if (first)
+                for (int e = 0; e < G_; ++e) rho[e] = c[e] - w * row[e];
+            else
+                for (int e = 0; e < G_; ++e) rho[e] -= w * row[e];
+            first = false;
         }
+        if (first)
+            for (int e = 0; e < G_; ++e) rho[e] = c[e];
     }
 
     double integerCost(int i, const int* g, double* w) const {
@@ -465,15 +486,19 @@ private:
     }
 
     // Appends the `want` highest local maxima of the score (c for positive weights, |c| else).
-    void topPeaks(const double* c, int want, int* out, int& count) const {
+    void topPeaks(const double* c, int want, int* out, int& count) {
         const int G = G_;
         std::pair<double, int> top[kMaxSmallSolve];
         int found = 0;
-        auto score = [&](int g) { return p_.positive ? c[g] : std::abs(c[g]); };
+        double* score = peakScore_.data();
+        if (p_.positive)
+            for (int g = 0; g < G; ++g) score[g] = c[g];
+        else
+            for (int g = 0; g < G; ++g) score[g] = std::abs(c[g]);
         for (int g = 0; g < G; ++g) {
-            const double s = score(g);
-            const double left = g > 0 ? score(g - 1) : (p_.bounded ? -1.0 : score(G - 1));
-            const double right = g + 1 < G ? score(g + 1) : (p_.bounded ? -1.0 : score(0));
+            const double s = score[g];
+            const double left = g > 0 ? score[g - 1] : (p_.bounded ? -1.0 : score[G - 1]);
+            const double right = g + 1 < G ? score[g + 1] : (p_.bounded ? -1.0 : score[0]);
             if (!(s >= left && s > right) || s <= 0) continue;
             if (found < want) {
                 top[found++] = {s, g};
@@ -675,7 +700,7 @@ private:
     const cd* S_;
     int n_, K_, G_;
     std::vector<cd> delayed_, trialDelayed_, residual_;
-    std::vector<double> correlation_, score_, gridLag_;
+    std::vector<double> correlation_, score_, peakScore_, gridLag_;
     std::vector<cd> product_;
     std::vector<Partial> beam_, next_;
     std::vector<int> order_;
@@ -737,7 +762,7 @@ void updateSources(const Problem& p, State& state) {
             for (int i = first; i < last; ++i) {
                 cd step[kMaxSources], B[kMaxSources];
                 for (int j = 0; j < n; ++j) {
-                    step[j] = unitPhasor(-p.omega[0] * state.T(i, j));
+                    step[j] = delayPhasor(p, state.T(i, j));
                     B[j] = state.A(i, j) * step[j];
                 }
                 const cd* x = p.row(i);
