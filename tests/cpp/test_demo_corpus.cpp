@@ -297,6 +297,61 @@ TEST(DemoCorpus, StanceFeetDoNotSlideAndSwingFeetClearTheGround) {
     EXPECT_GT(worstClearance, 0.5);
 }
 
+TEST(DemoCorpus, PlantedFeetStayPutAlsoInDoubleSupportStartUpAndSlowDown) {
+    // The point of a foot that is on the ground (its lowest of heel, ball and toe tip) in
+    // mid-stance and, for the trailing foot, from the other heel strike to just before its
+    // toe-off, in steady walking and in the start-up and slow-down: the trailing leg is held by
+    // its hip and ankle (before, it slipped back by up to 9 cm at the leading heel strike).
+    // Noise-free kinematics; with measurement error the root absorbs the pinned leg's error.
+    const DemoCorpusOptions options;
+    double worst[2] = {0, 0}, sum[2] = {0, 0};  // [steady, start-up or slow-down]
+    int count[2] = {0, 0};
+    for (int actor = 1; actor <= 13; actor += 3) {
+        for (int style = 0; style < kEmotionCount; ++style) {
+            GaitParameters p = demoGaitParameters(options, {actor, static_cast<Emotion>(style), 2});
+            p.angleNoiseDegrees = p.positionNoiseCm = 0;
+            const GeneratedWalk w = generateWalk(p);
+            const Motion m = readBvh(writeBvh(w.motion, 9), "walk.bvh");
+            const Eigen::Vector3d heel = demoHeelOffset(p.body), tip(0, 0, p.body.ballToToeTip);
+            auto points = [&](const Pose& pose, int side) {
+                const int foot = side == kLeft ? kLeftFoot : kRightFoot;
+                return std::array<Eigen::Vector3d, 3>{pose.positions[foot] + pose.rotations[foot] * heel, pose.positions[foot + 1],
+                                                      pose.positions[foot + 1] + pose.rotations[foot + 1] * tip};
+            };
+            Pose previous = forwardKinematics(m, 0);
+            for (int f = 1; f < m.frameCount; ++f) {
+                const Pose pose = forwardKinematics(m, f);
+                for (int side : {kRight, kLeft}) {
+                    const double phase = phaseOf(p, w, f, side), previousPhase = phaseOf(p, w, f - 1, side);
+                    const bool midStance = phase > 0.15 && phase < 0.4;
+                    const bool trailing = phase > 0.55 && phase < p.stanceFraction - 0.05;
+                    if (!(midStance || trailing) || previousPhase > phase) continue;
+                    const auto now = points(pose, side), before = points(previous, side);
+                    int lowest = 0;
+                    for (int k = 1; k < 3; ++k)
+                        if (now[k].y() < now[lowest].y()) lowest = k;
+                    Eigen::Vector3d step = now[lowest] - before[lowest];
+                    step.y() = 0;
+                    const int part = w.envelope[f] == 1 ? 0 : 1;
+                    const double speed = step.norm() / m.frameTime;
+                    worst[part] = std::max(worst[part], speed);
+                    sum[part] += speed;
+                    ++count[part];
+                }
+                previous = pose;
+            }
+        }
+    }
+    std::printf("foot point on the ground (cm/s): steady mean %.2f max %.1f; start-up/slow-down mean %.2f max %.1f\n",
+                sum[0] / count[0], worst[0], sum[1] / count[1], worst[1]);
+    ASSERT_GT(count[1], 100);
+    for (int part : {0, 1}) {
+        // The gait-cycle stage calls a foot planted below 0.5 leg lengths/s, about 43 cm/s.
+        EXPECT_LT(sum[part] / count[part], 1.0) << part;
+        EXPECT_LT(worst[part], 15.0) << part;
+    }
+}
+
 TEST(DemoCorpus, DesignedEmotionEffectsAreMeasurableWithTheirSigns) {
     // Mean over actors and takes of each measure per style, from the parsed BVH files.
     const DemoCorpusOptions options;

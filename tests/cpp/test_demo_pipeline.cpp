@@ -90,15 +90,15 @@ TEST(DemoPipeline, GaitCycleStageFindsTheGeneratedCycles) {
         ++files;
     }
     EXPECT_EQ(files, 195);
-    // Measured: 177 of 195 files exact, 91 % of contacts on time, 187 median cycle durations
-    // within 15 % of the generated one. The misses are slow (mostly
-    // sad) walks, where the trailing foot slips back at the leading heel strike and the stage
-    // sees a second contact onset (see docs/demo-corpus.md, known limits).
+    // Measured: 192 of 195 files exact, 674 of 681 contacts on time, 195 median cycle
+    // durations within 15 % of the generated one. The three misses are edge effects of slow
+    // (sad) walks: a heel strike in the first frame or in the last 9 frames that the stage cannot
+    // see as an onset, and one start-up whose slow first swing skims the floor for 5 frames.
     std::printf("exact %d of %d files, %d of %d contacts on time, %d durations within 15 %%\n", exact, files, onTime,
                 contacts, durationOk);
-    EXPECT_GE(exact, 170) << "files whose cycle count matches the generated heel strikes";
-    EXPECT_GE(durationOk, 175) << "files whose median cycle duration is the generated one";
-    EXPECT_GE(onTime, 0.9 * contacts) << onTime << " of " << contacts << " contacts near a generated heel strike";
+    EXPECT_GE(exact, 190) << "files whose cycle count matches the generated heel strikes";
+    EXPECT_GE(durationOk, 190) << "files whose median cycle duration is the generated one";
+    EXPECT_GE(onTime, 0.97 * contacts) << onTime << " of " << contacts << " contacts near a generated heel strike";
 }
 
 TEST(DemoPipeline, MeasuredFlexionAnglesEqualTheDesignedOnes) {

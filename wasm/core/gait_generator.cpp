@@ -158,6 +158,8 @@ double fraction(double x) { return x - std::floor(x); }
 // Minimum height of the swing foot above the stance foot (real walkers: 1-2 cm).
 constexpr double kSwingClearanceCm = 1.5;
 constexpr double kRollMarginCm = 0.2;
+// A held trailing foot is let go over this part of the cycle before its toe-off.
+constexpr double kReleaseCycles = 0.04;
 // At the slow ends of a walk (envelope 0) excursions and cadence are this fraction of full walking.
 constexpr double kSlowestAmplitude = 0.6;
 constexpr double kSlowestCadence = 0.75;
@@ -282,20 +284,28 @@ Quat thighOrientation(const Quat& pelvis, const AngleValues& v, int side) {
            axisRotation(0, -angleOf(v, kHipFlexion, side)) * axisRotation(1, -lateral * angleOf(v, kHipRotation, side));
 }
 
-Leg poseLeg(const Quat& pelvis, const AngleValues& v, int side, const LegGeometry& geometry) {
-    Leg leg;
-    leg.thigh = thighOrientation(pelvis, v, side);
-    leg.shank = leg.thigh * axisRotation(0, angleOf(v, kKneeFlexion, side));
-    leg.foot = leg.shank * axisRotation(0, -angleOf(v, kAnkleDorsiflexion, side));
-    leg.toes = leg.foot * axisRotation(0, -angleOf(v, kToeExtension, side));
+// The ground-contact points of a leg whose segment orientations are set.
+void placeFootPoints(const Quat& pelvis, Leg& leg, int side, const LegGeometry& geometry) {
     const Vec3 hip = rotate(pelvis, geometry.hip[side]);
     const Vec3 knee = hip + rotate(leg.thigh, geometry.thigh);
     const Vec3 ankle = knee + rotate(leg.shank, geometry.shank);
     leg.points[1] = ankle + rotate(leg.foot, geometry.ankleToBall);
     leg.points[0] = ankle + rotate(leg.foot, geometry.heel);
     leg.points[2] = leg.points[1] + rotate(leg.toes, geometry.toeTip);
+}
+
+Leg poseLeg(const Quat& pelvis, const AngleValues& v, int side, const LegGeometry& geometry) {
+    Leg leg;
+    leg.thigh = thighOrientation(pelvis, v, side);
+    leg.shank = leg.thigh * axisRotation(0, angleOf(v, kKneeFlexion, side));
+    leg.foot = leg.shank * axisRotation(0, -angleOf(v, kAnkleDorsiflexion, side));
+    leg.toes = leg.foot * axisRotation(0, -angleOf(v, kToeExtension, side));
+    placeFootPoints(pelvis, leg, side, geometry);
     return leg;
 }
+
+// The rotation a channel triple "Zrotation Xrotation Yrotation" stands for.
+Quat fromEulerZxy(const double* zxy) { return axisRotation(2, zxy[0]) * axisRotation(0, zxy[1]) * axisRotation(1, zxy[2]); }
 
 double lowestHeight(const Leg& leg) { return std::min(leg.points[0].y, std::min(leg.points[1].y, leg.points[2].y)); }
 
@@ -365,6 +375,7 @@ void applyToesFlat(const Quat& pelvis, AngleValues& v, int side, double weight) 
 // its lowest point is at least `needed` cm above `reference`, as walkers do to clear the
 // ground. Two secant steps on u suffice; u is bounded by maxFlexion, which shrinks to 0
 // towards standing still (a flat foot cannot be raised by flexing a little).
+
 void raiseFoot(const Quat& pelvis, AngleValues& v, int side, double reference, double needed, double hipShare,
                double maxFlexion, const LegGeometry& geometry) {
     auto clearance = [&](double u) {
@@ -401,6 +412,58 @@ double pushOffAllowance(double otherPhase) {
 }
 
 Vec3 toVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// The trailing foot of double support stays where it stands until toe-off (the template
+// angles of two legs do not close the chain by themselves): hip flexion, ankle dorsiflexion
+// and hip adduction take the angles that put its pinned point at `target` (relative to the
+// root), the toes keep their pitch, and the knee keeps its gait curve. Newton steps on a numerical Jacobian; `weight` blends the
+// correction out towards toe-off.
+void holdTrailingFoot(const Quat& pelvis, AngleValues& v, int side, int pointIndex, const Vec3& target, double weight,
+                      const LegGeometry& geometry) {
+    if (weight <= 0) return;
+    constexpr double kMaxCorrection = 25;  // degrees
+    auto pointAt = [&](const double (&u)[3]) {
+        AngleValues trial = v;
+        angleOf(trial, kHipFlexion, side) += u[0];
+        angleOf(trial, kAnkleDorsiflexion, side) += u[1];
+        angleOf(trial, kHipAdduction, side) += u[2];
+        angleOf(trial, kToeExtension, side) -= u[0] + u[1];
+        const Vec3 p = poseLeg(pelvis, trial, side, geometry).points[pointIndex];
+        return std::array<double, 3>{p.x, p.y, p.z};
+    };
+    double u[3] = {0, 0, 0};
+    for (int iteration = 0; iteration < 3; ++iteration) {
+        const std::array<double, 3> at = pointAt(u);
+        double jacobian[3][3];  // [coordinate][unknown], per degree
+        for (int k = 0; k < 3; ++k) {
+            double step[3] = {u[0], u[1], u[2]};
+            step[k] += 1;
+            const std::array<double, 3> moved = pointAt(step);
+            for (int c = 0; c < 3; ++c) jacobian[c][k] = moved[c] - at[c];
+        }
+        const double r[3] = {target.x - at[0], target.y - at[1], target.z - at[2]};
+        // Cramer's rule: J du = r.
+        auto det3 = [](const double (&m)[3][3]) {
+            return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                   m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        };
+        const double determinant = det3(jacobian);
+        if (!(std::fabs(determinant) > 1e-9)) break;
+        double du[3];
+        for (int k = 0; k < 3; ++k) {
+            double replaced[3][3];
+            for (int c = 0; c < 3; ++c)
+                for (int j = 0; j < 3; ++j) replaced[c][j] = j == k ? r[c] : jacobian[c][j];
+            du[k] = det3(replaced) / determinant;
+        }
+        for (int k = 0; k < 3; ++k) u[k] = std::min(kMaxCorrection, std::max(-kMaxCorrection, u[k] + du[k]));
+    }
+    angleOf(v, kHipFlexion, side) += weight * u[0];
+    angleOf(v, kAnkleDorsiflexion, side) += weight * u[1];
+    angleOf(v, kHipAdduction, side) += weight * u[2];
+    angleOf(v, kToeExtension, side) -= weight * (u[0] + u[1]);
+}
+
 
 }  // namespace
 
@@ -464,6 +527,9 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
     // Foot lock state: which foot and which of its points (heel, ball, toe tip) is pinned where.
     int lockedSide = kRight, lockedPoint = 0;
     double anchorX = 0, anchorZ = 0;
+    // The foot the weight has left, held until toe-off: side (-1 = none), point, where.
+    int trailingSide = -1, trailingPoint = 0;
+    double trailingX = 0, trailingZ = 0;
     Vec3 previousRoot, previousPoints[2][3];
 
     double progress = 0;
@@ -511,20 +577,17 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
         }
         for (int side : {kRight, kLeft}) {
             const double allowance = pushOffAllowance(legPhase[1 - side]);
-            if (legPhase[side] >= 0.3 && legPhase[side] < s && allowance < 1e8) {
+            // (A foot already held on the ground behind the leading one is not lifted.)
+            if (legPhase[side] >= 0.3 && legPhase[side] < s && allowance < 1e8 && side != trailingSide) {
                 const double reference = lowestHeight(poseLeg(o.segment[kHips], values, 1 - side, geometry));
                 raiseFoot(o.segment[kHips], values, side, reference, -allowance, 0.0, 30, geometry);
             }
         }
         Leg legs[2];
-        for (int side : {kRight, kLeft}) {
-            legs[side] = poseLeg(o.segment[kHips], values, side, geometry);
-            const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
-            o.segment[thigh] = legs[side].thigh;
-            o.segment[thigh + 1] = legs[side].shank;
-            o.segment[thigh + 2] = legs[side].foot;
-            o.segment[thigh + 3] = legs[side].toes;
-        }
+        for (int side : {kRight, kLeft}) legs[side] = poseLeg(o.segment[kHips], values, side, geometry);
+
+        // Which point is pinned follows the noise-free pose (the error must not make the lock hop);
+        // where it is pinned, the measured pose (previousRoot, previousPoints).
         auto lowest = [&](int side) {
             int best = 0;
             for (int k = 1; k < 3; ++k)
@@ -533,12 +596,19 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
         };
         auto point = [&](int side, int k) -> const Vec3& { return legs[side].points[k]; };
         if (frame == 0) {
-            // The walk starts on the foot nearer to mid-stance.
+            // The walk starts on the foot nearer to mid-stance; the other one, if in late stance, is held.
             auto fromMidStance = [&](int side) { return std::fabs(legPhase[side] - 0.3); };
             lockedSide = fromMidStance(kLeft) < fromMidStance(kRight) ? kLeft : kRight;
             lockedPoint = lowest(lockedSide);
             anchorX = point(lockedSide, lockedPoint).x;
             anchorZ = point(lockedSide, lockedPoint).z;
+            const int other = 1 - lockedSide;
+            if (legPhase[other] >= 0.3 && legPhase[other] < s) {
+                trailingSide = other;
+                trailingPoint = lowest(other) == 0 ? 0 : 1;
+                trailingX = point(other, trailingPoint).x;
+                trailingZ = point(other, trailingPoint).z;
+            }
         } else {
             // The foot rolls heel -> ball -> toe tip: a point clearly lower than the pinned one
             // takes over where it stands (the margin keeps a flat foot from hopping between points).
@@ -554,34 +624,73 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
             const bool otherStrikes = legPhase[other] > 0.85 || legPhase[other] < 0.3;
             const int otherPoint = lowest(other);
             if (otherStrikes && point(other, otherPoint).y < point(lockedSide, lockedPoint).y) {
+                // Held at its ball (the toes lie flat and the foot rolls over them), or at its heel.
+                trailingSide = lockedSide;
+                trailingPoint = lockedPoint == 0 ? 0 : 1;
+                trailingX = previousRoot.x + previousPoints[lockedSide][trailingPoint].x;
+                trailingZ = previousRoot.z + previousPoints[lockedSide][trailingPoint].z;
                 lockedSide = other;
                 lockedPoint = otherPoint;
                 anchorX = previousRoot.x + previousPoints[other][otherPoint].x;
                 anchorZ = previousRoot.z + previousPoints[other][otherPoint].z;
             }
         }
-        const double ground = std::min(lowestHeight(legs[kRight]), lowestHeight(legs[kLeft]));
-        const Vec3 root{anchorX - point(lockedSide, lockedPoint).x, -ground, anchorZ - point(lockedSide, lockedPoint).z};
-        previousRoot = root;
-        for (int side : {kRight, kLeft})
-            for (int k = 0; k < 3; ++k) previousPoints[side][k] = legs[side].points[k];
-
-        // Channels: root position and orientation, then each joint's rotation in its parent's frame.
+        if (trailingSide >= 0 && (trailingSide == lockedSide || legPhase[trailingSide] < 0.3 || legPhase[trailingSide] >= s))
+            trailingSide = -1;
+        if (trailingSide >= 0) {
+            // Its target relative to the root the locked foot gives, on the locked foot's ground.
+            const Vec3 target{trailingX - anchorX + point(lockedSide, lockedPoint).x, lowestHeight(legs[lockedSide]),
+                              trailingZ - anchorZ + point(lockedSide, lockedPoint).z};
+            const double weight = 1 - smoothstep((legPhase[trailingSide] - (s - kReleaseCycles)) / kReleaseCycles);
+            holdTrailingFoot(o.segment[kHips], values, trailingSide, trailingPoint, target, weight, geometry);
+            legs[trailingSide] = poseLeg(o.segment[kHips], values, trailingSide, geometry);
+        }
+        for (int side : {kRight, kLeft}) {
+            const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
+            o.segment[thigh] = legs[side].thigh;
+            o.segment[thigh + 1] = legs[side].shank;
+            o.segment[thigh + 2] = legs[side].foot;
+            o.segment[thigh + 3] = legs[side].toes;
+        }
+        // Channels: each joint's rotation in its parent's frame, with measurement error.
         const std::size_t row = motion.frames.size();
         motion.frames.resize(row + static_cast<std::size_t>(motion.channelCount));
         double* out = motion.frames.data() + row;
-        out[0] = root.x + measurementError.next(0);
-        out[1] = root.y + measurementError.next(1);
-        out[2] = root.z + measurementError.next(2);
+        double positionError[3];
+        for (int c = 0; c < 3; ++c) positionError[c] = measurementError.next(c);
         for (int j = 0; j < kDemoJointCount; ++j) {
             const Quat local = j == kHips ? o.segment[j] : conjugate(o.segment[motion.joints[j].parent]) * o.segment[j];
             const demo::EulerZxy euler = demo::toEulerZxy(local);
-            double* r = out + motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
             const int column = motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
-            r[0] = euler.z + measurementError.next(column);
-            r[1] = euler.x + measurementError.next(column + 1);
-            r[2] = euler.y + measurementError.next(column + 2);
+            out[column] = euler.z + measurementError.next(column);
+            out[column + 1] = euler.x + measurementError.next(column + 1);
+            out[column + 2] = euler.y + measurementError.next(column + 2);
         }
+        // The legs as the channels state them. The root is placed so that the pinned foot point
+        // stays put in this measured pose: the error moves the joints, as a motion-capture
+        // solver's does, but does not make a planted foot slide.
+        const Quat measuredPelvis = fromEulerZxy(out + 3);
+        Leg measured[2];
+        for (int side : {kRight, kLeft}) {
+            const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
+            auto rotation = [&](int joint) { return fromEulerZxy(out + motion.joints[joint].firstChannel); };
+            measured[side].thigh = measuredPelvis * rotation(thigh);
+            measured[side].shank = measured[side].thigh * rotation(thigh + 1);
+            measured[side].foot = measured[side].shank * rotation(thigh + 2);
+            measured[side].toes = measured[side].foot * rotation(thigh + 3);
+            placeFootPoints(measuredPelvis, measured[side], side, geometry);
+        }
+
+        auto measuredPoint = [&](int side, int k) -> const Vec3& { return measured[side].points[k]; };
+        const double ground = std::min(lowestHeight(measured[kRight]), lowestHeight(measured[kLeft]));
+        const Vec3 root{anchorX - measuredPoint(lockedSide, lockedPoint).x, -ground,
+                        anchorZ - measuredPoint(lockedSide, lockedPoint).z};
+        previousRoot = root;
+        for (int side : {kRight, kLeft})
+            for (int k = 0; k < 3; ++k) previousPoints[side][k] = measured[side].points[k];
+        out[0] = root.x + positionError[0];
+        out[1] = root.y + positionError[1];
+        out[2] = root.z + positionError[2];
         walk.progress.push_back(progress);
         walk.envelope.push_back(envelope);
         walk.angles.push_back(values);
