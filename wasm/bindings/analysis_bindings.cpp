@@ -9,6 +9,7 @@
 #include "dataset_to_js.hpp"
 #include "results_to_js.hpp"
 #include "model_file.hpp"
+#include "options_from_js.hpp"
 #include "synthesis.hpp"
 #include "trial_input.hpp"
 
@@ -17,32 +18,10 @@
 namespace anechoic::bindings {
 namespace {
 
-bool has(const val& o, const char* key) {
-    return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
-}
-
 AnalysisOptions optionsFrom(const val& o) {
     AnalysisOptions a;
-    DatasetOptions& d = a.dataset;
-    if (has(o, "dofs")) d.dofs = parseDegreesOfFreedom(o["dofs"].as<std::string>());
-    if (has(o, "samples")) d.samples = o["samples"].as<int>();
-    if (has(o, "selection") && !cycleSelectionFromName(o["selection"].as<std::string>(), d.selection))
-        throw std::invalid_argument("analyse: selection must be \"middle\", \"mean\", \"every\" or \"whole clip\"");
-    if (has(o, "labelPattern")) d.labelPattern = o["labelPattern"].as<std::string>();
-    if (has(o, "neutralStyle")) d.neutralStyle = o["neutralStyle"].as<std::string>();
-    if (has(o, "unitScale")) d.gait.unitScale = o["unitScale"].as<double>();
-    if (has(o, "useLoopingClips")) d.gait.useLoopingClips = o["useLoopingClips"].as<bool>();
-    SeparationOptions& s = a.separation;
-    if (has(o, "sources")) s.sources = o["sources"].as<int>();
-    if (has(o, "positive")) s.positive = o["positive"].as<bool>();
-    if (has(o, "bandLimit")) s.bandLimit = o["bandLimit"].as<int>();
-    if (has(o, "maxDelay")) s.maxDelay = o["maxDelay"].as<double>();
-    if (has(o, "restarts")) s.restarts = o["restarts"].as<int>();
-    if (has(o, "seed")) s.seed = static_cast<std::uint64_t>(o["seed"].as<double>());
-    if (has(o, "tolerance")) s.tolerance = o["tolerance"].as<double>();
-    if (has(o, "maxIterations")) s.maxIterations = o["maxIterations"].as<int>();
-    if (has(o, "delayCandidates")) s.delayCandidates = o["delayCandidates"].as<int>();
-    s.threads = 1;  // the wasm build has no threads
+    a.dataset = datasetOptionsFrom(o);
+    a.separation = separationOptionsFrom(o);
     EmotionModelOptions& e = a.emotion;
     if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();

@@ -7,29 +7,13 @@
 //   options: {dofs, samples, selection, unitScale, useLoopingClips, roles: {role: joint} | null},
 //   the dataset settings the analysis was run with.
 #include "convert.hpp"
+#include "options_from_js.hpp"
 #include "pca.hpp"
 #include "reconstruction_motion.hpp"
 #include "trial_input.hpp"
 
 namespace anechoic::bindings {
 namespace {
-
-bool has(const val& o, const char* key) {
-    return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
-}
-
-Eigen::MatrixXd matrixArgument(const val& m) { return matrixFromJs(m["data"], m["rows"].as<int>(), m["cols"].as<int>()); }
-
-DatasetOptions datasetOptionsFrom(const val& o) {
-    DatasetOptions d;
-    if (has(o, "dofs")) d.dofs = parseDegreesOfFreedom(o["dofs"].as<std::string>());
-    if (has(o, "samples")) d.samples = o["samples"].as<int>();
-    if (has(o, "selection") && !cycleSelectionFromName(o["selection"].as<std::string>(), d.selection))
-        throw std::invalid_argument("reconstructCycle: selection must be \"middle\", \"mean\", \"every\" or \"whole clip\"");
-    if (has(o, "unitScale")) d.gait.unitScale = o["unitScale"].as<double>();
-    if (has(o, "useLoopingClips")) d.gait.useLoopingClips = o["useLoopingClips"].as<bool>();
-    return d;
-}
 
 val pcaReconstructionJs(const val& X, int components) {
     return guarded([&] { return matrixToJs(pca(matrixArgument(X), components).reconstruction()); });

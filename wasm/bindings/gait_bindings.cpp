@@ -20,31 +20,10 @@
 #include "dataset.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
+#include "options_from_js.hpp"
 
 namespace anechoic::bindings {
 namespace {
-
-bool has(const val& options, const char* key) {
-    return options.typeOf().as<std::string>() == "object" && !options.isNull() && options[key].typeOf().as<std::string>() != "undefined" &&
-           !options[key].isNull();
-}
-
-GaitOptions gaitOptionsFrom(const val& options) {
-    GaitOptions g;
-    if (has(options, "unitScale")) g.unitScale = options["unitScale"].as<double>();
-    if (has(options, "useLoopingClips")) g.useLoopingClips = options["useLoopingClips"].as<bool>();
-    if (has(options, "maxDurationDeviation")) g.maxDurationDeviation = options["maxDurationDeviation"].as<double>();
-    return g;
-}
-
-PositionChannels positionChannelsFrom(const val& options) {
-    if (!has(options, "positionChannels")) return PositionChannels::Auto;
-    const std::string mode = options["positionChannels"].as<std::string>();
-    if (mode == "add") return PositionChannels::AddToOffset;
-    if (mode == "replace") return PositionChannels::ReplaceOffset;
-    if (mode == "auto") return PositionChannels::Auto;
-    throw std::invalid_argument("positionChannels must be \"auto\", \"add\" or \"replace\", got \"" + mode + "\"");
-}
 
 val vectorToJs(const Eigen::Vector3d& v) {
     val out = val::array();
@@ -168,15 +147,7 @@ val viewerPositions(const Motion& motion, const val& options) {
 
 val buildDatasetJs(const val& motions, const val& names, const val& options) {
     return guarded([&] {
-        DatasetOptions o;
-        if (has(options, "dofs")) o.dofs = parseDegreesOfFreedom(options["dofs"].as<std::string>());
-        if (has(options, "samples")) o.samples = options["samples"].as<int>();
-        if (has(options, "selection") && !cycleSelectionFromName(options["selection"].as<std::string>(), o.selection))
-            throw std::invalid_argument("selection must be \"middle\", \"mean\", \"every\" or \"whole clip\"");
-        if (has(options, "labelPattern")) o.labelPattern = options["labelPattern"].as<std::string>();
-        if (has(options, "neutralStyle")) o.neutralStyle = options["neutralStyle"].as<std::string>();
-        o.gait = gaitOptionsFrom(options);
-        o.positionChannels = positionChannelsFrom(options);
+        const DatasetOptions o = datasetOptionsFrom(options);
         const std::vector<TrialInput> inputs = trialInputsFrom(motions, names, options);
         const Dataset d = buildDataset(inputs, o);
         val out = datasetMatrixToJs(d);

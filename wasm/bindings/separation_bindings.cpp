@@ -17,41 +17,16 @@
 #include "baselines.hpp"
 #include "convert.hpp"
 #include "cross_validation.hpp"
+#include "options_from_js.hpp"
 #include "results_to_js.hpp"
 #include "separation.hpp"
 
 namespace anechoic::bindings {
 namespace {
 
-bool has(const val& options, const char* key) {
-    return !options.isUndefined() && !options.isNull() && !options[key].isUndefined() && !options[key].isNull();
-}
-
-Eigen::MatrixXd matrixArgument(const val& m) {
-    return matrixFromJs(m["data"], m["rows"].as<int>(), m["cols"].as<int>());
-}
-
-SeparationOptions separationOptions(const val& o) {
-    SeparationOptions s;
-    if (has(o, "sources")) s.sources = o["sources"].as<int>();
-    if (has(o, "positive")) s.positive = o["positive"].as<bool>();
-    if (has(o, "bandLimit")) s.bandLimit = o["bandLimit"].as<int>();
-    if (has(o, "maxDelay")) s.maxDelay = o["maxDelay"].as<double>();
-    if (has(o, "restarts")) s.restarts = o["restarts"].as<int>();
-    if (has(o, "seed")) s.seed = static_cast<std::uint64_t>(o["seed"].as<double>());
-    if (has(o, "tolerance")) s.tolerance = o["tolerance"].as<double>();
-    if (has(o, "maxIterations")) s.maxIterations = o["maxIterations"].as<int>();
-    if (has(o, "periodic")) s.periodic = o["periodic"].as<bool>();
-    if (has(o, "delayCandidates")) s.delayCandidates = o["delayCandidates"].as<int>();
-    if (has(o, "nmfIterations")) s.nmfIterations = o["nmfIterations"].as<int>();
-    if (has(o, "searchInterval")) s.searchInterval = o["searchInterval"].as<int>();
-    s.threads = 1;  // the wasm build has no threads
-    return s;
-}
-
 val separateJs(const val& X, const val& options, const val& progress) {
     return guarded([&] {
-        SeparationOptions o = separationOptions(options);
+        SeparationOptions o = separationOptionsFrom(options);
         if (!progress.isUndefined() && !progress.isNull())
             o.progress = [&progress](const FitProgress& p) {
                 val report = val::object();
@@ -114,7 +89,7 @@ bool methodFromName(const std::string& name, BaselineMethod& method) {
 val baselineSweepJs(const val& X, const val& options, const val& progress) {
     return guarded([&] {
         SweepOptions o;
-        o.separation = separationOptions(options);
+        o.separation = separationOptionsFrom(options);
         if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
         if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
         if (has(options, "fastIcaSeed")) o.fastIcaSeed = static_cast<std::uint64_t>(options["fastIcaSeed"].as<double>());
@@ -159,7 +134,7 @@ val baselineSweepJs(const val& X, const val& options, const val& progress) {
 val crossValidateSourcesJs(const val& X, const val& trialOfRow, const val& options, const val& progress) {
     return guarded([&] {
         CrossValidationOptions o;
-        o.separation = separationOptions(options);
+        o.separation = separationOptionsFrom(options);
         if (has(options, "folds")) o.folds = options["folds"].as<int>();
         if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
         if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
