@@ -55,12 +55,12 @@ int main() {
         synthesizer.pose(blended, i * 0.00731, channels.data());
         sink += channels[3];
     });
-    const double blend = microsecondsPerCall(2000, [&](int i) {
+    const double blend = microsecondsPerCall(200, [&](int i) {
         Eigen::VectorXd v = e;
         v[0] = 0.001 * i;
         sink += synthesizer.blend(v).cycleSeconds;
     });
-    const double cycle = microsecondsPerCall(500, [&](int i) {
+    const double cycle = microsecondsPerCall(100, [&](int i) {
         Eigen::VectorXd v = e;
         v[0] = 0.001 * i;
         sink += synthesizer.pointPositions(v, 60)[5];

@@ -61,6 +61,9 @@ TEST(ModelFile, SaveLoadGivesIdenticalPosesAndDocument) {
         EXPECT_EQ(a.pointPositions(e, 24), b.pointPositions(e, 24));
         EXPECT_EQ(synthesisBvh(a, e, 2, 30), synthesisBvh(b, e, 2, 30));
     }
+    EXPECT_TRUE(loaded.ground.available);
+    EXPECT_EQ(loaded.ground.feet[0].size(), fittedModel().ground.feet[0].size());
+    EXPECT_EQ(loaded.translationJoint, fittedModel().translationJoint);
     EXPECT_EQ(loaded.styles, fittedModel().styles);
     EXPECT_EQ(loaded.referenceTrial, fittedModel().referenceTrial);
 }
@@ -89,4 +92,23 @@ TEST(ModelFile, RefusesOtherFormatsAndBrokenDocuments) {
     badStyle.replace(badStyle.find("\"styles\": ["), 11, "\"styles\": [\"extra\",");
     EXPECT_FALSE(messageOf(badStyle).empty());
     EXPECT_NO_THROW(synthesisModelFromJson(json));
+}
+
+TEST(ModelFile, AModelWithoutGroundContactLoadsAndWalksAtConstantSpeed) {
+    // Files written before ground contact have no "ground" field: the root then travels at
+    // constant speed (the stride the data walked), as those files were synthesised.
+    const std::string json = synthesisModelToJson(fittedModel());
+    std::string old = json;
+    const std::size_t at = old.find("\"ground\"");
+    ASSERT_NE(at, std::string::npos);
+    old.replace(at, 8, "\"unused\"");
+    const SynthesisModel loaded = synthesisModelFromJson(old);
+    EXPECT_FALSE(loaded.ground.available);
+    SynthesisModel constant = fittedModel();
+    constant.ground.available = false;
+    const Eigen::VectorXd e = Eigen::VectorXd::Zero(4);
+    EXPECT_EQ(synthesisBvh(Synthesizer(loaded), e, 1, 30), synthesisBvh(Synthesizer(constant), e, 1, 30));
+    std::string wrongFoot = json;
+    wrongFoot.replace(wrongFoot.find("\"joint\": "), 9, "\"joint\": 999");
+    EXPECT_NE(messageOf(wrongFoot).find("foot point"), std::string::npos) << messageOf(wrongFoot);
 }

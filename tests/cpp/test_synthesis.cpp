@@ -5,14 +5,17 @@
 #include "analysis.hpp"
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
+#include "joint_roles.hpp"
 #include "synthesis.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
-#include <fstream>
 
 using namespace anechoic;
 
@@ -96,6 +99,125 @@ Dataset datasetOf(const Motion& motion, const std::string& name) {
     DatasetOptions options = analysisOptions().dataset;
     options.selection = CycleSelection::Mean;
     return buildDataset({input}, options);
+}
+
+// How much the planted foot slides in a walk (Y up), measured without the model: each foot's
+// ankle, toe and their end sites; per frame the foot whose point is nearest the height that point
+// has when planted (its 5th percentile over the walk) is the stance foot, and that point's
+// horizontal speed is the slip. Median and 90th percentile over the frames, m/s.
+struct FootSlip {
+    double median = 0, p90 = 0;
+};
+FootSlip stanceFootSlip(const Motion& walk, bool positionsReplaceOffsets, double metresPerUnit) {
+    const SkeletonTrack track = sampleSkeleton(walk, positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    const JointRoles roles = findJointRoles(walk);
+    struct Point {
+        int joint, site;
+    };
+    std::array<std::vector<Point>, 2> feet;
+    for (int side = 0; side < 2; ++side)
+        for (BodyRole role : {side ? BodyRole::AnkleR : BodyRole::AnkleL, side ? BodyRole::ToeR : BodyRole::ToeL}) {
+            if (!roles.has(role)) continue;
+            feet[side].push_back({roles[role], -1});
+            for (std::size_t e = 0; e < walk.endSites.size(); ++e)
+                if (walk.endSites[e].parent == roles[role]) feet[side].push_back({roles[role], static_cast<int>(e)});
+        }
+    const auto at = [&](const Point& p, int f) {
+        Eigen::Vector3d x = track.position(f, p.joint);
+        if (p.site >= 0) x += track.rotation(f, p.joint) * walk.endSites[p.site].offset;
+        return x;
+    };
+    std::array<std::vector<double>, 2> planted;
+    for (int side = 0; side < 2; ++side)
+        for (const Point& p : feet[side]) {
+            std::vector<double> h(track.frameCount);
+            for (int f = 0; f < track.frameCount; ++f) h[f] = at(p, f).y();
+            std::sort(h.begin(), h.end());
+            planted[side].push_back(h[static_cast<std::size_t>(0.05 * (h.size() - 1))]);
+        }
+    std::vector<double> speeds;
+    for (int f = 1; f + 1 < track.frameCount; ++f) {
+        double best = 1e300;
+        const Point* stance = nullptr;
+        for (int side = 0; side < 2; ++side)
+            for (std::size_t i = 0; i < feet[side].size(); ++i)
+                if (at(feet[side][i], f).y() - planted[side][i] < best) {
+                    best = at(feet[side][i], f).y() - planted[side][i];
+                    stance = &feet[side][i];
+                }
+        const Eigen::Vector3d v = (at(*stance, f + 1) - at(*stance, f - 1)) / (2 * walk.frameTime);
+        speeds.push_back(std::hypot(v.x(), v.z()) * metresPerUnit);
+    }
+    std::sort(speeds.begin(), speeds.end());
+    return {speeds[speeds.size() / 2], speeds[static_cast<std::size_t>(0.9 * (speeds.size() - 1))]};
+}
+
+// Carrier travel from the poses at cycles 0 and 2, per cycle.
+Eigen::Vector3d travelPerCycle(const Synthesizer& s, const Eigen::VectorXd& e) {
+    const SynthesisModel& m = s.model();
+    const BlendedStyle b = s.blend(e);
+    Motion two = m.skeleton;
+    two.frameCount = 2;
+    two.frames.assign(2 * two.channelCount, 0.0);
+    s.pose(b, 0.0, two.frame(0));
+    s.pose(b, 2.0, two.frame(1));
+    const SkeletonTrack track = sampleSkeleton(two, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    return (track.position(1, m.translationJoint) - track.position(0, m.translationJoint)) / 2;
+}
+
+// Stance-foot slip of the walks of a few style vectors with ground contact (the default,
+// following the feet), with the data's stride kept, and without ground contact (constant
+// root speed); the travel per cycle; the lowest foot point on the ground.
+void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::string, Eigen::VectorXd>>& walks, double metresPerUnit,
+                       double bound) {
+    const SynthesisModel& m = s.model();
+    ASSERT_TRUE(m.ground.available);
+    ASSERT_FALSE(m.ground.keepDataStride);
+    SynthesisModel variant = m;
+    variant.ground.keepDataStride = true;
+    const Synthesizer dataStride(variant);
+    variant.ground.available = false;
+    const Synthesizer constantSpeed(variant);
+    for (const auto& [name, e] : walks) {
+        const FootSlip before = stanceFootSlip(constantSpeed.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        const FootSlip kept = stanceFootSlip(dataStride.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        const Motion walk = s.motion(e, 3, 120);
+        const FootSlip after = stanceFootSlip(walk, m.positionsReplaceOffsets, metresPerUnit);
+        const Eigen::Vector3d legs = s.stride(e), data = constantSpeed.stride(e);
+        std::cout << "[ synthesis ] " << name << ": stance-foot slip median " << 100 * after.median << " cm/s (90% " << 100 * after.p90
+                  << "); keeping the data's stride " << 100 * kept.median << " cm/s (90% " << 100 * kept.p90 << "); constant root speed "
+                  << 100 * before.median << " cm/s (90% " << 100 * before.p90 << "); stride of the legs / data "
+                  << std::hypot(legs.x(), legs.z()) / std::hypot(data.x(), data.z()) << "\n";
+        EXPECT_LT(after.median, bound) << name;
+        // A whole cycle travels exactly stride(e): the legs' stride, or the data's when kept.
+        const Eigen::Vector3d travel = travelPerCycle(s, e), keptTravel = travelPerCycle(dataStride, e);
+        EXPECT_NEAR((travel - legs).norm(), 0.0, 1e-9 * (1 + legs.norm())) << name;
+        EXPECT_NEAR(keptTravel.x(), data.x(), 1e-9 * (1 + data.norm())) << name;
+        EXPECT_NEAR(keptTravel.z(), data.z(), 1e-9 * (1 + data.norm())) << name;
+        EXPECT_GT(std::hypot(legs.x(), legs.z()), 0.2 * m.ground.legLength) << name;
+        // In every frame some foot point is at the height it has when planted.
+        const SkeletonTrack frames = sampleSkeleton(walk, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+        double worst = 0;
+        for (int f = 0; f < frames.frameCount; ++f) {
+            double lowest = 1e300;
+            for (const auto& foot : m.ground.feet)
+                for (const FootPoint& p : foot) {
+                    Eigen::Vector3d x = frames.position(f, p.joint);
+                    if (p.endSite >= 0) x += frames.rotation(f, p.joint) * m.skeleton.endSites[p.endSite].offset;
+                    lowest = std::min(lowest, x[m.ground.verticalAxis] - p.plantedHeight);
+                }
+            worst = std::max(worst, std::abs(lowest));
+        }
+        EXPECT_LT(worst, 0.01 * m.ground.legLength) << name;
+    }
+}
+
+std::vector<std::pair<std::string, Eigen::VectorXd>> slipWalks(const SynthesisModel& m, const std::string& angry, const std::string& sad) {
+    return {{"neutral", styleValuesFrom(m, {})},
+            {angry, styleValuesFrom(m, {{angry, 1.0}})},
+            {sad, styleValuesFrom(m, {{sad, 1.0}})},
+            {"blend", styleValuesFrom(m, {{angry, 0.5}, {sad, 0.4}})},
+            {angry + " x2", styleValuesFrom(m, {{angry, 2.0}})}};
 }
 
 }  // namespace
@@ -272,4 +394,77 @@ TEST(Synthesis, RefusesBadInput) {
     EXPECT_THROW(buildSynthesisModel(noEmotion, corpus().inputs), std::invalid_argument);
     std::vector<TrialInput> fewer(corpus().inputs.begin(), corpus().inputs.begin() + 3);
     EXPECT_THROW(buildSynthesisModel(analysis(), fewer), std::invalid_argument);
+}
+
+TEST(Synthesis, StanceFootStaysPlanted) {
+    const Synthesizer& s = synthesizer();
+    const std::string name = "synth.bvh";
+    const double metresPerUnit = datasetOf(readBvh(synthesisBvh(s, oneHot(-1), 4, 120), name), name).trials[0].gait.unitScale;
+    expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+}
+
+TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
+    const std::filesystem::path folder = std::filesystem::path(ANECHOIC_SHARED_DATA) / "bandai-d1-walk";
+    if (!std::filesystem::exists(folder)) GTEST_SKIP() << "shared data absent at " << folder;
+    Corpus bandai;
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        if (entry.path().extension() == ".bvh") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& path : files) {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        bandai.motions.push_back(std::make_unique<Motion>(readBvh(text.str(), path.filename().string())));
+        TrialInput input;
+        input.name = path.filename().string();
+        input.motion = bandai.motions.back().get();
+        bandai.inputs.push_back(input);
+    }
+    const AnalysisResult r = analyse(bandai.inputs, analysisOptions());
+    ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
+    const Synthesizer s(buildSynthesisModel(r, bandai.inputs));
+    EXPECT_EQ(s.model().skeleton.joints[s.model().translationJoint].name, "Hips");  // below the dummy joint_Root
+    const std::string name = "synth.bvh";
+    const double metresPerUnit = datasetOf(readBvh(synthesisBvh(s, styleValuesFrom(s.model(), {}), 4, 120), name), name).trials[0].gait.unitScale;
+    expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+}
+
+TEST(Synthesis, MeanSkeletonAveragesTheTrialsOffsetsAndWalks) {
+    SynthesisOptions options;
+    options.meanSkeleton = true;
+    const Synthesizer mean(buildSynthesisModel(analysis(), corpus().inputs, options));
+    const SynthesisModel& m = mean.model();
+    EXPECT_EQ(synthesizer().model().skeletonTrials, 0);
+    ASSERT_EQ(m.skeletonTrials, static_cast<int>(corpus().inputs.size()));  // every demo trial has the same layout
+    // The offsets are the average over the trials; names and hierarchy are the reference's.
+    const Motion& reference = *corpus().inputs[0].motion;
+    double spread = 0;
+    for (std::size_t j = 0; j < reference.joints.size(); ++j) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const TrialInput& t : corpus().inputs) sum += t.motion->joints[j].offset;
+        EXPECT_LT((m.skeleton.joints[j].offset - sum / corpus().inputs.size()).norm(), 1e-9) << reference.joints[j].name;
+        EXPECT_EQ(m.skeleton.joints[j].name, reference.joints[j].name);
+        EXPECT_EQ(m.skeleton.joints[j].parent, reference.joints[j].parent);
+        spread = std::max(spread, (m.skeleton.joints[j].offset - reference.joints[j].offset).norm());
+    }
+    EXPECT_GT(spread, 0.1);  // the demo's actors differ in size: the mean is not the reference
+    for (std::size_t e = 0; e < reference.endSites.size(); ++e) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const TrialInput& t : corpus().inputs) sum += t.motion->endSites[e].offset;
+        EXPECT_LT((m.skeleton.endSites[e].offset - sum / corpus().inputs.size()).norm(), 1e-9);
+    }
+    // An exported walk on it parses, has the mean offsets, and walks: cycles found, the speed of
+    // the stride, the stance foot planted.
+    const Eigen::VectorXd e = styleValuesFrom(m, {{"angry", 0.6}});
+    const std::string name = "mean.bvh";
+    const Motion walk = readBvh(synthesisBvh(mean, e, 5, 120), name);
+    for (std::size_t j = 0; j < walk.joints.size(); ++j) EXPECT_LT((walk.joints[j].offset - m.skeleton.joints[j].offset).norm(), 1e-6);
+    const Dataset measured = datasetOf(walk, name);
+    const GaitAnalysis& gait = measured.trials[0].gait;
+    ASSERT_TRUE(gait.usable) << gait.reason;
+    EXPECT_NEAR(gait.cycleDuration, mean.cycleSeconds(e), 0.03 * mean.cycleSeconds(e));
+    const Eigen::Vector3d stride = mean.stride(e);
+    EXPECT_NEAR(gait.speed, std::hypot(stride.x(), stride.z()) * gait.unitScale / mean.cycleSeconds(e), 0.05 * gait.speed);
+    EXPECT_LT(stanceFootSlip(walk, m.positionsReplaceOffsets, gait.unitScale).median, 0.05);
 }

@@ -1,6 +1,7 @@
 // Whole-body synthesis in wasm: a Synthesizer built from a small demo corpus, one cycle of
 // points for the viewer, BVH that our parser and three.js BVHLoader read, CSV, model JSON round
-// trip with identical points, a newer model version refused, bad style values refused.
+// trip with identical points, a newer model version refused, bad style values refused; the mean
+// skeleton and the data's stride as options.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
@@ -78,4 +79,34 @@ test('bad style values and frame counts are refused with a message', () => {
   assert.throws(() => synth.pointPositions([1, 0], 30), /2 style values given, the model has 4/);
   assert.throws(() => synth.pointPositions([0, 0, 0, 0], 0), /frames per cycle/);
   assert.throws(() => synth.toBvh([0, 0, 0, 0], 0, 60), /cycles and fps must be positive/);
+});
+
+test('mean skeleton: offsets averaged over the trials; keepDataStride walks the data stride', () => {
+  const names = wasm.demoCorpusLayout(demo).map((t) => t.name);
+  const options = { sources: 2, positive: true, restarts: 1, maxIterations: 10, seed: 5 };
+  const mean = wasm.buildSynthesizer(motions, names, { ...options, meanSkeleton: true, keepDataStride: true });
+  const doc = JSON.parse(mean.toJson());
+  assert.equal(doc.skeleton.skeletonTrials, motions.length);
+  assert.equal(doc.ground.keepDataStride, true);
+  assert.equal(JSON.parse(synth.toJson()).skeleton.skeletonTrials, 0);
+  const offsets = motions.map((m) => m.jointOffsets());
+  doc.skeleton.joints.forEach((joint, j) => {
+    for (let a = 0; a < 3; a++) {
+      const average = offsets.reduce((sum, o) => sum + o[3 * j + a], 0) / offsets.length;
+      assert.ok(Math.abs(joint.offset[a] - average) < 1e-9, `${joint.name}[${a}]: ${joint.offset[a]} vs ${average}`);
+    }
+  });
+  // The exported walk is on the mean skeleton and parses; a cycle travels the data's stride,
+  // which the leg-following default does not in general.
+  const { motion, diagnostics } = wasm.parseBvh(mean.toBvh([0, 1, 0, 0], 2, 60), 'mean.bvh');
+  assert.deepEqual(diagnostics, []);
+  const written = motion.jointOffsets();
+  doc.skeleton.joints.forEach((joint, j) => assert.ok(Math.abs(written[3 * j + 1] - joint.offset[1]) < 1e-6));
+  motion.delete();
+  const legs = wasm.buildSynthesizer(motions, names, { ...options, meanSkeleton: true });
+  assert.equal(JSON.parse(legs.toJson()).ground.keepDataStride, false);
+  assert.ok(mean.stride([0, 1, 0, 0])[2] > 50);
+  assert.notEqual(legs.stride([0, 1, 0, 0])[2], mean.stride([0, 1, 0, 0])[2]);
+  legs.delete();
+  mean.delete();
 });

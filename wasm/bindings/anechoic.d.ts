@@ -396,8 +396,8 @@ export interface AnechoicModule {
   reconstructCycle(motion: Motion, name: string, options: Partial<Pick<DatasetOptions, 'dofs' | 'samples' | 'selection'>> & { unitScale?: number; useLoopingClips?: boolean; roles?: Record<string, string | null> | null }, sampleOfTrial: number, reconstructions: Matrix[]): CycleReconstruction;
   /** A saved model; refuses other formats and newer versions. Caller deletes the result. */
   synthesizerFromJson(text: string): Synthesizer;
-  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics). Caller deletes. */
-  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number }): Synthesizer;
+  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics; meanSkeleton: bone offsets averaged over the trials; keepDataStride: a cycle travels the data's stride instead of the legs' own). Caller deletes. */
+  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number; meanSkeleton?: boolean; keepDataStride?: boolean }): Synthesizer;
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

@@ -82,7 +82,8 @@ SynthesizerHandle* synthesizerFromJson(const std::string& text) {
 }
 
 // options: the analysis' dofs, samples, labelPattern, neutralStyle, sources, positive, restarts,
-// maxIterations, seed, gamma; plus referenceTrial and harmonics of the synthesis. Roles and labels
+// maxIterations, seed, gamma; plus referenceTrial, harmonics, meanSkeleton (bone offsets averaged
+// over the trials) and keepDataStride (a cycle travels the data's stride) of the synthesis. Roles and labels
 // are found automatically (labels from the names).
 SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const val& o) {
     return guarded([&] {
@@ -101,12 +102,15 @@ SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const 
         SynthesisOptions s;
         if (has(o, "referenceTrial")) s.referenceTrial = o["referenceTrial"].as<int>();
         if (has(o, "harmonics")) s.harmonics = o["harmonics"].as<int>();
+        if (has(o, "meanSkeleton")) s.meanSkeleton = o["meanSkeleton"].as<bool>();
         const int count = motions["length"].as<int>();
         if (names["length"].as<int>() != count) throw std::invalid_argument("buildSynthesizer: one name per motion is needed");
         std::vector<TrialInput> inputs;
         for (int i = 0; i < count; ++i)
             inputs.push_back(TrialInput{names[i].as<std::string>(), motions[i].as<Motion*>(emscripten::allow_raw_pointers()), std::nullopt, std::nullopt});
-        return new SynthesizerHandle(buildSynthesisModel(analyse(inputs, a), inputs, s));
+        SynthesisModel model = buildSynthesisModel(analyse(inputs, a), inputs, s);
+        if (has(o, "keepDataStride")) model.ground.keepDataStride = o["keepDataStride"].as<bool>();
+        return new SynthesizerHandle(std::move(model));
     });
 }
 

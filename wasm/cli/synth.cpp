@@ -1,5 +1,5 @@
 // anechoic synth MODEL.json --style angry=1 [--style sad=0.5] [--cycles 4] [--fps 60] --out walk.bvh [--points walk.csv]
-// anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S]
+// anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--mean-skeleton]
 // Synthesises an emotional walk from a saved model (BVH on the model's reference skeleton, and
 // optionally a CSV of 3-D joint positions per frame), or fits a model to BVH files and saves it.
 #include "analysis.hpp"
@@ -21,12 +21,15 @@ namespace anechoic::cli {
 namespace {
 
 const char* const kHelp =
-    "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] --out WALK.bvh [--points WALK.csv]\n"
-    "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I]\n"
+    "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride] --out WALK.bvh\n"
+    "                      [--points WALK.csv]\n"
+    "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] [--mean-skeleton]\n"
     "Synthesis: style values are one number per non-neutral style (unlisted = 0, all 0 = neutral), any real:\n"
     "blends (--style angry=0.5 --style sad=0.5) and exaggerations (--style angry=2) are allowed.\n"
     "  --cycles C   gait cycles to write (default 4)      --fps F   frame rate (default 60)\n"
     "  --out FILE   the BVH walk                          --points FILE   CSV of joint positions per frame\n"
+    "  --keep-data-stride   a cycle travels the data's mean stride (default: the stride the legs make, feet planted)\n"
+    "  --mean-skeleton      the model's skeleton: bone offsets averaged over the trials (default: the reference trial's)\n"
     "Fitting: runs the analysis (positive weights, CV gamma) on FILES (paths, folders, globs) and writes the\n"
     "model as an anechoic-lab-model version 1 JSON document (docs/synthesis.md).\n"
     "Exit codes: 0 done, 1 unreadable input or a model that cannot be used, 2 wrong usage.\n";
@@ -75,7 +78,8 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
     const AnalysisResult analysis = analyse(inputs, options);
     const SynthesisModel model = buildSynthesisModel(analysis, inputs, synthesis);
     writeText(modelOut, synthesisModelToJson(model));
-    std::cout << modelOut << ": model of " << inputs.size() << " files, reference '" << model.referenceTrial << "', styles";
+    std::cout << modelOut << ": model of " << inputs.size() << " files, reference '" << model.referenceTrial << "'"
+              << (model.skeletonTrials > 0 ? ", mean skeleton of " + std::to_string(model.skeletonTrials) + " trials" : std::string()) << ", styles";
     for (const std::string& s : model.styles) std::cout << ' ' << s;
     std::cout << " (neutral " << model.neutral << "), VAF " << model.vaf << '\n';
     for (const std::string& note : model.notes) std::cout << "  note: " << note << '\n';
@@ -87,7 +91,7 @@ int synth(const std::vector<std::string>& args) {
     std::vector<std::string> fitFiles;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = 4, fps = 60;
-    bool fitting = false;
+    bool fitting = false, keepDataStride = false;
     AnalysisOptions analysis;
     analysis.maxMatrixValues = 0;
     analysis.separation.positive = true;
@@ -126,6 +130,10 @@ int synth(const std::vector<std::string>& args) {
                 analysis.separation.seed = static_cast<std::uint64_t>(number(arg, next()));
             } else if (arg == "--reference") {
                 synthesis.referenceTrial = static_cast<int>(number(arg, next()));
+            } else if (arg == "--mean-skeleton") {
+                synthesis.meanSkeleton = true;
+            } else if (arg == "--keep-data-stride") {
+                keepDataStride = true;
             } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
                 throw Usage("unknown option " + arg);
             } else if (fitting) {
@@ -154,7 +162,9 @@ int synth(const std::vector<std::string>& args) {
             std::cerr << modelPath << ": error: cannot read the file\n";
             return kInputError;
         }
-        const Synthesizer synthesizer(synthesisModelFromJson(text, modelPath));
+        SynthesisModel model = synthesisModelFromJson(text, modelPath);
+        if (keepDataStride) model.ground.keepDataStride = true;
+        const Synthesizer synthesizer(std::move(model));
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), styles);
         if (!out.empty()) writeText(out, synthesisBvh(synthesizer, e, cycles, fps));
         if (!points.empty()) writeText(points, synthesisPointsCsv(synthesizer, e, cycles, fps));

@@ -121,7 +121,17 @@ std::string synthesisModelToJson(const SynthesisModel& m) {
     json sites = json::array();
     for (const EndSite& s : m.skeleton.endSites) sites.push_back({{"parent", s.parent}, {"offset", vectorJson(s.offset)}});
     doc["skeleton"] = {{"referenceTrial", m.referenceTrial}, {"frameTime", m.skeleton.frameTime},
-                       {"positionsReplaceOffsets", m.positionsReplaceOffsets}, {"joints", joints}, {"endSites", sites}};
+                       {"positionsReplaceOffsets", m.positionsReplaceOffsets}, {"translationJoint", m.translationJoint},
+                       {"skeletonTrials", m.skeletonTrials},
+                       {"joints", joints}, {"endSites", sites}};
+    json feet = json::array();
+    for (const std::vector<FootPoint>& foot : m.ground.feet) {
+        json points = json::array();
+        for (const FootPoint& p : foot) points.push_back({{"joint", p.joint}, {"endSite", p.endSite}, {"plantedHeight", p.plantedHeight}});
+        feet.push_back(points);
+    }
+    doc["ground"] = {{"available", m.ground.available}, {"verticalAxis", m.ground.verticalAxis}, {"legLength", m.ground.legLength},
+                     {"keepDataStride", m.ground.keepDataStride}, {"feet", feet}};
     doc["neutral"] = m.neutral;
     doc["styles"] = m.styles;
     json dofs = json::array();
@@ -205,6 +215,35 @@ SynthesisModel synthesisModelFromJson(const std::string& source, const std::stri
             if (s.parent < 0 || s.parent >= static_cast<int>(joints.size())) throw FieldError(where + ".parent is not a joint");
             s.offset = vectorFrom(field(sites[i], "offset", where), where + ".offset", 3);
             m.skeleton.endSites.push_back(s);
+        }
+        // Optional (files written before ground contact): the root carries the body, no ground contact.
+        if (skeleton.contains("translationJoint")) m.translationJoint = integer(skeleton["translationJoint"], "skeleton.translationJoint");
+        if (skeleton.contains("skeletonTrials")) m.skeletonTrials = integer(skeleton["skeletonTrials"], "skeleton.skeletonTrials");
+        if (m.skeletonTrials < 0) throw FieldError("skeleton.skeletonTrials must be 0 (the reference trial's) or a trial count");
+        if (doc.contains("ground")) {
+            const json& ground = doc["ground"];
+            const json& available = field(ground, "available", "ground");
+            if (!available.is_boolean()) throw FieldError("ground.available is not true or false");
+            m.ground.available = available.get<bool>();
+            m.ground.verticalAxis = integer(field(ground, "verticalAxis", "ground"), "ground.verticalAxis");
+            m.ground.legLength = number(field(ground, "legLength", "ground"), "ground.legLength");
+            if (ground.contains("keepDataStride")) {
+                if (!ground["keepDataStride"].is_boolean()) throw FieldError("ground.keepDataStride is not true or false");
+                m.ground.keepDataStride = ground["keepDataStride"].get<bool>();
+            }
+            const json& feet = field(ground, "feet", "ground");
+            if (!feet.is_array() || feet.size() != 2) throw FieldError("ground.feet must hold two feet (left, right)");
+            for (std::size_t side = 0; side < 2; ++side) {
+                if (!feet[side].is_array()) throw FieldError("ground.feet[" + std::to_string(side) + "] is not an array");
+                for (std::size_t i = 0; i < feet[side].size(); ++i) {
+                    const std::string where = "ground.feet[" + std::to_string(side) + "][" + std::to_string(i) + "]";
+                    FootPoint p;
+                    p.joint = integer(field(feet[side][i], "joint", where), where + ".joint");
+                    p.endSite = integer(field(feet[side][i], "endSite", where), where + ".endSite");
+                    p.plantedHeight = number(field(feet[side][i], "plantedHeight", where), where + ".plantedHeight");
+                    m.ground.feet[side].push_back(p);
+                }
+            }
         }
         m.neutral = text(field(doc, "neutral", "the document"), "neutral");
         m.styles = stringsFrom(field(doc, "styles", "the document"), "styles");

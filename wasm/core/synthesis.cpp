@@ -20,6 +20,13 @@ using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 // Exported walks are refused beyond this many frames (a typo in --cycles must not hang the tool).
 constexpr double kMaxExportFrames = 1e6;
+// Poses per cycle sampled for the ground contact (its table; the poses' harmonics need several
+// samples per period for the interpolation), the clearance (fraction of the leg length) below
+// which a foot may carry weight, and the ground speed (fraction of the data's walking speed)
+// above which it does not.
+constexpr int kGroundSamples = 256;
+constexpr double kContactBand = 0.04;
+constexpr double kPlantedSpeed = 0.5;
 
 double wrap180(double degrees) { return degrees - 360.0 * std::round(degrees / 360.0); }
 double wrapHalfPeriod(double samples, double period) { return samples - period * std::round(samples / period); }
@@ -40,6 +47,14 @@ bool sameLayout(const Motion& a, const Motion& b) {
     return true;
 }
 
+// Same joints and channels, and end sites on the same joints.
+bool sameSkeletonLayout(const Motion& a, const Motion& b) {
+    if (!sameLayout(a, b) || a.endSites.size() != b.endSites.size()) return false;
+    for (std::size_t e = 0; e < a.endSites.size(); ++e)
+        if (a.endSites[e].parent != b.endSites[e].parent) return false;
+    return true;
+}
+
 // Hip -> knee -> ankle, both sides, mean over frames: the body size that root translations scale with.
 double legLength(const Motion& motion, const JointRoles& roles, bool positionsReplaceOffsets) {
     const SkeletonTrack track =
@@ -51,6 +66,67 @@ double legLength(const Motion& motion, const JointRoles& roles, bool positionsRe
             sum += (p(BodyRole::KneeL) - p(BodyRole::HipL)).norm() + (p(BodyRole::AnkleL) - p(BodyRole::KneeL)).norm();
         }
     return track.frameCount > 0 ? sum / (2.0 * track.frameCount) : 0.0;
+}
+
+// The joint whose position channels carry the body: the root, or the first joint below a chain
+// of single-child joints whose channels never change (a dummy root such as Bandai's joint_Root).
+int carrierJoint(const Motion& motion) {
+    int j = 0;
+    for (;;) {
+        const Joint& joint = motion.joints[j];
+        bool constant = true;
+        for (std::size_t c = 0; c < joint.channels.size() && constant; ++c)
+            for (int f = 1; f < motion.frameCount && constant; ++f)
+                constant = motion.frame(f)[joint.firstChannel + c] == motion.frame(0)[joint.firstChannel + c];
+        bool hasPositions = false;
+        for (ChannelType channel : joint.channels) hasPositions = hasPositions || !isRotation(channel);
+        if (!constant) return hasPositions ? j : 0;
+        int child = -1, children = 0;
+        for (std::size_t k = j + 1; k < motion.joints.size(); ++k)
+            if (motion.joints[k].parent == j) {
+                ++children;
+                child = static_cast<int>(k);
+            }
+        if (children != 1) return 0;
+        j = child;
+    }
+}
+
+double percentile(std::vector<double> values, double q) {
+    std::sort(values.begin(), values.end());
+    return values[static_cast<std::size_t>(q * (values.size() - 1))];
+}
+
+// Each foot's ankle, toe and their end sites, with the height each had when planted.
+GroundContact groundContactOf(const Motion& motion, const SkeletonTrack& track, const JointRoles& roles, int vertical, double leg) {
+    GroundContact ground;
+    ground.verticalAxis = vertical;
+    ground.legLength = leg;
+    if (!(leg > 0) || track.frameCount == 0) return ground;
+    for (int side = 0; side < 2; ++side) {
+        const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + side)];
+        const int toe = roles[roleAt(static_cast<int>(BodyRole::ToeL) + side)];
+        if (ankle < 0) return ground;
+        std::vector<int> joints{ankle};
+        if (toe >= 0) joints.push_back(toe);
+        for (int joint : joints) {
+            std::vector<FootPoint> points{FootPoint{joint, -1, 0.0}};
+            for (std::size_t e = 0; e < motion.endSites.size(); ++e)
+                if (motion.endSites[e].parent == joint) points.push_back(FootPoint{joint, static_cast<int>(e), 0.0});
+            for (FootPoint& point : points) {
+                std::vector<double> heights(track.frameCount);
+                for (int f = 0; f < track.frameCount; ++f) {
+                    Eigen::Vector3d p = track.position(f, joint);
+                    if (point.endSite >= 0) p += track.rotation(f, joint) * motion.endSites[point.endSite].offset;
+                    heights[f] = p[vertical];
+                }
+                point.plantedHeight = percentile(heights, 0.05);
+                ground.feet[side].push_back(point);
+            }
+        }
+    }
+    ground.available = true;
+    return ground;
 }
 
 }  // namespace
@@ -94,6 +170,7 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     model.skeleton.frameTime = reference.frameTime;
     model.referenceTrial = refSummary.name;
     model.positionsReplaceOffsets = refSummary.positionsReplaceOffsets;
+    model.translationJoint = carrierJoint(reference);
     model.neutral = emotion.neutral;
     model.styles = emotion.styles;
     model.sources = sources;
@@ -180,12 +257,14 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     const int channels = reference.channelCount;
     std::vector<int> rootAxis(channels, -1);
     std::vector<bool> rotation(channels, false);
-    for (const Joint& joint : reference.joints)
+    for (std::size_t j = 0; j < reference.joints.size(); ++j) {
+        const Joint& joint = reference.joints[j];
         for (std::size_t c = 0; c < joint.channels.size(); ++c) {
             const int column = joint.firstChannel + static_cast<int>(c);
             rotation[column] = isRotation(joint.channels[c]);
-            if (joint.parent < 0 && !rotation[column]) rootAxis[column] = channelAxis(joint.channels[c]);
+            if (static_cast<int>(j) == model.translationJoint && !rotation[column]) rootAxis[column] = channelAxis(joint.channels[c]);
         }
+    }
 
     std::vector<Eigen::MatrixXd> cycleSum(styleCount, Eigen::MatrixXd::Zero(channels, N));
     std::vector<Eigen::VectorXd> displacementSum(styleCount, Eigen::VectorXd::Zero(channels));
@@ -198,6 +277,38 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
         if (t != ref) order.push_back(t);
     int skippedLayout = 0;
     const double referenceLeg = legLength(reference, refSummary.roles, refSummary.positionsReplaceOffsets);
+    model.ground = groundContactOf(reference, track, refSummary.roles, vertical, referenceLeg);
+    // Mean skeleton: offsets averaged over the trials of the reference's layout; translations and
+    // foot heights follow the mean body's leg length (legs measured the same way on each trial).
+    double bodyLeg = referenceLeg;
+    std::vector<bool> meanPosition(channels, false);  // non-root position channels that hold offsets (they replace them)
+    if (options.meanSkeleton) {
+        std::vector<Eigen::Vector3d> jointSum(reference.joints.size(), Eigen::Vector3d::Zero());
+        std::vector<Eigen::Vector3d> siteSum(reference.endSites.size(), Eigen::Vector3d::Zero());
+        double legSum = 0;
+        int count = 0;
+        for (int t = 0; t < static_cast<int>(trials.size()); ++t) {
+            if (!data.trials[t].usable || !trials[t].motion || !sameSkeletonLayout(*trials[t].motion, reference)) continue;
+            const Motion& motion = *trials[t].motion;
+            for (std::size_t j = 0; j < motion.joints.size(); ++j) jointSum[j] += motion.joints[j].offset;
+            for (std::size_t e = 0; e < motion.endSites.size(); ++e) siteSum[e] += motion.endSites[e].offset;
+            legSum += legLength(motion, data.trials[t].roles, data.trials[t].positionsReplaceOffsets);
+            ++count;
+        }
+        for (std::size_t j = 0; j < reference.joints.size(); ++j) model.skeleton.joints[j].offset = jointSum[j] / count;
+        for (std::size_t e = 0; e < reference.endSites.size(); ++e) model.skeleton.endSites[e].offset = siteSum[e] / count;
+        model.skeletonTrials = count;
+        bodyLeg = legSum / count;
+        const double scale = referenceLeg > 0 ? bodyLeg / referenceLeg : 1.0;
+        for (auto& foot : model.ground.feet)
+            for (FootPoint& point : foot) point.plantedHeight *= scale;
+        model.ground.legLength = bodyLeg;
+        if (model.positionsReplaceOffsets)
+            for (std::size_t j = 0; j < reference.joints.size(); ++j)
+                if (static_cast<int>(j) != model.translationJoint && reference.joints[j].parent >= 0)
+                    for (std::size_t c = 0; c < reference.joints[j].channels.size(); ++c)
+                        if (!isRotation(reference.joints[j].channels[c])) meanPosition[reference.joints[j].firstChannel + c] = true;
+    }
     for (int t : order) {
         const TrialSummary& summary = data.trials[t];
         if (!summary.usable || !trials[t].motion) continue;
@@ -211,7 +322,7 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
         const GaitAnalysis& gait = summary.gait;
         // Root translations (height, stride, sway) scale with body size: bring them to the reference body's.
         const double leg = legLength(motion, summary.roles, summary.positionsReplaceOffsets);
-        const double scale = leg > 0 ? referenceLeg / leg : 1.0;
+        const double scale = leg > 0 ? bodyLeg / leg : 1.0;
         for (int ci : gait.keptCycleIndices()) {
             const GaitCycle& cycle = gait.cycles[ci];
             const int m = cycle.endFrame - cycle.startFrame;
@@ -266,6 +377,13 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
             for (int k = 0; k <= model.harmonics; ++k) coefficients(c, k) = spectrum[k] / static_cast<double>(N);
             coefficients(c, 0) = coefficients(c, 0).real();
         }
+        // Position channels that replace offsets hold the mean skeleton's offsets, in every style.
+        for (const Joint& joint : model.skeleton.joints)
+            for (std::size_t c = 0; c < joint.channels.size(); ++c)
+                if (meanPosition[joint.firstChannel + c]) {
+                    coefficients.row(joint.firstChannel + c).setZero();
+                    coefficients(joint.firstChannel + c, 0) = joint.offset[channelAxis(joint.channels[c])];
+                }
         model.channelCycles.push_back(coefficients);
         model.channelDisplacement.push_back(displacementSum[s] / cycleCount[s]);
         model.cycleSeconds.push_back(durationSum[s] / cycleCount[s]);
@@ -329,12 +447,28 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
             m.styleDofMeans[s].size() != static_cast<int>(m.dofs.size()) || !(m.cycleSeconds[s] > 0) ||
             m.flexionCalibration[s].rows() != static_cast<int>(m.dofs.size()) || m.flexionCalibration[s].cols() != m.harmonics + 1)
             throw std::invalid_argument("synthesis model: the tables of style " + std::to_string(s) + " have the wrong size");
-    rootPositionAxis_.assign(m.channelCount(), -1);
-    for (const Joint& joint : m.skeleton.joints)
-        if (joint.parent < 0)
-            for (std::size_t c = 0; c < joint.channels.size(); ++c)
-                if (!isRotation(joint.channels[c])) rootPositionAxis_[joint.firstChannel + c] = channelAxis(joint.channels[c]);
     const int jointCount = static_cast<int>(m.skeleton.joints.size());
+    if (m.translationJoint < 0 || m.translationJoint >= jointCount)
+        throw std::invalid_argument("synthesis model: the translation joint " + std::to_string(m.translationJoint) + " is outside 0.." +
+                                    std::to_string(jointCount - 1));
+    rootPositionAxis_.assign(m.channelCount(), -1);
+    const Joint& carrier = m.skeleton.joints[m.translationJoint];
+    for (std::size_t c = 0; c < carrier.channels.size(); ++c)
+        if (!isRotation(carrier.channels[c])) {
+            rootPositionAxis_[carrier.firstChannel + c] = channelAxis(carrier.channels[c]);
+            carrierChannel_[channelAxis(carrier.channels[c])] = carrier.firstChannel + static_cast<int>(c);
+        }
+    if (m.ground.available) {
+        if (m.ground.verticalAxis < 0 || m.ground.verticalAxis > 2 || !(m.ground.legLength > 0))
+            throw std::invalid_argument("synthesis model: ground contact needs a vertical axis 0..2 and a positive leg length");
+        for (const std::vector<FootPoint>& foot : m.ground.feet) {
+            if (foot.empty()) throw std::invalid_argument("synthesis model: ground contact has a foot without points");
+            for (const FootPoint& point : foot)
+                if (point.joint < 0 || point.joint >= jointCount || point.endSite >= static_cast<int>(m.skeleton.endSites.size()) ||
+                    (point.endSite >= 0 && m.skeleton.endSites[point.endSite].parent != point.joint) || !std::isfinite(point.plantedHeight))
+                    throw std::invalid_argument("synthesis model: a foot point of the ground contact names no joint or end site of the skeleton");
+        }
+    }
     for (std::size_t d = 0; d < m.dofs.size(); ++d) {
         const SynthesisDof& dof = m.dofs[d];
         if (!dof.applied) continue;
@@ -394,7 +528,128 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     b.channelCoefficients.transposeInPlace();
     b.dofCoefficients.transposeInPlace();
     b.flexionCalibration.transposeInPlace();
+    b.groundCorrection = Eigen::MatrixXd::Zero(0, 3);
+    applyGroundContact(b);
     return b;
+}
+
+void Synthesizer::applyGroundContact(BlendedStyle& b) const {
+    const SynthesisModel& m = model_;
+    const GroundContact& g = m.ground;
+    if (!g.available) return;
+    // One cycle of poses without the correction: feet relative to the carrier, and their clearance.
+    const int M = kGroundSamples;
+    const int up = g.verticalAxis;
+    const int joints = static_cast<int>(m.skeleton.joints.size());
+    const int carrier = m.translationJoint, carrierParent = m.skeleton.joints[carrier].parent;
+    std::vector<const FootPoint*> points;
+    std::array<std::vector<int>, 2> sidePoints;
+    for (int side = 0; side < 2; ++side)
+        for (const FootPoint& point : g.feet[side]) {
+            sidePoints[side].push_back(static_cast<int>(points.size()));
+            points.push_back(&point);
+        }
+    const int P = static_cast<int>(points.size());
+    std::vector<double> channels(m.channelCount());
+    std::vector<Eigen::Quaterniond> rotations(joints);
+    std::vector<Eigen::Vector3d> positions(joints);
+    std::vector<Eigen::Vector3d> carrierPath(M);
+    std::vector<std::vector<double>> relative(2 * P, std::vector<double>(M));  // point p, horizontal axis h: row 2p + h
+    std::vector<double> clearance(static_cast<std::size_t>(M) * P), lift(M);
+    std::array<int, 2> horizontal{{(up + 1) % 3, (up + 2) % 3}};
+    Eigen::Matrix3d parentAxes = Eigen::Matrix3d::Identity();  // constant: the carrier's ancestors have constant channels
+    for (int i = 0; i < M; ++i) {
+        pose(b, static_cast<double>(i) / M, channels.data());
+        forwardKinematics(channels.data(), rotations, &positions, 0);
+        if (i == 0 && carrierParent >= 0) parentAxes = rotations[carrierParent].toRotationMatrix();
+        carrierPath[i] = positions[carrier];
+        double lowest = 1e300;
+        for (int p = 0; p < P; ++p) {
+            Eigen::Vector3d world = positions[points[p]->joint];
+            if (points[p]->endSite >= 0) world += rotations[points[p]->joint] * m.skeleton.endSites[points[p]->endSite].offset;
+            for (int h = 0; h < 2; ++h) relative[2 * p + h][i] = world[horizontal[h]] - carrierPath[i][horizontal[h]];
+            clearance[static_cast<std::size_t>(i) * P + p] = world[up] - points[p]->plantedHeight;
+            lowest = std::min(lowest, clearance[static_cast<std::size_t>(i) * P + p]);
+        }
+        // The foot nearest the ground touches it.
+        lift[i] = -lowest;
+        for (int p = 0; p < P; ++p) clearance[static_cast<std::size_t>(i) * P + p] += lift[i];
+    }
+    // Velocities of the points relative to the carrier (per cycle), spectrally.
+    std::vector<std::vector<double>> velocity(2 * P);
+    for (int r = 0; r < 2 * P; ++r) {
+        Spectrum spectrum = realFft(relative[r]);
+        for (int k = 0; k < static_cast<int>(spectrum.size()); ++k)
+            spectrum[k] *= (2 * k < M) ? cd(0.0, 2.0 * kPi * k) : cd(0.0);
+        velocity[r] = inverseRealFft(spectrum, M);
+    }
+    // The data's stride, in world axes.
+    Eigen::Vector3d strideLocal = Eigen::Vector3d::Zero();
+    for (int c = 0; c < m.channelCount(); ++c)
+        if (rootPositionAxis_[c] >= 0) strideLocal[rootPositionAxis_[c]] += b.displacement[c];
+    const Eigen::Vector3d strideWorld = parentAxes * strideLocal;
+    const Eigen::Vector2d stride(strideWorld[horizontal[0]], strideWorld[horizontal[1]]);
+    // The carrier moves against the planted foot: each foot's lowest point, weighted by how near
+    // the ground it is and how slowly it would move over the ground at the data's speed (a swing
+    // foot skimming the floor is not planted); both feet share the double support. When neither
+    // passes, the lowest point carries the body.
+    const double band = kContactBand * g.legLength, slow = kPlantedSpeed * std::max(stride.norm(), 1e-12);
+    std::array<std::vector<double>, 2> carrierVelocity{{std::vector<double>(M), std::vector<double>(M)}};
+    Eigen::Vector2d footTravel = Eigen::Vector2d::Zero();
+    for (int i = 0; i < M; ++i) {
+        double weightSum = 0, lowestClearance = 1e300;
+        Eigen::Vector2d v = Eigen::Vector2d::Zero(), lowestVelocity = Eigen::Vector2d::Zero();
+        for (int side = 0; side < 2; ++side) {
+            int nearest = sidePoints[side][0];
+            for (int p : sidePoints[side])
+                if (clearance[static_cast<std::size_t>(i) * P + p] < clearance[static_cast<std::size_t>(i) * P + nearest]) nearest = p;
+            const Eigen::Vector2d relativeVelocity(velocity[2 * nearest][i], velocity[2 * nearest + 1][i]);
+            const double x = clearance[static_cast<std::size_t>(i) * P + nearest] / band;
+            const double y = (relativeVelocity + stride).norm() / slow;
+            if (x < lowestClearance) {
+                lowestClearance = x;
+                lowestVelocity = relativeVelocity;
+            }
+            if (x >= 1 || y >= 1) continue;
+            const double weight = (1 - x) * (1 - x) * (1 - y) * (1 - y);
+            v -= weight * relativeVelocity;
+            weightSum += weight;
+        }
+        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-lowestVelocity);
+        carrierVelocity[0][i] = v[0];
+        carrierVelocity[1][i] = v[1];
+        footTravel += v / M;
+    }
+    // Following the feet, a cycle travels as far as the legs step (footTravel). Keeping the data's
+    // stride instead: v -> alpha v + beta with alpha footTravel + beta = stride (the feet then slide
+    // by alpha - 1 of their speed); either way only the periodic part alpha (v - footTravel) is new.
+    const double alpha = !g.keepDataStride ? 1.0 : footTravel.squaredNorm() > 1e-24 ? stride.dot(footTravel) / footTravel.squaredNorm() : 0.0;
+    // World-space correction per sample: the new horizontal path (the integral of the periodic
+    // part, trapezoids) minus the carrier's periodic horizontal motion, both centred; and the lift.
+    Eigen::MatrixXd world = Eigen::MatrixXd::Zero(M, 3);
+    for (int h = 0; h < 2; ++h) {
+        const double travel = footTravel[h];
+        std::vector<double> path(M, 0.0);
+        for (int i = 1; i < M; ++i)
+            path[i] = path[i - 1] + alpha * 0.5 * (carrierVelocity[h][i - 1] + carrierVelocity[h][i] - 2 * travel) / M;
+        double mean = 0;
+        for (int i = 0; i < M; ++i) {
+            world(i, horizontal[h]) = path[i] - (carrierPath[i][horizontal[h]] - strideWorld[horizontal[h]] * i / M);
+            mean += world(i, horizontal[h]) / M;
+        }
+        world.col(horizontal[h]).array() -= mean;
+    }
+    for (int i = 0; i < M; ++i) world(i, up) = lift[i];
+    // Into the carrier's channel axes (rows: (parentAxes^T w)^T = w^T parentAxes).
+    b.groundCorrection = world * parentAxes;
+    if (!g.keepDataStride) {
+        Eigen::Vector3d travel = strideWorld;
+        travel[horizontal[0]] = footTravel[0];
+        travel[horizontal[1]] = footTravel[1];
+        const Eigen::Vector3d local = parentAxes.transpose() * travel;
+        for (int a = 0; a < 3; ++a)
+            if (carrierChannel_[a] >= 0) b.displacement[carrierChannel_[a]] = local[a];
+    }
 }
 
 namespace {
@@ -455,6 +710,20 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
     for (int k = 1; k <= maxPower; ++k) powers[k] = powers[k - 1] * step;
     for (int c = 0; c < m.channelCount(); ++c)
         channels[c] = seriesValue(b.channelCoefficients.col(c).data(), H, powers.data()) + b.displacement[c] * (whole + phase);
+    if (b.groundCorrection.rows() > 0) {
+        // Periodic Catmull-Rom through the table of the ground contact.
+        const int M = static_cast<int>(b.groundCorrection.rows());
+        const double x = phase * M;
+        const int i = std::min(static_cast<int>(x), M - 1);
+        const double t = x - i;
+        const int i0 = (i + M - 1) % M, i2 = (i + 1) % M, i3 = (i + 2) % M;
+        const double w0 = t * ((2 - t) * t - 1) / 2, w1 = (t * t * (3 * t - 5) + 2) / 2, w2 = t * ((4 - 3 * t) * t + 1) / 2,
+                     w3 = (t - 1) * t * t / 2;
+        for (int a = 0; a < 3; ++a)
+            if (carrierChannel_[a] >= 0)
+                channels[carrierChannel_[a]] += w0 * b.groundCorrection(i0, a) + w1 * b.groundCorrection(i, a) +
+                                                w2 * b.groundCorrection(i2, a) + w3 * b.groundCorrection(i3, a);
+    }
     if (dofOrder_.empty()) return;
 
     // Local rotations once (the trigonometry); after a joint is turned only products are redone.

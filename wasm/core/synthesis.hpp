@@ -8,9 +8,16 @@
 //   - every BVH channel of the reference skeleton: a style's mean gait cycle (rotation channels
 //     unwrapped before averaging), held as a Fourier series in the phase φ in [0, 1) (0 = right-foot
 //     contact, as the gait stage cuts cycles);
-//   - root position channels: per-cycle displacement (the stride, walked at constant speed) plus
-//     a periodic residual, so the root speed is stride / cycle duration and feet do not slide;
+//   - position channels of the joint that carries the body (the root, or the first joint below
+//     roots whose channels never change, like Bandai's dummy joint_Root): per-cycle displacement
+//     (the stride) plus a periodic residual;
 //   - the cycle duration.
+// Ground contact, per blend: the carrier's height is set so that the foot nearest the ground
+// touches it at the height its points had when planted in the reference trial, and its
+// horizontal path follows the planted foot (root velocity = - the stance foot's velocity
+// relative to the root, weighted across double support), so a cycle travels the stride the
+// legs make (or, with ground.keepDataStride, rescaled to the data's stride). The blend samples one cycle to tabulate the correction; a pose
+// interpolates it (a few additions), so it stays closed-form and cheap.
 // A pose at phase φ: the base pose from the blended channel cycles, then for each modelled flexion
 // the carrying joint is turned about the parent segment's flexion axis (anatomy.hpp's frames of
 // the reference trial) by f_d(φ) + calibration_d(φ) - (flexion of the base pose), and the new local rotation is
@@ -26,6 +33,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -38,11 +46,34 @@ struct SynthesisDof {
     bool applied = false;     // false: the DoF keeps its base-pose value (reason in the model's notes)
 };
 
+// A point of a foot that can touch the ground: a joint or one of its end sites.
+struct FootPoint {
+    int joint = -1;
+    int endSite = -1;          // index into the skeleton's end sites; -1 = the joint itself
+    double plantedHeight = 0;  // its height along the vertical axis when planted (5th percentile over the reference trial)
+};
+
+struct GroundContact {
+    bool available = false;  // false: the carrier travels at constant speed (feet not known)
+    int verticalAxis = 1;    // the file axis that points up
+    double legLength = 0;    // hip -> knee -> ankle of the reference trial, file units
+    std::array<std::vector<FootPoint>, 2> feet;  // left, right: ankle, toe and their end sites
+    // false (default): a cycle travels as far as the synthesised legs step, so the planted foot
+    // stays put. true: it travels the data's mean stride, and the feet slide by the difference
+    // (the sparse emotion model's legs need not step exactly the style's recorded stride).
+    bool keepDataStride = false;
+};
+
 struct SynthesisModel {
     // Reference skeleton: joints, offsets, channel layout, end sites of one trial (no frames).
     Motion skeleton;
     std::string referenceTrial;
+    // 0: the skeleton is the reference trial's; n > 0: its bone offsets (joints and end sites)
+    // are the mean over n trials with the reference's joints and channels.
+    int skeletonTrials = 0;
     bool positionsReplaceOffsets = false;  // how non-root position channels combine with OFFSET
+    int translationJoint = 0;              // the joint whose position channels carry the body (see above)
+    GroundContact ground;
     std::string neutral;
     std::vector<std::string> styles;  // non-neutral: one slider each, the order of e
     std::vector<SynthesisDof> dofs;
@@ -81,6 +112,10 @@ struct SynthesisModel {
 struct SynthesisOptions {
     int referenceTrial = -1;  // index into the trials; -1 = the first usable neutral trial
     int harmonics = 20;       // of the channel mean cycles (capped below samples / 2)
+    // The skeleton of the walk: the reference trial's, or bone offsets averaged over every usable
+    // trial with its joint names, hierarchy and channels (root translations and foot heights then
+    // scale to the mean body's leg length).
+    bool meanSkeleton = false;
 };
 
 // Throws std::invalid_argument when the analysis has no emotion model, was fitted on whole clips
@@ -95,6 +130,9 @@ struct BlendedStyle {
     // Column c = the Fourier coefficients of channel c (harmonics + 1 rows, contiguous).
     Eigen::MatrixXcd channelCoefficients;
     Eigen::VectorXd displacement;          // per channel, per cycle
+    // Ground contact: added to the carrier's position channel of axis a (column a), at phases
+    // i / rows (rows = 0 when the model has no ground contact), interpolated periodically.
+    Eigen::MatrixXd groundCorrection;
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;
     Eigen::MatrixXcd flexionCalibration;   // column d: DoF d's calibration (harmonics + 1 rows)
@@ -125,16 +163,19 @@ public:
     // `cycles` cycles at `fps` on the reference skeleton (frames cover [0, cycles x duration]).
     Motion motion(const Eigen::VectorXd& styleValues, double cycles, double fps) const;
     double cycleSeconds(const Eigen::VectorXd& styleValues) const;
-    // Root displacement per cycle, in the file's coordinates (x, y, z), and its horizontal length.
+    // Displacement of the carrier per cycle, in its channels' axes (x, y, z): with ground contact
+    // the stride the legs make (unless ground.keepDataStride), else the data's mean stride.
     Eigen::Vector3d stride(const Eigen::VectorXd& styleValues) const;
 
 private:
     void forwardKinematics(const double* channels, std::vector<Eigen::Quaterniond>& rotations,
                            std::vector<Eigen::Vector3d>* positions, int fromJoint) const;
+    void applyGroundContact(BlendedStyle& style) const;
     Eigen::Vector3d translationOf(int joint, const double* channels) const;
 
     SynthesisModel model_;
-    std::vector<int> rootPositionAxis_;  // per channel: the root position axis 0..2, or -1
+    std::vector<int> rootPositionAxis_;  // per channel: the carrier's position axis 0..2, or -1
+    std::array<int, 3> carrierChannel_{{-1, -1, -1}};  // per axis: the carrier's position channel, or -1
     std::vector<int> dofOrder_;          // applied DoFs by child joint (parents first)
 };
 
