@@ -12,6 +12,7 @@ export class FileStore {
     this.shown = null;
     this.results = null; // {settings, summary, modelText} of the last analysis
     this.view = {}; // view settings kept with the session: {pointJoints: names | null}
+    this.gaitOptions = { useLoopingClips: false }; // as the analysis settings say
     this.nextId = 1;
     this.onChange = onChange;
     this.onStatus = onStatus;
@@ -87,7 +88,7 @@ export class FileStore {
       if (!chunk.length) continue;
       let results;
       try {
-        ({ results } = await this.client.call('gaitSummary', { files: chunk.map(({ id, roleEdits }) => ({ id, roleEdits })) }));
+        ({ results } = await this.client.call('gaitSummary', { files: chunk.map(({ id, roleEdits }) => ({ id, roleEdits })), options: this.gaitOptions }));
       } catch {
         return; // the worker was replaced or the files cleared: the next load scans again
       }
@@ -97,6 +98,13 @@ export class FileStore {
       }
       this.onChange();
     }
+  }
+
+  /** Gait options the analysis will use ({useLoopingClips}): the cycles column follows them. */
+  setGaitOptions(options) {
+    if (JSON.stringify(options) === JSON.stringify(this.gaitOptions)) return;
+    this.gaitOptions = options;
+    this.scanGait(this.files);
   }
 
   async removeDemo() {

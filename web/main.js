@@ -284,6 +284,9 @@ const analysis = wireAnalysis({
   },
 });
 
+// The file list's cycles follow the analysis setting for looping clips.
+$('set-loops').addEventListener('change', () => store.setGaitOptions({ useLoopingClips: $('set-loops').checked }));
+
 async function start() {
   await client.call('init', { wasmBase });
   document.body.dataset.wasm = 'ready';
@@ -306,6 +309,7 @@ async function start() {
     await showFirstUsable(store.shown);
     if (store.results) {
       writeSettings(store.results.settings);
+      store.setGaitOptions({ useLoopingClips: $('set-loops').checked });
       analysis.showResults(store.results.summary, store.results.settings);
       if (store.results.modelText) await useModel((await client.call('loadModel', { text: store.results.modelText })).model);
     }

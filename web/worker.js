@@ -204,13 +204,13 @@ const handlers = {
     };
   },
 
-  // Gait cycles per file, for the file list: [{id, roleEdits}] -> [{id, found, kept, usable, reason}].
+  // Gait cycles per file, for the file list: ([{id, roleEdits}], gait options) -> [{id, found, kept, usable, reason}].
   // The page asks in small batches after loading, so other requests wait at most one batch.
-  async gaitSummary({ files }) {
+  async gaitSummary({ files, options }) {
     const module = await wasm();
     const results = files.filter(({ id }) => motions.has(id)).map(({ id, roleEdits }) => {
       try {
-        const gait = module.analyseGait(motions.get(id), { roles: roleEdits ?? null });
+        const gait = module.analyseGait(motions.get(id), { ...options, roles: roleEdits ?? null });
         return { id, found: gait.cycles.length, kept: gait.keptCycles, usable: gait.usable, reason: gait.reason };
       } catch (error) {
         return { id, found: 0, kept: 0, usable: false, reason: error.message };

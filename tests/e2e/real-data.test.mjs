@@ -52,6 +52,13 @@ test('Bandai walks with a non-walk and a broken file: cycles listed, analysed, c
   assert.ok(brightFraction(walker) > 0.003, 'the first walk is not drawn');
   await screenshot(page, 'body', 'real-2-bandai-file-list');
 
+  // The clip is one exact loop: with "use looping clips" it counts as one cycle, and not without.
+  await page.click('#tab-analysis');
+  await page.check('#set-loops');
+  await page.waitForFunction(() => document.querySelectorAll('#file-table td.cycles')[4].textContent === '1', null, { timeout: 30_000 });
+  await page.uncheck('#set-loops');
+  await page.waitForFunction(() => document.querySelectorAll('#file-table td.cycles')[4].textContent === 'none', null, { timeout: 30_000 });
+
   await page.click('#tab-analysis');
   await page.click('#run-analysis');
   await page.waitForFunction(() => document.body.dataset.analysisDone === '1', null, { timeout: 300_000 });

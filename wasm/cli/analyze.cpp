@@ -39,6 +39,8 @@ const char* const kHelp =
     "  --dofs SPEC        paper (default) | \"all flexion\" | \"all angles\" | \"hip_l.flexion, knee_r, ...\"\n"
     "  --samples N        samples per cycle (default 100)\n"
     "  --cycles MODE      middle (default) | mean | every | whole   (cycles of each file used)\n"
+    "  --loops            use a clip that loops (one right-foot contact, last frame runs into the first)\n"
+    "                     as one cycle; without it such a clip has no full cycle and is unusable\n"
     "  --neutral STYLE    the neutral style (default: normal or neutral when present)\n"
     "  --labels PATTERN   file-name pattern such as \"{actor}_{style}_{take}\" (default: dataset.hpp's rule)\n"
     "  --restarts R       independent starts of the fit (default 3)\n"
@@ -121,6 +123,7 @@ Settings parseArguments(const std::vector<std::string>& args) {
         else if (arg == "--actor-offsets") a.emotion.actorOffsets = true;
         else if (arg == "--no-emotion") a.fitEmotions = false;
         else if (arg == "--no-sweep") s.sweep = false;
+        else if (arg == "--loops") a.dataset.gait.useLoopingClips = true;
         else if (arg == "--sources") a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
         else if (arg == "--samples") a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
         else if (arg == "--restarts") a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));

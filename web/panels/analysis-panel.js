@@ -10,6 +10,7 @@ export function readSettings() {
     selection: $('set-cycles').value,
     sources: Math.round(Number($('set-sources').value)),
     positive: $('set-positive').checked,
+    useLoopingClips: $('set-loops').checked,
   };
 }
 
@@ -21,6 +22,7 @@ export function writeSettings(settings) {
   $('set-cycles').value = settings.selection;
   $('set-sources').value = String(settings.sources);
   $('set-positive').checked = settings.positive;
+  $('set-loops').checked = Boolean(settings.useLoopingClips);
 }
 
 /** Checks settings before any work: a message naming the bad field, or null. */
