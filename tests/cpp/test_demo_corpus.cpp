@@ -388,6 +388,16 @@ TEST(DemoCorpus, DesignedEmotionEffectsAreMeasurableWithTheirSigns) {
     // Fear: smaller knee amplitude (Omlor & Giese 2007); angry larger.
     EXPECT_LT(versusNeutral(knee, Emotion::Fearful), -4);
     EXPECT_GT(versusNeutral(knee, Emotion::Angry), 2);
+    // The knee excursion a user measures, as docs/demo-corpus.md states it (within 0.03): less
+    // than the template factors because the swing-clearance rule flexes a knee that would
+    // otherwise let the foot touch the floor, most in the short, crouched fearful strides.
+    const std::map<Emotion, double> documentedKneeExcursion = {
+        {Emotion::Happy, 1.04}, {Emotion::Angry, 1.10}, {Emotion::Sad, 0.93}, {Emotion::Fearful, 0.86}};
+    for (const auto& [style, factor] : documentedKneeExcursion) {
+        const double measured = mean(knee[style]) / mean(knee[Emotion::Neutral]);
+        std::printf("knee excursion %s: x%.3f of neutral (documented x%.2f)\n", emotionName(style), measured, factor);
+        EXPECT_NEAR(measured, factor, 0.03) << emotionName(style);
+    }
     // Posture: sad head bent forward; angry and fearful elbows more flexed on average.
     EXPECT_GT(versusNeutral(head, Emotion::Sad), 15);
     EXPECT_GT(versusNeutral(elbowMean, Emotion::Angry), 6);
