@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <string>
 
@@ -41,14 +42,17 @@ void measure(const char* name, int rows, int restarts, int iterations, int threa
     o.tolerance = 0;  // fixed work: run every iteration
     o.threads = threads;
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     const SeparationResult fit = separate(m.X, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // CPU time of the process besides wall time: on a shared machine it shows the fit's own cost.
+    const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     const std::size_t done = fit.history.size() - 1;
     std::printf("{\"bench\":\"separation\",\"build\":\"native\",\"case\":\"%s\",\"rows\":%d,\"samples\":100,\"sources\":3,"
                 "\"positive\":true,\"restarts\":%d,\"iterationsPerRestart\":%zu,\"threads\":%d,\"seconds\":%.4f,"
-                "\"secondsPerIteration\":%.5f,\"vaf\":%.6f,\"peakRssMB\":%.1f}\n",
-                name, rows, restarts, done, threads, seconds, seconds / (restarts * static_cast<double>(done)), fit.vaf,
-                peakMegabytes());
+                "\"secondsPerIteration\":%.5f,\"cpuSeconds\":%.4f,\"vaf\":%.6f,\"peakRssMB\":%.1f}\n",
+                name, rows, restarts, done, threads, seconds, seconds / (restarts * static_cast<double>(done)), cpuSeconds,
+                fit.vaf, peakMegabytes());
     std::fflush(stdout);
 }
 }  // namespace

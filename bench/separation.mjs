@@ -9,13 +9,16 @@ const quick = process.argv.includes('--quick');
 function measure(name, rows, restarts, iterations) {
   const { X } = wasm.syntheticMixture({ rows, samples: 100, sources: 3, harmonics: 6, positive: true, maxDelay: 15, noise: 0.01, seed: 7 });
   const start = performance.now();
+  const cpuStart = process.cpuUsage();  // CPU time besides wall time: the fit's own cost on a shared machine
   const fit = wasm.separate(X, { sources: 3, positive: true, bandLimit: 12, maxDelay: 25, restarts, maxIterations: iterations, tolerance: 0 }, null);
   const seconds = (performance.now() - start) / 1000;
+  const cpu = process.cpuUsage(cpuStart);
   const done = fit.history.length - 1;
   console.log(JSON.stringify({
     bench: 'separation', build: 'wasm', case: name, rows, samples: 100, sources: 3, positive: true, restarts,
     iterationsPerRestart: done, threads: 1, seconds: +seconds.toFixed(4),
-    secondsPerIteration: +(seconds / (restarts * done)).toFixed(5), vaf: +fit.vaf.toFixed(6),
+    secondsPerIteration: +(seconds / (restarts * done)).toFixed(5), cpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(4),
+    vaf: +fit.vaf.toFixed(6),
     wasmHeapMB: +(wasm.HEAP8.length / 1048576).toFixed(1),
   }));
 }

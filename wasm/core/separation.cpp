@@ -248,13 +248,18 @@ public:
 
     // Gauss-Newton (Levenberg-damped) on the continuous delays, the weights re-solved exactly
     // after every step (variable projection); a step is taken only if it lowers the cost.
-    double refine(int i, double* tau, double* a, double cost, int maxSteps) {
+    // `fresh`: the last solveAt was for (tau, a) into delayed_, so delayed_ and residual_ hold them.
+    double refine(int i, double* tau, double* a, double cost, int maxSteps, bool fresh) {
         const int n = n_, K = K_;
         double lambda = 1e-3;
         double trialTau[kMaxSources], trialA[kMaxSources];
-        delaySources(p_, S_, tau, n, delayed_.data());
+        if (!fresh) {
+            delaySources(p_, S_, tau, n, delayed_.data());
+            residualCost(i, a, delayed_.data());
+        }
         for (int step = 0; step < maxSteps; ++step) {
-            residualCost(i, a, delayed_.data());  // residual_ for (tau, a); delayed_ is current
+            // residual_ and delayed_ are for (tau, a): computed above, or by the solveAt of the
+            // step accepted last (every later solveAt ends the loop).
             int active[kMaxSources];
             int m = 0;
             for (int j = 0; j < n; ++j)
@@ -405,7 +410,7 @@ public:
             double t2[kMaxSources], a2[kMaxSources];
             for (int j = 0; j < n; ++j) t2[j] = p_.grid[best[q].g[j]];
             double c2 = solveAt(i, t2, a2, delayed_.data());
-            c2 = refine(i, t2, a2, c2, 2);
+            c2 = refine(i, t2, a2, c2, 2, true);
             if (c2 < winnerCost) {
                 winnerCost = c2;
                 for (int j = 0; j < n; ++j) {
@@ -414,7 +419,7 @@ public:
                 }
             }
         }
-        if (winnerCost < 2.0 * cost) winnerCost = refine(i, winnerTau, winnerA, winnerCost, 8);
+        if (winnerCost < 2.0 * cost) winnerCost = refine(i, winnerTau, winnerA, winnerCost, 8, false);
         if (winnerCost < cost) {
             cost = winnerCost;
             for (int j = 0; j < n; ++j) {
@@ -721,7 +726,7 @@ double updateRows(const Problem& p, State& state, const std::vector<char>& searc
         for (int i = begin; i < end; ++i) {
             for (int j = 0; j < n; ++j) t0[j] = tau[j] = state.T(i, j);
             double c = rows.solve(i, tau, a);
-            c = rows.refine(i, tau, a, c, 2);
+            c = rows.refine(i, tau, a, c, 2, true);
             if (search[i]) c = rows.search(i, tau, a, c);
             if (c < state.rowCost(i)) {
                 cost(i) = c;

@@ -85,10 +85,10 @@ double smallLeastSquares(int n, const double* G, const double* b, double* x) {
 double smallNonNegativeLeastSquares(int n, const double* G, const double* b, double* x) {
     checkSize(n, "smallNonNegativeLeastSquares");
     // The common case: the unconstrained optimum is already feasible.
-    smallLeastSquares(n, G, b, x);
+    const double unconstrained = smallLeastSquares(n, G, b, x);
     bool feasible = true;
     for (int i = 0; i < n; ++i) feasible = feasible && x[i] >= 0;
-    if (feasible) return smallObjective(n, G, b, x);
+    if (feasible) return unconstrained;
 
     double scale = 1e-300;
     for (int i = 0; i < n; ++i) scale = std::max(scale, std::abs(G[i * n + i]));
