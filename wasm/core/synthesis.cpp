@@ -592,13 +592,16 @@ void Synthesizer::applyGroundContact(BlendedStyle& b) const {
     // The carrier moves against the planted foot: each foot's lowest point, weighted by how near
     // the ground it is and how slowly it would move over the ground at the data's speed (a swing
     // foot skimming the floor is not planted); both feet share the double support. When neither
-    // passes, the lowest point carries the body.
+    // passes, the foot lowest in clearance plus forward speed relative to the carrier carries the
+    // body (a stance foot moves backwards, a swing foot forwards: moving forwards at `slow` counts
+    // as one band of clearance).
     const double band = kContactBand * g.legLength, slow = kPlantedSpeed * std::max(stride.norm(), 1e-12);
+    const Eigen::Vector2d direction = stride.norm() > 0 ? Eigen::Vector2d(stride.normalized()) : Eigen::Vector2d::UnitX();
     std::array<std::vector<double>, 2> carrierVelocity{{std::vector<double>(M), std::vector<double>(M)}};
     Eigen::Vector2d footTravel = Eigen::Vector2d::Zero();
     for (int i = 0; i < M; ++i) {
-        double weightSum = 0, lowestClearance = 1e300;
-        Eigen::Vector2d v = Eigen::Vector2d::Zero(), lowestVelocity = Eigen::Vector2d::Zero();
+        double weightSum = 0, best = 1e300;
+        Eigen::Vector2d v = Eigen::Vector2d::Zero(), stanceVelocity = Eigen::Vector2d::Zero();
         for (int side = 0; side < 2; ++side) {
             int nearest = sidePoints[side][0];
             for (int p : sidePoints[side])
@@ -606,16 +609,17 @@ void Synthesizer::applyGroundContact(BlendedStyle& b) const {
             const Eigen::Vector2d relativeVelocity(velocity[2 * nearest][i], velocity[2 * nearest + 1][i]);
             const double x = clearance[static_cast<std::size_t>(i) * P + nearest] / band;
             const double y = (relativeVelocity + stride).norm() / slow;
-            if (x < lowestClearance) {
-                lowestClearance = x;
-                lowestVelocity = relativeVelocity;
+            const double rank = x + std::max(0.0, relativeVelocity.dot(direction)) / slow;
+            if (rank < best) {
+                best = rank;
+                stanceVelocity = relativeVelocity;
             }
             if (x >= 1 || y >= 1) continue;
             const double weight = (1 - x) * (1 - x) * (1 - y) * (1 - y);
             v -= weight * relativeVelocity;
             weightSum += weight;
         }
-        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-lowestVelocity);
+        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-stanceVelocity);
         carrierVelocity[0][i] = v[0];
         carrierVelocity[1][i] = v[1];
         footTravel += v / M;
