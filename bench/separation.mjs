@@ -6,7 +6,7 @@ import { loadWasm } from '../tests/support/wasm.mjs';
 const wasm = await loadWasm();
 const quick = process.argv.includes('--quick');
 
-function measure(name, rows, restarts, iterations) {
+function measure(name, rows, restarts, iterations, print = console.log) {
   const { X } = wasm.syntheticMixture({ rows, samples: 100, sources: 3, harmonics: 6, positive: true, maxDelay: 15, noise: 0.01, seed: 7 });
   const start = performance.now();
   const cpuStart = process.cpuUsage();  // CPU time besides wall time: the fit's own cost on a shared machine
@@ -14,7 +14,7 @@ function measure(name, rows, restarts, iterations) {
   const seconds = (performance.now() - start) / 1000;
   const cpu = process.cpuUsage(cpuStart);
   const done = fit.history.length - 1;
-  console.log(JSON.stringify({
+  print(JSON.stringify({
     bench: 'separation', build: 'wasm', case: name, rows, samples: 100, sources: 3, positive: true, restarts,
     iterationsPerRestart: done, threads: 1, seconds: +seconds.toFixed(4),
     secondsPerIteration: +(seconds / (restarts * done)).toFixed(5), cpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(4),
@@ -23,7 +23,13 @@ function measure(name, rows, restarts, iterations) {
   }));
 }
 
+// The first fit in a fresh process runs partly in V8's baseline wasm code while the optimising
+// tier compiles in the background (the app's first analysis pays this once): measured first as
+// 'paper-scale-cold', printed after the steady-state 'paper-scale' case that the ratios compare.
+const cold = [];
+measure('paper-scale-cold', 1950, 2, 20, (line) => cold.push(line));
 measure('paper-scale', 1950, 2, 20);
+cold.forEach((line) => console.log(line));
 for (const rows of [100, 1000, 5000, 20000]) {
   if (quick && rows > 5000) break;
   measure('scaling', rows, 1, 5);
