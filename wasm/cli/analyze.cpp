@@ -58,6 +58,7 @@ const char* const kHelp =
     "                     `anechoic synth` reads and the app loads; needs the emotion model and cycles\n"
     "  --reference I      the trial (index among the files, from 0) whose skeleton the model walks on\n"
     "                     (default: the first usable neutral trial)\n"
+    "  --mean-skeleton    the model walks on bone offsets averaged over the trials with that skeleton\n"
     "  --csv DIR          write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv\n"
     "  --json             one JSON document on stdout instead of the tables (schema anechoic-analyze v1)\n"
     "  --quiet            no progress on stderr\n"
@@ -137,6 +138,7 @@ Settings parseArguments(const std::vector<std::string>& args) {
         else if (arg == "--dofs") s.dofSpec = next();
         else if (arg == "--out") s.out = next();
         else if (arg == "--csv") s.csv = next();
+        else if (arg == "--mean-skeleton") s.synthesis.meanSkeleton = true;
         else if (arg == "--reference") s.synthesis.referenceTrial = static_cast<int>(wholeNumber(arg, next(), 0, 1 << 30));
         else if (arg == "--cycles") {
             const std::string mode = next();
