@@ -7,6 +7,7 @@
 #include "analysis.hpp"
 #include "convert.hpp"
 #include "model_file.hpp"
+#include "options_from_js.hpp"
 #include "synthesis.hpp"
 
 #include <memory>
@@ -14,10 +15,6 @@
 
 namespace anechoic::bindings {
 namespace {
-
-bool has(const val& o, const char* key) {
-    return o.typeOf().as<std::string>() == "object" && !o.isNull() && !o[key].isUndefined() && !o[key].isNull();
-}
 
 class SynthesizerHandle {
 public:
@@ -81,24 +78,15 @@ SynthesizerHandle* synthesizerFromJson(const std::string& text) {
     return guarded([&] { return new SynthesizerHandle(synthesisModelFromJson(text, "model.json")); });
 }
 
-// options: the analysis' dofs, samples, labelPattern, neutralStyle, sources, positive, restarts,
-// maxIterations, seed, gamma; plus referenceTrial, harmonics, meanSkeleton (bone offsets averaged
+// options: the analysis' dataset and separation options (options_from_js.hpp) and gamma; plus referenceTrial, harmonics, meanSkeleton (bone offsets averaged
 // over the trials) and keepDataStride (a cycle travels the data's stride) of the synthesis. Roles and labels
 // are found automatically (labels from the names).
 SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const val& o) {
     return guarded([&] {
         AnalysisOptions a;
-        if (has(o, "dofs")) a.dataset.dofs = parseDegreesOfFreedom(o["dofs"].as<std::string>());
-        if (has(o, "samples")) a.dataset.samples = o["samples"].as<int>();
-        if (has(o, "labelPattern")) a.dataset.labelPattern = o["labelPattern"].as<std::string>();
-        if (has(o, "neutralStyle")) a.dataset.neutralStyle = o["neutralStyle"].as<std::string>();
-        if (has(o, "sources")) a.separation.sources = o["sources"].as<int>();
-        if (has(o, "positive")) a.separation.positive = o["positive"].as<bool>();
-        if (has(o, "restarts")) a.separation.restarts = o["restarts"].as<int>();
-        if (has(o, "maxIterations")) a.separation.maxIterations = o["maxIterations"].as<int>();
-        if (has(o, "seed")) a.separation.seed = static_cast<std::uint64_t>(o["seed"].as<double>());
+        a.dataset = datasetOptionsFrom(o);
+        a.separation = separationOptionsFrom(o);
         if (has(o, "gamma")) a.emotion.gamma = o["gamma"].as<double>();
-        a.separation.threads = 1;
         SynthesisOptions s;
         if (has(o, "referenceTrial")) s.referenceTrial = o["referenceTrial"].as<int>();
         if (has(o, "harmonics")) s.harmonics = o["harmonics"].as<int>();
