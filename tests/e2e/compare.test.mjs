@@ -3,19 +3,13 @@
 // the view shows a figure, and the captions state each method's VAF for that trial.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
 
 let server;
 let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  server?.stop();
-});
+before(async () => ({ server, browser } = await startApp()));
+after(() => stopApp({ server, browser }));
 
 // Fraction of the pixels in columns [from, to) of an image brighter than the background, grid and floor lines.
 function figureFraction(image, from, to) {

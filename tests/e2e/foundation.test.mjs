@@ -1,19 +1,13 @@
 // The vertical slice in a real browser: drop a BVH, the wasm worker parses it, three.js draws it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
 import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
 
 let server;
 let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  server?.stop();
-});
+before(async () => ({ server, browser } = await startApp()));
+after(() => stopApp({ server, browser }));
 
 test('a dropped BVH is drawn and plays; a broken one shows its error and the animation keeps playing', async () => {
   const { page, errors } = await openApp(browser, server.url);

@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { startServer, launchBrowser, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
 import { sharedData } from '../support/wasm.mjs';
 
 const bandai = join(sharedData, 'bandai-d1-walk');
@@ -19,14 +19,9 @@ const skip = absent.length ? `real data not found (${absent[0]}): ../shared/data
 let server;
 let browser;
 before(async () => {
-  if (skip) return;
-  server = await startServer();
-  browser = await launchBrowser();
+  if (!skip) ({ server, browser } = await startApp());
 });
-after(async () => {
-  await browser?.close();
-  server?.stop();
-});
+after(() => stopApp({ server, browser }));
 
 const brightFraction = (image) => {
   let bright = 0;

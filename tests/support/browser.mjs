@@ -61,6 +61,16 @@ export async function launchBrowser() {
   });
 }
 
+/** The preview server and a browser for one test file (stopApp ends both). */
+export async function startApp() {
+  return { server: await startServer(), browser: await launchBrowser() };
+}
+
+export async function stopApp({ server, browser } = {}) {
+  await browser?.close();
+  server?.stop();
+}
+
 /** Opens the app (in a browser or a context) and collects page errors; fails fast if the wasm core does not start. */
 export async function openApp(browserOrContext, url, { width = 1280, height = 720 } = {}) {
   const page = await browserOrContext.newPage({ viewport: { width, height } });
