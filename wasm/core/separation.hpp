@@ -14,6 +14,10 @@
 // tables are computed once per iteration, so every candidate costs O(n^2) lookups).
 // A row only accepts a move that lowers its cost, and step (a) is an exact minimiser, so the cost
 // never increases; the ambiguities (shift, scale, sign) are normalised every iteration.
+// A restart that converges or creeps tries source replacement: the least useful source grown
+// afresh from the others' residual and the fit rerun, kept only if it ends lower (escapes the
+// minimum where two fitted sources share one true source); those trials share one budget of
+// maxIterations, so a restart runs at most 2 x maxIterations iterations. See docs/separation.md.
 // Portability: all trigonometry comes from demo_math's portable sine/cosine and every sum runs in
 // a fixed order without Eigen's SIMD paths, so native and wasm fits agree to the bit (the NMF
 // start, Eigen-based, is the exception).
