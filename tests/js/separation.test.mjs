@@ -21,6 +21,8 @@ test('separate fits ground truth and reports progress, history and copies', () =
   assert.ok(seen.length >= fit.history.length);
   for (let t = 1; t < fit.history.length; t++)
     assert.ok(fit.history[t].cost <= fit.history[t - 1].cost * (1 + 1e-12));
+  // Every entry is an iteration (-1) or a kept source replacement (a source index).
+  assert.ok(fit.history.every((h) => Number.isInteger(h.replacedSource) && h.replacedSource >= -1 && h.replacedSource < 3));
   const byRow = wasm.vafByLabel(X, fit.reconstruction, Array.from({ length: 60 }, (_, i) => i % 4));
   assert.equal(byRow.length, 4);
 });

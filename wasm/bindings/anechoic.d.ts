@@ -229,7 +229,8 @@ export interface SeparationResult {
   sources: { period: number; bandLimit: number; coefficients: { re: Matrix; im: Matrix }; samples: Matrix };
   weights: Matrix; delays: Matrix; rowMeans: Float64Array; reconstruction: Matrix;
   vaf: number; vafPerRow: Float64Array; cost: number;
-  history: { iteration: number; cost: number; vaf: number; maxDelayChange: number }[];
+  /** replacedSource >= 0: not an iteration but that source regrown from the others' residual and the fit rerun (kept: it ended lower). */
+  history: { iteration: number; cost: number; vaf: number; maxDelayChange: number; replacedSource: number }[];
   stopReason: string; restartUsed: number; restartCosts: Float64Array;
   /** "1 - ||X - X^||^2 / ||X - row means||^2" */
   vafDefinition: string;

@@ -56,6 +56,7 @@ inline val separationResultToJs(const SeparationResult& r) {
         item.set("cost", h.cost);
         item.set("vaf", h.vaf);
         item.set("maxDelayChange", h.maxDelayChange);
+        item.set("replacedSource", h.replacedSource);
         history.call<void>("push", item);
     }
     out.set("history", history);
