@@ -60,6 +60,12 @@ export function ratios(byBench) {
         `(1 = linear in M; ${large.rows / small.rows}× the rows took ${f(large.secondsPerIteration / small.secondsPerIteration, 1)}× the time)`);
     }
   }
+  const whole = (build, c) => separation.find((r) => r.build === build && r.case === c && r.threads === 1);
+  const [fitNative, fitWasm, fitCold] = [whole('native', 'paper-scale'), whole('wasm', 'paper-scale'), whole('wasm', 'paper-scale-cold')];
+  if (fitNative && fitWasm) lines.push(`Separation, paper-scale whole fit (1,950 rows, n = 3, positive, ${fitWasm.restarts} starts x ${fitWasm.iterationsPerRestart} iterations): ` +
+    `wasm ${f(fitWasm.seconds)} s (target 1 s) / native ${f(fitNative.seconds)} s = ${f(fitWasm.seconds / fitNative.seconds)}` +
+    (fitCold ? `; the first fit in a fresh wasm module (V8 still compiling) ${f(fitCold.seconds)} s` : ''));
+  else missing('Separation paper-scale whole fit, wasm / native');
   const one = perIteration('native', 'paper-scale', 1950, 1);
   const two = perIteration('native', 'paper-scale', 1950, 2);
   if (one && two) lines.push(`Separation threads (native, 1,950 rows): 1 thread / 2 threads time per iteration = ${f(one / two)}× speed-up (results identical)`);
