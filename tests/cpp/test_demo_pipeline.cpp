@@ -96,9 +96,9 @@ TEST(DemoPipeline, GaitCycleStageFindsTheGeneratedCycles) {
     // see as an onset, and one start-up whose slow first swing skims the floor for 5 frames.
     std::printf("exact %d of %d files, %d of %d contacts on time, %d durations within 15 %%\n", exact, files, onTime,
                 contacts, durationOk);
-    EXPECT_GE(exact, 190) << "files whose cycle count matches the generated heel strikes";
+    EXPECT_GE(exact, 193) << "files whose cycle count matches the generated heel strikes";
     EXPECT_GE(durationOk, 190) << "files whose median cycle duration is the generated one";
-    EXPECT_GE(onTime, 0.97 * contacts) << onTime << " of " << contacts << " contacts near a generated heel strike";
+    EXPECT_GE(onTime, 0.99 * contacts) << onTime << " of " << contacts << " contacts near a generated heel strike";
 }
 
 TEST(DemoPipeline, MeasuredFlexionAnglesEqualTheDesignedOnes) {

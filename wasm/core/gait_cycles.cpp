@@ -42,9 +42,10 @@ std::vector<char> footContact(const SkeletonTrack& t, const Vec& up, double legL
     return contact;
 }
 
-// Removes contact runs and gaps shorter than `minFrames` (marker jitter, not steps).
+// Removes gaps and contact runs shorter than `minFrames` (marker jitter, not steps). Gaps first:
+// a contact broken up by noise is one contact, not pieces that vanish and leave one long gap.
 void debounce(std::vector<char>& c, int minFrames) {
-    for (char value : {char(1), char(0)}) {
+    for (char value : {char(0), char(1)}) {
         std::size_t i = 0;
         while (i < c.size()) {
             std::size_t j = i;
