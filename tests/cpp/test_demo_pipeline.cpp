@@ -90,10 +90,9 @@ TEST(DemoPipeline, GaitCycleStageFindsTheGeneratedCycles) {
         ++files;
     }
     EXPECT_EQ(files, 195);
-    // Measured: 192 of 195 files exact, 674 of 681 contacts on time, 195 median cycle
-    // durations within 15 % of the generated one. The three misses are edge effects of slow
-    // (sad) walks: a heel strike in the first frame or in the last 9 frames that the stage cannot
-    // see as an onset, and one start-up whose slow first swing skims the floor for 5 frames.
+    // Measured: 194 of 195 files exact, 678 of 678 contacts on time, 195 median cycle
+    // durations within 15 % of the generated one. The miss is an edge effect of a slow (sad)
+    // walk: a heel strike in the first frame, or in the last frames, cannot be seen as an onset.
     std::printf("exact %d of %d files, %d of %d contacts on time, %d durations within 15 %%\n", exact, files, onTime,
                 contacts, durationOk);
     EXPECT_GE(exact, 193) << "files whose cycle count matches the generated heel strikes";
