@@ -51,6 +51,19 @@ export interface PcaResult {
   sources: Matrix;
 }
 
+export interface FastIcaResult {
+  /** 1 - ||X - X^||^2 / ||X - row means||^2: equals PCA's with the same n (least-squares weights). */
+  vaf: number;
+  /** n x N, zero mean, unit variance. */
+  sources: Matrix;
+  /** M x n, least squares on the sources. */
+  weights: Matrix;
+  unmixing: Matrix;
+  rowMeans: Float64Array;
+  iterations: number;
+  converged: boolean;
+}
+
 // ---- emotion model (wasm/core/emotion_model.hpp; docs/emotion-model.md) ----
 // Feature p = dof * sources + source (row-major flattening of a trial's DoFs x sources weights).
 
@@ -349,6 +362,8 @@ export interface AnechoicModule {
   circularDelay(signal: Float64Array | number[], delaySamples: number): Float64Array;
   /** PCA of a rows x cols matrix given row-major (Eigen BDCSVD). */
   pca(data: Float64Array | number[], rows: number, cols: number, components: number): PcaResult;
+  /** FastICA (log-cosh, symmetric) on the rows of X; throws an Error naming a bad component count or rank. */
+  fastIca(X: Matrix, options: { components?: number; seed?: number; maxIterations?: number; tolerance?: number }): FastIcaResult;
   /** Sparse emotion model (Eq. 8-9) with the whole gamma path; throws an Error naming bad input. */
   fitEmotionModel(options: EmotionFitOptions): EmotionFit;
   /** Amplitude changes per style and DoF, and their description in words. gram: dofs x sources x sources. */

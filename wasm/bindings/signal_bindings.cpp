@@ -1,7 +1,11 @@
 // Embind: signal and linear-algebra utilities of the core (KissFFT and Eigen). Plain values only.
 #include "convert.hpp"
+#include "fastica.hpp"
 #include "fourier.hpp"
+#include "options_from_js.hpp"
 #include "pca.hpp"
+
+#include <cstdint>
 
 namespace anechoic::bindings {
 namespace {
@@ -23,11 +27,34 @@ val principalComponents(const val& data, int rows, int cols, int components) {
     });
 }
 
+// X as {data, rows, cols}; options {components, seed, maxIterations, tolerance} (any may be omitted);
+// returns {vaf, sources (n x N, unit variance), weights (M x n), unmixing, rowMeans, iterations, converged}.
+val independentComponents(const val& X, const val& options) {
+    return guarded([&] {
+        FastIcaOptions o;
+        if (has(options, "components")) o.components = options["components"].as<int>();
+        if (has(options, "seed")) o.seed = static_cast<std::uint64_t>(options["seed"].as<double>());
+        if (has(options, "maxIterations")) o.maxIterations = options["maxIterations"].as<int>();
+        if (has(options, "tolerance")) o.tolerance = options["tolerance"].as<double>();
+        const FastIcaResult result = fastIca(matrixArgument(X), o);
+        val out = val::object();
+        out.set("vaf", result.vaf);
+        out.set("sources", matrixToJs(result.sources));
+        out.set("weights", matrixToJs(result.weights));
+        out.set("unmixing", matrixToJs(result.unmixing));
+        out.set("rowMeans", copyToTypedArray(result.rowMeans.data(), static_cast<std::size_t>(result.rowMeans.size())));
+        out.set("iterations", result.iterations);
+        out.set("converged", result.converged);
+        return out;
+    });
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(signal) {
     emscripten::function("circularDelay", &delay);
     emscripten::function("pca", &principalComponents);
+    emscripten::function("fastIca", &independentComponents);
 }
 
 }  // namespace anechoic::bindings
