@@ -1,0 +1,38 @@
+// How far a shared model's stimulus is from the original's, in the units of the share-link
+// budget: poses relative to the pelvis in cm of a 1.7 m body (the body's height measured on the
+// original's cycle), the root path and the cycle duration as fractions (of the stride, of the
+// duration). Checked for neutral, each one-hot style and one blend of all sliders.
+export const framesPerCycle = 40;
+
+export function styleVectors(styles) {
+  const vectors = [{ name: 'neutral', e: styles.map(() => 0) }];
+  styles.forEach((name, k) => vectors.push({ name, e: styles.map((_, i) => (i === k ? 1 : 0)) }));
+  vectors.push({ name: 'blend', e: styles.map((_, i) => [0.6, -0.4, 0.3, 0.8, -0.2][i % 5]) });
+  return vectors;
+}
+
+/** Worst differences of `shared` from `original` (two Synthesizer handles) over the style vectors. */
+export function stimulusDifference(original, shared) {
+  const points = original.pointCount();
+  const worst = { poseCm: 0, rootPath: 0, cycleSeconds: 0, where: '' };
+  for (const { name, e } of styleVectors(original.styles())) {
+    const a = original.pointPositions(e, framesPerCycle), b = shared.pointPositions(e, framesPerCycle);
+    let low = Infinity, high = -Infinity, pose = 0, root = 0;
+    for (let f = 0; f < framesPerCycle; ++f) {
+      const pelvis = f * points * 3;
+      root = Math.max(root, Math.hypot(...[0, 1, 2].map((c) => a[pelvis + c] - b[pelvis + c])));
+      for (let p = 0; p < points; ++p) {
+        const i = pelvis + p * 3;
+        pose = Math.max(pose, Math.hypot(...[0, 1, 2].map((c) => a[i + c] - a[pelvis + c] - (b[i + c] - b[pelvis + c]))));
+        low = Math.min(low, a[i + 1]);
+        high = Math.max(high, a[i + 1]);
+      }
+    }
+    const stride = Math.hypot(...original.stride(e));
+    const poseCm = (pose / (high - low)) * 170;
+    if (poseCm > worst.poseCm) [worst.poseCm, worst.where] = [poseCm, name];
+    worst.rootPath = Math.max(worst.rootPath, root / stride);
+    worst.cycleSeconds = Math.max(worst.cycleSeconds, Math.abs(shared.cycleSeconds(e) / original.cycleSeconds(e) - 1));
+  }
+  return worst;
+}

@@ -1,0 +1,225 @@
+// Share link version 3: the synthesis model (anechoic-lab-model JSON) packed to the precision the
+// stimulus needs, not to a fixed step. The budget is a pose error in cm of a 1.7 m body (relative to
+// the pelvis); every table gets a step that spends a fraction of it:
+//   - a rotation channel's step (degrees) is the budget over the lever below its joint (the longest
+//     bone path from the joint to a point it moves), so a wrist twist is stored coarser than a hip;
+//     root position channels get the budget in file units;
+//   - a modelled flexion's calibration and mean take the lever of the joint it turns; the sources,
+//     weights (a_0, C) and delays take the step that moves the flexion of the longest lever by the
+//     budget share, through the largest weight and the steepest source;
+//   - style tables are differences from neutral (a channel a style leaves alone costs nothing), and
+//     each Fourier row drops the top harmonics whose RMS stays under its step;
+//   - the reference frames of the modelled DoFs are rotations, stored as quaternions.
+// Steps are recomputed on the receiving side from the header (the rounded skeleton, the budget), so
+// only the integers travel. unpackModelV3 gives back a model JSON that synthesizerFromJson reads.
+import { IntWriter, IntReader, concatBytes, splitHeader } from './varint.js';
+
+// share: the fraction of the budget each table's step spends (measured per table with the others
+// exact: see tests/js/share-link-measure.mjs); frameStep: of the quaternions.
+export const packBudget = {
+  poseCm: 1, frameStep: 2e-5,
+  share: { channels: 0.026, calibration: 0.025, means: 0.06, sources: 0.03, weights: 0.08, delays: 0.6 },
+};
+
+const round = (v, digits) => Number(v.toPrecision(digits));
+const roundTo = (v, step) => Math.round(v / step) * step;
+
+// Body height and per-joint lever (file units) of the rest pose of a skeleton.
+function skeletonLevers(skeleton, verticalAxis) {
+  const joints = skeleton.joints;
+  const position = [];
+  joints.forEach((j, i) => { position[i] = j.parent < 0 ? [0, 0, 0] : position[j.parent].map((p, c) => p + j.offset[c]); });
+  const heights = position.map((p) => p[verticalAxis]);
+  const lever = joints.map(() => 0);
+  const reach = (joint, length) => {
+    for (let j = joint; j >= 0; j = joints[j].parent) {
+      lever[j] = Math.max(lever[j], length);
+      if (joints[j].parent >= 0) length += Math.hypot(...joints[j].offset);
+    }
+  };
+  for (const end of skeleton.endSites) {
+    reach(end.parent, Math.hypot(...end.offset));
+    heights.push(position[end.parent][verticalAxis] + end.offset[verticalAxis]);
+  }
+  joints.forEach((_, i) => reach(i, 0));
+  const height = Math.max(...heights) - Math.min(...heights);
+  return { height, lever: lever.map((l) => Math.max(l, 0.02 * height)) };
+}
+
+// Fourier coefficients of a source (unnormalised sums): its largest value and slope (per sample).
+function sourceBounds(coefficients, period) {
+  let value = Math.abs(coefficients[0]), slope = 0;
+  for (let k = 1; 2 * k + 1 < coefficients.length; ++k) {
+    const magnitude = Math.hypot(coefficients[2 * k], coefficients[2 * k + 1]);
+    value += 2 * magnitude;
+    slope += 2 * magnitude * ((2 * Math.PI * k) / period);
+  }
+  return { value: value / period, slope: slope / period };
+}
+
+// The step of every table, from the header and the budget.
+function tableSteps(header, budget) {
+  const { height, lever } = skeletonLevers(header.skeleton, header.ground.verticalAxis);
+  const distance = (budget.poseCm * height) / 170;  // file units
+  const degrees = (arm) => (distance / arm) * (180 / Math.PI);
+  const { share } = budget;
+  const channelSteps = [];
+  header.skeleton.joints.forEach((joint, j) => {
+    for (const channel of joint.channels) channelSteps.push(share.channels * (channel.endsWith('position') ? distance : degrees(lever[j])));
+  });
+  const dofDegrees = header.dofs.map((d) => degrees(lever[d.childJoint]));
+  return {
+    channelSteps,
+    position: share.channels * distance,
+    calibration: dofDegrees.map((v) => share.calibration * v),
+    means: share.means * Math.min(...dofDegrees),
+    flexion: Math.min(...dofDegrees),  // the finest flexion's whole budget, for sources, weights, delays
+  };
+}
+
+// A rotation matrix (rows) as a unit quaternion [w, x, y, z], w >= 0 (all four stored: recovering w
+// from the others loses precision near half turns).
+function toQuaternion(m) {
+  const t = m[0][0] + m[1][1] + m[2][2];
+  let q;
+  if (t > 0) {
+    const s = 2 * Math.sqrt(1 + t);
+    q = [s / 4, (m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s];
+  } else if (m[0][0] > m[1][1] && m[0][0] > m[2][2]) {
+    const s = 2 * Math.sqrt(1 + m[0][0] - m[1][1] - m[2][2]);
+    q = [(m[2][1] - m[1][2]) / s, s / 4, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s];
+  } else if (m[1][1] > m[2][2]) {
+    const s = 2 * Math.sqrt(1 + m[1][1] - m[0][0] - m[2][2]);
+    q = [(m[0][2] - m[2][0]) / s, (m[0][1] + m[1][0]) / s, s / 4, (m[1][2] + m[2][1]) / s];
+  } else {
+    const s = 2 * Math.sqrt(1 + m[2][2] - m[0][0] - m[1][1]);
+    q = [(m[1][0] - m[0][1]) / s, (m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, s / 4];
+  }
+  return q[0] < 0 ? q.map((v) => -v) : q;
+}
+
+function fromQuaternion(q) {
+  const norm = Math.hypot(...q);
+  const [w, x, y, z] = q.map((v) => v / norm);
+  return [
+    [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+  ];
+}
+
+const isRotation = (m) => {
+  const r = fromQuaternion(toQuaternion(m));
+  return m.every((row, i) => row.every((v, j) => Math.abs(v - r[i][j]) < 1e-6));
+};
+
+// Circular difference of delays (samples of `period`), in [-period/2, period/2).
+const wrap = (v, period) => v - period * Math.floor(v / period + 0.5);
+
+const frameKeys = ['childLocal', 'parentLocal'];
+const styleKeys = ['channelCycles', 'flexionCalibration', 'delays', 'dofMeans', 'channelDisplacement'];
+
+/** Model JSON text -> bytes (header JSON, then integer tables). */
+export function packModelV3(modelText, budget = packBudget, sections = null) {
+  const mark = (name) => sections?.push([name, out.bytes.length]);
+  const model = JSON.parse(modelText);
+  const { perStyle, sources, emotion, dofs, skeleton, ...rest } = model;
+  const header = {
+    ...rest,
+    ground: JSON.parse(JSON.stringify(model.ground, (k, v) => (typeof v === 'number' ? round(v, 5) : v))),
+    skeleton: {
+      ...skeleton,
+      joints: skeleton.joints.map((j) => ({ ...j, offset: j.offset.map((v) => roundTo(v, 0.001)) })),
+      endSites: skeleton.endSites.map((e) => ({ ...e, offset: e.offset.map((v) => roundTo(v, 0.001)) })),
+    },
+    dofs: dofs.map((d) => Object.fromEntries(Object.entries(d).filter(([k]) => !frameKeys.includes(k)))),
+    perStyle: perStyle.map((s) => ({ style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged })),
+    sources: { bandLimit: sources.bandLimit, period: sources.period },
+    packBudget: budget,
+  };
+  if (typeof header.preprocessing?.vaf === 'number') header.preprocessing.vaf = round(header.preprocessing.vaf, 6);
+  const steps = tableSteps(header, budget);
+  const out = new IntWriter();
+
+  mark('frames');
+  // The DoFs' reference frames: quaternions when they are rotations, else the nine numbers.
+  for (const d of dofs)
+    for (const key of frameKeys) {
+      const rotation = isRotation(d[key]);
+      out.write(rotation ? 1 : 0);
+      out.values(rotation ? toQuaternion(d[key]) : d[key].flat(), budget.frameStep);
+    }
+
+  // Sources, weights and delays move every flexion: their steps are those of the finest flexion.
+  const period = sources.period;
+  const bounds = sources.coefficients.map((c) => sourceBounds(c, period));
+  let largestWeight = 0;
+  for (let f = 0; f < emotion.neutralWeights.length; ++f) {
+    largestWeight = Math.max(largestWeight, Math.abs(emotion.neutralWeights[f]) + emotion.styleEffects[f].reduce((a, v) => a + Math.abs(v), 0));
+  }
+  const largestValue = Math.max(...bounds.map((b) => b.value));
+  const steepest = Math.max(...bounds.map((b) => b.slope));
+  const sourceStep = (budget.share.sources * steps.flexion * period) / Math.max(largestWeight, 1e-9);
+  mark('sources');
+  out.write(sources.coefficients.length);
+  for (const row of sources.coefficients) out.series(row, sourceStep);
+  const weightStep = (budget.share.weights * steps.flexion) / Math.max(largestValue, 1e-9);
+  mark('emotion');
+  out.values(emotion.neutralWeights, weightStep);
+  for (const row of emotion.styleEffects) out.values(row, weightStep);
+  const delayStep = (budget.share.delays * steps.flexion) / Math.max(largestWeight * steepest, 1e-9);
+
+  // Per style: neutral as it is, the others as differences from neutral.
+  const neutral = perStyle[0];
+  perStyle.forEach((style, k) => {
+    const minus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
+    mark(`${style.style}.channelCycles`);
+    style.channelCycles.forEach((row, c) => out.series(row.map((v, i) => v - minus('channelCycles', c, i)), steps.channelSteps[c]));
+    mark(`${style.style}.flexionCalibration`);
+    style.flexionCalibration.forEach((row, d) => out.series(row.map((v, i) => v - minus('flexionCalibration', d, i)), steps.calibration[d]));
+    mark(`${style.style}.means, delays, displacement`);
+    out.values(style.dofMeans.map((v, d) => v - minus('dofMeans', null, d)), steps.means);
+    out.values(style.delays.map((v, f) => (k === 0 ? v : wrap(v - neutral.delays[f], period))), delayStep);
+    out.values(style.channelDisplacement.map((v, c) => v - minus('channelDisplacement', null, c)), steps.position);
+  });
+  header.packSteps = { source: sourceStep, weight: weightStep, delay: delayStep };
+  const result = concatBytes(header, out.bytes);
+  // sections (for the size report): [name, offset in the result], the header first.
+  sections?.forEach((section) => { section[1] += result.length - out.bytes.length; });
+  sections?.unshift(['header JSON', 0]);
+  return result;
+}
+
+/** Bytes of packModelV3 -> model JSON text for synthesizerFromJson. */
+export function unpackModelV3(bytes) {
+  const [header, reader] = splitHeader(bytes);
+  const { packBudget: budget, packSteps, ...model } = header;
+  const steps = tableSteps(header, budget);
+  const frames = model.dofs.map(() => ({}));
+  for (const frame of frames)
+    for (const key of frameKeys) {
+      const rotation = reader.read() === 1;
+      const values = reader.values(budget.frameStep);
+      frame[key] = rotation ? fromQuaternion(values) : [values.slice(0, 3), values.slice(3, 6), values.slice(6, 9)];
+    }
+  model.dofs = model.dofs.map((d, i) => ({ ...d, ...frames[i] }));
+  const coefficients = Array.from({ length: reader.read() }, () => reader.series(packSteps.source));
+  model.sources = { ...model.sources, coefficients };
+  const neutralWeights = reader.values(packSteps.weight);
+  const styleEffects = neutralWeights.map(() => reader.values(packSteps.weight));
+  model.emotion = { neutralWeights, styleEffects };
+  const neutral = {};
+  model.perStyle = model.perStyle.map((style, k) => {
+    const plus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
+    const full = { ...style };
+    full.channelCycles = steps.channelSteps.map((step, c) => reader.series(step).map((v, i) => v + plus('channelCycles', c, i)));
+    full.flexionCalibration = steps.calibration.map((step, d) => reader.series(step).map((v, i) => v + plus('flexionCalibration', d, i)));
+    full.dofMeans = reader.values(steps.means).map((v, d) => v + plus('dofMeans', null, d));
+    full.delays = reader.values(packSteps.delay).map((v, f) => v + plus('delays', null, f));
+    full.channelDisplacement = reader.values(steps.position).map((v, c) => v + plus('channelDisplacement', null, c));
+    if (k === 0) for (const key of styleKeys) neutral[key] = full[key];
+    return full;
+  });
+  if (!reader.done()) throw new Error('the packed model has bytes left over');
+  return JSON.stringify(model);
+}

@@ -1,0 +1,80 @@
+// Integers as zig-zag varints (7 bits a byte), the number tables of the packed models.
+export class IntWriter {
+  constructor() { this.bytes = []; }
+  write(v) {
+    let z = v >= 0 ? 2 * v : -2 * v - 1;
+    while (z >= 128) {
+      this.bytes.push((z % 128) | 128);
+      z = Math.floor(z / 128);
+    }
+    this.bytes.push(z);
+  }
+  /** Numbers at `step`: count, then the integers. */
+  values(values, step) {
+    this.write(values.length);
+    for (const v of values) this.write(Math.round(v / step));
+  }
+  /** Interleaved complex Fourier coefficients (re, im per harmonic) of Re c_0 + 2 Re sum c_k e^{ik..} at
+   *  `step`: width, the kept length, the integers. The top harmonics whose RMS contribution stays under
+   *  `step` are dropped, then trailing zeros. */
+  series(row, step, tail = step) {
+    let kept = row.length;
+    for (let dropped = 0; kept >= 4; kept -= 2) {
+      dropped += 2 * (row[kept - 2] ** 2 + row[kept - 1] ** 2);
+      if (dropped > tail * tail) break;
+    }
+    const ints = row.slice(0, kept).map((v) => Math.round(v / step));
+    while (ints.length > 0 && ints[ints.length - 1] === 0) ints.pop();
+    this.write(row.length);
+    this.write(ints.length);
+    for (const v of ints) this.write(v);
+  }
+}
+
+export class IntReader {
+  constructor(bytes, offset = 0) { this.bytes = bytes; this.offset = offset; }
+  read() {
+    let z = 0;
+    let scale = 1;
+    for (;;) {
+      if (this.offset >= this.bytes.length) throw new Error('the packed model ends early');
+      const b = this.bytes[this.offset++];
+      z += (b & 127) * scale;
+      if (b < 128) break;
+      scale *= 128;
+    }
+    return z % 2 === 0 ? z / 2 : -(z + 1) / 2;
+  }
+  values(step) {
+    return Array.from({ length: this.read() }, () => this.read() * step);
+  }
+  series(step) {
+    const width = this.read();
+    const length = this.read();
+    if (length > width) throw new Error('the packed model has a damaged table');
+    const row = new Array(width).fill(0);
+    for (let i = 0; i < length; ++i) row[i] = this.read() * step;
+    return row;
+  }
+  done() { return this.offset === this.bytes.length; }
+}
+
+/** [varint length of the header JSON][header JSON][table bytes]. */
+export function concatBytes(header, tableBytes) {
+  const text = new TextEncoder().encode(JSON.stringify(header));
+  const length = new IntWriter();
+  length.write(text.length);
+  const out = new Uint8Array(length.bytes.length + text.length + tableBytes.length);
+  out.set(length.bytes, 0);
+  out.set(text, length.bytes.length);
+  out.set(tableBytes, length.bytes.length + text.length);
+  return out;
+}
+
+/** The header object and a reader at the start of the tables. */
+export function splitHeader(bytes) {
+  const reader = new IntReader(bytes, 0);
+  const length = reader.read();
+  const header = JSON.parse(new TextDecoder().decode(bytes.subarray(reader.offset, reader.offset + length)));
+  return [header, new IntReader(bytes, reader.offset + length)];
+}
