@@ -1,7 +1,8 @@
 // How far a shared model's stimulus is from the original's, in the units of the share-link
 // budget: poses relative to the pelvis in cm of a 1.7 m body (the body's height measured on the
 // original's cycle), the root path and the cycle duration as fractions (of the stride, of the
-// duration). Checked for neutral, each one-hot style and one blend of all sliders.
+// duration; rootPath: the largest distance between the two roots along the cycle, stride: of
+// the stride vectors). Checked for neutral, each one-hot style and one blend of all sliders.
 export const framesPerCycle = 40;
 
 export function styleVectors(styles) {
@@ -14,7 +15,7 @@ export function styleVectors(styles) {
 /** Worst differences of `shared` from `original` (two Synthesizer handles) over the style vectors. */
 export function stimulusDifference(original, shared) {
   const points = original.pointCount();
-  const worst = { poseCm: 0, rootPath: 0, cycleSeconds: 0, where: '' };
+  const worst = { poseCm: 0, rootPath: 0, stride: 0, cycleSeconds: 0, where: '' };
   for (const { name, e } of styleVectors(original.styles())) {
     const a = original.pointPositions(e, framesPerCycle), b = shared.pointPositions(e, framesPerCycle);
     let low = Infinity, high = -Infinity, pose = 0, root = 0;
@@ -28,7 +29,9 @@ export function stimulusDifference(original, shared) {
         high = Math.max(high, a[i + 1]);
       }
     }
-    const stride = Math.hypot(...original.stride(e));
+    const strideA = original.stride(e), strideB = shared.stride(e);
+    const stride = Math.hypot(...strideA);
+    worst.stride = Math.max(worst.stride, Math.hypot(...[0, 1, 2].map((c) => strideA[c] - strideB[c])) / stride);
     const poseCm = (pose / (high - low)) * 170;
     if (poseCm > worst.poseCm) [worst.poseCm, worst.where] = [poseCm, name];
     worst.rootPath = Math.max(worst.rootPath, root / stride);

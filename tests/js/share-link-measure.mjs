@@ -46,7 +46,7 @@ for (const [name, text] of models) {
   const original = wasm.synthesizerFromJson(text);
   const shared = wasm.synthesizerFromJson(readShareLink(link.slice(9)).model);
   const d = stimulusDifference(original, shared);
-  console.log(`  poses within ${d.poseCm.toFixed(3)} cm of a 1.7 m body (worst: ${d.where}), root path within ${(100 * d.rootPath).toFixed(2)}% of the stride, cycle duration within ${(100 * d.cycleSeconds).toFixed(4)}%`);
+  console.log(`  poses within ${d.poseCm.toFixed(3)} cm of a 1.7 m body (worst: ${d.where}), root path within ${(100 * d.rootPath).toFixed(2)}% of the stride (stride vector ${(100 * d.stride).toFixed(2)}%), cycle duration within ${(100 * d.cycleSeconds).toFixed(4)}%`);
   original.delete();
   shared.delete();
 }

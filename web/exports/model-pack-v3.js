@@ -8,21 +8,24 @@
 //     weights (a_0, C) and delays take the step that moves the flexion of the longest lever by the
 //     budget share, through the largest weight and the steepest source;
 //   - style tables are differences from neutral (a channel a style leaves alone costs nothing), and
-//     each Fourier row drops the top harmonics whose RMS stays under its step;
+//     each Fourier row drops the top harmonics whose RMS stays under its tail (a share of the
+//     budget too; a style difference below it is dropped whole);
 //   - the reference frames of the modelled DoFs are rotations, stored as quaternions.
 // Steps are recomputed on the receiving side from the header (the rounded skeleton, the budget), so
 // only the integers travel. unpackModelV3 gives back a model JSON that synthesizerFromJson reads.
 import { IntWriter, IntReader, concatBytes, splitHeader } from './varint.js';
 
-// share: the fraction of the budget each table's step spends (measured per table with the others
-// exact: see tests/js/share-link-measure.mjs); frameStep: of the quaternions.
+// share: the fraction of the budget each table's step (and the Fourier rows' tail) spends, tuned
+// on the demo models with tests/js/share-link-measure.mjs: 0.6-0.7 cm in all (each table alone,
+// the others exact: channel cycles 0.4 cm, calibrations 0.3, sources 0.2, the rest under 0.06);
+// frameStep: of the quaternions.
 export const packBudget = {
   poseCm: 1, frameStep: 2e-5,
-  share: { channels: 0.026, calibration: 0.025, means: 0.06, sources: 0.03, weights: 0.08, delays: 0.6 },
+  share: { tail: 0.1, styleTail: 0.1, channels: 0.026, styleChannels: 0.026, calibration: 0.025, means: 0.06, sources: 0.03, weights: 0.08, delays: 0.6 },
 };
 
 const round = (v, digits) => Number(v.toPrecision(digits));
-const roundTo = (v, step) => Math.round(v / step) * step;
+const hundredths = (v) => Math.round(v * 100) / 100;
 
 // Body height and per-joint lever (file units) of the rest pose of a skeleton.
 function skeletonLevers(skeleton, verticalAxis) {
@@ -65,13 +68,17 @@ function tableSteps(header, budget) {
   const { share } = budget;
   const channelSteps = [];
   header.skeleton.joints.forEach((joint, j) => {
-    for (const channel of joint.channels) channelSteps.push(share.channels * (channel.endsWith('position') ? distance : degrees(lever[j])));
+    for (const channel of joint.channels) channelSteps.push(channel.endsWith('position') ? distance : degrees(lever[j]));
   });
   const dofDegrees = header.dofs.map((d) => degrees(lever[d.childJoint]));
   return {
-    channelSteps,
+    channelSteps: channelSteps.map((v) => share.channels * v),
+    channelTails: channelSteps.map((v) => share.tail * v),
+    styleChannelTails: channelSteps.map((v) => share.styleTail * v),
+    styleChannelSteps: channelSteps.map((v) => share.styleChannels * v),
     position: share.channels * distance,
     calibration: dofDegrees.map((v) => share.calibration * v),
+    calibrationTails: dofDegrees.map((v) => share.tail * v),
     means: share.means * Math.min(...dofDegrees),
     flexion: Math.min(...dofDegrees),  // the finest flexion's whole budget, for sources, weights, delays
   };
@@ -129,8 +136,8 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
     ground: JSON.parse(JSON.stringify(model.ground, (k, v) => (typeof v === 'number' ? round(v, 5) : v))),
     skeleton: {
       ...skeleton,
-      joints: skeleton.joints.map((j) => ({ ...j, offset: j.offset.map((v) => roundTo(v, 0.001)) })),
-      endSites: skeleton.endSites.map((e) => ({ ...e, offset: e.offset.map((v) => roundTo(v, 0.001)) })),
+      joints: skeleton.joints.map((j) => ({ ...j, offset: j.offset.map(hundredths) })),
+      endSites: skeleton.endSites.map((e) => ({ ...e, offset: e.offset.map(hundredths) })),
     },
     dofs: dofs.map((d) => Object.fromEntries(Object.entries(d).filter(([k]) => !frameKeys.includes(k)))),
     perStyle: perStyle.map((s) => ({ style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged })),
@@ -159,24 +166,24 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
   }
   const largestValue = Math.max(...bounds.map((b) => b.value));
   const steepest = Math.max(...bounds.map((b) => b.slope));
-  const sourceStep = (budget.share.sources * steps.flexion * period) / Math.max(largestWeight, 1e-9);
+  const sourceStep = round((budget.share.sources * steps.flexion * period) / Math.max(largestWeight, 1e-9), 3);
   mark('sources');
   out.write(sources.coefficients.length);
   for (const row of sources.coefficients) out.series(row, sourceStep);
-  const weightStep = (budget.share.weights * steps.flexion) / Math.max(largestValue, 1e-9);
+  const weightStep = round((budget.share.weights * steps.flexion) / Math.max(largestValue, 1e-9), 3);
   mark('emotion');
   out.values(emotion.neutralWeights, weightStep);
   for (const row of emotion.styleEffects) out.values(row, weightStep);
-  const delayStep = (budget.share.delays * steps.flexion) / Math.max(largestWeight * steepest, 1e-9);
+  const delayStep = round((budget.share.delays * steps.flexion) / Math.max(largestWeight * steepest, 1e-9), 3);
 
   // Per style: neutral as it is, the others as differences from neutral.
   const neutral = perStyle[0];
   perStyle.forEach((style, k) => {
     const minus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
     mark(`${style.style}.channelCycles`);
-    style.channelCycles.forEach((row, c) => out.series(row.map((v, i) => v - minus('channelCycles', c, i)), steps.channelSteps[c]));
+    out.seriesTable(style.channelCycles.map((row, c) => row.map((v, i) => v - minus('channelCycles', c, i))), k === 0 ? steps.channelSteps : steps.styleChannelSteps, k === 0 ? steps.channelTails : steps.styleChannelTails);
     mark(`${style.style}.flexionCalibration`);
-    style.flexionCalibration.forEach((row, d) => out.series(row.map((v, i) => v - minus('flexionCalibration', d, i)), steps.calibration[d]));
+    out.seriesTable(style.flexionCalibration.map((row, d) => row.map((v, i) => v - minus('flexionCalibration', d, i))), steps.calibration, steps.calibrationTails);
     mark(`${style.style}.means, delays, displacement`);
     out.values(style.dofMeans.map((v, d) => v - minus('dofMeans', null, d)), steps.means);
     out.values(style.delays.map((v, f) => (k === 0 ? v : wrap(v - neutral.delays[f], period))), delayStep);
@@ -212,8 +219,8 @@ export function unpackModelV3(bytes) {
   model.perStyle = model.perStyle.map((style, k) => {
     const plus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
     const full = { ...style };
-    full.channelCycles = steps.channelSteps.map((step, c) => reader.series(step).map((v, i) => v + plus('channelCycles', c, i)));
-    full.flexionCalibration = steps.calibration.map((step, d) => reader.series(step).map((v, i) => v + plus('flexionCalibration', d, i)));
+    full.channelCycles = reader.seriesTable(k === 0 ? steps.channelSteps : steps.styleChannelSteps).map((row, c) => row.map((v, i) => v + plus('channelCycles', c, i)));
+    full.flexionCalibration = reader.seriesTable(steps.calibration).map((row, d) => row.map((v, i) => v + plus('flexionCalibration', d, i)));
     full.dofMeans = reader.values(steps.means).map((v, d) => v + plus('dofMeans', null, d));
     full.delays = reader.values(packSteps.delay).map((v, f) => v + plus('delays', null, f));
     full.channelDisplacement = reader.values(steps.position).map((v, c) => v + plus('channelDisplacement', null, c));

@@ -29,6 +29,26 @@ export class IntWriter {
     this.write(ints.length);
     for (const v of ints) this.write(v);
   }
+  /** Rows of series (one step each) as a block: the widths and kept lengths, then the integers
+   *  harmonic by harmonic across the rows (neighbouring rows' high harmonics are runs of small
+   *  numbers, which deflate packs better than row by row). */
+  seriesTable(rows, steps, tails = steps) {
+    const table = rows.map((row, r) => {
+      const step = steps[r], tail = tails[r];
+      let kept = row.length;
+      for (let dropped = 0; kept >= 4; kept -= 2) {
+        dropped += 2 * (row[kept - 2] ** 2 + row[kept - 1] ** 2);
+        if (dropped > tail * tail) break;
+      }
+      const ints = row.slice(0, kept).map((v) => Math.round(v / step));
+      while (ints.length > 0 && ints[ints.length - 1] === 0) ints.pop();
+      return ints;
+    });
+    this.write(rows.length);
+    rows.forEach((row, r) => { this.write(row.length); this.write(table[r].length); });
+    const longest = Math.max(0, ...table.map((t) => t.length));
+    for (let i = 0; i < longest; ++i) for (const ints of table) if (i < ints.length) this.write(ints[i]);
+  }
 }
 
 export class IntReader {
@@ -55,6 +75,18 @@ export class IntReader {
     const row = new Array(width).fill(0);
     for (let i = 0; i < length; ++i) row[i] = this.read() * step;
     return row;
+  }
+  seriesTable(steps) {
+    const count = this.read();
+    if (count !== steps.length) throw new Error('the packed model has a damaged table');
+    const shape = steps.map(() => [this.read(), this.read()]);
+    const rows = shape.map(([width, length]) => {
+      if (length > width) throw new Error('the packed model has a damaged table');
+      return new Array(width).fill(0);
+    });
+    const longest = Math.max(0, ...shape.map(([, length]) => length));
+    for (let i = 0; i < longest; ++i) rows.forEach((row, r) => { if (i < shape[r][1]) row[i] = this.read() * steps[r]; });
+    return rows;
   }
   done() { return this.offset === this.bytes.length; }
 }
