@@ -85,6 +85,39 @@ function summariseAnalysis(module, result) {
   return out;
 }
 
+// PCA scaled to unit-RMS sources (weights take the scale, X^ unchanged), like the other two methods' sources.
+function unitRmsPca(module, X, n) {
+  const { vaf, weights, sources } = module.pca(X.data, X.rows, X.cols, n);
+  const w = weights.data.slice();
+  const s = sources.data.slice();
+  for (let j = 0; j < n; ++j) {
+    const row = s.subarray(j * sources.cols, (j + 1) * sources.cols);
+    const rms = Math.sqrt(row.reduce((a, v) => a + v * v, 0) / row.length) || 1;
+    for (let t = 0; t < row.length; ++t) row[t] /= rms;
+    for (let r = 0; r < weights.rows; ++r) w[r * n + j] *= rms;
+  }
+  return { vaf, sources: { ...sources, data: s }, weights: { ...weights, data: w } };
+}
+
+// The synchronous decompositions (PCA, FastICA) of the same X with the same n as the anechoic fit,
+// for the Analyse tab's method choice; a method that cannot run says why instead.
+function synchronousDecompositions(module, X, n) {
+  const attempt = (fit) => {
+    try {
+      return fit();
+    } catch (error) {
+      return { error: error.message };
+    }
+  };
+  return {
+    pca: attempt(() => unitRmsPca(module, X, n)),
+    fastica: attempt(() => {
+      const { vaf, sources, weights, iterations, converged } = module.fastIca(X, { components: n, seed: 1 });
+      return { vaf, sources, weights, iterations, converged };
+    }),
+  };
+}
+
 function summaryOf(motion) {
   return { jointCount: motion.jointCount(), frameCount: motion.frameCount, frameTime: motion.frameTime };
 }
@@ -145,7 +178,8 @@ const handlers = {
     const milliseconds = performance.now() - started;
     lastAnalysis = { result, files, settings, pcaReconstruction: null };
     const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
-    return { ...summariseAnalysis(module, result), milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
+    const decompositions = synchronousDecompositions(module, result.dataset.X, result.separation.weights.cols);
+    return { ...summariseAnalysis(module, result), decompositions, milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
   },
 
   // A saved model (anechoic-lab-model JSON): the sliders run on it without any data loaded.

@@ -49,6 +49,36 @@ test('demo corpus → analysis → emotion features, with no request to another 
   assert.equal(await page.locator('#analysis-results figure.plot').count(), 3);
   await screenshot(page, 'body', 'workflow-3-analysed');
 
+  // The Method setting redraws the same fit's results for PCA / FastICA (no refit) and back.
+  const sourcesPlot = '#analysis-results figure.plot:has(figcaption:text-matches("^Source signals")) svg >> nth=-1';
+  const anechoicSources = await screenshot(page, sourcesPlot, 'workflow-3a-sources-anechoic');
+  const analysedCount = await page.evaluate(() => document.body.dataset.analysisDone);
+  await page.selectOption('#set-method', 'pca');
+  const pcaSummary = await page.textContent('#analysis-results .summary');
+  const [, pcaShown, anechoicShown] = pcaSummary.match(/: PCA ([\d.]+)% of the variance with 3 sources, anechoic ([\d.]+)%/) ?? [];
+  assert.equal(Number(pcaShown), pca, pcaSummary);
+  assert.equal(Number(anechoicShown), anechoic, pcaSummary);
+  assert.match(await page.textContent('#delays-note'), /PCA is a synchronous model.*no delays/);
+  assert.equal(await page.locator('#analysis-results figure.plot:has(figcaption:text-matches("^Delays"))').count(), 0);
+  assert.equal(await page.textContent('#analysis-results figure.plot:has(figcaption:text-matches("^Mean weights")) figcaption'), 'Mean weights (PCA)');
+  const pcaSources = await screenshot(page, sourcesPlot, 'workflow-3b-sources-pca');
+  assert.ok(changedFraction(anechoicSources, pcaSources) > 0.01, 'the PCA sources look like the anechoic ones');
+  const [pcaCsv] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'CSV of Source signals (PCA)' }).click()]);
+  assert.equal(pcaCsv.suggestedFilename(), 'sources_pca_paper_n3.csv');
+  await page.selectOption('#set-method', 'fastica');
+  // FastICA with least-squares weights spans PCA's subspace: the same VAF, other sources.
+  assert.match(await page.textContent('#analysis-results .summary'), new RegExp(`: FastICA ${pcaShown.replace('.', '\\.')}% of the variance`));
+  const icaSources = await screenshot(page, sourcesPlot, 'workflow-3c-sources-fastica');
+  assert.ok(changedFraction(pcaSources, icaSources) > 0.01, 'the FastICA sources look like the PCA ones');
+  await page.selectOption('#set-method', 'anechoic');
+  assert.equal(await page.textContent('#analysis-results .summary'), summary);
+  assert.equal(await page.locator('#delays-note').count(), 0);
+  assert.equal(await page.locator('#analysis-results figure.plot:has(figcaption:text-matches("^Delays"))').count(), 1);
+  // The same picture again, up to anti-aliasing (the Fig. 1 note above may move it by a fraction of a pixel):
+  // measured 0.7% of pixels, against 13-14% between methods.
+  assert.ok(changedFraction(anechoicSources, await screenshot(page, sourcesPlot, 'workflow-3d-sources-anechoic-again')) < 0.03);
+  assert.equal(await page.evaluate(() => document.body.dataset.analysisDone), analysedCount, 'switching the method refitted');
+
   await page.click('#tab-emotions');
   const words = await page.locator('.feature-words li').allTextContents();
   assert.ok(words.some((w) => /^angry: /.test(w)), words.join('\n'));

@@ -22,7 +22,19 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
     document.body.dataset.analysis = 'idle';
   };
 
+  // The method only chooses what the results show: switching it redraws the last fit's results
+  // (all three decompositions are in it) without refitting. The shown settings object is the one
+  // the session stores (or is about to store), so the choice is changed in place and saved.
+  let shown = null; // {result, settings} on screen
+  $('set-method').addEventListener('change', () => {
+    if (!shown) return;
+    shown.settings.method = $('set-method').value;
+    renderAnalysis($('analysis-results'), shown.result, shown.settings, { keepSweep: true });
+    if (store.results?.settings === shown.settings) store.setResults(store.results);
+  });
+
   function showResults(result, settings) {
+    shown = { result, settings };
     renderAnalysis($('analysis-results'), result, settings);
     if (result.emotion) {
       $('emotions-empty').hidden = true;

@@ -10,6 +10,7 @@ export function readSettings() {
     selection: $('set-cycles').value,
     sources: Math.round(Number($('set-sources').value)),
     positive: $('set-positive').checked,
+    method: $('set-method').value,
     useLoopingClips: $('set-loops').checked,
   };
 }
@@ -22,6 +23,7 @@ export function writeSettings(settings) {
   $('set-cycles').value = settings.selection;
   $('set-sources').value = String(settings.sources);
   $('set-positive').checked = settings.positive;
+  $('set-method').value = methods[settings.method] ? settings.method : 'anechoic'; // sessions saved before the setting
   $('set-loops').checked = Boolean(settings.useLoopingClips);
 }
 
@@ -34,29 +36,63 @@ export function settingsProblem(s) {
 
 const percent = (v) => `${(100 * v).toFixed(2)}%`;
 
-export function renderAnalysis(container, result, settings) {
-  container.replaceChildren();
+/** The decompositions the Analyse results can show; the value of the Method select names one. */
+export const methods = {
+  anechoic: { name: 'anechoic', file: 'anechoic' },
+  pca: { name: 'PCA', file: 'pca' },
+  fastica: { name: 'FastICA', file: 'fastica' },
+};
+
+/**
+ * The results of one fit, shown for settings.method: the anechoic fit (sources, delays, weights) or a
+ * synchronous decomposition of the same X (result.decompositions, no delays). keepSweep keeps the
+ * Fig. 1 plot already shown (a method switch redraws the rest, it does not refit).
+ */
+export function renderAnalysis(container, result, settings, { keepSweep = false } = {}) {
+  const sweep = keepSweep ? container.querySelector('#sweep-figure') : null;
+  container.replaceChildren(...(sweep ? [sweep] : []));
   const block = () => container.appendChild(document.createElement('div'));
-  const { separation: sep, dofs, samples } = result;
-  const stem = `${settings.dofs.replace(/\s+/g, '-')}_n${settings.sources}${settings.positive ? '_positive' : ''}`;
+  const { separation: anechoic, dofs } = result;
+  const method = methods[settings.method] ? settings.method : 'anechoic';
+  const { name: methodName, file: methodFile } = methods[method];
+  const synchronous = method === 'anechoic' ? null : result.decompositions?.[method];
+  const stem = `${methodFile}_${settings.dofs.replace(/\s+/g, '-')}_n${settings.sources}` +
+    `${method === 'anechoic' && settings.positive ? '_positive' : ''}`;
+  const plural = `${settings.sources} source${settings.sources === 1 ? '' : 's'}`;
 
   const summary = document.createElement('p');
   summary.className = 'summary';
-  summary.textContent = `${result.sampleCount} cycles × ${dofs.length} DoFs: anechoic ${percent(sep.vaf)} of the variance ` +
-    `with ${settings.sources} source${settings.sources === 1 ? '' : 's'}, PCA ${percent(result.pcaVaf)} ` +
-    `(VAF = ${sep.vafDefinition}). Stopped: ${sep.stopReason} after ${sep.history.length} iterations.`;
+  const prefix = `${result.sampleCount} cycles × ${dofs.length} DoFs: `;
   container.append(summary);
+  if (method !== 'anechoic' && !synchronous) {
+    summary.textContent = `${prefix}${methodName}: this saved result predates the method choice; run the analysis again to see it.`;
+    return;
+  }
+  if (!synchronous) {
+    summary.textContent = `${prefix}anechoic ${percent(anechoic.vaf)} of the variance with ${plural}, PCA ${percent(result.pcaVaf)} ` +
+      `(VAF = ${anechoic.vafDefinition}). Stopped: ${anechoic.stopReason} after ${anechoic.history.length} iterations.`;
+  } else if (synchronous.error) {
+    summary.textContent = `${prefix}${methodName} could not run on this data: ${synchronous.error}`;
+  } else {
+    summary.textContent = `${prefix}${methodName} ${percent(synchronous.vaf)} of the variance with ${plural}, anechoic ` +
+      `${percent(anechoic.vaf)} (VAF = ${anechoic.vafDefinition}).` +
+      `${method === 'fastica' ? ` FastICA ${synchronous.converged ? 'converged' : 'stopped unconverged'} after ${synchronous.iterations} iterations.` : ''}`;
+  }
+  if (synchronous?.error) return;
+  const sep = synchronous ?? anechoic;
+  const sourceSamples = synchronous ? synchronous.sources : anechoic.sources.samples;
 
   // Source signals over one cycle.
   const sourceRows = [];
-  for (let j = 0; j < sep.sources.samples.rows; ++j) {
-    for (let t = 0; t < sep.sources.samples.cols; ++t) {
-      sourceRows.push({ source: `s${j + 1}`, phase: (100 * t) / sep.sources.samples.cols, value: sep.sources.samples.data[j * sep.sources.samples.cols + t] });
+  for (let j = 0; j < sourceSamples.rows; ++j) {
+    for (let t = 0; t < sourceSamples.cols; ++t) {
+      sourceRows.push({ source: `s${j + 1}`, phase: (100 * t) / sourceSamples.cols, value: sourceSamples.data[j * sourceSamples.cols + t] });
     }
   }
   showFigure(block(), {
-    title: 'Source signals',
-    help: 'The shared primitives, one gait cycle each (unit RMS).',
+    title: `Source signals (${methodName})`,
+    help: synchronous ? `The ${methodName} time courses, one gait cycle each (unit RMS), shared by every joint without delays.`
+      : 'The shared primitives, one gait cycle each (unit RMS).',
     fileStem: `sources_${stem}`,
     csv: () => toCsv(sourceRows),
     render: () => Plot.plot({
@@ -68,22 +104,14 @@ export function renderAnalysis(container, result, settings) {
   });
 
   // Delays of the first source, per DoF, across trials (the paper's Fig. 2), as a fraction of the cycle.
-  const delayRows = [];
-  const period = sep.sources.period;
-  for (let r = 0; r < sep.delays.rows; ++r) {
-    delayRows.push({ dof: dofs[result.rowDof[r]], trial: result.rowTrial[r], delay: sep.delays.data[r * sep.delays.cols] / period, weight: sep.weights.data[r * sep.weights.cols] });
+  if (synchronous) {
+    const note = block();
+    note.id = 'delays-note';
+    note.className = 'help';
+    note.textContent = `No delays plot (Fig. 2): ${methodName} is a synchronous model, every source reaches every joint at the same time, so it has no delays.`;
+  } else {
+    showDelays(block(), result, anechoic, dofs, stem);
   }
-  showFigure(block(), {
-    title: 'Delays of source 1 per joint (Fig. 2)',
-    help: 'One dot per trial; delays in fractions of the gait cycle. Similar profiles across trials mean shared timing.',
-    fileStem: `delays-source1_${stem}`,
-    csv: () => toCsv(delayRows),
-    render: () => Plot.plot({
-      width: 320, height: 200, marginBottom: 60, marginLeft: 40, style: { background: 'transparent' },
-      x: { label: null, tickRotate: -40 }, y: { label: 'delay (cycles)', grid: true },
-      marks: [Plot.dot(delayRows, { x: 'dof', y: 'delay', fill: palette[0], r: 2, fillOpacity: 0.6 })],
-    }),
-  });
 
   // Mean weights per DoF and source.
   const weightRows = [];
@@ -99,7 +127,7 @@ export function renderAnalysis(container, result, settings) {
   }
   for (const e of sums.values()) weightRows.push({ dof: e.dof, source: e.source, weight: e.sum / e.count });
   showFigure(block(), {
-    title: 'Mean weights',
+    title: `Mean weights (${methodName})`,
     help: 'How strongly each source drives each joint, averaged over trials (degrees per unit source).',
     fileStem: `weights_${stem}`,
     csv: () => toCsv(weightRows),
@@ -110,7 +138,25 @@ export function renderAnalysis(container, result, settings) {
         Plot.text(weightRows, { x: 'source', y: 'dof', text: (d) => d.weight.toFixed(1), fill: 'black', fontSize: 9 })],
     }),
   });
-  void samples;
+}
+
+function showDelays(holder, result, sep, dofs, stem) {
+  const delayRows = [];
+  const period = sep.sources.period;
+  for (let r = 0; r < sep.delays.rows; ++r) {
+    delayRows.push({ dof: dofs[result.rowDof[r]], trial: result.rowTrial[r], delay: sep.delays.data[r * sep.delays.cols] / period, weight: sep.weights.data[r * sep.weights.cols] });
+  }
+  showFigure(holder, {
+    title: 'Delays of source 1 per joint (Fig. 2)',
+    help: 'One dot per trial; delays in fractions of the gait cycle. Similar profiles across trials mean shared timing.',
+    fileStem: `delays-source1_${stem}`,
+    csv: () => toCsv(delayRows),
+    render: () => Plot.plot({
+      width: 320, height: 200, marginBottom: 60, marginLeft: 40, style: { background: 'transparent' },
+      x: { label: null, tickRotate: -40 }, y: { label: 'delay (cycles)', grid: true },
+      marks: [Plot.dot(delayRows, { x: 'dof', y: 'delay', fill: palette[0], r: 2, fillOpacity: 0.6 })],
+    }),
+  });
 }
 
 export function renderSweep(container, rows, settings) {
