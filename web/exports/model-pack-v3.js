@@ -20,7 +20,7 @@ import { IntWriter, IntReader, concatBytes, splitHeader } from './varint.js';
 // the others exact: channel cycles 0.4 cm, calibrations 0.3, sources 0.2, the rest under 0.06);
 // frameStep: of the quaternions.
 export const packBudget = {
-  poseCm: 1, frameStep: 2e-5,
+  poseCm: 1, frameStep: 1e-4,
   share: { tail: 0.1, styleTail: 0.1, channels: 0.026, styleChannels: 0.026, calibration: 0.025, means: 0.06, sources: 0.03, weights: 0.08, delays: 0.6 },
 };
 
@@ -120,6 +120,13 @@ const isRotation = (m) => {
   return m.every((row, i) => row.every((v, j) => Math.abs(v - r[i][j]) < 1e-6));
 };
 
+const channelLetter = (name) => {
+  const match = /^([XYZ])(position|rotation)$/.exec(name);
+  if (!match) throw new Error(`the share link cannot hold the channel ${name}`);
+  return match[2] === 'position' ? match[1] : match[1].toLowerCase();
+};
+const channelName = (letter) => (letter === letter.toUpperCase() ? `${letter}position` : `${letter.toUpperCase()}rotation`);
+
 // Circular difference of delays (samples of `period`), in [-period/2, period/2).
 const wrap = (v, period) => v - period * Math.floor(v / period + 0.5);
 
@@ -147,6 +154,21 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
   if (typeof header.preprocessing?.vaf === 'number') header.preprocessing.vaf = round(header.preprocessing.vaf, 6);
   const steps = tableSteps(header, budget);
   const out = new IntWriter();
+
+  // The skeleton: names and channels (one letter each: X = Xposition, x = Xrotation) in the
+  // header, parents and offsets (hundredths of a file unit) in the tables.
+  mark('skeleton');
+  const rounded = header.skeleton;
+  header.skeleton = {
+    ...rounded,
+    joints: rounded.joints.map((j) => j.name),
+    channels: rounded.joints.map((j) => j.channels.map(channelLetter).join('')),
+    endSites: rounded.endSites.length,
+  };
+  for (const point of [...rounded.joints, ...rounded.endSites]) {
+    out.write(point.parent);
+    out.values(point.offset, 0.01);
+  }
 
   mark('frames');
   // The DoFs' reference frames: quaternions when they are rotations, else the nine numbers.
@@ -201,7 +223,14 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
 export function unpackModelV3(bytes) {
   const [header, reader] = splitHeader(bytes);
   const { packBudget: budget, packSteps, ...model } = header;
-  const steps = tableSteps(header, budget);
+  const { joints: names, channels, endSites, ...skeleton } = model.skeleton;
+  const point = () => ({ parent: reader.read(), offset: reader.values(0.01) });
+  model.skeleton = {
+    ...skeleton,
+    joints: names.map((name, j) => ({ name, channels: Array.from(channels[j], channelName), ...point() })),
+    endSites: Array.from({ length: endSites }, point),
+  };
+  const steps = tableSteps(model, budget);
   const frames = model.dofs.map(() => ({}));
   for (const frame of frames)
     for (const key of frameKeys) {
