@@ -13,7 +13,7 @@
 //   - the reference frames of the modelled DoFs are rotations, stored as quaternions.
 // Steps are recomputed on the receiving side from the header (the rounded skeleton, the budget), so
 // only the integers travel. unpackModelV3 gives back a model JSON that synthesizerFromJson reads.
-import { IntWriter, IntReader, concatBytes, splitHeader } from './varint.js';
+import { IntWriter, concatBytes, quantiseSeries, splitHeader } from './varint.js';
 
 // share: the fraction of the budget each table's step (and the Fourier rows' tail) spends, tuned
 // on the demo models with tests/js/share-link-measure.mjs: 0.6-0.7 cm in all (each table alone,
@@ -127,6 +127,62 @@ const channelLetter = (name) => {
 };
 const channelName = (letter) => (letter === letter.toUpperCase() ? `${letter}position` : `${letter.toUpperCase()}rotation`);
 
+// Gait is nearly left-right symmetric: a right-side row (a channel or a DoF) is stored as its
+// difference from the left-side row half a cycle later (c_k (-1)^k), times a sign per row that
+// the mirror may flip (0: no prediction). Partners by name (Left/Right, _L/_R, hip_l/hip_r); the
+// later row of a pair is predicted from the earlier one as the receiver decodes it.
+const mirrorWord = { Left: 'Right', Right: 'Left', left: 'right', right: 'left', LEFT: 'RIGHT', RIGHT: 'LEFT', L: 'R', R: 'L', l: 'r', r: 'l' };
+const mirrored = (name) => name.replace(/Left|Right|left|right|LEFT|RIGHT|(?<![A-Za-z])[LRlr](?![A-Za-z])/g, (w) => mirrorWord[w]);
+function mirrorPartners(names) {
+  const index = new Map(names.map((n, i) => [n, i]));
+  return names.map((n, i) => {
+    const j = index.get(mirrored(n));
+    return j !== undefined && j < i ? j : -1;
+  });
+}
+const halfCycleLater = (row) => row.map((v, i) => ((i >> 1) % 2 === 1 ? -v : v));
+const channelNames = (skeleton) => skeleton.joints.flatMap((j) => j.channels.map((c) => `${j.name}.${c}`));
+
+// Rows -> the integers of each row's residual from its mirror prediction, and the signs.
+function quantiseMirrored(rows, steps, tails, partners) {
+  const decoded = [], table = [], signs = [];
+  rows.forEach((row, r) => {
+    let prediction = null;
+    if (partners[r] >= 0) {
+      const half = halfCycleLater(decoded[partners[r]]);
+      const misfit = (sign) => row.reduce((sum, v, i) => sum + (v - sign * half[i]) ** 2, 0);
+      const sign = [1, -1].reduce((best, s) => (misfit(s) < misfit(best) ? s : best), 0);
+      signs.push(sign);
+      prediction = half.map((v) => sign * v);
+    }
+    const residual = prediction ? row.map((v, i) => v - prediction[i]) : row;
+    const ints = quantiseSeries(residual, steps[r], tails[r]);
+    table.push(ints);
+    decoded.push(row.map((_, i) => (prediction ? prediction[i] : 0) + (i < ints.length ? ints[i] * steps[r] : 0)));
+  });
+  return { table, signs };
+}
+
+function writeMirrored(out, rows, steps, tails, partners) {
+  const { table, signs } = quantiseMirrored(rows, steps, tails, partners);
+  out.values(signs, 1);
+  out.seriesTable(table, rows.map((row) => row.length));
+}
+
+function readMirrored(reader, steps, partners) {
+  const signs = reader.values(1);
+  const rows = reader.seriesTable(steps);
+  if (signs.length !== partners.filter((p) => p >= 0).length) throw new Error('the packed model has a damaged table');
+  let next = 0;
+  rows.forEach((row, r) => {
+    if (partners[r] < 0) return;
+    const sign = signs[next++];
+    const half = halfCycleLater(rows[partners[r]]);
+    rows[r] = row.map((v, i) => sign * half[i] + v);
+  });
+  return rows;
+}
+
 // Circular difference of delays (samples of `period`), in [-period/2, period/2).
 const wrap = (v, period) => v - period * Math.floor(v / period + 0.5);
 
@@ -199,13 +255,17 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
   const delayStep = round((budget.share.delays * steps.flexion) / Math.max(largestWeight * steepest, 1e-9), 3);
 
   // Per style: neutral as it is, the others as differences from neutral.
+  const channelPartners = mirrorPartners(channelNames(skeleton));
+  const dofPartners = mirrorPartners(dofs.map((d) => d.name));
   const neutral = perStyle[0];
   perStyle.forEach((style, k) => {
     const minus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
     mark(`${style.style}.channelCycles`);
-    out.seriesTable(style.channelCycles.map((row, c) => row.map((v, i) => v - minus('channelCycles', c, i))), k === 0 ? steps.channelSteps : steps.styleChannelSteps, k === 0 ? steps.channelTails : steps.styleChannelTails);
+    writeMirrored(out, style.channelCycles.map((row, c) => row.map((v, i) => v - minus('channelCycles', c, i))),
+      k === 0 ? steps.channelSteps : steps.styleChannelSteps, k === 0 ? steps.channelTails : steps.styleChannelTails, channelPartners);
     mark(`${style.style}.flexionCalibration`);
-    out.seriesTable(style.flexionCalibration.map((row, d) => row.map((v, i) => v - minus('flexionCalibration', d, i))), steps.calibration, steps.calibrationTails);
+    writeMirrored(out, style.flexionCalibration.map((row, d) => row.map((v, i) => v - minus('flexionCalibration', d, i))),
+      steps.calibration, steps.calibrationTails, dofPartners);
     mark(`${style.style}.means, delays, displacement`);
     out.values(style.dofMeans.map((v, d) => v - minus('dofMeans', null, d)), steps.means);
     out.values(style.delays.map((v, f) => (k === 0 ? v : wrap(v - neutral.delays[f], period))), delayStep);
@@ -245,11 +305,13 @@ export function unpackModelV3(bytes) {
   const styleEffects = neutralWeights.map(() => reader.values(packSteps.weight));
   model.emotion = { neutralWeights, styleEffects };
   const neutral = {};
+  const channelPartners = mirrorPartners(channelNames(model.skeleton));
+  const dofPartners = mirrorPartners(model.dofs.map((d) => d.name));
   model.perStyle = model.perStyle.map((style, k) => {
     const plus = (key, r, i) => (k === 0 ? 0 : (r === null ? neutral[key][i] : neutral[key][r][i]));
     const full = { ...style };
-    full.channelCycles = reader.seriesTable(k === 0 ? steps.channelSteps : steps.styleChannelSteps).map((row, c) => row.map((v, i) => v + plus('channelCycles', c, i)));
-    full.flexionCalibration = reader.seriesTable(steps.calibration).map((row, d) => row.map((v, i) => v + plus('flexionCalibration', d, i)));
+    full.channelCycles = readMirrored(reader, k === 0 ? steps.channelSteps : steps.styleChannelSteps, channelPartners).map((row, c) => row.map((v, i) => v + plus('channelCycles', c, i)));
+    full.flexionCalibration = readMirrored(reader, steps.calibration, dofPartners).map((row, d) => row.map((v, i) => v + plus('flexionCalibration', d, i)));
     full.dofMeans = reader.values(steps.means).map((v, d) => v + plus('dofMeans', null, d));
     full.delays = reader.values(packSteps.delay).map((v, f) => v + plus('delays', null, f));
     full.channelDisplacement = reader.values(steps.position).map((v, c) => v + plus('channelDisplacement', null, c));

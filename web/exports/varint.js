@@ -14,41 +14,35 @@ export class IntWriter {
     this.write(values.length);
     for (const v of values) this.write(Math.round(v / step));
   }
-  /** Interleaved complex Fourier coefficients (re, im per harmonic) of Re c_0 + 2 Re sum c_k e^{ik..} at
-   *  `step`: width, the kept length, the integers. The top harmonics whose RMS contribution stays under
-   *  `step` are dropped, then trailing zeros. */
+  /** A series quantised by quantiseSeries: width, kept length, the integers. */
   series(row, step, tail = step) {
-    let kept = row.length;
-    for (let dropped = 0; kept >= 4; kept -= 2) {
-      dropped += 2 * (row[kept - 2] ** 2 + row[kept - 1] ** 2);
-      if (dropped > tail * tail) break;
-    }
-    const ints = row.slice(0, kept).map((v) => Math.round(v / step));
-    while (ints.length > 0 && ints[ints.length - 1] === 0) ints.pop();
+    const ints = quantiseSeries(row, step, tail);
     this.write(row.length);
     this.write(ints.length);
     for (const v of ints) this.write(v);
   }
-  /** Rows of series (one step each) as a block: the widths and kept lengths, then the integers
-   *  harmonic by harmonic across the rows (neighbouring rows' high harmonics are runs of small
-   *  numbers, which deflate packs better than row by row). */
-  seriesTable(rows, steps, tails = steps) {
-    const table = rows.map((row, r) => {
-      const step = steps[r], tail = tails[r];
-      let kept = row.length;
-      for (let dropped = 0; kept >= 4; kept -= 2) {
-        dropped += 2 * (row[kept - 2] ** 2 + row[kept - 1] ** 2);
-        if (dropped > tail * tail) break;
-      }
-      const ints = row.slice(0, kept).map((v) => Math.round(v / step));
-      while (ints.length > 0 && ints[ints.length - 1] === 0) ints.pop();
-      return ints;
-    });
-    this.write(rows.length);
-    rows.forEach((row, r) => { this.write(row.length); this.write(table[r].length); });
+  /** Rows quantised by quantiseSeries as a block: the widths and kept lengths, then the integers
+   *  harmonic by harmonic across the rows. */
+  seriesTable(table, widths) {
+    this.write(table.length);
+    table.forEach((ints, r) => { this.write(widths[r]); this.write(ints.length); });
     const longest = Math.max(0, ...table.map((t) => t.length));
     for (let i = 0; i < longest; ++i) for (const ints of table) if (i < ints.length) this.write(ints[i]);
   }
+}
+
+/** Interleaved complex Fourier coefficients (re, im per harmonic) of Re c_0 + 2 Re sum c_k e^{ik..}
+ *  as integers of `step`: the top harmonics whose RMS contribution stays under `tail` are dropped,
+ *  then trailing zeros. */
+export function quantiseSeries(row, step, tail = step) {
+  let kept = row.length;
+  for (let dropped = 0; kept >= 4; kept -= 2) {
+    dropped += 2 * (row[kept - 2] ** 2 + row[kept - 1] ** 2);
+    if (dropped > tail * tail) break;
+  }
+  const ints = row.slice(0, kept).map((v) => Math.round(v / step));
+  while (ints.length > 0 && ints[ints.length - 1] === 0) ints.pop();
+  return ints;
 }
 
 export class IntReader {
