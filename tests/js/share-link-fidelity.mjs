@@ -2,28 +2,29 @@
 // budget: poses relative to the pelvis in cm of a 1.7 m body (the body's height measured on the
 // original's cycle), the root path and the cycle duration as fractions (of the stride, of the
 // duration; rootPath: the largest distance between the two roots along the cycle, stride: of
-// the stride vectors). Checked for neutral, each one-hot style and one blend of all sliders.
+// the stride vectors). Checked for neutral, each one-hot style and one blend (0.6, 0.4, -0.3 of the first three sliders).
 export const framesPerCycle = 40;
 
 export function styleVectors(styles) {
   const vectors = [{ name: 'neutral', e: styles.map(() => 0) }];
   styles.forEach((name, k) => vectors.push({ name, e: styles.map((_, i) => (i === k ? 1 : 0)) }));
-  vectors.push({ name: 'blend', e: styles.map((_, i) => [0.6, -0.4, 0.3, 0.8, -0.2][i % 5]) });
+  vectors.push({ name: 'blend', e: styles.map((_, i) => [0.6, 0.4, -0.3][i] ?? 0) });
   return vectors;
 }
 
-/** Worst differences of `shared` from `original` (two Synthesizer handles) over the style vectors. */
-export function stimulusDifference(original, shared) {
+/** Worst differences of `shared` from `original` (two Synthesizer handles) over the style vectors;
+ *  pelvis: the point of the joint that carries the body (the model's skeleton.translationJoint). */
+export function stimulusDifference(original, shared, pelvisPoint = 0) {
   const points = original.pointCount();
   const worst = { poseCm: 0, rootPath: 0, stride: 0, cycleSeconds: 0, where: '' };
   for (const { name, e } of styleVectors(original.styles())) {
     const a = original.pointPositions(e, framesPerCycle), b = shared.pointPositions(e, framesPerCycle);
     let low = Infinity, high = -Infinity, pose = 0, root = 0;
     for (let f = 0; f < framesPerCycle; ++f) {
-      const pelvis = f * points * 3;
+      const frame = f * points * 3, pelvis = frame + pelvisPoint * 3;
       root = Math.max(root, Math.hypot(...[0, 1, 2].map((c) => a[pelvis + c] - b[pelvis + c])));
       for (let p = 0; p < points; ++p) {
-        const i = pelvis + p * 3;
+        const i = frame + p * 3;
         pose = Math.max(pose, Math.hypot(...[0, 1, 2].map((c) => a[i + c] - a[pelvis + c] - (b[i + c] - b[pelvis + c]))));
         low = Math.min(low, a[i + 1]);
         high = Math.max(high, a[i + 1]);

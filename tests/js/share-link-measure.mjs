@@ -1,12 +1,13 @@
 // Share-link size and fidelity report (not a test; run by hand):
 //   node tests/js/share-link-measure.mjs [model.json ...]
-// Without arguments it builds the two demo models of tests/js/share-link.test.mjs (10 walks) and
-// the app's demo corpus with one take (65 walks, the app's default analysis settings). Prints the
+// Without arguments it builds the demo model of tests/js/share-link.test.mjs (10 walks), the app's
+// demo corpus with one take (65 walks, the app's default analysis settings) and, when
+// ../shared/data is present, a model of the Bandai walks (default settings). Prints the
 // link length, the deflated bytes each table adds (header JSON, then the integer tables, each
 // style's tables summed over styles), and the stimulus difference (share-link-fidelity.mjs).
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { deflateSync } from 'fflate';
-import { loadWasm } from '../support/wasm.mjs';
+import { loadWasm, sharedData } from '../support/wasm.mjs';
 import { packModelV3 } from '../../web/exports/model-pack-v3.js';
 import { makeShareLink, readShareLink } from '../../web/exports/share-link.js';
 import { stimulusDifference } from './share-link-fidelity.mjs';
@@ -24,10 +25,22 @@ export function demoModel(demo, options) {
   return text;
 }
 
+function bandaiModel() {
+  const folder = `${sharedData}bandai-d1-walk/`;
+  const names = readdirSync(folder).filter((n) => n.endsWith('.bvh')).sort();
+  const motions = names.map((n) => wasm.parseBvh(readFileSync(folder + n, 'utf8'), n).motion);
+  const synthesizer = wasm.buildSynthesizer(motions, names, { sources: 3, positive: true });
+  for (const m of motions) m.delete();
+  const text = synthesizer.toJson();
+  synthesizer.delete();
+  return text;
+}
+
 const models = process.argv.length > 2
   ? process.argv.slice(2).map((file) => [file, readFileSync(file, 'utf8')])
   : [['demo, 10 walks', demoModel({ actors: 2, takes: 1 }, { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 })],
-    ['demo, 65 walks', demoModel({ actors: 13, takes: 1 }, { sources: 3, positive: true })]];
+    ['demo, 65 walks', demoModel({ actors: 13, takes: 1 }, { sources: 3, positive: true })],
+    ...(existsSync(`${sharedData}bandai-d1-walk`) ? [['Bandai walks', bandaiModel()]] : [])];
 
 for (const [name, text] of models) {
   const sections = [];
@@ -45,7 +58,7 @@ for (const [name, text] of models) {
   for (const [section, bytes] of cost) console.log(`  ${section.padEnd(40)} ${String(bytes).padStart(6)} B deflated`);
   const original = wasm.synthesizerFromJson(text);
   const shared = wasm.synthesizerFromJson(readShareLink(link.slice(9)).model);
-  const d = stimulusDifference(original, shared);
+  const d = stimulusDifference(original, shared, JSON.parse(text).skeleton.translationJoint);
   console.log(`  poses within ${d.poseCm.toFixed(3)} cm of a 1.7 m body (worst: ${d.where}), root path within ${(100 * d.rootPath).toFixed(2)}% of the stride (stride vector ${(100 * d.stride).toFixed(2)}%), cycle duration within ${(100 * d.cycleSeconds).toFixed(4)}%`);
   original.delete();
   shared.delete();

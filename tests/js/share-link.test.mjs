@@ -1,7 +1,7 @@
 // Share links (web/exports/share-link.js, model-pack.js) under Node with the real wasm module:
 // the version 3 link opens the same stimulus (styles, view; poses within 1 cm of a 1.7 m body
 // relative to the pelvis for neutral, each style and a blend, cycle duration within 1%), its size
-// stays under the measured 8.8 k characters with margin (tests/js/share-link-measure.mjs prints
+// stays under the measured 8.3 k characters with margin (tests/js/share-link-measure.mjs prints
 // the figures), version 1 and 2 links still open, and a damaged link says so.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';

@@ -11,6 +11,11 @@
 //     each Fourier row drops the top harmonics whose RMS stays under its tail (a share of the
 //     budget too; a style difference below it is dropped whole);
 //   - the reference frames of the modelled DoFs are rotations, stored as quaternions.
+//   - right-side rows are residuals from the mirrored left side (see mirrorPartners below).
+// Measured (node tests/js/share-link-measure.mjs): the 65-walk demo model 6.5 k characters of link
+// (10.7 k in version 2), poses within 0.55 cm; the 10-walk one 8.3 k (15.3 k), 0.75 cm. Bandai's
+// 14-style model: 23 k, and 2.8 cm (version 2: 2.8 cm too): its synthesis turns a 0.1 degree knee
+// flexion change into 0.8 cm, about eight times the geometry, so its budget would need to be finer.
 // Steps are recomputed on the receiving side from the header (the rounded skeleton, the budget), so
 // only the integers travel. unpackModelV3 gives back a model JSON that synthesizerFromJson reads.
 import { IntWriter, concatBytes, quantiseSeries, splitHeader } from './varint.js';
@@ -27,8 +32,10 @@ export const packBudget = {
 const round = (v, digits) => Number(v.toPrecision(digits));
 const hundredths = (v) => Math.round(v * 100) / 100;
 
-// Body height and per-joint lever (file units) of the rest pose of a skeleton.
-function skeletonLevers(skeleton, verticalAxis) {
+// Body height and per-joint lever (file units) of a skeleton. The height is the leg length
+// (hip -> knee -> ankle, 0.47 of an adult's height) when the ground contact knows it: rest poses
+// need not stand upright (Bandai's lies along x); else the rest pose's vertical extent.
+function skeletonLevers(skeleton, verticalAxis, legLength) {
   const joints = skeleton.joints;
   const position = [];
   joints.forEach((j, i) => { position[i] = j.parent < 0 ? [0, 0, 0] : position[j.parent].map((p, c) => p + j.offset[c]); });
@@ -45,7 +52,7 @@ function skeletonLevers(skeleton, verticalAxis) {
     heights.push(position[end.parent][verticalAxis] + end.offset[verticalAxis]);
   }
   joints.forEach((_, i) => reach(i, 0));
-  const height = Math.max(...heights) - Math.min(...heights);
+  const height = legLength > 0 ? legLength / 0.47 : Math.max(...heights) - Math.min(...heights);
   return { height, lever: lever.map((l) => Math.max(l, 0.02 * height)) };
 }
 
@@ -62,7 +69,7 @@ function sourceBounds(coefficients, period) {
 
 // The step of every table, from the header and the budget.
 function tableSteps(header, budget) {
-  const { height, lever } = skeletonLevers(header.skeleton, header.ground.verticalAxis);
+  const { height, lever } = skeletonLevers(header.skeleton, header.ground.verticalAxis, header.ground.available ? header.ground.legLength : 0);
   const distance = (budget.poseCm * height) / 170;  // file units
   const degrees = (arm) => (distance / arm) * (180 / Math.PI);
   const { share } = budget;
