@@ -91,4 +91,32 @@ inline Recovery compare(const SyntheticMixture& truth, const SeparationResult& f
     return best;
 }
 
+// The ground truth of the recovery tests: 60 rows x 100 samples, 3 sources of 6 harmonics,
+// delays within +-15 samples, noise relative to the data RMS.
+inline SyntheticMixtureOptions groundTruth(bool positive, double noise, std::uint64_t seed) {
+    SyntheticMixtureOptions o;
+    o.rows = 60;
+    o.samples = 100;
+    o.sources = 3;
+    o.harmonics = 6;
+    o.positive = positive;
+    o.noise = noise;
+    o.maxDelay = 15;
+    o.seed = seed;
+    return o;
+}
+
+// The blind fit of that data: n = 3, band limit 12, a delay bound of 25 (a bound, not the truth).
+inline SeparationOptions blindFit(bool positive) {
+    SeparationOptions o;
+    o.sources = 3;
+    o.positive = positive;
+    o.bandLimit = 12;
+    o.maxDelay = 25;
+    o.restarts = 3;
+    o.maxIterations = 200;
+    o.seed = 42;
+    return o;
+}
+
 }  // namespace anechoic::testing

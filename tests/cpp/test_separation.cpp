@@ -14,33 +14,9 @@
 
 using namespace anechoic;
 using anechoic::testing::circularDifference;
+using anechoic::testing::blindFit;
 using anechoic::testing::compare;
-
-namespace {
-SyntheticMixtureOptions truth(bool positive, double noise, std::uint64_t seed) {
-    SyntheticMixtureOptions o;
-    o.rows = 60;
-    o.samples = 100;
-    o.sources = 3;
-    o.harmonics = 6;
-    o.positive = positive;
-    o.noise = noise;
-    o.maxDelay = 15;
-    o.seed = seed;
-    return o;
-}
-SeparationOptions blindFit(bool positive) {
-    SeparationOptions o;
-    o.sources = 3;
-    o.positive = positive;
-    o.bandLimit = 12;
-    o.maxDelay = 25;  // a bound, not the truth (15)
-    o.restarts = 3;
-    o.maxIterations = 200;
-    o.seed = 42;
-    return o;
-}
-}  // namespace
+using anechoic::testing::groundTruth;
 
 TEST(SeparationParts, NonNegativeLeastSquaresMatchesBruteForce) {
     SeededRandom random(3);
@@ -124,7 +100,7 @@ TEST(SeparationParts, FourierPlanMatchesRealFft) {
 // exhaustive; on this data it misses about 1% of the delays, so 98% is required.
 TEST(SeparationGroundTruth, RowSearchFindsTrueDelaysGivenTrueSources) {
     for (bool positive : {true, false}) {
-        SyntheticMixtureOptions o = truth(positive, 0.0, 11);
+        SyntheticMixtureOptions o = groundTruth(positive, 0.0, 11);
         o.rows = 100;
         o.harmonics = 8;
         o.maxDelay = -1;  // anywhere on the cycle
@@ -145,7 +121,7 @@ TEST(SeparationGroundTruth, RowSearchFindsTrueDelaysGivenTrueSources) {
 // The criterion, from a blind start (NMF + restarts, never the truth), positivity on.
 TEST(SeparationGroundTruth, BlindFitRecoversSourcesWeightsAndDelaysAtOnePercentNoise) {
     for (std::uint64_t seed : {1, 2, 3}) {
-        const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, seed));
+        const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.01, seed));
         const SeparationResult fit = separate(m.X, blindFit(true));
         const auto r = compare(m, fit);
         std::printf("[figures] blind, positive, 1%% noise, seed %d: VAF %.6f, worst source corr %.6f, delays within 0.5: "
@@ -159,7 +135,7 @@ TEST(SeparationGroundTruth, BlindFitRecoversSourcesWeightsAndDelaysAtOnePercentN
 }
 
 TEST(SeparationGroundTruth, BlindFitIsExactWithoutNoise) {
-    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.0, 3));
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.0, 3));
     const SeparationResult fit = separate(m.X, blindFit(true));
     const auto r = compare(m, fit);
     std::printf("[figures] blind, positive, 0%% noise, seed 3: 1 - VAF = %.3e, max delay error %.3e, max weight error %.3e\n",
@@ -172,7 +148,7 @@ TEST(SeparationGroundTruth, BlindFitIsExactWithoutNoise) {
 
 TEST(SeparationInvariants, CostNeverIncreasesAndHistoryIsConsistent) {
     for (bool positive : {true, false}) {
-        const SyntheticMixture m = makeSyntheticMixture(truth(positive, 0.05, 4));
+        const SyntheticMixture m = makeSyntheticMixture(groundTruth(positive, 0.05, 4));
         SeparationOptions o = blindFit(positive);
         o.restarts = 1;
         o.maxIterations = 40;
@@ -198,7 +174,7 @@ TEST(SeparationInvariants, CostNeverIncreasesAndHistoryIsConsistent) {
 
 // Without delays the model is an instantaneous mixture: it cannot beat the SVD optimum.
 TEST(SeparationInvariants, ZeroDelayBoundIsBoundedByPca) {
-    const SyntheticMixture m = makeSyntheticMixture(truth(false, 0.01, 5));
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(false, 0.01, 5));
     SeparationOptions o = blindFit(false);
     o.maxDelay = 0;
     o.bandLimit = 0;
@@ -210,7 +186,7 @@ TEST(SeparationInvariants, ZeroDelayBoundIsBoundedByPca) {
 }
 
 TEST(SeparationInvariants, ThreadsGiveIdenticalResults) {
-    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, 6));
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.01, 6));
     SeparationOptions o = blindFit(true);
     o.restarts = 2;
     o.maxIterations = 20;
@@ -225,7 +201,7 @@ TEST(SeparationInvariants, ThreadsGiveIdenticalResults) {
 }
 
 TEST(SeparationInvariants, ProgressIsReportedAndCancelStops) {
-    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.01, 7));
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.01, 7));
     SeparationOptions o = blindFit(true);
     std::vector<FitProgress> seen;
     o.progress = [&](const FitProgress& p) {
@@ -242,7 +218,7 @@ TEST(SeparationInvariants, ProgressIsReportedAndCancelStops) {
 }
 
 TEST(SeparationInvariants, NonPeriodicRowsAreZeroPadded) {
-    const SyntheticMixture m = makeSyntheticMixture(truth(true, 0.0, 8));
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.0, 8));
     SeparationOptions o = blindFit(true);
     o.periodic = false;
     o.restarts = 1;

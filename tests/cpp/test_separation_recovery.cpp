@@ -12,33 +12,11 @@
 #include <cstdio>
 
 using namespace anechoic;
+using anechoic::testing::blindFit;
 using anechoic::testing::compare;
+using anechoic::testing::groundTruth;
 
 namespace {
-SyntheticMixtureOptions groundTruth(bool positive, double noise, std::uint64_t seed) {
-    SyntheticMixtureOptions o;
-    o.rows = 60;
-    o.samples = 100;
-    o.sources = 3;
-    o.harmonics = 6;
-    o.positive = positive;
-    o.noise = noise;
-    o.maxDelay = 15;
-    o.seed = seed;
-    return o;
-}
-
-SeparationOptions blindFit(bool positive) {
-    SeparationOptions o;
-    o.sources = 3;
-    o.positive = positive;
-    o.bandLimit = 12;
-    o.maxDelay = 25;  // a bound, not the truth (15)
-    o.restarts = 3;
-    o.maxIterations = 200;
-    o.seed = 42;
-    return o;
-}
 
 struct Row {
     double vaf, ceiling, correlation, delays;
