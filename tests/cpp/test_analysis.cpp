@@ -5,6 +5,8 @@
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
 
+#include "demo_trials.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,22 +46,12 @@ Corpus demoCorpus(int actors, int takes, bool onlyNeutral = false) {
     return corpus;
 }
 
-AnalysisOptions quickOptions() {
-    AnalysisOptions o;
-    o.separation.sources = 3;
-    o.separation.positive = true;
-    o.separation.restarts = 1;
-    o.separation.maxIterations = 25;
-    o.separation.seed = 11;
-    return o;
-}
-
 const Corpus& smallCorpus() {
     static const Corpus corpus = demoCorpus(3, 2);
     return corpus;
 }
 const AnalysisResult& smallResult() {
-    static const AnalysisResult result = analyse(smallCorpus().inputs, quickOptions());
+    static const AnalysisResult result = analyse(smallCorpus().inputs, anechoic::testing::quickAnalysisOptions());
     return result;
 }
 
@@ -139,7 +131,7 @@ TEST(Analysis, EmotionModelFindsTheDesignedEffects) {
     // One source: its weight is the DoF's amplitude (unit-RMS source), so a_0 + C e reads as the
     // designed amplitude factors. (With n >= 2 this engine's sources come out correlated and the
     // weights of a DoF partly cancel, which spreads an effect over sources; see analysis.hpp.)
-    AnalysisOptions o = quickOptions();
+    AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.separation.sources = 1;
     const AnalysisResult r = analyse(smallCorpus().inputs, o);
     ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
@@ -191,7 +183,7 @@ TEST(Analysis, GramMatricesOfUnitRmsSourcesAreExact) {
 
 TEST(Analysis, ThreadsGiveIdenticalResults) {
     const Corpus corpus = demoCorpus(2, 1);
-    AnalysisOptions one = quickOptions(), two = quickOptions();
+    AnalysisOptions one = anechoic::testing::quickAnalysisOptions(), two = anechoic::testing::quickAnalysisOptions();
     one.separation.restarts = two.separation.restarts = 2;
     one.separation.maxIterations = two.separation.maxIterations = 8;
     one.separation.threads = 1;
@@ -208,7 +200,7 @@ TEST(Analysis, ThreadsGiveIdenticalResults) {
 
 TEST(Analysis, TooLargeInputIsRefusedBeforeAnyWorkWithTheLimitStated) {
     const Corpus& corpus = smallCorpus();
-    AnalysisOptions o = quickOptions();
+    AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.maxMatrixValues = 29 * 10 * 100;  // one file too many
     std::vector<AnalysisStage> stages;
     o.stage = [&](AnalysisStage s) { stages.push_back(s); };
@@ -240,7 +232,7 @@ TEST(Analysis, TooLargeInputIsRefusedBeforeAnyWorkWithTheLimitStated) {
 
 TEST(Analysis, CancellingTheFitStopsThePipeline) {
     const Corpus corpus = demoCorpus(2, 1);
-    AnalysisOptions o = quickOptions();
+    AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     int calls = 0;
     o.separation.progress = [&](const FitProgress&) { return ++calls < 3; };
     std::vector<AnalysisStage> stages;
@@ -255,12 +247,12 @@ TEST(Analysis, CancellingTheFitStopsThePipeline) {
 
 TEST(Analysis, WithoutTwoStylesTheEmotionModelIsSkippedWithAReason) {
     const Corpus neutral = demoCorpus(3, 1, /*onlyNeutral=*/true);
-    const AnalysisResult r = analyse(neutral.inputs, quickOptions());
+    const AnalysisResult r = analyse(neutral.inputs, anechoic::testing::quickAnalysisOptions());
     EXPECT_FALSE(r.emotionFitted);
     EXPECT_NE(r.emotionReason.find("only the neutral style"), std::string::npos) << r.emotionReason;
     EXPECT_GT(r.separation.vaf, 0.9);  // the separation itself still ran
 
-    AnalysisOptions o = quickOptions();
+    AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.dataset.neutralStyle = "calm";
     const AnalysisResult none = analyse(demoCorpus(1, 1).inputs, o);
     EXPECT_FALSE(none.emotionFitted);
@@ -275,7 +267,7 @@ TEST(Analysis, AnUnusableFileIsReportedAndTheOthersAnalysed) {
     still.frameCount = 2;
     still.frames.resize(static_cast<std::size_t>(2 * still.channelCount));
     corpus.add("a09_neutral_1.bvh", writeBvh(still));
-    const AnalysisResult r = analyse(corpus.inputs, quickOptions());
+    const AnalysisResult r = analyse(corpus.inputs, anechoic::testing::quickAnalysisOptions());
     ASSERT_EQ(r.dataset.trials.size(), 11u);
     EXPECT_FALSE(r.dataset.trials.back().usable);
     EXPECT_FALSE(r.dataset.trials.back().reason.empty());
@@ -292,7 +284,7 @@ TEST(Analysis, NoUsableFileIsAnErrorListingEachReason) {
     still.frames.resize(static_cast<std::size_t>(2 * still.channelCount));
     broken.add("still.bvh", writeBvh(still));
     try {
-        analyse(broken.inputs, quickOptions());
+        analyse(broken.inputs, anechoic::testing::quickAnalysisOptions());
         FAIL();
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("still.bvh: "), std::string::npos) << e.what();
@@ -314,7 +306,7 @@ TEST(AnalysisShared, BandaiWalks) {
         corpus.add(path.filename().string(), buffer.str());
     }
     ASSERT_EQ(corpus.inputs.size(), 30u);
-    AnalysisOptions o = quickOptions();
+    AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.separation.restarts = 2;
     o.separation.maxIterations = 40;
     const AnalysisResult r = analyse(corpus.inputs, o);

@@ -5,6 +5,8 @@
 #include "demo_corpus.hpp"
 #include "reconstruction_motion.hpp"
 
+#include "demo_trials.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,27 +18,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Trials {
-    std::vector<std::unique_ptr<Motion>> motions;
-    std::vector<TrialInput> inputs;
-};
-
-const Trials& trials() {
-    static const Trials t = [] {
-        Trials out;
-        DemoCorpusOptions options;
-        options.actors = 1;
-        options.takes = 1;
-        for (const DemoTrialId& id : demoCorpusLayout(options)) {
-            const DemoFile file = generateDemoFile(options, id);
-            out.motions.push_back(std::make_unique<Motion>(readBvh(file.text, file.name)));
-            TrialInput input;
-            input.name = file.name;
-            input.motion = out.motions.back().get();
-            out.inputs.push_back(input);
-        }
-        return out;
-    }();
+const anechoic::testing::ParsedTrials& trials() {
+    static const anechoic::testing::ParsedTrials t = anechoic::testing::demoTrials(1, 1);
     return t;
 }
 

@@ -8,6 +8,8 @@
 #include "joint_roles.hpp"
 #include "synthesis.hpp"
 
+#include "demo_trials.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,42 +23,13 @@ using namespace anechoic;
 
 namespace {
 
-struct Corpus {
-    std::vector<std::unique_ptr<Motion>> motions;
-    std::vector<TrialInput> inputs;
-};
-
-const Corpus& corpus() {
-    static const Corpus c = [] {
-        Corpus out;
-        DemoCorpusOptions options;
-        options.actors = 3;
-        options.takes = 2;
-        for (const DemoTrialId& id : demoCorpusLayout(options)) {
-            const DemoFile file = generateDemoFile(options, id);
-            out.motions.push_back(std::make_unique<Motion>(readBvh(file.text, file.name)));
-            TrialInput input;
-            input.name = file.name;
-            input.motion = out.motions.back().get();
-            out.inputs.push_back(input);
-        }
-        return out;
-    }();
+const anechoic::testing::ParsedTrials& corpus() {
+    static const anechoic::testing::ParsedTrials c = anechoic::testing::demoTrials(3, 2);
     return c;
 }
 
-AnalysisOptions analysisOptions() {
-    AnalysisOptions o;
-    o.separation.sources = 3;
-    o.separation.positive = true;
-    o.separation.restarts = 1;
-    o.separation.maxIterations = 25;
-    o.separation.seed = 11;
-    return o;
-}
-
 const AnalysisResult& analysis() {
-    static const AnalysisResult result = analyse(corpus().inputs, analysisOptions());
+    static const AnalysisResult result = analyse(corpus().inputs, anechoic::testing::quickAnalysisOptions());
     return result;
 }
 
@@ -96,7 +69,7 @@ Dataset datasetOf(const Motion& motion, const std::string& name) {
     TrialInput input;
     input.name = name;
     input.motion = &motion;
-    DatasetOptions options = analysisOptions().dataset;
+    DatasetOptions options = anechoic::testing::quickAnalysisOptions().dataset;
     options.selection = CycleSelection::Mean;
     return buildDataset({input}, options);
 }
@@ -290,7 +263,7 @@ TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
 TEST(Synthesis, SynthesisedWalkGivesBackItsWeights) {
     const Synthesizer& s = synthesizer();
     const AnalysisResult& r = analysis();
-    SeparationOptions fit = analysisOptions().separation;
+    SeparationOptions fit = anechoic::testing::quickAnalysisOptions().separation;
     for (int style : {-1, 1, 2}) {  // neutral, and two emotions
         const Eigen::VectorXd e = oneHot(style);
         const std::string name = "synth_" + styleName(style) + ".bvh";
@@ -406,7 +379,7 @@ TEST(Synthesis, StanceFootStaysPlanted) {
 TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
     const std::filesystem::path folder = std::filesystem::path(ANECHOIC_SHARED_DATA) / "bandai-d1-walk";
     if (!std::filesystem::exists(folder)) GTEST_SKIP() << "shared data absent at " << folder;
-    Corpus bandai;
+    anechoic::testing::ParsedTrials bandai;
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(folder))
         if (entry.path().extension() == ".bvh") files.push_back(entry.path());
@@ -421,7 +394,7 @@ TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
         input.motion = bandai.motions.back().get();
         bandai.inputs.push_back(input);
     }
-    const AnalysisResult r = analyse(bandai.inputs, analysisOptions());
+    const AnalysisResult r = analyse(bandai.inputs, anechoic::testing::quickAnalysisOptions());
     ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
     const Synthesizer s(buildSynthesisModel(r, bandai.inputs));
     EXPECT_EQ(s.model().skeleton.joints[s.model().translationJoint].name, "Hips");  // below the dummy joint_Root
