@@ -5,7 +5,7 @@
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
 
-#include "demo_trials.hpp"
+#include "trial_sets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,34 +20,11 @@ using namespace anechoic;
 
 namespace {
 
-struct Corpus {
-    std::vector<std::unique_ptr<Motion>> motions;
-    std::vector<TrialInput> inputs;
-    void add(const std::string& name, const std::string& text) {
-        motions.push_back(std::make_unique<Motion>(readBvh(text, name)));
-        TrialInput input;
-        input.name = name;
-        input.motion = motions.back().get();
-        inputs.push_back(input);
-    }
-};
-
-// actors x 5 styles x takes demo walks, parsed from their BVH text.
-Corpus demoCorpus(int actors, int takes, bool onlyNeutral = false) {
-    DemoCorpusOptions options;
-    options.actors = actors;
-    options.takes = takes;
-    Corpus corpus;
-    for (const DemoTrialId& id : demoCorpusLayout(options)) {
-        if (onlyNeutral && id.style != Emotion::Neutral) continue;
-        const DemoFile file = generateDemoFile(options, id);
-        corpus.add(file.name, file.text);
-    }
-    return corpus;
-}
+using Corpus = anechoic::testing::ParsedTrials;
+using anechoic::testing::demoTrials;
 
 const Corpus& smallCorpus() {
-    static const Corpus corpus = demoCorpus(3, 2);
+    static const Corpus corpus = demoTrials(3, 2);
     return corpus;
 }
 const AnalysisResult& smallResult() {
@@ -182,7 +159,7 @@ TEST(Analysis, GramMatricesOfUnitRmsSourcesAreExact) {
 }
 
 TEST(Analysis, ThreadsGiveIdenticalResults) {
-    const Corpus corpus = demoCorpus(2, 1);
+    const Corpus corpus = demoTrials(2, 1);
     AnalysisOptions one = anechoic::testing::quickAnalysisOptions(), two = anechoic::testing::quickAnalysisOptions();
     one.separation.restarts = two.separation.restarts = 2;
     one.separation.maxIterations = two.separation.maxIterations = 8;
@@ -231,7 +208,7 @@ TEST(Analysis, TooLargeInputIsRefusedBeforeAnyWorkWithTheLimitStated) {
 }
 
 TEST(Analysis, CancellingTheFitStopsThePipeline) {
-    const Corpus corpus = demoCorpus(2, 1);
+    const Corpus corpus = demoTrials(2, 1);
     AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     int calls = 0;
     o.separation.progress = [&](const FitProgress&) { return ++calls < 3; };
@@ -246,7 +223,7 @@ TEST(Analysis, CancellingTheFitStopsThePipeline) {
 }
 
 TEST(Analysis, WithoutTwoStylesTheEmotionModelIsSkippedWithAReason) {
-    const Corpus neutral = demoCorpus(3, 1, /*onlyNeutral=*/true);
+    const Corpus neutral = demoTrials(3, 1, /*onlyNeutral=*/true);
     const AnalysisResult r = analyse(neutral.inputs, anechoic::testing::quickAnalysisOptions());
     EXPECT_FALSE(r.emotionFitted);
     EXPECT_NE(r.emotionReason.find("only the neutral style"), std::string::npos) << r.emotionReason;
@@ -254,13 +231,13 @@ TEST(Analysis, WithoutTwoStylesTheEmotionModelIsSkippedWithAReason) {
 
     AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.dataset.neutralStyle = "calm";
-    const AnalysisResult none = analyse(demoCorpus(1, 1).inputs, o);
+    const AnalysisResult none = analyse(demoTrials(1, 1).inputs, o);
     EXPECT_FALSE(none.emotionFitted);
     EXPECT_NE(none.emotionReason.find("\"calm\""), std::string::npos) << none.emotionReason;
 }
 
 TEST(Analysis, AnUnusableFileIsReportedAndTheOthersAnalysed) {
-    Corpus corpus = demoCorpus(2, 1);
+    Corpus corpus = demoTrials(2, 1);
     // A standing skeleton: two frames, no gait cycle.
     const Motion& first = *corpus.motions.front();
     Motion still = first;
@@ -277,7 +254,7 @@ TEST(Analysis, AnUnusableFileIsReportedAndTheOthersAnalysed) {
 }
 
 TEST(Analysis, NoUsableFileIsAnErrorListingEachReason) {
-    Corpus corpus = demoCorpus(1, 1);
+    Corpus corpus = demoTrials(1, 1);
     Corpus broken;
     Motion still = *corpus.motions.front();
     still.frameCount = 2;
@@ -292,19 +269,8 @@ TEST(Analysis, NoUsableFileIsAnErrorListingEachReason) {
 }
 
 TEST(AnalysisShared, BandaiWalks) {
-    const std::filesystem::path folder = std::filesystem::path(ANECHOIC_SHARED_DATA) / "bandai-d1-walk";
-    if (!std::filesystem::exists(folder)) GTEST_SKIP() << "shared data absent at " << folder;
-    Corpus corpus;
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(folder))
-        if (entry.path().extension() == ".bvh") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& path : files) {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        corpus.add(path.filename().string(), buffer.str());
-    }
+    if (!std::filesystem::exists(anechoic::testing::bandaiFolder())) GTEST_SKIP() << "shared data absent at " << anechoic::testing::bandaiFolder();
+    const Corpus corpus = anechoic::testing::bandaiTrials();
     ASSERT_EQ(corpus.inputs.size(), 30u);
     AnalysisOptions o = anechoic::testing::quickAnalysisOptions();
     o.separation.restarts = 2;

@@ -6,6 +6,8 @@
 #include "diagnostics.hpp"
 #include "model_file.hpp"
 
+#include "trial_sets.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -16,26 +18,14 @@ namespace {
 
 const SynthesisModel& fittedModel() {
     static const SynthesisModel model = [] {
-        DemoCorpusOptions options;
-        options.actors = 2;
-        options.takes = 2;
-        std::vector<std::unique_ptr<Motion>> motions;
-        std::vector<TrialInput> inputs;
-        for (const DemoTrialId& id : demoCorpusLayout(options)) {
-            const DemoFile file = generateDemoFile(options, id);
-            motions.push_back(std::make_unique<Motion>(readBvh(file.text, file.name)));
-            TrialInput input;
-            input.name = file.name;
-            input.motion = motions.back().get();
-            inputs.push_back(input);
-        }
+        const anechoic::testing::ParsedTrials trials = anechoic::testing::demoTrials(2, 2);
         AnalysisOptions o;
         o.separation.sources = 2;
         o.separation.positive = true;
         o.separation.restarts = 1;
         o.separation.maxIterations = 15;
         o.separation.seed = 3;
-        return buildSynthesisModel(analyse(inputs, o), inputs);
+        return buildSynthesisModel(analyse(trials.inputs, o), trials.inputs);
     }();
     return model;
 }

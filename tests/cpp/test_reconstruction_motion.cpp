@@ -5,7 +5,7 @@
 #include "demo_corpus.hpp"
 #include "reconstruction_motion.hpp"
 
-#include "demo_trials.hpp"
+#include "trial_sets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -89,9 +89,10 @@ TEST(ReconstructionMotion, WalkMeasuresTheReconstructedRows) {
     // Only the rotation channels of the joints carrying the modelled segments change.
     for (const Joint& joint : walk.joints)
         for (std::size_t c = 0; c < joint.channels.size(); ++c)
-            if (!isRotation(joint.channels[c]))
+            if (!isRotation(joint.channels[c])) {
                 for (int i = 0; i < m; ++i)
                     ASSERT_EQ(walk.frame(i)[joint.firstChannel + c], r.original.frame(i)[joint.firstChannel + c]) << joint.name;
+            }
 }
 
 TEST(ReconstructionMotion, EveryCycleSelectionPicksTheSamplesCycle) {

@@ -8,7 +8,7 @@
 #include "joint_roles.hpp"
 #include "synthesis.hpp"
 
-#include "demo_trials.hpp"
+#include "trial_sets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -377,23 +377,8 @@ TEST(Synthesis, StanceFootStaysPlanted) {
 }
 
 TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
-    const std::filesystem::path folder = std::filesystem::path(ANECHOIC_SHARED_DATA) / "bandai-d1-walk";
-    if (!std::filesystem::exists(folder)) GTEST_SKIP() << "shared data absent at " << folder;
-    anechoic::testing::ParsedTrials bandai;
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(folder))
-        if (entry.path().extension() == ".bvh") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& path : files) {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        bandai.motions.push_back(std::make_unique<Motion>(readBvh(text.str(), path.filename().string())));
-        TrialInput input;
-        input.name = path.filename().string();
-        input.motion = bandai.motions.back().get();
-        bandai.inputs.push_back(input);
-    }
+    if (!std::filesystem::exists(anechoic::testing::bandaiFolder())) GTEST_SKIP() << "shared data absent at " << anechoic::testing::bandaiFolder();
+    const anechoic::testing::ParsedTrials bandai = anechoic::testing::bandaiTrials();
     const AnalysisResult r = analyse(bandai.inputs, anechoic::testing::quickAnalysisOptions());
     ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
     const Synthesizer s(buildSynthesisModel(r, bandai.inputs));
