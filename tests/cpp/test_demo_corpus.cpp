@@ -73,6 +73,14 @@ double phaseOf(const GaitParameters& p, const GeneratedWalk& w, int frame, int s
     return phase - std::floor(phase);
 }
 
+// The three ground-contact points of one foot (heel, ball, toe tip) in a pose of the demo skeleton.
+std::array<Eigen::Vector3d, 3> footPoints(const GaitParameters& p, const Pose& pose, int side) {
+    const Eigen::Vector3d heel = demoHeelOffset(p.body), tip(0, 0, p.body.ballToToeTip);
+    const int foot = side == kLeft ? kLeftFoot : kRightFoot;
+    return {pose.positions[foot] + pose.rotations[foot] * heel, pose.positions[foot + 1],
+            pose.positions[foot + 1] + pose.rotations[foot + 1] * tip};
+}
+
 }  // namespace
 
 TEST(DemoMath, PortableFunctionsMatchTheStandardLibrary) {
@@ -258,18 +266,12 @@ TEST(DemoCorpus, StanceFeetDoNotSlideAndSwingFeetClearTheGround) {
             p.angleNoiseDegrees = p.positionNoiseCm = 0;  // noise would hide the kinematics
             const GeneratedWalk w = generateWalk(p);
             const Motion m = readBvh(writeBvh(w.motion, 9), "walk.bvh");
-            const Eigen::Vector3d heel = demoHeelOffset(p.body), tip(0, 0, p.body.ballToToeTip);
-            auto contacts = [&](const Pose& pose, int side) {
-                const int foot = side == kLeft ? kLeftFoot : kRightFoot;
-                return std::array<Eigen::Vector3d, 3>{pose.positions[foot] + pose.rotations[foot] * heel, pose.positions[foot + 1],
-                                                      pose.positions[foot + 1] + pose.rotations[foot + 1] * tip};
-            };
             Pose previous = forwardKinematics(m, 0);
             for (int f = 1; f < m.frameCount; ++f) {
                 const Pose pose = forwardKinematics(m, f);
                 for (int side : {kRight, kLeft}) {
                     const double phase = phaseOf(p, w, f, side);
-                    const auto now = contacts(pose, side), before = contacts(previous, side);
+                    const auto now = footPoints(p, pose, side), before = footPoints(p, previous, side);
                     double lowest = 1e9;
                     for (int k = 0; k < 3; ++k) {
                         lowest = std::min(lowest, now[k].y());
@@ -312,12 +314,6 @@ TEST(DemoCorpus, PlantedFeetStayPutAlsoInDoubleSupportStartUpAndSlowDown) {
             p.angleNoiseDegrees = p.positionNoiseCm = 0;
             const GeneratedWalk w = generateWalk(p);
             const Motion m = readBvh(writeBvh(w.motion, 9), "walk.bvh");
-            const Eigen::Vector3d heel = demoHeelOffset(p.body), tip(0, 0, p.body.ballToToeTip);
-            auto points = [&](const Pose& pose, int side) {
-                const int foot = side == kLeft ? kLeftFoot : kRightFoot;
-                return std::array<Eigen::Vector3d, 3>{pose.positions[foot] + pose.rotations[foot] * heel, pose.positions[foot + 1],
-                                                      pose.positions[foot + 1] + pose.rotations[foot + 1] * tip};
-            };
             Pose previous = forwardKinematics(m, 0);
             for (int f = 1; f < m.frameCount; ++f) {
                 const Pose pose = forwardKinematics(m, f);
@@ -326,7 +322,7 @@ TEST(DemoCorpus, PlantedFeetStayPutAlsoInDoubleSupportStartUpAndSlowDown) {
                     const bool midStance = phase > 0.15 && phase < 0.4;
                     const bool trailing = phase > 0.55 && phase < p.stanceFraction - 0.05;
                     if (!(midStance || trailing) || previousPhase > phase) continue;
-                    const auto now = points(pose, side), before = points(previous, side);
+                    const auto now = footPoints(p, pose, side), before = footPoints(p, previous, side);
                     int lowest = 0;
                     for (int k = 1; k < 3; ++k)
                         if (now[k].y() < now[lowest].y()) lowest = k;
