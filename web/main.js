@@ -60,7 +60,7 @@ let synth = null; // {styles, skeleton} of the current model
 let showingSynth = false;
 const framesPerCycle = 90;
 const sliders = new StyleSliders({
-  container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-empty'),
+  container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-start'),
   onValues: (values) => resynthesise(values),
 });
 const resynthesise = coalesce(async (styleValues) => {
@@ -96,7 +96,9 @@ const synthExport = () => ({
 $('export-bvh').addEventListener('click', async () => {
   const o = synthExport();
   const { text } = await client.call('synthBvh', o);
-  download(text, `synth_${describeStyles(sliders.named)}_${o.cycles}cycles_${o.fps}fps.bvh`);
+  const name = `synth_${describeStyles(sliders.named)}_${o.cycles}cycles_${o.fps}fps.bvh`;
+  download(text, name);
+  setStatus(`Saved ${name} (${(text.length / 1024).toFixed(0)} kB)`);
 });
 $('export-synth-csv').addEventListener('click', async () => {
   const o = synthExport();
@@ -212,7 +214,7 @@ $('clear-session').addEventListener('click', async () => {
   setStatus('Session cleared: drop BVH files or a folder');
 });
 
-wireTabs(document.querySelector('.tabs'));
+const tabs = wireTabs(document.querySelector('.tabs'));
 const compare = wireCompare({
   getClient: () => client,
   stage,
@@ -266,7 +268,7 @@ const analysis = wireAnalysis({
   setStatus,
   onResult: async (result, settings) => {
     if (!result.cancelled) runSweep(settings);
-    compare.setTrials(result);
+    compare.setTrials(result, settings);
     if (result.model) {
       await useModel(result.model);
       const { text } = await client.call('modelJson');
@@ -276,12 +278,19 @@ const analysis = wireAnalysis({
       store.setResults({ settings, summary: result, modelText: null });
     }
   },
+  otherRunButtons: [$('styles-analyse')],
   restartWorker: async () => {
     client.terminate();
     client = newClient();
     await client.call('init', { wasmBase });
     await store.reattach(client);
   },
+});
+
+// The sliders panel's shortcut: the same analysis with the Analyse tab's settings, shown in that tab.
+$('styles-analyse').addEventListener('click', () => {
+  tabs.select('tab-analysis');
+  $('analysis-form').requestSubmit();
 });
 
 // The file list's cycles follow the analysis setting for looping clips.

@@ -203,25 +203,43 @@ const handlers = {
     return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
   },
 
-  // The compare view: trial `trial` of the last analysis (its first sample's cycle) as three walks,
-  // the recorded cycle, its anechoic reconstruction and its PCA reconstruction with as many sources.
-  async compareTrial({ trial }) {
+  // The compare view: sample `sample` (0-based among the trial's rows, e.g. its third cycle when the
+  // analysis used every cycle) of trial `trial` of the last analysis as three walks: the recorded
+  // cycle, its anechoic reconstruction and its PCA reconstruction with as many sources.
+  async compareTrial({ trial, sample = 0 }) {
     if (!lastAnalysis) throw new Error('no analysis in this session yet: run the analysis (tab 2) to compare reconstructions');
     const module = await wasm();
     const { result, files, settings } = lastAnalysis;
     const summary = result.dataset.trials[trial];
     if (!summary) throw new Error(`no trial ${trial} in the last analysis`);
     if (!summary.usable) throw new Error(`${summary.name} was not analysed: ${summary.reason}`);
+    if (!(Number.isInteger(sample) && sample >= 0 && sample < summary.sampleCount))
+      throw new Error(`${summary.name} has ${summary.sampleCount} analysed cycle${summary.sampleCount === 1 ? '' : 's'}; there is no cycle ${sample + 1}`);
     const { X } = result.dataset;
     const sources = result.separation.weights.cols;
     lastAnalysis.pcaReconstruction ??= module.pcaReconstruction(X, sources);
     const dofs = result.dataset.dofs.length;
+    const first = summary.firstSample + sample;
     const rowsOfSample = (matrix) => ({ rows: dofs, cols: matrix.cols,
-      data: matrix.data.slice(summary.firstSample * dofs * matrix.cols, (summary.firstSample + 1) * dofs * matrix.cols) });
+      data: matrix.data.slice(first * dofs * matrix.cols, (first + 1) * dofs * matrix.cols) });
+    // This cycle's VAF, defined as the trial's: 1 - ||X - X^||^2 / ||X - row means||^2 over its rows.
+    const measured = rowsOfSample(X).data;
+    const rowMean = (r) => measured.subarray(r * X.cols, (r + 1) * X.cols).reduce((a, v) => a + v, 0) / X.cols;
+    const means = Array.from({ length: dofs }, (_, r) => rowMean(r));
+    const cycleVaf = (reconstruction) => {
+      let residual = 0, total = 0;
+      reconstruction.data.forEach((v, i) => {
+        residual += (measured[i] - v) ** 2;
+        total += (measured[i] - means[Math.floor(i / X.cols)]) ** 2;
+      });
+      return 1 - residual / total;
+    };
+    const anechoicRows = rowsOfSample(result.separation.reconstruction);
+    const pcaRows = rowsOfSample(lastAnalysis.pcaReconstruction);
     const file = files[trial];
     const motion = motionOf(file.id);
-    const walks = module.reconstructCycle(motion, file.name, { ...settings, roles: file.roleEdits ?? null }, 0,
-      [rowsOfSample(result.separation.reconstruction), rowsOfSample(lastAnalysis.pcaReconstruction)]);
+    const walks = module.reconstructCycle(motion, file.name, { ...settings, roles: file.roleEdits ?? null }, sample,
+      [anechoicRows, pcaRows]);
     const jointNames = motion.jointNames();
     const siteParents = Array.from(motion.endSiteParents());
     const parents = Int32Array.from([...motion.jointParents(), ...siteParents]);
@@ -229,8 +247,10 @@ const handlers = {
     return {
       name: file.name,
       sources,
+      sample, sampleCount: summary.sampleCount,
       cycle: { index: walks.cycle, startFrame: walks.startFrame, endFrame: walks.endFrame },
       vaf: { anechoic: result.vafPerTrial[trial], pca: result.pca?.vafPerTrial[trial] ?? NaN },
+      cycleVaf: { anechoic: cycleVaf(anechoicRows), pca: cycleVaf(pcaRows) },
       notes: walks.notes,
       skeleton: { jointNames: [...jointNames, ...siteParents.map((p) => `${jointNames[p]} end`)], parents },
       motions: positions.map((p) => ({ positions: p, frameCount: walks.frameCount, frameTime: walks.frameTime, cyclic: true })),

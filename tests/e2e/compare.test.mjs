@@ -1,6 +1,7 @@
 // The Compare tab like a person uses it: ten demo walks dropped, analysed, one trial picked; the
 // view then plays three labelled walkers (recorded, anechoic, PCA) side by side, each third of
-// the view shows a figure, and the captions state each method's VAF for that trial.
+// the view shows a figure, and the captions state each method's VAF for that trial. When the
+// analysis used every cycle of a trial, a cycle picker chooses which of them is played.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
@@ -57,6 +58,9 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   assert.equal(choices.length, 10, choices.join('\n'));
   const angry = choices.findIndex((c) => /angry/.test(c));
   await page.selectOption('#compare-trial', { index: angry });
+  // The analysis used each trial's middle cycle: that one cycle is the only choice.
+  assert.deepEqual(await page.locator('#compare-cycle option').allTextContents(), ['Middle cycle']);
+  assert.equal(await page.isDisabled('#compare-cycle'), true);
   await page.click('#compare-show');
   await page.waitForFunction(() => document.body.dataset.loaded === 'compare', null, { timeout: 30_000 });
   assert.match(await page.evaluate(() => document.body.dataset.compare), /angry/);
@@ -133,6 +137,70 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   assert.equal(await shared.isChecked('input[name=display][value=points]'), true);
   await screenshot(shared, 'body', 'compare-6-shared-link-point-lights');
   await shared.close();
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('compare view after an analysis of every cycle: the cycle picker lists the trial\'s cycles and plays the one chosen', async () => {
+  const wasm = await loadWasm();
+  const demo = { actors: 2, takes: 1 };
+  const files = wasm.demoCorpusLayout(demo).map((_, i) => wasm.generateDemoFile(demo, i));
+  const { page, errors } = await openApp(browser, server.url);
+  await clearApp(page);
+  await dropFiles(page, 'body', files);
+  await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('10 files: 10 loaded'), null, { timeout: 60_000 });
+  await page.waitForFunction(() => [...document.querySelectorAll('#file-table td.cycles')].every((c) => c.textContent !== '…'), null, { timeout: 60_000 });
+  const keptCycles = (await page.locator('#file-table td.cycles').allTextContents()).map(Number);
+
+  await page.getByRole('tab', { name: /Analyse/ }).click();
+  await page.getByLabel('Cycles per trial').selectOption('every');
+  await page.getByRole('button', { name: 'Analyse', exact: true }).click();
+  await page.waitForFunction(() => document.body.dataset.analysisDone === '1', null, { timeout: 300_000 });
+  await page.waitForFunction(() => document.body.dataset.analysis === 'idle');
+
+  await page.getByRole('tab', { name: /Compare/ }).click();
+  const trialPicker = page.getByLabel('Trial', { exact: true });
+  const cyclePicker = page.getByLabel('Cycle', { exact: true });
+  const choices = await trialPicker.locator('option').allTextContents();
+  const angry = choices.findIndex((c) => /angry/.test(c));
+  await trialPicker.selectOption({ index: angry });
+  // One entry per cycle the file list counted for that walk (each became a row of the analysis).
+  const count = keptCycles[angry];
+  assert.ok(count >= 2, `${count} cycles`);
+  assert.deepEqual(await cyclePicker.locator('option').allTextContents(), Array.from({ length: count }, (_, k) => `Cycle ${k + 1} of ${count}`));
+  assert.equal(await cyclePicker.isEnabled(), true);
+  // Another trial lists its own cycles.
+  const other = choices.findIndex((c) => /sad/.test(c));
+  await trialPicker.selectOption({ index: other });
+  assert.equal(await cyclePicker.locator('option').count(), keptCycles[other]);
+  await trialPicker.selectOption({ index: angry });
+
+  const shown = [];
+  for (let k = 0; k < count; ++k) {
+    await cyclePicker.selectOption({ index: k });
+    await page.getByRole('button', { name: 'Compare', exact: true }).click();
+    await page.waitForFunction((n) => document.querySelector('#compare-details p.help')?.textContent.includes(`analysed cycle ${n} of`), k + 1, { timeout: 30_000 });
+    const info = await page.locator('#compare-details p.help').first().textContent();
+    const [, sample, total, cycle, start, end] = info.match(/analysed cycle (\d+) of (\d+) = gait cycle (\d+), frames (\d+)–(\d+)/).map(Number);
+    assert.deepEqual([sample, total], [k + 1, count], info);
+    assert.equal(String(cycle - 1), await page.evaluate(() => document.body.dataset.compareCycle));
+    const labels = await page.locator('.actor-label').allTextContents();
+    const [, anechoic] = labels[1].match(/^Anechoic, 3 sources\nVAF ([\d.]+)% \(this cycle\)$/).map(Number);
+    assert.match(labels[2], /^PCA, 3 components\nVAF [\d.]+% \(this cycle\)$/);
+    const heads = await page.locator('#compare-details thead th').allTextContents();
+    assert.deepEqual(heads, ['Left to right', 'Trial VAF', 'Cycle VAF']);
+    const anechoicCells = await page.locator('#compare-details tbody tr[data-method=anechoic] td').allTextContents();
+    assert.equal(anechoicCells[2], `${anechoic.toFixed(2)}%`);
+    shown.push({ cycle: String(cycle - 1), start, end, cycleVaf: anechoic, trialVaf: Number(anechoicCells[1].replace('%', '')) });
+    if (k === 0) await screenshot(page, 'body', 'compare-7-every-cycle-first');
+  }
+  await screenshot(page, 'body', 'compare-8-every-cycle-last');
+  // Each choice played another stretch of the recording, in order.
+  for (let k = 1; k < count; ++k) assert.ok(shown[k].start > shown[k - 1].end - 1 && shown[k].cycle !== shown[k - 1].cycle, JSON.stringify(shown));
+  // The trial's VAF pools its cycles' residuals and variances: it lies between the cycles' VAFs (to rounding).
+  const cycleVafs = shown.map((s) => s.cycleVaf);
+  assert.ok(new Set(shown.map((s) => s.trialVaf)).size === 1, JSON.stringify(shown));
+  assert.ok(shown[0].trialVaf >= Math.min(...cycleVafs) - 0.005 && shown[0].trialVaf <= Math.max(...cycleVafs) + 0.005, JSON.stringify(shown));
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -4,7 +4,8 @@ import { readSettings, settingsProblem, renderAnalysis } from './analysis-panel.
 export { writeSettings } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
 
-export function wireAnalysis({ getClient, store, restartWorker, setStatus, onResult }) {
+// otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
+export function wireAnalysis({ getClient, store, restartWorker, setStatus, onResult, otherRunButtons = [] }) {
   const $ = (id) => document.getElementById(id);
   const form = $('analysis-form');
   const run = $('run-analysis');
@@ -14,9 +15,12 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
   let cancelFlag = null;
   let running = false;
 
+  const setRunEnabled = (on) => {
+    for (const button of [run, ...otherRunButtons]) button.disabled = !on;
+  };
   const finish = () => {
     running = false;
-    run.disabled = false;
+    setRunEnabled(true);
     cancel.disabled = true;
     bar.hidden = true;
     document.body.dataset.analysis = 'idle';
@@ -62,7 +66,7 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
       return;
     }
     running = true;
-    run.disabled = true;
+    setRunEnabled(false);
     cancel.disabled = false;
     bar.hidden = false;
     bar.removeAttribute('value');
@@ -83,7 +87,8 @@ export function wireAnalysis({ getClient, store, restartWorker, setStatus, onRes
         },
       });
       showResults(result, settings);
-      status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.`;
+      status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.` +
+        (result.model ? ' Next: move the style sliders on the right, then Save BVH under them.' : '');
       document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
       onResult?.(result, settings);
     } catch (error) {

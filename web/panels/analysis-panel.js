@@ -36,6 +36,11 @@ export function settingsProblem(s) {
 
 const percent = (v) => `${(100 * v).toFixed(2)}%`;
 
+/** Plot width that fills the sidebar (it is wider on wide screens), at least the 320 px the plots were laid out for. */
+export function plotWidth() {
+  return Math.max(320, (document.querySelector('.sidebar')?.clientWidth ?? 0) - 40);
+}
+
 /** The decompositions the Analyse results can show; the value of the Method select names one. */
 export const methods = {
   anechoic: { name: 'anechoic', file: 'anechoic' },
@@ -96,7 +101,7 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
     fileStem: `sources_${stem}`,
     csv: () => toCsv(sourceRows),
     render: () => Plot.plot({
-      width: 320, height: 180, marginLeft: 40, style: { background: 'transparent' },
+      width: plotWidth(), height: 180, marginLeft: 40, style: { background: 'transparent' },
       x: { label: 'gait cycle (%)' }, y: { label: 'source', grid: true },
       color: { range: palette, legend: true },
       marks: [Plot.ruleY([0]), Plot.line(sourceRows, { x: 'phase', y: 'value', stroke: 'source', strokeWidth: 2 })],
@@ -132,7 +137,7 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
     fileStem: `weights_${stem}`,
     csv: () => toCsv(weightRows),
     render: () => Plot.plot({
-      width: 320, height: 60 + 18 * dofs.length, marginLeft: 100, style: { background: 'transparent' },
+      width: plotWidth(), height: 60 + 18 * dofs.length, marginLeft: 100, style: { background: 'transparent' },
       x: { label: null }, y: { label: null }, color: { scheme: 'PuOr', legend: true, label: 'weight', type: 'diverging' },
       marks: [Plot.cell(weightRows, { x: 'source', y: 'dof', fill: 'weight' }),
         Plot.text(weightRows, { x: 'source', y: 'dof', text: (d) => d.weight.toFixed(1), fill: 'black', fontSize: 9 })],
@@ -152,7 +157,7 @@ function showDelays(holder, result, sep, dofs, stem) {
     fileStem: `delays-source1_${stem}`,
     csv: () => toCsv(delayRows),
     render: () => Plot.plot({
-      width: 320, height: 200, marginBottom: 60, marginLeft: 40, style: { background: 'transparent' },
+      width: plotWidth(), height: 210, marginBottom: 75, marginLeft: 70, style: { background: 'transparent' },
       x: { label: null, tickRotate: -40 }, y: { label: 'delay (cycles)', grid: true },
       marks: [Plot.dot(delayRows, { x: 'dof', y: 'delay', fill: palette[0], r: 2, fillOpacity: 0.6 })],
     }),
@@ -167,7 +172,7 @@ export function renderSweep(container, rows, settings) {
     fileStem: stem,
     csv: () => toCsv(rows),
     render: () => Plot.plot({
-      width: 320, height: 220, marginLeft: 45, style: { background: 'transparent' },
+      width: plotWidth(), height: 220, marginLeft: 45, style: { background: 'transparent' },
       x: { label: 'sources', ticks: 8 }, y: { label: 'VAF (%)', grid: true },
       color: { range: palette, legend: true },
       marks: [Plot.line(rows, { x: 'sources', y: (d) => 100 * d.vaf, stroke: 'method', strokeWidth: 2 }),

@@ -2,6 +2,7 @@
 // Fig. 3), a gamma slider that walks the regularisation path, and the non-zero features in words.
 import * as Plot from '@observablehq/plot';
 import { showFigure, toCsv } from '../plots/figure.js';
+import { plotWidth } from './analysis-panel.js';
 
 /**
  * emotion: {gammas, selectedIndex, featuresByGamma: [{styles: [{style, dofs: [...]}], description}],
@@ -44,7 +45,7 @@ export function renderEmotions(container, emotion, { onGamma } = {}) {
       fileStem: `emotion-matrix_gamma-${gamma.toPrecision(3)}`,
       csv: () => toCsv(rows),
       render: () => Plot.plot({
-        width: 330, height: 90 + 26 * features.styles.length, marginLeft: 60, marginBottom: 90, fontSize: 10, style: { background: 'transparent' },
+        width: plotWidth() + 10, height: 90 + 26 * features.styles.length, marginLeft: 60, marginBottom: 90, fontSize: 10, style: { background: 'transparent' },
         x: { label: null, tickRotate: -45 }, y: { label: null },
         color: { type: 'diverging', scheme: 'PuOr', domain: [-limit, limit], legend: true, label: 'amplitude change (%)' },
         marks: [

@@ -3,6 +3,12 @@ import { needsRoles } from './role-editor.js';
 // The Files panel: one row per file with what the parser found, a "use" checkbox, and the
 // file's diagnostics under it. Everything user-supplied is set as text, never as HTML.
 
+// A file name as text nodes with a line-break opportunity after each _ - /, so that a long
+// name wraps between its parts ("a01_angry_" / "1.bvh") rather than in the middle of a word.
+function breakableName(name) {
+  return name.split(/(?<=[_\-/])/).flatMap((part, i) => (i ? [document.createElement('wbr'), document.createTextNode(part)] : [document.createTextNode(part)]));
+}
+
 export class FileList {
   constructor({ table, summary, onSelect, onToggle, onStyle, onMapRoles }) {
     this.onMapRoles = onMapRoles;
@@ -31,7 +37,7 @@ export class FileList {
       use.addEventListener('change', () => this.onToggle(file.id, use.checked));
       const name = document.createElement('button');
       name.type = 'button';
-      name.textContent = file.name;
+      name.append(...breakableName(file.name));
       name.disabled = !file.summary;
       name.addEventListener('click', () => this.onSelect(file.id));
       const style = document.createElement('input');

@@ -17,12 +17,15 @@ export class StyleSliders {
     this.inputs = styles.map((style, i) => {
       const wrap = document.createElement('div');
       wrap.className = 'style-slider';
+      // The label holds only the style's name, so the slider is named "angry", not "angry 0.00".
+      const head = document.createElement('div');
+      head.className = 'style-slider-head';
       const label = document.createElement('label');
       label.htmlFor = `style-${i}`;
-      const name = document.createElement('span');
-      name.textContent = style;
+      label.textContent = style;
       const out = document.createElement('output');
-      label.append(name, out);
+      out.htmlFor = `style-${i}`;
+      head.append(label, out);
       const input = document.createElement('input');
       input.type = 'range';
       input.id = `style-${i}`;
@@ -37,7 +40,7 @@ export class StyleSliders {
         show();
         this.onValues(this.values);
       });
-      wrap.append(label, input);
+      wrap.append(head, input);
       return { input, wrap, show };
     });
     this.container.replaceChildren(...this.inputs.map((i) => i.wrap));
