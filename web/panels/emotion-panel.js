@@ -34,7 +34,7 @@ export function renderEmotions(container, emotion, { onGamma } = {}) {
   const show = (index) => {
     const features = emotion.featuresByGamma[index];
     const gamma = emotion.gammas[index];
-    label.textContent = `γ = ${gamma.toPrecision(3)}${index === emotion.selectedIndex ? (emotion.crossValidated ? ' (cross-validated)' : ' (chosen)') : ''} · ${emotion.nonZeroCounts[index]} non-zero`;
+    label.textContent = `Sparsity γ = ${gamma.toPrecision(3)}${index === emotion.selectedIndex ? (emotion.crossValidated ? ' (cross-validated)' : ' (chosen)') : ''} · ${emotion.nonZeroCounts[index]} non-zero`;
     const rows = features.styles.flatMap((s) => s.dofs.map((d) => ({
       style: s.style, joint: d.name, changePercent: d.zero ? 0 : d.changePercent, changeDegrees: d.zero ? 0 : d.changeDegrees, zero: d.zero,
     })));

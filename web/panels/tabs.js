@@ -1,13 +1,21 @@
 // Keyboard-accessible tabs (WAI-ARIA pattern): click or arrow keys switch the visible panel.
 export function wireTabs(tablist) {
   const tabs = Array.from(tablist.querySelectorAll('[role=tab]'));
+  // The panels share one scrolling column: each tab keeps its own scroll position, so a tab opened
+  // for the first time starts at its title rather than wherever the previous one was scrolled to.
+  const scroller = tablist.closest('.sidebar');
+  const scrollOf = new Map();
+  let current = tabs.find((t) => t.getAttribute('aria-selected') === 'true');
   const select = (tab, focus = false) => {
+    if (scroller && current) scrollOf.set(current, scroller.scrollTop);
+    current = tab;
     for (const t of tabs) {
       const selected = t === tab;
       t.setAttribute('aria-selected', String(selected));
       t.tabIndex = selected ? 0 : -1;
       document.getElementById(t.getAttribute('aria-controls')).hidden = !selected;
     }
+    if (scroller) scroller.scrollTop = scrollOf.get(tab) ?? 0;
     if (focus) tab.focus();
   };
   for (const tab of tabs) tab.addEventListener('click', () => select(tab));
