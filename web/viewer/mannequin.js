@@ -3,6 +3,10 @@ import * as THREE from 'three';
 import { rigidBones, boneRadius, bodyHeight } from './body-shape.js';
 
 const up = new THREE.Vector3(0, 1, 0);
+// Tessellation: a software rasteriser pays per triangle. These counts halve the triangles of the
+// first mannequin (15.6 k to 7.8 k) with silhouettes that still look round at full-view size.
+const capsuleCapSegments = 4;
+const capsuleRadialSegments = 10;
 
 export class Mannequin {
   /** skeleton: {jointNames, parents}; motion: {positions: frames x joints x 3, frameCount}. */
@@ -28,7 +32,7 @@ export class Mannequin {
         headBones.add(parent);
       } else {
         const radius = Math.min(boneRadius(jointNames[parent], jointNames[j]) * height, length * 0.45);
-        geometry = new THREE.CapsuleGeometry(radius, Math.max(length - 2 * radius, 1e-6), 6, 14);
+        geometry = new THREE.CapsuleGeometry(radius, Math.max(length - 2 * radius, 1e-6), capsuleCapSegments, capsuleRadialSegments);
         jointRadius[parent] = Math.max(jointRadius[parent], radius);
         jointRadius[j] = Math.max(jointRadius[j], radius * 0.9);
       }
@@ -38,7 +42,7 @@ export class Mannequin {
       this.bones.push({ mesh, parent, child: j });
     });
     // Joints: spheres. A head joint without a bone above it gets the head sphere itself.
-    const jointGeometry = new THREE.SphereGeometry(1, 14, 10);
+    const jointGeometry = new THREE.SphereGeometry(1, 10, 7);
     this.geometries.push(jointGeometry);
     this.joints = [];
     for (let j = 0; j < this.jointCount; ++j) {

@@ -6,6 +6,10 @@ import { Playback } from './playback.js';
 import { bodyHeight } from './body-shape.js';
 import { defaultPointJoints } from './point-lights.js';
 
+// The page's frame readout (a range input and a text) repainted on every drawn frame cost the
+// renderer process about 10 ms of CPU per frame in software rendering: 15 updates a second suffice.
+const readoutInterval = 1 / 15;
+
 const presets = {
   // direction of the camera from the target, in (forward, up, lateral) body axes
   side: [0, 0.25, 1],
@@ -28,6 +32,7 @@ export class Stage {
     this.middleY = 0.5;
     this.lastCenter = null;
     this.onFrame = () => {};
+    this.readout = { frame: null, time: -Infinity };
     // Captions over the actors (the compare view's "original / anechoic / PCA"), as text.
     this.labels = document.createElement('div');
     this.labels.className = 'actor-labels';
@@ -59,6 +64,7 @@ export class Stage {
     this.middleY = Array.from({ length: joints }, (_, j) => first.motion.positions[j * 3 + 1])
       .reduce((a, b) => [Math.min(a[0], b), Math.max(a[1], b)], [Infinity, -Infinity]).reduce((a, b) => (a + b) / 2);
     this.lastCenter = null;
+    this.readout.frame = null;
     const travel = this.actors[0].rootAt(first.motion.frameCount - 1).sub(this.actors[0].rootAt(0));
     if (travel.length() > 0.05 * this.height) this.forward.copy(travel.normalize());
     for (const actor of this.actors) this.viewer.scene.add(actor.group);
@@ -78,6 +84,7 @@ export class Stage {
   updateMotion(index, motion) {
     this.actors[index].setMotion(motion, { keepFigure: true });
     if (index === 0) this.playback.retime(motion.frameCount, motion.frameTime);
+    this.readout.frame = null;
   }
 
   setMode(mode) {
@@ -131,7 +138,13 @@ export class Stage {
     if (this.lastCenter) this.viewer.follow(center.clone().sub(this.lastCenter));
     this.viewer.centerGrid(center);
     this.lastCenter = center;
-    this.onFrame(frame, this.playback);
+    // A changed frame is reported at once when paused (scrubbing), at most 15 times a second when playing.
+    const { readout } = this;
+    if (frame !== readout.frame && (!this.playback.playing || time - readout.time >= readoutInterval)) {
+      readout.frame = frame;
+      readout.time = time;
+      this.onFrame(frame, this.playback);
+    }
   }
 
   // Each caption just above its actor's head, in CSS pixels of the canvas.
