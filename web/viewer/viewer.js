@@ -1,15 +1,41 @@
-// The three.js scene: renderer, camera with orbit controls, lights and a ground grid.
+// The three.js scene: renderer, camera with orbit controls, lights and a ground grid. The
+// resolution adapts to the machine: fewer pixels when frames miss 1/60 s (shown in a corner).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { RenderScale } from './render-scale.js';
 
 const studio = new THREE.Color(0x1c1f24);
 const darkRoom = new THREE.Color(0x000000);
 
+/** True for a rasteriser that runs on the CPU (SwiftShader, llvmpipe, Microsoft's basic renderer). */
+function softwareRasteriser() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const debug = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = `${gl.getParameter(gl.RENDERER)} ${debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : ''}`;
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+}
+
 export class Viewer {
   constructor(canvas) {
     // preserveDrawingBuffer: screenshots, PNG export and video capture read the canvas.
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    // A software rasteriser pays for multisampling on every triangle: it tripled the cost of a
+    // mannequin frame in headless Chromium, so there it is off. The point-light display (the dots
+    // are the stimulus) is then drawn at twice the pixel ratio instead: the page shows it scaled
+    // down, four samples per pixel averaged as multisampling does.
+    this.software = softwareRasteriser();
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, preserveDrawingBuffer: true });
+    this.basePixelRatio = Math.min(window.devicePixelRatio, 2);
+    this.renderScale = new RenderScale();
+    this.renderer.setPixelRatio(this.basePixelRatio);
+    this.scaleBadge = document.createElement('div');
+    this.scaleBadge.className = 'render-scale';
+    this.scaleBadge.title = 'Resolution of the 3-D view: it is lowered automatically while frames take longer than 1/60 s.';
+    Object.assign(this.scaleBadge.style, { position: 'absolute', right: '0.6rem', top: '0.5rem', fontSize: '0.7rem',
+      color: 'var(--muted)', pointerEvents: 'none' });
+    canvas.after(this.scaleBadge);
+    this.#showScale();
     this.scene = new THREE.Scene();
     this.scene.background = studio;
     this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 10000);
@@ -28,7 +54,11 @@ export class Viewer {
     this.frames = 0;
     new ResizeObserver(() => this.#resize()).observe(canvas);
     this.#resize();
+    let last = null;
     this.renderer.setAnimationLoop((time) => {
+      // The interval between animation frames is the frame time (a video export renders at a fixed size).
+      if (last !== null && !this.fixed && this.renderScale.sample(time - last)) this.#applyScale();
+      last = time;
       this.onFrame(time / 1000);
       this.controls.update();
       this.renderer.render(this.scene, this.camera);
@@ -58,8 +88,12 @@ export class Viewer {
 
   /** Point-light displays are white dots on black: no grid, no shading. */
   setDarkRoom(on) {
+    this.darkRoom = on;
     this.scene.background = on ? darkRoom : studio;
     this.grid.visible = !on;
+    // The stimulus is drawn at full resolution, as it always was.
+    this.renderScale.holdFull(on);
+    this.#applyScale();
   }
 
   lookAt(target, direction, distance) {
@@ -78,14 +112,30 @@ export class Viewer {
   /** Renders at exactly width x height pixels (for video) until the returned function is called. */
   fixSize(width, height) {
     this.fixed = { width, height };
-    const ratio = this.renderer.getPixelRatio();
     this.renderer.setPixelRatio(1);
     this.#resize();
     return () => {
       this.fixed = null;
-      this.renderer.setPixelRatio(ratio);
-      this.#resize();
+      this.renderScale.reset();
+      this.#applyScale();
     };
+  }
+
+  #applyScale() {
+    // A video export renders at its own size (pixel ratio 1) until it ends.
+    if (!this.fixed) {
+      const supersampling = this.software && this.darkRoom ? 2 : 1;
+      this.renderer.setPixelRatio(this.basePixelRatio * this.renderScale.scale * supersampling);
+      this.#resize();
+    }
+    this.#showScale();
+  }
+
+  #showScale() {
+    const percent = Math.round(this.renderScale.scale * 100);
+    this.scaleBadge.dataset.scale = String(this.renderScale.scale);
+    this.scaleBadge.dataset.antialias = !this.software ? 'msaa' : this.darkRoom ? 'supersampled' : 'off';
+    this.scaleBadge.textContent = `Render scale ${percent}%`;
   }
 
   #resize() {
