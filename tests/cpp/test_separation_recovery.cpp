@@ -28,17 +28,19 @@ double noiseCeiling(const SyntheticMixture& m) {
     return 1 - (m.X - m.clean).squaredNorm() / (m.X.colwise() - m.X.rowwise().mean()).squaredNorm();
 }
 
-Row recover(const SyntheticMixtureOptions& data, bool positive, const char* layout) {
+Row recover(const SyntheticMixtureOptions& data, bool positive, const char* layout, int restarts = 3) {
     const SyntheticMixture m = makeSyntheticMixture(data);
-    const SeparationResult fit = separate(m.X, blindFit(positive));
+    SeparationOptions options = blindFit(positive);
+    options.restarts = restarts;
+    const SeparationResult fit = separate(m.X, options);
     const auto r = compare(m, fit);
     Row row{fit.vaf, noiseCeiling(m), r.worstSourceCorrelation, r.delayFraction, false};
     const double vafNeeded = data.noise > 0.02 ? row.ceiling - 1e-3 : 0.99;
     row.meets = row.vaf >= vafNeeded && row.correlation >= 0.99 && row.delays >= 0.95;
-    std::printf("[table] %-11s %-8s noise %3.0f%%  seed %d  VAF %.5f (truth %.5f)  source corr %.5f  delays within 0.5: "
-                "%5.1f%%  %s\n",
-                layout, positive ? "positive" : "signed", 100 * data.noise, static_cast<int>(data.seed), row.vaf,
-                row.ceiling, row.correlation, 100 * row.delays, row.meets ? "meets" : "MISSES");
+    std::printf("[table] %-11s %-8s %2d restarts  noise %3.0f%%  seed %d  VAF %.5f (truth %.5f)  source corr %.5f  delays "
+                "within 0.5: %5.1f%%  %s (restart %d kept)\n",
+                layout, positive ? "positive" : "signed", restarts, 100 * data.noise, static_cast<int>(data.seed), row.vaf,
+                row.ceiling, row.correlation, 100 * row.delays, row.meets ? "meets" : "MISSES", fit.restartUsed);
     std::fflush(stdout);
     return row;
 }
@@ -55,21 +57,19 @@ TEST(SeparationRecovery, PositiveWeightsAtZeroOneAndFivePercentNoise) {
         }
 }
 
-// Signed weights: the delay landscape holds local minima where two fitted sources share one
-// true source (a sign flip plus a shift nearly reproduces a near-sinusoidal source). The engine
-// does not yet escape all of them: measured, 1 of 3 seeds meets the criterion without noise
-// and 2 of 3 at 1% and at 5%. Asserted: that share, and that every fit stays a sound
-// least-squares model (VAF >= .97, never more than the truth at 0%).
+// Signed weights: the landscape holds local minima where the fitted sources are mixtures of the
+// true ones (with a sign and a delay free, one near-sinusoidal source fits any row's
+// fundamental), and only about 1 blind start in 10 lands in the right basin; the lowest cost
+// tells it apart (VAF .98 against the truth's). With 32 restarts every seed meets the criterion
+// at every noise level, and without noise the fit is exact (docs/separation.md also has seeds
+// 4-7, which were not used to design the engine: 10 of 12 meet it).
 TEST(SeparationRecovery, SignedWeightsAtZeroOneAndFivePercentNoise) {
-    for (double noise : {0.0, 0.01, 0.05}) {
-        int meets = 0;
+    for (double noise : {0.0, 0.01, 0.05})
         for (std::uint64_t seed : {1, 2, 3}) {
-            const Row row = recover(groundTruth(false, noise, seed), false, "one cycle");
-            meets += row.meets;
-            EXPECT_GE(row.vaf, 0.97) << "noise " << noise << " seed " << seed;
+            const Row row = recover(groundTruth(false, noise, seed), false, "one cycle", 32);
+            EXPECT_TRUE(row.meets) << "noise " << noise << " seed " << seed;
+            if (noise == 0) EXPECT_GT(row.vaf, 1 - 1e-9) << "seed " << seed;
         }
-        EXPECT_GE(meets, noise == 0 ? 1 : 2) << "noise " << noise;
-    }
 }
 
 // Every cycle its own sample: 60 trials x 4 cycles = 240 rows, each trial's cycles sharing its

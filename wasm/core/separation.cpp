@@ -25,6 +25,9 @@ constexpr int kReplacementRounds = 4;     // source replacements tried after con
 constexpr double kReplacementGain = 1e-6;  // relative cost decrease a replacement must bring to be kept
 constexpr std::size_t kPlateauWindow = 25;  // iterations over which a fit must gain kPlateauGain (relative)
 constexpr double kPlateauGain = 1e-3;
+constexpr char kExhaustiveSearch = 2;  // a row's entry in updateRows' search mask: also try every placement
+constexpr int kWidePeaks = 8;  // peaks per source in the wide search before a fit stops
+constexpr double kExhaustiveBudget = 2e6;  // placements x n^2 one row's exhaustive search may try (~10 ms)
 
 // Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
 // that cost more than the arithmetic in these short loops (same bits for finite values).
@@ -205,8 +208,8 @@ std::vector<double> makeLagTable(const Problem& p, const std::vector<cd>& S) {
 // ||x_i - sum_j a_ij s_j(. - tau_ij)||^2 given the sources.
 class RowSearch {
 public:
-    RowSearch(const Problem& p, const std::vector<cd>& S, const std::vector<double>& lag)
-        : p_(p), S_(S.data()), n_(p.sources), K_(p.bins), G_(static_cast<int>(p.grid.size())),
+    RowSearch(const Problem& p, const std::vector<cd>& S, const std::vector<double>& lag, int peaks)
+        : p_(p), S_(S.data()), peaks_(std::min(peaks, kMaxSmallSolve - 1)), n_(p.sources), K_(p.bins), G_(static_cast<int>(p.grid.size())),
           delayed_(static_cast<std::size_t>(n_ * K_)), trialDelayed_(delayed_.size()), residual_(K_),
           correlation_(static_cast<std::size_t>(n_ * G_)), score_(static_cast<std::size_t>(G_)), peakScore_(score_.size()), product_(delayed_.size()) {
         if (lag.empty()) return;
@@ -349,7 +352,7 @@ public:
     // with the row combined jointly (every weight refitted), the best few configurations
     // polished by coordinate moves over the whole grid and by a common shift of the row, then
     // refined continuously. Returns the best cost found; tau, a hold its parameters.
-    double search(int i, double* tau, double* a, double cost) {
+    double search(int i, double* tau, double* a, double cost, bool exhaustive) {
         const int n = n_, K = K_, G = G_;
         const cd* x = p_.row(i);
         // c_j(d) = <s_j(. - d), x_i> on the grid.
@@ -397,6 +400,11 @@ public:
         double w[kMaxSources];
         offer(current, w, integerCost(i, current, w));
         beamSearch(i, offer);
+        if (exhaustive) {
+            int base[kMaxSources];
+            for (int j = 0; j < n; ++j) base[j] = best[0].g[j];
+            exhaustiveSearch(i, base, offer);
+        }
         // Polish, then refine the integer configurations that differ from the current delays:
         // a few steps each (half a sample of grid misalignment can hide the true basin), and
         // the winner to convergence.
@@ -539,7 +547,7 @@ private:
     template <typename Offer>
     void beamSearch(int i, const Offer& offer) {
         const int n = n_, G = G_;
-        const int peaks = std::min(p_.candidates, kMaxSmallSolve - 1);
+        const int peaks = peaks_;
         const std::size_t width = static_cast<std::size_t>(4 * peaks);
         beam_.assign(1, Partial{});
         Partial& root = beam_[0];
@@ -603,6 +611,33 @@ private:
             double w[kMaxSources];
             for (int j = 0; j < n; ++j) g[j] = partial.use[j] ? partial.g[j] : 0;
             offer(g, w, integerCost(i, g, w));
+        }
+    }
+
+    // Every integer placement of the row's delays when there are few, else every placement of
+    // each pair of sources with the others where `base` has them, else nothing: the work (placements
+    // x n^2) stays under kExhaustiveBudget. These are the configurations no correlation peak points
+    // to (with the true sources, the beam search alone misplaces 3 of 60 rows in one ground-truth
+    // case).
+    template <typename Offer>
+    void exhaustiveSearch(int i, const int* base, const Offer& offer) {
+        const int n = n_, G = G_;
+        int g[kMaxSources];
+        double w[kMaxSources];
+        const double all = std::pow(static_cast<double>(G), n), pairs = 0.5 * n * (n - 1) * G * G;
+        if (all * n * n <= kExhaustiveBudget) {
+            for (int j = 0; j < n; ++j) g[j] = 0;
+            for (long long c = 0; c < static_cast<long long>(all); ++c) {
+                offer(g, w, integerCost(i, g, w));
+                for (int j = 0; j < n && ++g[j] == G; ++j) g[j] = 0;
+            }
+        } else if (pairs * n * n <= kExhaustiveBudget) {
+            for (int j = 0; j < n; ++j)
+                for (int l = j + 1; l < n; ++l) {
+                    for (int m = 0; m < n; ++m) g[m] = base[m];
+                    for (g[j] = 0; g[j] < G; ++g[j])
+                        for (g[l] = 0; g[l] < G; ++g[l]) offer(g, w, integerCost(i, g, w));
+                }
         }
     }
 
@@ -703,6 +738,7 @@ private:
 
     const Problem& p_;
     const cd* S_;
+    int peaks_;
     int n_, K_, G_;
     std::vector<cd> delayed_, trialDelayed_, residual_;
     std::vector<double> correlation_, score_, peakScore_, gridLag_;
@@ -714,20 +750,20 @@ private:
 
 // Step (b) over all rows; a row keeps its old parameters unless the new ones cost less.
 // Returns the largest delay change.
-double updateRows(const Problem& p, State& state, const std::vector<char>& search) {
+double updateRows(const Problem& p, State& state, const std::vector<char>& search, int peaks) {
     const int n = p.sources;
     const std::vector<double> lag = makeLagTable(p, state.S);
     std::vector<double> change(static_cast<std::size_t>(p.rows), 0.0);
     std::vector<double> tauRows(static_cast<std::size_t>(p.rows * n)), aRows(tauRows.size());
     Eigen::VectorXd cost = state.rowCost;
     parallelFor(p.rows, p.threads, [&](int begin, int end, int) {
-        RowSearch rows(p, state.S, lag);
+        RowSearch rows(p, state.S, lag, peaks);
         double tau[kMaxSources], a[kMaxSources], t0[kMaxSources];
         for (int i = begin; i < end; ++i) {
             for (int j = 0; j < n; ++j) t0[j] = tau[j] = state.T(i, j);
             double c = rows.solve(i, tau, a);
             c = rows.refine(i, tau, a, c, 2, true);
-            if (search[i]) c = rows.search(i, tau, a, c);
+            if (search[i]) c = rows.search(i, tau, a, c, search[i] == kExhaustiveSearch);
             if (c < state.rowCost(i)) {
                 cost(i) = c;
                 for (int j = 0; j < n; ++j) {
@@ -797,7 +833,7 @@ void computeCosts(const Problem& p, State& state) {
     state.rowCost.resize(p.rows);
     const std::vector<double> noLags;
     parallelFor(p.rows, p.threads, [&](int begin, int end, int) {
-        RowSearch rows(p, state.S, noLags);
+        RowSearch rows(p, state.S, noLags, p.candidates);
         double tau[kMaxSources], a[kMaxSources];
         for (int i = begin; i < end; ++i) {
             for (int j = 0; j < p.sources; ++j) {
@@ -995,19 +1031,47 @@ State nmfInitialise(const Problem& p, int nmfIterations, SeededRandom& random, b
     return state;
 }
 
-// Restart r: 0 = greedy from the strongest rows, 1 = the paper's step I with tau = 0, then
-// alternately greedy from energy-drawn rows and step I with random delays.
+StopReason iterate(const Problem& p, const SeparationOptions& options, int restart, int maxIterations,
+                   double reportFloor, State& state, std::vector<IterationRecord>& history, bool& cancelled,
+                   bool* plateau = nullptr);
+double updateRows(const Problem& p, State& state, const std::vector<char>& search, int peaks);
+void updateSources(const Problem& p, State& state);
+std::vector<char> rowsThatLookStuck(const Problem& p, const State& state, double factor, double share);
+
+// Random smooth sources (harmonic k drawn with amplitude ~ 1/k), every row placed by the global
+// delay search: the start of signed fits' odd restarts. From step I, signed fits landed in the
+// right basin in none of 96 measured restarts (the power spectra lose the signs that tell
+// sources apart); from random sources, in about 1 of 10, as from the greedy start.
+State randomSourcesInitialise(const Problem& p, SeededRandom& random) {
+    const int n = p.sources, K = p.bins;
+    State state;
+    state.S.assign(static_cast<std::size_t>(n * K), cd(0, 0));
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < K; ++k) {
+            const double amplitude = 1.0 / (1 + k);
+            state.S[j * K + k] = cd(amplitude * random.uniform(-1, 1), amplitude * random.uniform(-1, 1));
+        }
+    state.A = Eigen::MatrixXd::Zero(p.rows, n);
+    state.T = Eigen::MatrixXd::Zero(p.rows, n);
+    state.rowCost = Eigen::Map<const Eigen::VectorXd>(p.energy.data(), p.rows);
+    updateRows(p, state, std::vector<char>(static_cast<std::size_t>(p.rows), 1), p.candidates);
+    return state;
+}
+
+// Restart r: 0 = greedy from the strongest rows; even r >= 2 = greedy from energy-drawn rows;
+// odd r = the paper's step I (tau = 0 at r = 1, random delays after) with positive weights,
+// random sources with signed ones.
 State initialise(const Problem& p, const SeparationOptions& options, int restart) {
     SeededRandom random(SeededRandom::mix(options.seed + static_cast<std::uint64_t>(restart)));
     State state;
     if (restart == 0)
         state = greedyInitialise(p, nullptr);
-    else if (restart == 1)
-        state = nmfInitialise(p, options.nmfIterations, random, true);
     else if (restart % 2 == 0)
         state = greedyInitialise(p, &random);
+    else if (!p.positive)
+        state = randomSourcesInitialise(p, random);
     else
-        state = nmfInitialise(p, options.nmfIterations, random, false);
+        state = nmfInitialise(p, options.nmfIterations, random, restart == 1);
     for (int i = 0; i < p.rows; ++i)
         for (int j = 0; j < p.sources; ++j) state.T(i, j) = clampDelay(p, state.T(i, j));
     normalise(p, state);
@@ -1016,6 +1080,7 @@ State initialise(const Problem& p, const SeparationOptions& options, int restart
 }
 
 struct RestartOutcome {
+    int restart = 0;
     State state;
     std::vector<IterationRecord> history;
     StopReason stop = StopReason::IterationLimit;
@@ -1058,7 +1123,7 @@ std::vector<char> rowsToSearch(const Problem& p, const State& state, int iterati
 // through a shallow valley, where a source replacement is worth trying before spending the rest.
 StopReason iterate(const Problem& p, const SeparationOptions& options, int restart, int maxIterations,
                    double reportFloor, State& state, std::vector<IterationRecord>& history, bool& cancelled,
-                   bool* plateau = nullptr) {
+                   bool* plateau) {
     if (plateau) *plateau = false;
     const std::size_t start = history.size();
     double cost = state.cost();
@@ -1067,11 +1132,16 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
     const int interval = std::max(1, options.searchInterval);
     const int first = history.empty() ? 0 : history.back().iteration;
     bool forceSearch = false;
+    bool wide = false;  // this iteration is the wide search (see below)
     for (int iteration = 1; iteration <= maxIterations; ++iteration) {
         if (cost <= exact) return StopReason::ExactFit;
-        const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch;
-        const std::vector<char> search = rowsToSearch(p, state, iteration, interval, forceSearch);
-        const double change = updateRows(p, state, search);
+        const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch || wide;
+        std::vector<char> search = rowsToSearch(p, state, iteration, interval, forceSearch);
+        if (wide) {
+            const std::vector<char> stuck = rowsThatLookStuck(p, state, 3.0, 0.05);
+            for (int i = 0; i < p.rows; ++i) search[i] = stuck[i] ? kExhaustiveSearch : 1;
+        }
+        const double change = updateRows(p, state, search, wide ? std::max(p.candidates, kWidePeaks) : p.candidates);
         // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
         // solve on a degenerate bin raising the cost.
         const std::vector<cd> previousS = state.S;
@@ -1096,7 +1166,14 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
         if (cost <= exact) return StopReason::ExactFit;
         // Converged only when an iteration with the global search gained nothing.
         const bool stalled = previous - cost <= options.tolerance * previous;
-        if (stalled && searchIteration) return StopReason::Converged;
+        // Before stopping, one wide search: every row over more peaks, the outliers over every
+        // placement (rows a few peaks miss hold the sources in a wrong basin).
+        if (stalled && searchIteration) {
+            if (wide) return StopReason::Converged;
+            wide = true;
+            continue;
+        }
+        wide = false;
         forceSearch = stalled;
         if (plateau && history.size() >= start + kPlateauWindow &&
             history[history.size() - kPlateauWindow].cost - cost <= kPlateauGain * cost) {
@@ -1107,11 +1184,12 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
     return StopReason::IterationLimit;
 }
 
-// The same model with source j taken out and grown afresh from the residual the others leave.
-State replaceSource(const Problem& p, const State& state, int j) {
+// The same model with the sources in `regrow` taken out and grown afresh, one after the other,
+// from the residual the others leave.
+State replaceSources(const Problem& p, const State& state, const std::vector<int>& regrow) {
     const int n = p.sources, K = p.bins;
     State trial = state;
-    trial.A.col(j).setZero();
+    for (int j : regrow) trial.A.col(j).setZero();
     std::vector<cd> residual = p.spectra;
     std::vector<cd> delayed(static_cast<std::size_t>(n * K));
     double tau[kMaxSources];
@@ -1122,8 +1200,10 @@ State replaceSource(const Problem& p, const State& state, int j) {
         for (int l = 0; l < n; ++l)
             for (int k = 0; k < K; ++k) r[k] -= trial.A(i, l) * delayed[l * K + k];
     }
-    growSource(p, residual, nullptr, j, trial);
-    for (int i = 0; i < p.rows; ++i) trial.T(i, j) = clampDelay(p, trial.T(i, j));
+    for (int j : regrow) {
+        growSource(p, residual, nullptr, j, trial);
+        for (int i = 0; i < p.rows; ++i) trial.T(i, j) = clampDelay(p, trial.T(i, j));
+    }
     normalise(p, trial);
     computeCosts(p, trial);
     return trial;
@@ -1143,6 +1223,7 @@ std::vector<double> sourceContributions(const Problem& p, const State& state) {
 
 RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, int restart, bool& cancelled) {
     RestartOutcome out;
+    out.restart = restart;
     out.state = initialise(p, options, restart);
     const double cost = out.state.cost();
     out.history.push_back({0, cost, vafOf(p, cost), 0.0});
@@ -1168,9 +1249,21 @@ RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, in
         for (int j = 0; j < p.sources; ++j) order[j] = j;
         std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return contribution[x] < contribution[y]; });
         bool accepted = false;
-        for (int j : order) {
+        // First keep one source (the most useful first) and regrow all the others, then regrow
+        // one source (the least useful first).
+        std::vector<std::vector<int>> moves;
+        if (p.sources > 2)
+            for (auto kept = order.rbegin(); kept != order.rend(); ++kept) {
+                std::vector<int> regrow;
+                for (int l : order)
+                    if (l != *kept) regrow.push_back(l);
+                moves.push_back(regrow);
+            }
+        for (int j : order) moves.push_back({j});
+        for (const std::vector<int>& move : moves) {
+            const int j = move.front();
             if (budget <= 0) break;
-            State trial = replaceSource(p, out.state, j);
+            State trial = replaceSources(p, out.state, move);
             std::vector<IterationRecord> trialHistory{out.history.back()};
             const double best = out.state.cost();
             bool trialPlateau = false;
@@ -1203,6 +1296,28 @@ RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, in
                            out.history, cancelled);
     }
     return out;
+}
+
+// The kept restart's rows that stand out (twice the median relative residual, at most a quarter
+// of the rows) try every placement, and the fit is rerun if any moved: with the right sources,
+// a few rows in a wrong delay basin otherwise stay there.
+void polishKept(const Problem& p, const SeparationOptions& options, RestartOutcome& kept, bool& cancelled) {
+    std::vector<char> search = rowsThatLookStuck(p, kept.state, 2.0, 0.25);
+    for (char& flag : search) flag = flag ? kExhaustiveSearch : 0;
+    State polished = kept.state;
+    const double before = polished.cost();
+    updateRows(p, polished, search, std::max(p.candidates, kWidePeaks));
+    if (!(polished.cost() < before * (1 - kReplacementGain))) return;
+    updateSources(p, polished);
+    normalise(p, polished);
+    computeCosts(p, polished);
+    std::vector<IterationRecord> history = kept.history;
+    const StopReason stop = iterate(p, options, kept.restart, options.maxIterations, before, polished, history, cancelled);
+    if (polished.cost() < before) {
+        kept.state = std::move(polished);
+        kept.history = std::move(history);
+        kept.stop = stop;
+    }
 }
 
 void validate(const Eigen::MatrixXd& X, const SeparationOptions& options, const char* who) {
@@ -1411,6 +1526,7 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
             result.restartUsed = restart;
         }
     }
+    if (!cancelled) polishKept(problem, options, best, cancelled);
     result.sources = toSignals(problem, best.state.S);
     result.weights = best.state.A;
     result.delays = best.state.T;
@@ -1452,7 +1568,11 @@ RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, 
     state.rowCost = Eigen::Map<const Eigen::VectorXd>(problem.energy.data(), problem.rows);  // zero weights
     // Two passes of the global row search: the first finds the basin, the second polishes.
     const std::vector<char> everyRow(static_cast<std::size_t>(problem.rows), 1);
-    for (int pass = 0; pass < 2; ++pass) updateRows(problem, state, everyRow);
+    // Then the rows that still stand out try every placement.
+    for (int pass = 0; pass < 2; ++pass) updateRows(problem, state, everyRow, problem.candidates);
+    std::vector<char> stuck = rowsThatLookStuck(problem, state, 3.0, 0.05);
+    for (char& flag : stuck) flag = flag ? kExhaustiveSearch : 0;
+    updateRows(problem, state, stuck, problem.candidates);
     fit.weights = state.A;
     fit.delays = state.T;
     fit.reconstruction = reconstructRows(sources, fit.weights, fit.delays, fit.rowMeans, N);

@@ -4,8 +4,9 @@
 //     x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij)
 //
 // Fit: restarts alternate two starts: a shift-invariant greedy one (each source the
-// lag-aligned average of the rows' residuals, then subtracted) and the paper's step I (NMF of the
-// power spectra, Eq. 5, for |a_ij| and |S_j(w)|, tau = 0 or random). Step II alternates (a) the
+// lag-aligned average of the rows' residuals, then subtracted) and, with positive weights, the
+// paper's step I (NMF of the power spectra, Eq. 5, for |a_ij| and |S_j(w)|, tau = 0 or random),
+// with signed weights random smooth sources. Step II alternates (a) the
 // source spectra by per-frequency n x n least squares given weights and delays and (b) per row the
 // delays and weights (Eq. 7): Gauss-Newton on the continuous delays with the weights re-solved
 // exactly (least squares, or NNLS with positivity), and on scheduled rows (searchInterval) a
@@ -14,10 +15,14 @@
 // tables are computed once per iteration, so every candidate costs O(n^2) lookups).
 // A row only accepts a move that lowers its cost, and step (a) is an exact minimiser, so the cost
 // never increases; the ambiguities (shift, scale, sign) are normalised every iteration.
-// A restart that converges or creeps tries source replacement: the least useful source grown
-// afresh from the others' residual and the fit rerun, kept only if it ends lower (escapes the
-// minimum where two fitted sources share one true source); those trials share one budget of
-// maxIterations, so a restart runs at most 2 x maxIterations iterations. See docs/separation.md.
+// Before a fit stops, one wide search: every row over 8 peaks per source, the rows that stand out
+// over every integer placement. A restart that converges or creeps tries source replacement
+// (keep one source and regrow the others from its residual, or regrow one), kept only if it
+// ends lower; those trials share one budget of maxIterations, so a restart runs at most
+// 2 x maxIterations iterations. The kept restart's outlier rows finally try every placement and
+// the fit is rerun if any moved. Signed fits need more restarts than positive ones (about 1
+// blind start in 10 reaches the right basin on hard ground truth; 32 recover it in the tests).
+// See docs/separation.md.
 // Portability: all trigonometry comes from demo_math's portable sine/cosine and every sum runs in
 // a fixed order without Eigen's SIMD paths, so native and wasm fits agree to the bit (the NMF
 // start, Eigen-based, is the exception).
@@ -65,7 +70,7 @@ struct SeparationOptions {
     bool positive = false;     // non-negative weights (NNLS), the paper's preferred variant
     int bandLimit = 0;         // harmonics 1..bandLimit kept; 0 = all below the Nyquist bin
     double maxDelay = -1;      // bound on |tau_ij| around each source's centre, in samples; < 0 = unbounded
-    int restarts = 3;          // independent starts (restart 0: the paper's tau = 0), best cost kept
+    int restarts = 3;          // independent starts, best cost kept (signed weights: use about 32)
     std::uint64_t seed = 1;
     double tolerance = 1e-9;   // stop when the relative cost decrease of an iteration falls below this
     int maxIterations = 100;
@@ -88,9 +93,9 @@ struct IterationRecord {
     double cost = 0;
     double vaf = 0;
     double maxDelayChange = 0;  // largest |change| of a delay in this iteration's step (b), samples
-    // >= 0: not one iteration but a source replacement after convergence (that source grown afresh
-    // from the others' residual and the fit rerun, kept because it ended lower); maxDelayChange
-    // is then the largest of that rerun.
+    // >= 0: not one iteration but a source replacement after convergence (this source, and with
+    // more than 2 sources possibly all but one, grown afresh from the residual of the others and
+    // the fit rerun, kept because it ended lower); maxDelayChange is then the largest of that rerun.
     int replacedSource = -1;
 };
 
@@ -122,7 +127,8 @@ struct RowFit {
 };
 
 // Weights and delays of new rows given fixed sources (held-out trials, new recordings): the
-// step (b) search alone (at least 8 cross-correlation peaks per source). Uses positive, maxDelay,
+// step (b) search alone (at least 8 cross-correlation peaks per source, then every placement
+// for the rows that still stand out). Uses positive, maxDelay,
 // delayCandidates and threads of the options;
 // X must have the sources' period (or half of it when the sources came from a non-periodic fit
 // and options.periodic is false).
