@@ -2,13 +2,16 @@
 // `vite build` into dist/: on a fresh page (empty storage), the time from navigation start to
 // the wasm core being ready, to the built-in demo corpus's first file being shown, and to the
 // first animation frame drawn after it; then the time from dropping a demo BVH file to its first
-// drawn frame; and frames per second of the avatar while an input is moved. Median of repeated
-// page loads, one JSON line per measurement.
+// drawn frame; frames per second of the avatar, idle and while an input is moved; frames per
+// second of the compare view (three walkers: recorded, anechoic, PCA). Median of repeated page
+// loads, one JSON line per measurement. The render scale the viewer settled on (it lowers the
+// resolution while frames miss 1/60 s) is reported with each frame rate.
 //
 // Style sliders (#style-sliders, after an analysis of the demo corpus) are moved at 30 Hz; each
 // move re-synthesises a cycle in the worker.
 //   node bench/browser.mjs [repeats]
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -23,6 +26,50 @@ if (!existsSync(`${root}dist/index.html`) || !existsSync(chromium)) {
 }
 const repeats = Math.max(1, Number(process.argv[2] ?? 2));
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+
+// CPU time (ms) used so far by this process's Chromium children, by process type (gpu-process:
+// the WebGL rasteriser, SwiftShader; renderer: the page, its workers and its compositing). Per
+// drawn frame, this says where a frame's time goes and, unlike frames per second, hardly depends
+// on what else the machine is running. Linux only (/proc); empty elsewhere.
+const clockTicks = (() => {
+  try { return Number(execFileSync('getconf', ['CLK_TCK'], { encoding: 'utf8' })); } catch { return 100; }
+})();
+function chromiumCpuMs() {
+  if (!existsSync('/proc/self/stat')) return {};
+  const children = new Map();
+  const stats = new Map();
+  for (const entry of readdirSync('/proc')) {
+    if (!/^\d+$/.test(entry)) continue;
+    try {
+      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
+      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+      const parent = Number(fields[1]);
+      if (!children.has(parent)) children.set(parent, []);
+      children.get(parent).push(Number(entry));
+      stats.set(Number(entry), (Number(fields[11]) + Number(fields[12])) * (1000 / clockTicks));
+    } catch { /* the process ended meanwhile */ }
+  }
+  const total = {};
+  const visit = (pid) => {
+    for (const child of children.get(pid) ?? []) {
+      try {
+        const commandLine = readFileSync(`/proc/${child}/cmdline`, 'utf8');
+        if (commandLine.includes('chromium')) {
+          const type = commandLine.match(/--type=([\w-]+)/)?.[1] ?? 'browser';
+          total[type] = (total[type] ?? 0) + stats.get(child);
+        }
+      } catch { /* ended */ }
+      visit(child);
+    }
+  };
+  visit(process.pid);
+  return total;
+}
+/** CPU ms per frame by process type between two chromiumCpuMs() readings. */
+function cpuPerFrame(before, after, frames) {
+  return Object.fromEntries(['gpu-process', 'renderer'].filter((k) => k in after)
+    .map((k) => [k, (after[k] - (before[k] ?? 0)) / Math.max(1, frames)]));
+}
 
 // Recorded in the page from the first script on: when body data attributes change, and frames.
 function instrument() {
@@ -65,9 +112,9 @@ const server = await startServer();
 const browser = await launchBrowser();
 const startup = { wasmReady: [], loaded: [], firstFrame: [] };
 const drop = [];
-const fps = [];
-const idleFps = [];
+const phases = { idle: [], moving: [], compare: [] };
 let note = '';
+let sweepRunning = false;
 try {
   for (let r = 0; r < repeats; ++r) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
@@ -95,11 +142,17 @@ try {
       `dropped_${demoFile.name}`, { timeout: 60_000 });
     drop.push((await page.evaluate(() => window.__bench.marks.firstFrame)) - t0);
 
-    // Frames per second over 3 s, idle and while an input moves at 30 Hz.
-    const measured = await page.evaluate(async () => {
+    // Frames per second over 3 s, idle and while an input moves at 30 Hz; then the compare view.
+    // First the explained-variance sweep that follows a fit ends: it computes in a second worker
+    // and would take the frames' CPU.
+    const sweepDone = await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 })
+      .then(() => true, () => false);
+    if (!sweepDone) sweepRunning = true;
+    await page.evaluate(() => {
       const emotion = [...document.querySelectorAll('#style-sliders input[type="range"]')].filter((i) => !i.disabled);
       const inputs = emotion.length ? emotion : [document.getElementById('speed')];
-      const count = async (move) => {
+      window.__bench.note = emotion.length ? `${emotion.length} emotion sliders moved` : 'no emotion sliders on the page yet: the playback-speed slider was moved';
+      window.__bench.count = async (move) => {
         const start = window.__bench.frames;
         const t = performance.now();
         let k = 0;
@@ -113,14 +166,30 @@ try {
         }, 33) : null;
         await new Promise((resolve) => setTimeout(resolve, 3000));
         if (timer) clearInterval(timer);
-        return ((window.__bench.frames - start) * 1000) / (performance.now() - t);
+        const frames = window.__bench.frames - start;
+        const badge = document.querySelector('.render-scale')?.dataset ?? {};
+        return { frames, fps: (frames * 1000) / (performance.now() - t), scale: Number(badge.scale ?? 1), antialias: badge.antialias ?? '',
+          walkers: Math.max(1, document.querySelectorAll('.actor-label').length) };
       };
-      return { idle: await count(false), moving: await count(true),
-        note: emotion.length ? `${emotion.length} emotion sliders moved` : 'no emotion sliders on the page yet: the playback-speed slider was moved' };
     });
-    idleFps.push(measured.idle);
-    fps.push(measured.moving);
-    note = measured.note;
+    const count = async (phase, move) => {
+      const before = chromiumCpuMs();
+      const r = await page.evaluate((m) => window.__bench.count(m), move);
+      phases[phase].push({ ...r, cpu: cpuPerFrame(before, chromiumCpuMs(), r.frames) });
+      return r;
+    };
+    await count('idle', false);
+    await count('moving', true);
+    note = await page.evaluate(() => window.__bench.note);
+
+    // The compare view of the first trial: three walkers side by side, 1 s to settle.
+    await page.click('#tab-compare');
+    await page.waitForFunction(() => document.querySelectorAll('#compare-trial option').length > 0, null, { timeout: 60_000 });
+    await page.click('#compare-show');
+    await page.waitForFunction(() => document.body.dataset.loaded === 'compare', null, { timeout: 60_000 });
+    await page.waitForTimeout(1000);
+    const compared = await count('compare', false);
+    if (compared.walkers !== 3) throw new Error(`compare view shows ${compared.walkers} walkers, expected 3`);
     await context.close();
   }
 } finally {
@@ -133,5 +202,15 @@ console.log(JSON.stringify({ bench: 'browser', measure: 'startup', repeats, wasm
   note: 'navigation start -> wasm ready -> demo corpus generated and its first file shown -> next animation frame' }));
 console.log(JSON.stringify({ bench: 'browser', measure: 'drop', repeats, file: demoFile.name, bytes: demoFile.text.length,
   drop_to_first_frame_ms: ms(drop) }));
+const of = (phase, pick) => median(phases[phase].map(pick));
+const cpu = (phase, type) => +of(phase, (r) => r.cpu[type] ?? NaN).toFixed(1);
 console.log(JSON.stringify({ bench: 'browser', measure: 'fps', repeats, viewport: '1280x720', renderer: 'SwiftShader (software WebGL)',
-  fps_idle: +median(idleFps).toFixed(1), fps_moving_input: +median(fps).toFixed(1), note }));
+  fps_idle: +of('idle', (r) => r.fps).toFixed(1), fps_moving_input: +of('moving', (r) => r.fps).toFixed(1),
+  fps_compare_3_walkers: +of('compare', (r) => r.fps).toFixed(1),
+  render_scale_idle: of('idle', (r) => r.scale), render_scale_moving: of('moving', (r) => r.scale), render_scale_compare: of('compare', (r) => r.scale),
+  antialias: phases.idle[0].antialias,
+  gpu_ms_per_frame_idle: cpu('idle', 'gpu-process'), page_ms_per_frame_idle: cpu('idle', 'renderer'),
+  gpu_ms_per_frame_moving: cpu('moving', 'gpu-process'), page_ms_per_frame_moving: cpu('moving', 'renderer'),
+  gpu_ms_per_frame_compare: cpu('compare', 'gpu-process'), page_ms_per_frame_compare: cpu('compare', 'renderer'),
+  load_average: existsSync('/proc/loadavg') ? +readFileSync('/proc/loadavg', 'utf8').split(' ')[0] : null,
+  note: `${note}${sweepRunning ? '; the background sweep was still running' : ''}; *_ms_per_frame: CPU time of the GPU process (SwiftShader) and of the page's renderer process per drawn frame` }));
