@@ -82,6 +82,7 @@ const resynthesise = coalesce(async (styleValues) => {
 });
 
 function useModel(model, values = null) {
+  if (!synth) setStatus('Model ready: the sliders on the right shape the walk');
   synth = model;
   sliders.build(model.styles, values);
   for (const id of ['export-bvh', 'export-synth-csv', 'export-model', 'share-link']) $(id).disabled = false;

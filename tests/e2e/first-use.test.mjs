@@ -103,6 +103,20 @@ for (const [width, height] of [[1280, 720], [1920, 1080]]) {
     t.diagnostic(`${size}: ${interactions} interactions (clicks and one slider move), ${seconds.toFixed(1)} s from opening the page to the download`);
     assert.equal(download.suggestedFilename(), 'synth_angry-1.00_4cycles_60fps.bvh');
 
+    // Looking around afterwards: the Emotions tab opens at its title even though the Analyse tab was
+    // scrolled down to its plots, and the Analyse tab comes back where it was left.
+    await page.getByRole('tab', { name: /Analyse/ }).hover();
+    await page.mouse.move(100, height / 2);
+    await page.mouse.wheel(0, 400);
+    await page.waitForFunction(() => document.querySelector('.sidebar').scrollTop > 0);
+    const analyseScroll = await page.evaluate(() => document.querySelector('.sidebar').scrollTop);
+    await page.getByRole('tab', { name: /Emotions/ }).click();
+    await onScreen(page.getByRole('heading', { name: 'Emotion-specific features' }), 'the Emotions title');
+    await onScreen(page.getByRole('slider', { name: /^Sparsity γ/ }), 'the sparsity slider');
+    await screenshot(page, 'body', `first-use-${size}-6-emotions-tab`);
+    await page.getByRole('tab', { name: /Analyse/ }).click();
+    assert.equal(await page.evaluate(() => document.querySelector('.sidebar').scrollTop), analyseScroll);
+
     // The file parses without a diagnostic, and walks: four gait cycles found by the foot contacts, moving forward.
     const text = await readFile(await download.path(), 'utf8');
     const wasm = await loadWasm();
