@@ -27,7 +27,10 @@ constexpr std::size_t kPlateauWindow = 25;  // iterations over which a fit must 
 constexpr double kPlateauGain = 1e-3;
 constexpr char kExhaustiveSearch = 2;  // a row's entry in updateRows' search mask: also try every placement
 constexpr int kWidePeaks = 8;  // peaks per source in the wide search before a fit stops
-constexpr double kExhaustiveBudget = 2e6;  // placements x n^2 one row's exhaustive search may try (~10 ms)
+constexpr double kExhaustiveBudget = 2e6;       // placements x n^2 one row's exhaustive search may try (~10 ms)
+constexpr double kPolishShare = 0.1;            // of the restarts' work, the most the polish may spend
+constexpr double kWorkPerRowIteration = 1000;   // one row's share of an iteration, in exhaustive work units (measured)
+constexpr double kExhaustivePassBudget = 1e7;   // the same over all rows of one pass (~0.1 s), the worst rows first
 
 // Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
 // that cost more than the arithmetic in these short loops (same bits for finite values).
@@ -202,6 +205,19 @@ std::vector<double> makeLagTable(const Problem& p, const std::vector<cd>& S) {
                 lag[(j * n + l) * P + d] = sum;
             }
     return lag;
+}
+
+// Work of one row's exhaustive search (placements x n^2), 0 when it tries nothing. Signed
+// weights only: with positive ones the beam search already places every row of the ground
+// truth, and an NNLS per placement costs several times a least-squares solve (in wasm the
+// polish of the paper-scale benchmark took 0.6 s instead of 0.1).
+double exhaustiveWork(const Problem& p) {
+    if (p.positive) return 0;
+    const double G = static_cast<double>(p.grid.size()), n = p.sources;
+    const double all = std::pow(G, n) * n * n, pairs = 0.5 * n * (n - 1) * G * G * n * n;
+    if (all <= kExhaustiveBudget) return all;
+    if (pairs <= kExhaustiveBudget) return pairs;
+    return 0;
 }
 
 // Step (b) for one row, with its scratch space. The row's weights and delays minimise
@@ -624,14 +640,14 @@ private:
         const int n = n_, G = G_;
         int g[kMaxSources];
         double w[kMaxSources];
-        const double all = std::pow(static_cast<double>(G), n), pairs = 0.5 * n * (n - 1) * G * G;
+        const double all = std::pow(static_cast<double>(G), n);
         if (all * n * n <= kExhaustiveBudget) {
             for (int j = 0; j < n; ++j) g[j] = 0;
             for (long long c = 0; c < static_cast<long long>(all); ++c) {
                 offer(g, w, integerCost(i, g, w));
                 for (int j = 0; j < n && ++g[j] == G; ++j) g[j] = 0;
             }
-        } else if (pairs * n * n <= kExhaustiveBudget) {
+        } else if (exhaustiveWork(p_) > 0) {
             for (int j = 0; j < n; ++j)
                 for (int l = j + 1; l < n; ++l) {
                     for (int m = 0; m < n; ++m) g[m] = base[m];
@@ -1036,7 +1052,8 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
                    bool* plateau = nullptr);
 double updateRows(const Problem& p, State& state, const std::vector<char>& search, int peaks);
 void updateSources(const Problem& p, State& state);
-std::vector<char> rowsThatLookStuck(const Problem& p, const State& state, double factor, double share);
+std::vector<char> rowsForExhaustiveSearch(const Problem& p, const State& state, double factor, double share,
+                                          double budget = kExhaustivePassBudget);
 
 // Random smooth sources (harmonic k drawn with amplitude ~ 1/k), every row placed by the global
 // delay search: the start of signed fits' odd restarts. From step I, signed fits landed in the
@@ -1106,6 +1123,18 @@ std::vector<char> rowsThatLookStuck(const Problem& p, const State& state, double
     return flag;
 }
 
+// The outlier rows (see rowsThatLookStuck) that get the exhaustive search, as many of the worst
+// as `budget` (work units, see exhaustiveWork) allows, marked kExhaustiveSearch.
+std::vector<char> rowsForExhaustiveSearch(const Problem& p, const State& state, double factor, double share,
+                                          double budget) {
+    const double work = exhaustiveWork(p);
+    if (!(work > 0)) return std::vector<char>(static_cast<std::size_t>(p.rows), 0);
+    const double affordable = std::max(1.0, std::floor(budget / work));
+    std::vector<char> rows = rowsThatLookStuck(p, state, factor, std::min(share, affordable / p.rows));
+    for (char& flag : rows) flag = flag ? kExhaustiveSearch : 0;
+    return rows;
+}
+
 // Which rows get the global delay search this iteration: all in the first two, then in every
 // searchInterval-th iteration those above the median relative residual (rows already at the
 // common residual level sit in their basin), otherwise only clear outliers (3x, at most 5%).
@@ -1138,8 +1167,8 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
         const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch || wide;
         std::vector<char> search = rowsToSearch(p, state, iteration, interval, forceSearch);
         if (wide) {
-            const std::vector<char> stuck = rowsThatLookStuck(p, state, 3.0, 0.05);
-            for (int i = 0; i < p.rows; ++i) search[i] = stuck[i] ? kExhaustiveSearch : 1;
+            const std::vector<char> stuck = rowsForExhaustiveSearch(p, state, 3.0, 0.05);
+            for (int i = 0; i < p.rows; ++i) search[i] = stuck[i] ? stuck[i] : 1;
         }
         const double change = updateRows(p, state, search, wide ? std::max(p.candidates, kWidePeaks) : p.candidates);
         // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
@@ -1299,21 +1328,34 @@ RestartOutcome runRestart(const Problem& p, const SeparationOptions& options, in
 }
 
 // The kept restart's rows that stand out (twice the median relative residual, at most a quarter
-// of the rows) try every placement, and the fit is rerun if any moved: with the right sources,
-// a few rows in a wrong delay basin otherwise stay there.
-void polishKept(const Problem& p, const SeparationOptions& options, RestartOutcome& kept, bool& cancelled) {
-    std::vector<char> search = rowsThatLookStuck(p, kept.state, 2.0, 0.25);
-    for (char& flag : search) flag = flag ? kExhaustiveSearch : 0;
-    State polished = kept.state;
-    const double before = polished.cost();
-    updateRows(p, polished, search, std::max(p.candidates, kWidePeaks));
-    if (!(polished.cost() < before * (1 - kReplacementGain))) return;
-    updateSources(p, polished);
-    normalise(p, polished);
-    computeCosts(p, polished);
-    std::vector<IterationRecord> history = kept.history;
-    const StopReason stop = iterate(p, options, kept.restart, options.maxIterations, before, polished, history, cancelled);
-    if (polished.cost() < before) {
+// of the rows) try every placement, and if any moved the fit is rerun (at most a quarter of
+// maxIterations, within the budget below); repeated while it gains. With the right sources, a few rows in a wrong delay
+// basin otherwise stay there. The polish spends at most kPolishShare of the work the restarts
+// did (counted in row iterations, so the result does not depend on the machine).
+void polishKept(const Problem& p, const SeparationOptions& options, double rowIterations, RestartOutcome& kept,
+                bool& cancelled) {
+    double budget = kPolishShare * rowIterations * kWorkPerRowIteration;
+    const double iterationWork = p.rows * kWorkPerRowIteration;
+    while (budget > 0 && !cancelled) {
+        const std::vector<char> search = rowsForExhaustiveSearch(p, kept.state, 2.0, 0.25, budget);
+        const auto searched = std::count(search.begin(), search.end(), kExhaustiveSearch);
+        if (searched == 0) return;
+        budget -= static_cast<double>(searched) * exhaustiveWork(p);
+        State polished = kept.state;
+        const double before = polished.cost();
+        const double change = updateRows(p, polished, search, std::max(p.candidates, kWidePeaks));
+        if (!(polished.cost() < before * (1 - kReplacementGain))) return;
+        updateSources(p, polished);
+        normalise(p, polished);
+        computeCosts(p, polished);
+        // The polish pass is one iteration of the history (steps (b) and (a)).
+        std::vector<IterationRecord> history = kept.history;
+        history.push_back({history.back().iteration + 1, polished.cost(), vafOf(p, polished.cost()), change});
+        const int rerun = static_cast<int>(std::min<double>(options.maxIterations / 4, std::floor(std::max(0.0, budget) / iterationWork)));
+        StopReason stop = kept.stop;
+        if (rerun > 0) stop = iterate(p, options, kept.restart, rerun, before, polished, history, cancelled);
+        budget -= static_cast<double>(history.size() - kept.history.size() - 1) * iterationWork;
+        if (!(polished.cost() < before)) return;
         kept.state = std::move(polished);
         kept.history = std::move(history);
         kept.stop = stop;
@@ -1516,9 +1558,11 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
     const Problem problem = makeProblem(centred, chooseBandLimit(options.bandLimit, period, "separate"), options);
 
     bool cancelled = false;
+    double rowIterations = 0;  // work of the restarts, for the polish's budget
     RestartOutcome best;
     for (int restart = 0; restart < options.restarts && !cancelled; ++restart) {
         RestartOutcome outcome = runRestart(problem, options, restart, cancelled);
+        rowIterations += static_cast<double>(outcome.history.size()) * problem.rows;
         const double cost = outcome.state.cost();
         result.restartCosts.push_back(cost);
         if (restart == 0 || cost < best.state.cost()) {
@@ -1526,7 +1570,7 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
             result.restartUsed = restart;
         }
     }
-    if (!cancelled) polishKept(problem, options, best, cancelled);
+    if (!cancelled) polishKept(problem, options, rowIterations, best, cancelled);
     result.sources = toSignals(problem, best.state.S);
     result.weights = best.state.A;
     result.delays = best.state.T;
@@ -1570,9 +1614,7 @@ RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, 
     const std::vector<char> everyRow(static_cast<std::size_t>(problem.rows), 1);
     // Then the rows that still stand out try every placement.
     for (int pass = 0; pass < 2; ++pass) updateRows(problem, state, everyRow, problem.candidates);
-    std::vector<char> stuck = rowsThatLookStuck(problem, state, 3.0, 0.05);
-    for (char& flag : stuck) flag = flag ? kExhaustiveSearch : 0;
-    updateRows(problem, state, stuck, problem.candidates);
+    updateRows(problem, state, rowsForExhaustiveSearch(problem, state, 3.0, 0.05), problem.candidates);
     fit.weights = state.A;
     fit.delays = state.T;
     fit.reconstruction = reconstructRows(sources, fit.weights, fit.delays, fit.rowMeans, N);

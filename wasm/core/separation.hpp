@@ -15,12 +15,12 @@
 // tables are computed once per iteration, so every candidate costs O(n^2) lookups).
 // A row only accepts a move that lowers its cost, and step (a) is an exact minimiser, so the cost
 // never increases; the ambiguities (shift, scale, sign) are normalised every iteration.
-// Before a fit stops, one wide search: every row over 8 peaks per source, the rows that stand out
-// over every integer placement. A restart that converges or creeps tries source replacement
+// Before a fit stops, one wide search: every row over 8 peaks per source, and with signed weights
+// the rows that stand out over every integer placement. A restart that converges or creeps tries source replacement
 // (keep one source and regrow the others from its residual, or regrow one), kept only if it
 // ends lower; those trials share one budget of maxIterations, so a restart runs at most
-// 2 x maxIterations iterations. The kept restart's outlier rows finally try every placement and
-// the fit is rerun if any moved. Signed fits need more restarts than positive ones (about 1
+// 2 x maxIterations iterations. With signed weights the kept restart's outlier rows finally try
+// every placement, and the fit is rerun if any moved. Signed fits need more restarts than positive ones (about 1
 // blind start in 10 reaches the right basin on hard ground truth; 32 recover it in the tests).
 // See docs/separation.md.
 // Portability: all trigonometry comes from demo_math's portable sine/cosine and every sum runs in
@@ -127,8 +127,8 @@ struct RowFit {
 };
 
 // Weights and delays of new rows given fixed sources (held-out trials, new recordings): the
-// step (b) search alone (at least 8 cross-correlation peaks per source, then every placement
-// for the rows that still stand out). Uses positive, maxDelay,
+// step (b) search alone (at least 8 cross-correlation peaks per source, then, with signed
+// weights, every placement for the rows that still stand out). Uses positive, maxDelay,
 // delayCandidates and threads of the options;
 // X must have the sources' period (or half of it when the sources came from a non-periodic fit
 // and options.periodic is false).
