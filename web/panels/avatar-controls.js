@@ -56,14 +56,18 @@ export function wireAvatarControls(stage, { onPointJoints = () => {} } = {}) {
   const frameLabel = $('frame-label');
   const setPlaying = (playing) => {
     if (!stage.playback) return;
+    const stopping = stage.playback.playing && !playing;
     stage.playback.playing = playing;
     play.textContent = playing ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', String(playing));
+    // While playing, the stage reports frames at most 15 times a second: show where it stopped.
+    if (stopping) stage.onFrame(stage.playback.frame, stage.playback);
   };
   play.addEventListener('click', () => setPlaying(!stage.playback?.playing));
   scrubber.addEventListener('input', () => {
+    const frame = Number(scrubber.value);
     setPlaying(false);
-    stage.playback?.seek(Number(scrubber.value));
+    stage.playback?.seek(frame);
   });
   stage.onFrame = (frame, playback) => {
     if (scrubber.value !== String(frame)) scrubber.value = String(frame);
