@@ -1351,7 +1351,8 @@ void polishKept(const Problem& p, const SeparationOptions& options, double rowIt
         // The polish pass is one iteration of the history (steps (b) and (a)).
         std::vector<IterationRecord> history = kept.history;
         history.push_back({history.back().iteration + 1, polished.cost(), vafOf(p, polished.cost()), change});
-        const int rerun = static_cast<int>(std::min<double>(options.maxIterations / 4, std::floor(std::max(0.0, budget) / iterationWork)));
+        const double affordable = std::floor(std::max(0.0, budget) / iterationWork);
+        const int rerun = static_cast<int>(std::min<double>(options.maxIterations / 4, affordable));
         StopReason stop = kept.stop;
         if (rerun > 0) stop = iterate(p, options, kept.restart, rerun, before, polished, history, cancelled);
         budget -= static_cast<double>(history.size() - kept.history.size() - 1) * iterationWork;
@@ -1570,7 +1571,10 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
             result.restartUsed = restart;
         }
     }
-    if (!cancelled) polishKept(problem, options, rowIterations, best, cancelled);
+    if (!cancelled) {
+        polishKept(problem, options, rowIterations, best, cancelled);
+        result.restartCosts[result.restartUsed] = best.state.cost();
+    }
     result.sources = toSignals(problem, best.state.S);
     result.weights = best.state.A;
     result.delays = best.state.T;

@@ -111,7 +111,7 @@ struct SeparationResult {
     std::vector<IterationRecord> history;  // of the restart that was kept
     StopReason stopReason = StopReason::IterationLimit;
     int restartUsed = 0;
-    std::vector<double> restartCosts;  // final fitted cost of each restart that ran
+    std::vector<double> restartCosts;  // final fitted cost of each restart that ran (the kept one after its polish)
     int bandLimit = 0;
     int period = 0;
 };
