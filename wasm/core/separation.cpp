@@ -207,17 +207,24 @@ std::vector<double> makeLagTable(const Problem& p, const std::vector<cd>& S) {
     return lag;
 }
 
-// Work of one row's exhaustive search (placements x n^2), 0 when it tries nothing. Signed
-// weights only: with positive ones the beam search already places every row of the ground
-// truth, and an NNLS per placement costs several times a least-squares solve (in wasm the
-// polish of the paper-scale benchmark took 0.6 s instead of 0.1).
-double exhaustiveWork(const Problem& p) {
-    if (p.positive) return 0;
+// How one row's exhaustive search goes: every integer placement, every placement of each pair of
+// sources (the others held), or none, whichever first keeps its work (placements x n^2) under
+// kExhaustiveBudget. Signed weights only: with positive ones the beam search already places
+// every row of the ground truth, and an NNLS per placement costs several times a least-squares
+// solve (in wasm the polish of the paper-scale benchmark took 0.6 s instead of 0.1).
+enum class ExhaustiveMode { None, AllPlacements, PairPlacements };
+struct ExhaustivePlan {
+    ExhaustiveMode mode = ExhaustiveMode::None;
+    double work = 0;  // per row
+};
+
+ExhaustivePlan exhaustivePlan(const Problem& p) {
+    if (p.positive) return {};
     const double G = static_cast<double>(p.grid.size()), n = p.sources;
     const double all = std::pow(G, n) * n * n, pairs = 0.5 * n * (n - 1) * G * G * n * n;
-    if (all <= kExhaustiveBudget) return all;
-    if (pairs <= kExhaustiveBudget) return pairs;
-    return 0;
+    if (all <= kExhaustiveBudget) return {ExhaustiveMode::AllPlacements, all};
+    if (pairs <= kExhaustiveBudget) return {ExhaustiveMode::PairPlacements, pairs};
+    return {};
 }
 
 // Step (b) for one row, with its scratch space. The row's weights and delays minimise
@@ -630,24 +637,24 @@ private:
         }
     }
 
-    // Every integer placement of the row's delays when there are few, else every placement of
-    // each pair of sources with the others where `base` has them, else nothing: the work (placements
-    // x n^2) stays under kExhaustiveBudget. These are the configurations no correlation peak points
-    // to (with the true sources, the beam search alone misplaces 3 of 60 rows in one ground-truth
-    // case).
+    // The placements of exhaustivePlan (pairs around where `base` has the others): the
+    // configurations no correlation peak points to (with the true sources, the beam search alone
+    // misplaces 3 of 60 rows in one ground-truth case).
     template <typename Offer>
     void exhaustiveSearch(int i, const int* base, const Offer& offer) {
         const int n = n_, G = G_;
         int g[kMaxSources];
         double w[kMaxSources];
-        const double all = std::pow(static_cast<double>(G), n);
-        if (all * n * n <= kExhaustiveBudget) {
+        const ExhaustiveMode mode = exhaustivePlan(p_).mode;
+        if (mode == ExhaustiveMode::AllPlacements) {
+            long long combinations = 1;
+            for (int j = 0; j < n; ++j) combinations *= G;
             for (int j = 0; j < n; ++j) g[j] = 0;
-            for (long long c = 0; c < static_cast<long long>(all); ++c) {
+            for (long long c = 0; c < combinations; ++c) {
                 offer(g, w, integerCost(i, g, w));
                 for (int j = 0; j < n && ++g[j] == G; ++j) g[j] = 0;
             }
-        } else if (exhaustiveWork(p_) > 0) {
+        } else if (mode == ExhaustiveMode::PairPlacements) {
             for (int j = 0; j < n; ++j)
                 for (int l = j + 1; l < n; ++l) {
                     for (int m = 0; m < n; ++m) g[m] = base[m];
@@ -1124,10 +1131,10 @@ std::vector<char> rowsThatLookStuck(const Problem& p, const State& state, double
 }
 
 // The outlier rows (see rowsThatLookStuck) that get the exhaustive search, as many of the worst
-// as `budget` (work units, see exhaustiveWork) allows, marked kExhaustiveSearch.
+// as `budget` (work units, see exhaustivePlan) allows, marked kExhaustiveSearch.
 std::vector<char> rowsForExhaustiveSearch(const Problem& p, const State& state, double factor, double share,
                                           double budget) {
-    const double work = exhaustiveWork(p);
+    const double work = exhaustivePlan(p).work;
     if (!(work > 0)) return std::vector<char>(static_cast<std::size_t>(p.rows), 0);
     const double affordable = std::max(1.0, std::floor(budget / work));
     std::vector<char> rows = rowsThatLookStuck(p, state, factor, std::min(share, affordable / p.rows));
@@ -1165,10 +1172,12 @@ StopReason iterate(const Problem& p, const SeparationOptions& options, int resta
     for (int iteration = 1; iteration <= maxIterations; ++iteration) {
         if (cost <= exact) return StopReason::ExactFit;
         const bool searchIteration = iteration <= 2 || iteration % interval == 0 || forceSearch || wide;
-        std::vector<char> search = rowsToSearch(p, state, iteration, interval, forceSearch);
+        std::vector<char> search;
         if (wide) {
-            const std::vector<char> stuck = rowsForExhaustiveSearch(p, state, 3.0, 0.05);
-            for (int i = 0; i < p.rows; ++i) search[i] = stuck[i] ? stuck[i] : 1;
+            search = rowsForExhaustiveSearch(p, state, 3.0, 0.05);
+            for (char& flag : search) flag = flag ? flag : 1;
+        } else {
+            search = rowsToSearch(p, state, iteration, interval, forceSearch);
         }
         const double change = updateRows(p, state, search, wide ? std::max(p.candidates, kWidePeaks) : p.candidates);
         // Step (a) is an exact minimiser; the saved state only guards against a ridge-regularised
@@ -1340,7 +1349,7 @@ void polishKept(const Problem& p, const SeparationOptions& options, double rowIt
         const std::vector<char> search = rowsForExhaustiveSearch(p, kept.state, 2.0, 0.25, budget);
         const auto searched = std::count(search.begin(), search.end(), kExhaustiveSearch);
         if (searched == 0) return;
-        budget -= static_cast<double>(searched) * exhaustiveWork(p);
+        budget -= static_cast<double>(searched) * exhaustivePlan(p).work;
         State polished = kept.state;
         const double before = polished.cost();
         const double change = updateRows(p, polished, search, std::max(p.candidates, kWidePeaks));
