@@ -4,10 +4,10 @@
 #include "bvh.hpp"
 #include "dataset.hpp"
 
+#include <dirent.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <dirent.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
         buildSeconds.push_back(std::chrono::duration<double>(done - parsed).count());
         totalSeconds.push_back(std::chrono::duration<double>(done - start).count());
     }
-    std::printf("{\"bench\": \"dataset\", \"runtime\": \"native\", \"files\": %zu, \"rows\": %ld, \"cols\": 100, "
-                "\"build_ms\": %.1f, \"parse_and_build_ms\": %.1f, \"repeats\": %d}\n",
-                texts.size(), rows, 1e3 * median(buildSeconds), 1e3 * median(totalSeconds), repeats);
+    std::printf(
+        "{\"bench\": \"dataset\", \"runtime\": \"native\", \"files\": %zu, \"rows\": %ld, \"cols\": 100, "
+        "\"build_ms\": %.1f, \"parse_and_build_ms\": %.1f, \"repeats\": %d}\n",
+        texts.size(), rows, 1e3 * median(buildSeconds), 1e3 * median(totalSeconds), repeats);
     return 0;
 }

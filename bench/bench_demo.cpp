@@ -39,8 +39,9 @@ int main(int argc, char** argv) {
         for (const Motion& m : motions) bytes += writeBvh(m, kDemoBvhPrecision).size();
         textMs.push_back(1e3 * secondsSince(start));
     }
-    std::printf("{\"bench\":\"demo_corpus\",\"build\":\"native\",\"files\":%zu,\"bytes\":%zu,\"repeats\":%d,"
-                "\"generate_motions_ms\":%.1f,\"write_bvh_text_ms\":%.1f,\"text_mb_per_s\":%.1f}\n",
-                layout.size(), bytes, repeats, median(generateMs), median(textMs), bytes / 1e3 / median(textMs));
+    std::printf(
+        "{\"bench\":\"demo_corpus\",\"build\":\"native\",\"files\":%zu,\"bytes\":%zu,\"repeats\":%d,"
+        "\"generate_motions_ms\":%.1f,\"write_bvh_text_ms\":%.1f,\"text_mb_per_s\":%.1f}\n",
+        layout.size(), bytes, repeats, median(generateMs), median(textMs), bytes / 1e3 / median(textMs));
     return 0;
 }

@@ -72,14 +72,15 @@ int main(int argc, char** argv) {
         }
         std::sort(ms.begin(), ms.end());
         const int L = static_cast<int>(fit.path.gammas.size());
-        std::printf("{\"bench\":\"emotion_cv\",\"model\":\"%s\",\"solver\":\"%s\",\"trials\":%d,\"features\":%d,\"styles\":%d,"
-                    "\"actors\":%d,\"path_length\":%d,\"fold_fits\":%d,\"repeats\":%d,\"ms_median\":%.2f,\"ms_min\":%.2f,"
-                    "\"ms_max\":%.2f,\"selected_gamma_over_max\":%.4f,\"non_zero\":%d,\"cv_unconverged\":%d}\n",
-                    actorOffsets ? "actor offsets" : "pooled", emotionSolverName(fit.solver.solver),
-                    static_cast<int>(trials.weights.rows()), static_cast<int>(trials.weights.cols()),
-                    static_cast<int>(fit.model.styles.size()) + 1, actorOffsets ? static_cast<int>(fit.model.actors.size()) : 0, L,
-                    L * static_cast<int>(trials.weights.rows()), repeats, ms[ms.size() / 2], ms.front(), ms.back(),
-                    fit.model.gamma / fit.path.gammaMax, fit.model.nonZeroCount(), fit.path.cvUnconvergedSolves);
+        std::printf(
+            "{\"bench\":\"emotion_cv\",\"model\":\"%s\",\"solver\":\"%s\",\"trials\":%d,\"features\":%d,\"styles\":%d,"
+            "\"actors\":%d,\"path_length\":%d,\"fold_fits\":%d,\"repeats\":%d,\"ms_median\":%.2f,\"ms_min\":%.2f,"
+            "\"ms_max\":%.2f,\"selected_gamma_over_max\":%.4f,\"non_zero\":%d,\"cv_unconverged\":%d}\n",
+            actorOffsets ? "actor offsets" : "pooled", emotionSolverName(fit.solver.solver),
+            static_cast<int>(trials.weights.rows()), static_cast<int>(trials.weights.cols()),
+            static_cast<int>(fit.model.styles.size()) + 1, actorOffsets ? static_cast<int>(fit.model.actors.size()) : 0,
+            L, L * static_cast<int>(trials.weights.rows()), repeats, ms[ms.size() / 2], ms.front(), ms.back(),
+            fit.model.gamma / fit.path.gammaMax, fit.model.nonZeroCount(), fit.path.cvUnconvergedSolves);
     }
     return 0;
 }

@@ -3,10 +3,10 @@
 //   ./build/native/bench_parse [folder] [repeats]
 #include "bvh.hpp"
 
+#include <dirent.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <dirent.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
         for (const std::string& t : texts) {
             const BvhParseResult result = parseBvh(t);
             if (!result.ok()) {
-                std::fprintf(stderr, "bench_parse: a file failed to parse: %s\n", result.diagnostics.back().toString().c_str());
+                std::fprintf(stderr, "bench_parse: a file failed to parse: %s\n",
+                             result.diagnostics.back().toString().c_str());
                 return 1;
             }
             frames += static_cast<std::size_t>(result.motion->frameCount);
@@ -53,8 +54,9 @@ int main(int argc, char** argv) {
         rates.push_back(static_cast<double>(bytes) / 1e6 / seconds);
     }
     std::sort(rates.begin(), rates.end());
-    std::printf("{\"bench\":\"parse\",\"parser\":\"native\",\"files\":%zu,\"bytes\":%zu,\"frames\":%zu,\"repeats\":%d,"
-                "\"mb_per_s_median\":%.1f,\"mb_per_s_min\":%.1f,\"mb_per_s_max\":%.1f}\n",
-                texts.size(), bytes, frames, repeats, rates[rates.size() / 2], rates.front(), rates.back());
+    std::printf(
+        "{\"bench\":\"parse\",\"parser\":\"native\",\"files\":%zu,\"bytes\":%zu,\"frames\":%zu,\"repeats\":%d,"
+        "\"mb_per_s_median\":%.1f,\"mb_per_s_min\":%.1f,\"mb_per_s_max\":%.1f}\n",
+        texts.size(), bytes, frames, repeats, rates[rates.size() / 2], rates.front(), rates.back());
     return 0;
 }

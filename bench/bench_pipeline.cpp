@@ -69,9 +69,11 @@ void measure(const char* corpus, const std::vector<File>& files, int repeats) {
         times["emotion_ms"].push_back(ms(at(AnalysisStage::EmotionModel), done));
         times["total_ms"].push_back(ms(start, done));
     }
-    std::printf("{\"bench\":\"pipeline\",\"build\":\"native\",\"corpus\":\"%s\",\"files\":%zu,\"bytes\":%zu,\"rows\":%ld,"
-                "\"iterations\":%zu,\"repeats\":%d",
-                corpus, files.size(), bytes, static_cast<long>(last.dataset.X.rows()), last.separation.history.size() - 1, repeats);
+    std::printf(
+        "{\"bench\":\"pipeline\",\"build\":\"native\",\"corpus\":\"%s\",\"files\":%zu,\"bytes\":%zu,\"rows\":%ld,"
+        "\"iterations\":%zu,\"repeats\":%d",
+        corpus, files.size(), bytes, static_cast<long>(last.dataset.X.rows()), last.separation.history.size() - 1,
+        repeats);
     for (const char* key : {"parse_ms", "dataset_ms", "separation_ms", "emotion_ms", "total_ms"})
         std::printf(",\"%s\":%.1f", key, median(times[key]));
     std::printf(",\"vaf\":%.5f,\"pcaVaf\":%.5f,\"emotionFitted\":%s}\n", last.separation.vaf, last.pcaVaf,

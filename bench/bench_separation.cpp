@@ -8,8 +8,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 using namespace anechoic;
@@ -48,11 +48,12 @@ void measure(const char* name, int rows, int restarts, int iterations, int threa
     // CPU time of the process besides wall time: on a shared machine it shows the fit's own cost.
     const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     const std::size_t done = fit.history.size() - 1;
-    std::printf("{\"bench\":\"separation\",\"build\":\"native\",\"case\":\"%s\",\"rows\":%d,\"samples\":100,\"sources\":3,"
-                "\"positive\":true,\"restarts\":%d,\"iterationsPerRestart\":%zu,\"threads\":%d,\"seconds\":%.4f,"
-                "\"secondsPerIteration\":%.5f,\"cpuSeconds\":%.4f,\"vaf\":%.6f,\"peakRssMB\":%.1f}\n",
-                name, rows, restarts, done, threads, seconds, seconds / (restarts * static_cast<double>(done)), cpuSeconds,
-                fit.vaf, peakMegabytes());
+    std::printf(
+        "{\"bench\":\"separation\",\"build\":\"native\",\"case\":\"%s\",\"rows\":%d,\"samples\":100,\"sources\":3,"
+        "\"positive\":true,\"restarts\":%d,\"iterationsPerRestart\":%zu,\"threads\":%d,\"seconds\":%.4f,"
+        "\"secondsPerIteration\":%.5f,\"cpuSeconds\":%.4f,\"vaf\":%.6f,\"peakRssMB\":%.1f}\n",
+        name, rows, restarts, done, threads, seconds, seconds / (restarts * static_cast<double>(done)), cpuSeconds,
+        fit.vaf, peakMegabytes());
     std::fflush(stdout);
 }
 }  // namespace

@@ -65,13 +65,16 @@ int main() {
         v[0] = 0.001 * i;
         sink += synthesizer.pointPositions(v, 60)[5];
     });
-    std::printf("{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
-                inputs.size(), analysisSeconds, modelSeconds);
-    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f}\n",
-                m.channelCount(), m.dofs.size(), pose);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
+        inputs.size(), analysisSeconds, modelSeconds);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f}\n",
+        m.channelCount(), m.dofs.size(), pose);
     std::printf("{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f}\n", blend);
-    std::printf("{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
-                cycle, cycle / 60);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
+        cycle, cycle / 60);
     std::fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }

@@ -1,7 +1,7 @@
 // The comparisons quoted from one benchmark run: each rule reads the records of that run and
 // states one comparison as a ratio (or says which side is missing, so a gap is visible).
 const MEMORY_BUDGET_MB = 512;      // issue #9: the wasm heap stays under this for 20,000 rows
-const BROWSER_LIMIT_VALUES = 2e6;  // kBrowserMatrixValueLimit in wasm/core/analysis.hpp
+const BROWSER_LIMIT_VALUES = 2e6;  // kBrowserMatrixValueLimit in wasm/core/pipeline/analysis.hpp
 
 const f = (v, digits = 2) => (Number.isFinite(v) ? v.toFixed(digits) : 'n/a');
 

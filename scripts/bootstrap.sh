@@ -8,10 +8,10 @@ say() { printf 'bootstrap: %s\n' "$*"; }
 die() { printf 'bootstrap: error: %s\n' "$*" >&2; exit 1; }
 
 # What each package is for: build (cmake, ninja, g++), core (Eigen, KissFFT, fast_float, nlohmann JSON),
-# tests (GoogleTest; clang + compiler-rt for the fuzzer and sanitizers), wasm (emscripten,
+# tests (GoogleTest; clang + compiler-rt for the fuzzer and sanitizers; clang-format for the style check), wasm (emscripten,
 # whose optimiser needs Debian's acorn), browser tests (chromium).
 packages=(cmake ninja-build g++ libeigen3-dev libkissfft-dev libfast-float-dev nlohmann-json3-dev libgtest-dev
-          clang libclang-rt-14-dev emscripten node-acorn chromium)
+          clang clang-format libclang-rt-14-dev emscripten node-acorn chromium)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,6 @@ flock 9
 if [ ! -f build/native-sanitize/build.ninja ]; then
   cmake --preset native-sanitize >/dev/null
 fi
-cmake --build --preset native-sanitize --parallel 2 --target test_bvh test_bvh_shared test_bvh_writer_numbers
+cmake --build --preset native-sanitize --parallel 2 --target test_bvh_reader test_bvh_real_files test_bvh_writer test_motion
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --preset native-sanitize -R '^Bvh' --parallel 2
+ctest --preset native-sanitize -R "^(Bvh|Motion)" --parallel 2

@@ -10,6 +10,7 @@ stage() {
   "$@" || failed+=("$name")
 }
 
+stage "format and lint" bash scripts/lint.sh
 stage "native build" bash scripts/build-native.sh
 stage "C++ tests (ctest)" ctest --preset native -j 2
 stage "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh

@@ -266,7 +266,6 @@ async function runSweep(settings) {
 const analysis = wireAnalysis({
   getClient: () => client,
   store,
-  setStatus,
   onResult: async (result, settings) => {
     if (!result.cancelled) runSweep(settings);
     compare.setTrials(result, settings);

@@ -1,4 +1,4 @@
-// Embind: the whole analysis (wasm/core/analysis.hpp) in one call, for the app's worker.
+// Embind: the whole analysis (wasm/core/pipeline/analysis.hpp) in one call, for the app's worker.
 // Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
 //   progress({stage}) at the start of each stage, and {stage: 'separation', restart, iteration,
@@ -7,9 +7,9 @@
 #include "analysis.hpp"
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
-#include "results_to_js.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
+#include "results_to_js.hpp"
 #include "synthesis.hpp"
 #include "trial_input.hpp"
 
@@ -27,9 +27,13 @@ AnalysisOptions optionsFrom(const val& o) {
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();
     if (has(o, "gammaSelection")) {
         const std::string g = o["gammaSelection"].as<std::string>();
-        if (g == "minimum") e.selection = GammaSelection::MinimumError;
-        else if (g == "oneStandardError") e.selection = GammaSelection::OneStandardError;
-        else throw std::invalid_argument("analyse: gammaSelection must be 'minimum' or 'oneStandardError', got '" + g + "'");
+        if (g == "minimum")
+            e.selection = GammaSelection::MinimumError;
+        else if (g == "oneStandardError")
+            e.selection = GammaSelection::OneStandardError;
+        else
+            throw std::invalid_argument("analyse: gammaSelection must be 'minimum' or 'oneStandardError', got '" + g +
+                                        "'");
     }
     if (has(o, "fitEmotions")) a.fitEmotions = o["fitEmotions"].as<bool>();
     if (has(o, "maxMatrixValues")) a.maxMatrixValues = static_cast<std::size_t>(o["maxMatrixValues"].as<double>());
@@ -79,7 +83,8 @@ val emotionToJs(const AnalysisResult& r) {
     delays.set("styleIndependent", r.delays.styleIndependent);
     delays.set("summary", r.delays.summary);
     std::vector<double> gram;
-    for (const Eigen::MatrixXd& G : r.gram) gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
+    for (const Eigen::MatrixXd& G : r.gram)
+        gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
     val out = val::object();
     out.set("model", emotionModelToJs(r.emotion.model));
     out.set("path", emotionPathToJs(r.emotion.path));

@@ -64,7 +64,7 @@ export interface FastIcaResult {
   converged: boolean;
 }
 
-// ---- emotion model (wasm/core/emotion_model.hpp; docs/emotion-model.md) ----
+// ---- emotion model (wasm/core/emotion/emotion_model.hpp; docs/emotion-model.md) ----
 // Feature p = dof * sources + source (row-major flattening of a trial's DoFs x sources weights).
 
 export interface EmotionFitOptions {
@@ -263,7 +263,7 @@ export interface CrossValidationResult {
   sources: Int32Array; trainingVaf: Float64Array; heldOutVaf: Float64Array; foldOfTrial: Int32Array; cancelled: boolean;
 }
 
-// ---- the whole analysis (wasm/core/analysis.hpp) ----
+// ---- the whole analysis (wasm/core/pipeline/analysis.hpp) ----
 export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, SeparationOptions {
   gamma?: number;
   gammaSelection?: 'minimum' | 'oneStandardError';
@@ -311,7 +311,7 @@ export interface AnalysisResult {
   };
 }
 
-/** A synthesis model (wasm/core/synthesis.hpp). Style values: one number per styles() entry, any real (blends, exaggerations). Caller deletes. */
+/** A synthesis model (wasm/core/synthesis/synthesis.hpp). Style values: one number per styles() entry, any real (blends, exaggerations). Caller deletes. */
 export interface Synthesizer {
   styles(): string[];
   neutral(): string;

@@ -1,4 +1,4 @@
-// Embind: the compare view's walks (wasm/core/reconstruction_motion.hpp) and the rank-n PCA
+// Embind: the compare view's walks (wasm/core/synthesis/reconstruction_motion.hpp) and the rank-n PCA
 // reconstruction they are compared with. Conversion only.
 //   pcaReconstruction(X, components)  -> Matrix: X^ of PCA with that many components (row means added)
 //   reconstructCycle(motion, name, options, sampleOfTrial, reconstructions: Matrix[])
@@ -20,22 +20,26 @@ val pcaReconstructionJs(const val& X, int components) {
 }
 
 val viewerPositionsOf(const Motion& motion, bool positionsReplaceOffsets) {
-    const SkeletonTrack track = sampleSkeleton(motion, positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    const SkeletonTrack track = sampleSkeleton(
+        motion, positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
     return copyToTypedArray(jointAndEndSitePositions(track, motion));
 }
 
-val reconstructCycleJs(const Motion& motion, const std::string& name, const val& options, int sampleOfTrial, const val& reconstructions) {
+val reconstructCycleJs(const Motion& motion, const std::string& name, const val& options, int sampleOfTrial,
+                       const val& reconstructions) {
     return guarded([&] {
         TrialInput trial;
         trial.name = name;
         trial.motion = &motion;
         if (has(options, "roles")) trial.roles = rolesFrom(motion, options["roles"]);
         std::vector<Eigen::MatrixXd> rows;
-        for (int i = 0; i < reconstructions["length"].as<int>(); ++i) rows.push_back(matrixArgument(reconstructions[i]));
+        for (int i = 0; i < reconstructions["length"].as<int>(); ++i)
+            rows.push_back(matrixArgument(reconstructions[i]));
         const CycleReconstruction r = reconstructCycle(trial, datasetOptionsFrom(options), sampleOfTrial, rows);
         val out = val::object(), walks = val::array(), notes = val::array();
         out.set("original", viewerPositionsOf(r.original, r.positionsReplaceOffsets));
-        for (const Motion& walk : r.reconstructions) walks.call<void>("push", viewerPositionsOf(walk, r.positionsReplaceOffsets));
+        for (const Motion& walk : r.reconstructions)
+            walks.call<void>("push", viewerPositionsOf(walk, r.positionsReplaceOffsets));
         out.set("reconstructions", walks);
         out.set("frameCount", r.original.frameCount);
         out.set("frameTime", r.original.frameTime);

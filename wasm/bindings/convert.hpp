@@ -39,14 +39,17 @@ inline val matrixToJs(const Eigen::MatrixXd& m) {
 }
 
 // Any JS array or typed array of numbers, copied in.
-inline std::vector<double> toDoubles(const val& array) { return emscripten::convertJSArrayToNumberVector<double>(array); }
+inline std::vector<double> toDoubles(const val& array) {
+    return emscripten::convertJSArrayToNumberVector<double>(array);
+}
 inline Eigen::MatrixXd matrixFromJs(const val& data, int rows, int cols) {
     const std::vector<double> values = toDoubles(data);
     if (rows < 0 || cols < 0 || values.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))
         throw std::invalid_argument("matrix of " + std::to_string(rows) + " x " + std::to_string(cols) + " needs " +
                                     std::to_string(static_cast<long long>(rows) * cols) + " values, got " +
                                     std::to_string(values.size()));
-    return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), rows, cols);
+    return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), rows,
+                                                                                                    cols);
 }
 
 inline val diagnosticToJs(const Diagnostic& d) {

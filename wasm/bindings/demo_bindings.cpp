@@ -60,7 +60,8 @@ val file(const val& options, int index) {
         const DemoCorpusOptions o = optionsFromJs(options);
         const std::vector<DemoTrialId> trials = demoCorpusLayout(o);
         if (index < 0 || index >= static_cast<int>(trials.size()))
-            throw std::out_of_range("demo file " + std::to_string(index) + " is outside 0.." + std::to_string(trials.size() - 1));
+            throw std::out_of_range("demo file " + std::to_string(index) + " is outside 0.." +
+                                    std::to_string(trials.size() - 1));
         return fileToJs(generateDemoFile(o, trials[static_cast<std::size_t>(index)]));
     });
 }
@@ -73,7 +74,8 @@ Motion motion(const val& options, int index) {
         const DemoCorpusOptions o = optionsFromJs(options);
         const std::vector<DemoTrialId> trials = demoCorpusLayout(o);
         if (index < 0 || index >= static_cast<int>(trials.size()))
-            throw std::out_of_range("demo file " + std::to_string(index) + " is outside 0.." + std::to_string(trials.size() - 1));
+            throw std::out_of_range("demo file " + std::to_string(index) + " is outside 0.." +
+                                    std::to_string(trials.size() - 1));
         return generateDemoWalk(o, trials[static_cast<std::size_t>(index)]).motion;
     });
 }

@@ -33,9 +33,11 @@ EmotionModel modelFromJs(const val& js) {
     const val effects = field(js, "styleEffects", function);
     m.styleEffects = matrixFromJs(field(effects, "data", function), field(effects, "rows", function).as<int>(),
                                   field(effects, "cols", function).as<int>());
-    if (m.styleEffects.rows() != m.neutralWeights.size() || m.styleEffects.cols() != static_cast<Eigen::Index>(m.styles.size()) ||
+    if (m.styleEffects.rows() != m.neutralWeights.size() ||
+        m.styleEffects.cols() != static_cast<Eigen::Index>(m.styles.size()) ||
         m.neutralWeights.size() != static_cast<Eigen::Index>(m.dofs) * m.sources)
-        throw std::invalid_argument("emotionFeatures: the model's neutralWeights, styleEffects, styles, dofs and sources disagree in size");
+        throw std::invalid_argument(
+            "emotionFeatures: the model's neutralWeights, styleEffects, styles, dofs and sources disagree in size");
     return m;
 }
 
@@ -62,9 +64,13 @@ val fitEmotion(const val& options) {
         if (!options["maxSweeps"].isUndefined()) o.maxSweeps = options["maxSweeps"].as<int>();
         if (!options["selection"].isUndefined()) {
             const std::string selection = options["selection"].as<std::string>();
-            if (selection == "minimum") o.selection = GammaSelection::MinimumError;
-            else if (selection == "oneStandardError") o.selection = GammaSelection::OneStandardError;
-            else throw std::invalid_argument("fitEmotionModel: selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
+            if (selection == "minimum")
+                o.selection = GammaSelection::MinimumError;
+            else if (selection == "oneStandardError")
+                o.selection = GammaSelection::OneStandardError;
+            else
+                throw std::invalid_argument(
+                    "fitEmotionModel: selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
         }
         const EmotionFit fit = fitEmotionModel(trials, o);
 
@@ -96,8 +102,9 @@ val features(const val& modelJs, const val& options) {
             const std::vector<double> values = toDoubles(gramJs);
             const std::size_t block = static_cast<std::size_t>(model.sources) * model.sources;
             if (values.size() != block * model.dofs)
-                throw std::invalid_argument("emotionFeatures: gram needs dofs x sources x sources = " +
-                                            std::to_string(block * model.dofs) + " values, got " + std::to_string(values.size()));
+                throw std::invalid_argument(
+                    "emotionFeatures: gram needs dofs x sources x sources = " + std::to_string(block * model.dofs) +
+                    " values, got " + std::to_string(values.size()));
             for (int d = 0; d < model.dofs; ++d)
                 gram.push_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
                     values.data() + d * block, model.sources, model.sources));
@@ -120,10 +127,10 @@ val delays(const val& options) {
         Eigen::MatrixXd weights;
         if (!options["weights"].isUndefined()) weights = matrixFromJs(options["weights"], trials, featureCount);
         const double fraction = options["weightFraction"].isUndefined() ? 0.1 : options["weightFraction"].as<double>();
-        const DelayStatistics s =
-            delayStatistics(d, field(options, "period", function).as<double>(), strings(field(options, "styles", function)),
-                            field(options, "neutral", function).as<std::string>(), field(options, "sources", function).as<int>(),
-                            weights, fraction);
+        const DelayStatistics s = delayStatistics(d, field(options, "period", function).as<double>(),
+                                                  strings(field(options, "styles", function)),
+                                                  field(options, "neutral", function).as<std::string>(),
+                                                  field(options, "sources", function).as<int>(), weights, fraction);
         val out = val::object();
         out.set("period", s.period);
         out.set("styles", styleDelaysToJs(s.styles));

@@ -15,12 +15,12 @@
 //   labelFromFileName(name, pattern)    -> {actor, style, take, matched}
 #include "anatomy.hpp"
 #include "convert.hpp"
-#include "dataset_to_js.hpp"
-#include "trial_input.hpp"
 #include "dataset.hpp"
+#include "dataset_to_js.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
 #include "options_from_js.hpp"
+#include "trial_input.hpp"
 
 namespace anechoic::bindings {
 namespace {

@@ -33,7 +33,9 @@ val jointAndEndSitePositions(const Motion& m) {
     return guarded([&] { return copyToTypedArray(allJointAndEndSitePositions(m)); });
 }
 val channelValues(const Motion& m) { return copyToTypedArray(m.frames); }
-val jointPositions(const Motion& m) { return guarded([&] { return copyToTypedArray(allJointPositions(m)); }); }
+val jointPositions(const Motion& m) {
+    return guarded([&] { return copyToTypedArray(allJointPositions(m)); });
+}
 val framePositions(const Motion& m, int frame) {
     return guarded([&] {
         const Pose pose = forwardKinematics(m, frame);
@@ -42,7 +44,9 @@ val framePositions(const Motion& m, int frame) {
         return copyToTypedArray(out);
     });
 }
-std::string toBvh(const Motion& m, int precision) { return guarded([&] { return writeBvh(m, precision); }); }
+std::string toBvh(const Motion& m, int precision) {
+    return guarded([&] { return writeBvh(m, precision); });
+}
 
 val parseResultToJs(BvhParseResult result) {
     val out = val::object();

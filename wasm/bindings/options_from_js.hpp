@@ -19,7 +19,9 @@ inline bool has(const val& options, const char* key) {
 }
 
 // {data, rows, cols}
-inline Eigen::MatrixXd matrixArgument(const val& m) { return matrixFromJs(m["data"], m["rows"].as<int>(), m["cols"].as<int>()); }
+inline Eigen::MatrixXd matrixArgument(const val& m) {
+    return matrixFromJs(m["data"], m["rows"].as<int>(), m["cols"].as<int>());
+}
 
 // {unitScale, useLoopingClips, maxDurationDeviation}
 inline GaitOptions gaitOptionsFrom(const val& options) {

@@ -11,7 +11,9 @@
 
 namespace anechoic::bindings {
 
-inline val vectorToJs(const Eigen::VectorXd& v) { return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size())); }
+inline val vectorToJs(const Eigen::VectorXd& v) {
+    return copyToTypedArray(v.data(), static_cast<std::size_t>(v.size()));
+}
 
 inline val stringsToJs(const std::vector<std::string>& values) {
     val out = val::array();

@@ -77,8 +77,8 @@ val intsToJs(const std::vector<int>& v) {
 }
 
 bool methodFromName(const std::string& name, BaselineMethod& method) {
-    for (BaselineMethod m : {BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic,
-                             BaselineMethod::AnechoicPositive})
+    for (BaselineMethod m :
+         {BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic, BaselineMethod::AnechoicPositive})
         if (name == baselineMethodName(m)) {
             method = m;
             return true;
@@ -92,7 +92,8 @@ val baselineSweepJs(const val& X, const val& options, const val& progress) {
         o.separation = separationOptionsFrom(options);
         if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
         if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
-        if (has(options, "fastIcaSeed")) o.fastIcaSeed = static_cast<std::uint64_t>(options["fastIcaSeed"].as<double>());
+        if (has(options, "fastIcaSeed"))
+            o.fastIcaSeed = static_cast<std::uint64_t>(options["fastIcaSeed"].as<double>());
         if (has(options, "methods")) {
             o.methods.clear();
             const int count = options["methods"]["length"].as<int>();

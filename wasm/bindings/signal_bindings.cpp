@@ -20,7 +20,8 @@ val principalComponents(const val& data, int rows, int cols, int components) {
         const PcaResult result = pca(matrixFromJs(data, rows, cols), components);
         val out = val::object();
         out.set("vaf", result.vaf);
-        out.set("singularValues", copyToTypedArray(result.singularValues.data(), static_cast<std::size_t>(result.singularValues.size())));
+        out.set("singularValues",
+                copyToTypedArray(result.singularValues.data(), static_cast<std::size_t>(result.singularValues.size())));
         out.set("weights", matrixToJs(result.weights));
         out.set("sources", matrixToJs(result.sources));
         return out;

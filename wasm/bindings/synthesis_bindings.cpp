@@ -1,4 +1,4 @@
-// Embind: whole-body synthesis (wasm/core/synthesis.hpp) and model files (model_file.hpp).
+// Embind: whole-body synthesis (wasm/core/synthesis/synthesis.hpp) and model files (model_file.hpp).
 // Conversion only.
 //   synthesizerFromJson(text) -> Synthesizer       a saved model (anechoic-lab-model JSON)
 //   buildSynthesizer(motions, names, options) -> Synthesizer   runs the analysis and builds the model
@@ -44,9 +44,12 @@ public:
         return copyToTypedArray(parents);
     }
     val pointPositions(const val& styleValues, int framesPerCycle) const {
-        return guarded([&] { return copyToTypedArray(synthesizer_.pointPositions(values(styleValues), framesPerCycle)); });
+        return guarded(
+            [&] { return copyToTypedArray(synthesizer_.pointPositions(values(styleValues), framesPerCycle)); });
     }
-    double cycleSeconds(const val& styleValues) const { return guarded([&] { return synthesizer_.cycleSeconds(values(styleValues)); }); }
+    double cycleSeconds(const val& styleValues) const {
+        return guarded([&] { return synthesizer_.cycleSeconds(values(styleValues)); });
+    }
     val stride(const val& styleValues) const {
         return guarded([&] {
             const Eigen::Vector3d s = synthesizer_.stride(values(styleValues));
@@ -59,7 +62,9 @@ public:
     std::string pointsCsv(const val& styleValues, double cycles, double fps) const {
         return guarded([&] { return synthesisPointsCsv(synthesizer_, values(styleValues), cycles, fps); });
     }
-    std::string toJson() const { return guarded([&] { return synthesisModelToJson(synthesizer_.model()); }); }
+    std::string toJson() const {
+        return guarded([&] { return synthesisModelToJson(synthesizer_.model()); });
+    }
     val notes() const {
         val out = val::array();
         for (const std::string& n : synthesizer_.model().notes) out.call<void>("push", n);
@@ -78,9 +83,9 @@ SynthesizerHandle* synthesizerFromJson(const std::string& text) {
     return guarded([&] { return new SynthesizerHandle(synthesisModelFromJson(text, "model.json")); });
 }
 
-// options: the analysis' dataset and separation options (options_from_js.hpp) and gamma; plus referenceTrial, harmonics, meanSkeleton (bone offsets averaged
-// over the trials) and keepDataStride (a cycle travels the data's stride) of the synthesis. Roles and labels
-// are found automatically (labels from the names).
+// options: the analysis' dataset and separation options (options_from_js.hpp) and gamma; plus referenceTrial,
+// harmonics, meanSkeleton (bone offsets averaged over the trials) and keepDataStride (a cycle travels the data's
+// stride) of the synthesis. Roles and labels are found automatically (labels from the names).
 SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const val& o) {
     return guarded([&] {
         AnalysisOptions a;
@@ -92,10 +97,13 @@ SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const 
         if (has(o, "harmonics")) s.harmonics = o["harmonics"].as<int>();
         if (has(o, "meanSkeleton")) s.meanSkeleton = o["meanSkeleton"].as<bool>();
         const int count = motions["length"].as<int>();
-        if (names["length"].as<int>() != count) throw std::invalid_argument("buildSynthesizer: one name per motion is needed");
+        if (names["length"].as<int>() != count)
+            throw std::invalid_argument("buildSynthesizer: one name per motion is needed");
         std::vector<TrialInput> inputs;
         for (int i = 0; i < count; ++i)
-            inputs.push_back(TrialInput{names[i].as<std::string>(), motions[i].as<Motion*>(emscripten::allow_raw_pointers()), std::nullopt, std::nullopt});
+            inputs.push_back(TrialInput{names[i].as<std::string>(),
+                                        motions[i].as<Motion*>(emscripten::allow_raw_pointers()), std::nullopt,
+                                        std::nullopt});
         SynthesisModel model = buildSynthesisModel(analyse(inputs, a), inputs, s);
         if (has(o, "keepDataStride")) model.ground.keepDataStride = o["keepDataStride"].as<bool>();
         return new SynthesizerHandle(std::move(model));

@@ -24,7 +24,9 @@ inline JointRoles rolesFrom(const Motion& motion, const val& edits) {
 
 // {actor, style, take}: missing fields are empty.
 inline TrialLabel labelFrom(const val& label) {
-    const auto text = [&](const char* key) { return label[key].isUndefined() || label[key].isNull() ? std::string() : label[key].as<std::string>(); };
+    const auto text = [&](const char* key) {
+        return label[key].isUndefined() || label[key].isNull() ? std::string() : label[key].as<std::string>();
+    };
     return TrialLabel{text("actor"), text("style"), text("take")};
 }
 
@@ -36,7 +38,9 @@ inline std::vector<TrialInput> trialInputsFrom(const val& motions, const val& na
     const bool isObject = options.typeOf().as<std::string>() == "object" && !options.isNull();
     const val roles = isObject ? options["roles"] : val::undefined();
     const val labels = isObject ? options["labels"] : val::undefined();
-    const auto entry = [](const val& list, int i) { return list.isUndefined() || list.isNull() ? val::undefined() : list[i]; };
+    const auto entry = [](const val& list, int i) {
+        return list.isUndefined() || list.isNull() ? val::undefined() : list[i];
+    };
     std::vector<TrialInput> inputs;
     for (int i = 0; i < count; ++i) {
         TrialInput input;

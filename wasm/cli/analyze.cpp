@@ -19,8 +19,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -90,7 +90,8 @@ long long wholeNumber(const std::string& option, const std::string& text, long l
         used = 0;
     }
     if (used != text.size() || text.empty() || v < low || v > high)
-        throw Usage(option + " needs a whole number in " + std::to_string(low) + ".." + std::to_string(high) + ", not '" + text + "'");
+        throw Usage(option + " needs a whole number in " + std::to_string(low) + ".." + std::to_string(high) +
+                    ", not '" + text + "'");
     return v;
 }
 double realNumber(const std::string& option, const std::string& text) {
@@ -117,35 +118,60 @@ Settings parseArguments(const std::vector<std::string>& args) {
             if (i + 1 >= args.size()) throw Usage(arg + " needs a value");
             return args[++i];
         };
-        if (arg == "--positive") a.separation.positive = true;
-        else if (arg == "--json") s.json = true;
-        else if (arg == "--quiet") s.quiet = true;
-        else if (arg == "--one-se") a.emotion.selection = GammaSelection::OneStandardError;
-        else if (arg == "--actor-offsets") a.emotion.actorOffsets = true;
-        else if (arg == "--no-emotion") a.fitEmotions = false;
-        else if (arg == "--no-sweep") s.sweep = false;
-        else if (arg == "--loops") a.dataset.gait.useLoopingClips = true;
-        else if (arg == "--sources") a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
-        else if (arg == "--samples") a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
-        else if (arg == "--restarts") a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));
-        else if (arg == "--iterations") a.separation.maxIterations = static_cast<int>(wholeNumber(arg, next(), 1, 100000));
-        else if (arg == "--seed") a.separation.seed = static_cast<std::uint64_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
-        else if (arg == "--threads") a.separation.threads = static_cast<int>(wholeNumber(arg, next(), 1, 256));
-        else if (arg == "--max-values") a.maxMatrixValues = static_cast<std::size_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
-        else if (arg == "--gamma") a.emotion.gamma = realNumber(arg, next());
-        else if (arg == "--neutral") a.dataset.neutralStyle = next();
-        else if (arg == "--labels") a.dataset.labelPattern = next();
-        else if (arg == "--dofs") s.dofSpec = next();
-        else if (arg == "--out") s.out = next();
-        else if (arg == "--csv") s.csv = next();
-        else if (arg == "--mean-skeleton") s.synthesis.meanSkeleton = true;
-        else if (arg == "--reference") s.synthesis.referenceTrial = static_cast<int>(wholeNumber(arg, next(), 0, 1 << 30));
+        if (arg == "--positive")
+            a.separation.positive = true;
+        else if (arg == "--json")
+            s.json = true;
+        else if (arg == "--quiet")
+            s.quiet = true;
+        else if (arg == "--one-se")
+            a.emotion.selection = GammaSelection::OneStandardError;
+        else if (arg == "--actor-offsets")
+            a.emotion.actorOffsets = true;
+        else if (arg == "--no-emotion")
+            a.fitEmotions = false;
+        else if (arg == "--no-sweep")
+            s.sweep = false;
+        else if (arg == "--loops")
+            a.dataset.gait.useLoopingClips = true;
+        else if (arg == "--sources")
+            a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
+        else if (arg == "--samples")
+            a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
+        else if (arg == "--restarts")
+            a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));
+        else if (arg == "--iterations")
+            a.separation.maxIterations = static_cast<int>(wholeNumber(arg, next(), 1, 100000));
+        else if (arg == "--seed")
+            a.separation.seed = static_cast<std::uint64_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
+        else if (arg == "--threads")
+            a.separation.threads = static_cast<int>(wholeNumber(arg, next(), 1, 256));
+        else if (arg == "--max-values")
+            a.maxMatrixValues = static_cast<std::size_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
+        else if (arg == "--gamma")
+            a.emotion.gamma = realNumber(arg, next());
+        else if (arg == "--neutral")
+            a.dataset.neutralStyle = next();
+        else if (arg == "--labels")
+            a.dataset.labelPattern = next();
+        else if (arg == "--dofs")
+            s.dofSpec = next();
+        else if (arg == "--out")
+            s.out = next();
+        else if (arg == "--csv")
+            s.csv = next();
+        else if (arg == "--mean-skeleton")
+            s.synthesis.meanSkeleton = true;
+        else if (arg == "--reference")
+            s.synthesis.referenceTrial = static_cast<int>(wholeNumber(arg, next(), 0, 1 << 30));
         else if (arg == "--cycles") {
             const std::string mode = next();
             if (!cycleSelectionFromName(mode == "whole" ? "whole clip" : mode, a.dataset.selection))
                 throw Usage("--cycles must be middle, mean, every or whole, not '" + mode + "'");
-        } else if (arg.size() > 1 && arg[0] == '-') throw Usage("unknown option '" + arg + "'");
-        else s.patterns.push_back(arg);
+        } else if (arg.size() > 1 && arg[0] == '-')
+            throw Usage("unknown option '" + arg + "'");
+        else
+            s.patterns.push_back(arg);
     }
     if (s.patterns.empty()) throw Usage("no files given");
     try {
@@ -165,8 +191,10 @@ public:
         const auto now = std::chrono::steady_clock::now();
         if (!always && !terminal_ && now - last_ < std::chrono::seconds(1)) return;
         last_ = now;
-        if (terminal_) std::cerr << "\r\033[K" << text << std::flush;
-        else std::cerr << text << '\n';
+        if (terminal_)
+            std::cerr << "\r\033[K" << text << std::flush;
+        else
+            std::cerr << text << '\n';
         open_ = terminal_;
     }
     void finish() {
@@ -214,7 +242,8 @@ SweepResult vafTable(const AnalysisResult& r, const Settings& s) {
     const std::vector<double> pca = pcaVafSweep(r.pca, upTo);
     for (int n = 1; n <= static_cast<int>(pca.size()); ++n) t.sources.push_back(n);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const BaselineMethod fitted = s.analysis.separation.positive ? BaselineMethod::AnechoicPositive : BaselineMethod::Anechoic;
+    const BaselineMethod fitted =
+        s.analysis.separation.positive ? BaselineMethod::AnechoicPositive : BaselineMethod::Anechoic;
     t.methods = {BaselineMethod::Pca, fitted};
     t.vaf = {pca, std::vector<double>(pca.size(), nan)};
     const std::size_t n = static_cast<std::size_t>(r.separation.sources.count());
@@ -266,20 +295,26 @@ void writeCsv(const std::string& dir, const AnalysisResult& r) {
     const std::string rowHeader = "sample,file,cycle,dof";
     const std::filesystem::path folder(dir);
     writeCsvMatrix(folder / "X.csv", rowHeader + columns("t", d.X.cols()), rowLabels, d.X);
-    writeCsvMatrix(folder / "weights.csv", rowHeader + columns("source", r.separation.weights.cols()), rowLabels, r.separation.weights);
-    writeCsvMatrix(folder / "delays.csv", rowHeader + columns("source", r.separation.delays.cols()), rowLabels, r.separation.delays);
+    writeCsvMatrix(folder / "weights.csv", rowHeader + columns("source", r.separation.weights.cols()), rowLabels,
+                   r.separation.weights);
+    writeCsvMatrix(folder / "delays.csv", rowHeader + columns("source", r.separation.delays.cols()), rowLabels,
+                   r.separation.delays);
     const Eigen::MatrixXd sources = r.separation.sources.sample(r.separation.sources.period).transpose();
-    writeCsvMatrix(folder / "sources.csv", "t" + columns("source", sources.cols()),
-                   [](std::ostream& out, Eigen::Index i) { out << i; }, sources);
+    writeCsvMatrix(
+        folder / "sources.csv", "t" + columns("source", sources.cols()),
+        [](std::ostream& out, Eigen::Index i) { out << i; }, sources);
     if (!r.emotionFitted) return;
     const EmotionModel& m = r.emotion.model;
     Eigen::MatrixXd emotion(m.features(), 1 + m.styleEffects.cols());
     emotion << m.neutralWeights, m.styleEffects;
     std::string header = "dof,source,neutral";
     for (const std::string& style : m.styles) header += "," + style;
-    writeCsvMatrix(folder / "emotion.csv", header,
-                   [&](std::ostream& out, Eigen::Index p) { out << dofNames[static_cast<std::size_t>(p / m.sources)] << ',' << p % m.sources + 1; },
-                   emotion);
+    writeCsvMatrix(
+        folder / "emotion.csv", header,
+        [&](std::ostream& out, Eigen::Index p) {
+            out << dofNames[static_cast<std::size_t>(p / m.sources)] << ',' << p % m.sources + 1;
+        },
+        emotion);
 }
 
 void writeSources(JsonWriter& json, const SourceSignals& s) {
@@ -313,7 +348,8 @@ void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions
         for (int sample = 0; sample < r.dataset.sampleCount(); ++sample) {
             if (r.emotionTrials.styles[static_cast<std::size_t>(sample)] != style) continue;
             ++count;
-            for (int dof = 0; dof < dofs; ++dof) mean[static_cast<std::size_t>(dof)] += r.dataset.rowMeans[r.dataset.row(sample, dof)];
+            for (int dof = 0; dof < dofs; ++dof)
+                mean[static_cast<std::size_t>(dof)] += r.dataset.rowMeans[r.dataset.row(sample, dof)];
         }
         for (double& v : mean) v /= count;
         json.beginObject().field("style", style).field("samples", count).field("rowMeans", mean).endObject();
@@ -336,7 +372,12 @@ void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions
             .field("nonZeroCount", m.nonZeroCount());
         json.key("delays").beginArray();
         for (const StyleDelays& s : r.delays.styles)
-            json.beginObject().field("style", s.style).field("trials", s.trials).field("mean", s.mean).field("spread", s.spread).endObject();
+            json.beginObject()
+                .field("style", s.style)
+                .field("trials", s.trials)
+                .field("mean", s.mean)
+                .field("spread", s.spread)
+                .endObject();
         json.endArray().endObject();
     }
     json.endObject();
@@ -373,9 +414,16 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
         if (r && t >= 0) {
             const TrialSummary& trial = r->dataset.trials[static_cast<std::size_t>(t)];
             json.field("usable", trial.usable).field("reason", trial.reason).field("notes", trial.notes);
-            json.key("label").beginObject().field("actor", trial.label.actor).field("style", trial.label.style).field("take", trial.label.take).endObject();
+            json.key("label")
+                .beginObject()
+                .field("actor", trial.label.actor)
+                .field("style", trial.label.style)
+                .field("take", trial.label.take)
+                .endObject();
             json.field("firstSample", trial.firstSample).field("sampleCount", trial.sampleCount);
-            if (!r->cancelled) json.field("vaf", r->vafPerTrial[static_cast<std::size_t>(t)]).field("pcaVaf", r->pcaVafPerTrial[static_cast<std::size_t>(t)]);
+            if (!r->cancelled)
+                json.field("vaf", r->vafPerTrial[static_cast<std::size_t>(t)])
+                    .field("pcaVaf", r->pcaVafPerTrial[static_cast<std::size_t>(t)]);
             json.key("gait");
             writeGait(json, trial.gait);
         }
@@ -386,41 +434,75 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
         const Dataset& d = r->dataset;
         int usable = 0;
         for (const TrialSummary& t : d.trials) usable += t.usable;
-        json.key("dataset").beginObject().field("rows", static_cast<long long>(d.X.rows())).field("cols", static_cast<long long>(d.X.cols()))
-            .field("samples", d.sampleCount()).field("usableFiles", usable).field("dofs", r->dofNames())
-            .field("neutralStyle", d.neutralStyle).field("cycles", cycleSelectionName(d.selection)).endObject();
+        json.key("dataset")
+            .beginObject()
+            .field("rows", static_cast<long long>(d.X.rows()))
+            .field("cols", static_cast<long long>(d.X.cols()))
+            .field("samples", d.sampleCount())
+            .field("usableFiles", usable)
+            .field("dofs", r->dofNames())
+            .field("neutralStyle", d.neutralStyle)
+            .field("cycles", cycleSelectionName(d.selection))
+            .endObject();
         const SeparationResult& sep = r->separation;
-        json.key("separation").beginObject().field("vaf", sep.vaf).field("cost", sep.cost).field("stopReason", stopReasonName(sep.stopReason))
-            .field("iterations", static_cast<long long>(sep.history.size()) - 1).field("restartUsed", sep.restartUsed)
-            .field("restartCosts", sep.restartCosts).field("bandLimit", sep.bandLimit).field("period", sep.period).endObject();
+        json.key("separation")
+            .beginObject()
+            .field("vaf", sep.vaf)
+            .field("cost", sep.cost)
+            .field("stopReason", stopReasonName(sep.stopReason))
+            .field("iterations", static_cast<long long>(sep.history.size()) - 1)
+            .field("restartUsed", sep.restartUsed)
+            .field("restartCosts", sep.restartCosts)
+            .field("bandLimit", sep.bandLimit)
+            .field("period", sep.period)
+            .endObject();
         json.key("vaf").beginArray();
         for (std::size_t m = 0; m < table.methods.size(); ++m)
             for (std::size_t k = 0; k < table.sources.size(); ++k)
                 if (std::isfinite(table.vaf[m][k]))
-                    json.beginObject().field("method", baselineMethodName(table.methods[m])).field("n", table.sources[k])
-                        .field("vaf", table.vaf[m][k]).endObject();
+                    json.beginObject()
+                        .field("method", baselineMethodName(table.methods[m]))
+                        .field("n", table.sources[k])
+                        .field("vaf", table.vaf[m][k])
+                        .endObject();
         json.endArray();
         json.key("vafPerDof").beginArray();
         const std::vector<std::string> names = r->dofNames();
         for (std::size_t k = 0; k < names.size() && !r->cancelled; ++k)
-            json.beginObject().field("dof", names[k]).field("anechoic", r->vafPerDof[k]).field("pca", r->pcaVafPerDof[k]).endObject();
+            json.beginObject()
+                .field("dof", names[k])
+                .field("anechoic", r->vafPerDof[k])
+                .field("pca", r->pcaVafPerDof[k])
+                .endObject();
         json.endArray();
         json.key("emotion").beginObject().field("fitted", r->emotionFitted).field("reason", r->emotionReason);
         if (r->emotionFitted) {
-            json.field("gamma", r->emotion.model.gamma).field("crossValidated", r->emotion.crossValidated)
-                .field("nonZeroCount", r->emotion.model.nonZeroCount()).field("description", r->featureDescription);
+            json.field("gamma", r->emotion.model.gamma)
+                .field("crossValidated", r->emotion.crossValidated)
+                .field("nonZeroCount", r->emotion.model.nonZeroCount())
+                .field("description", r->featureDescription);
             json.key("features").beginArray();
             for (const StyleFeatures& f : r->features) {
                 json.beginObject().field("style", f.style).key("dofs").beginArray();
                 for (const DofEffect& e : f.dofs)
-                    json.beginObject().field("dof", names[static_cast<std::size_t>(e.dof)]).field("neutralAmplitude", e.neutralAmplitude)
-                        .field("styleAmplitude", e.styleAmplitude).field("changeDegrees", e.changeDegrees)
-                        .field("changePercent", e.changePercent).field("zero", e.zero).endObject();
+                    json.beginObject()
+                        .field("dof", names[static_cast<std::size_t>(e.dof)])
+                        .field("neutralAmplitude", e.neutralAmplitude)
+                        .field("styleAmplitude", e.styleAmplitude)
+                        .field("changeDegrees", e.changeDegrees)
+                        .field("changePercent", e.changePercent)
+                        .field("zero", e.zero)
+                        .endObject();
                 json.endArray().endObject();
             }
             json.endArray();
-            json.key("delays").beginObject().field("summary", r->delays.summary).field("styleIndependent", r->delays.styleIndependent)
-                .field("medianRatio", r->delays.medianRatio).field("largestBetweenSpread", r->delays.largestBetweenSpread).endObject();
+            json.key("delays")
+                .beginObject()
+                .field("summary", r->delays.summary)
+                .field("styleIndependent", r->delays.styleIndependent)
+                .field("medianRatio", r->delays.medianRatio)
+                .field("largestBetweenSpread", r->delays.largestBetweenSpread)
+                .endObject();
         }
         json.endObject();
         if (!r->cancelled) {
@@ -436,9 +518,9 @@ void printTables(const AnalysisResult& r, const SweepResult& table) {
     const Dataset& d = r.dataset;
     int usable = 0;
     for (const TrialSummary& t : d.trials) usable += t.usable;
-    std::cout << "data: " << usable << " usable of " << d.trials.size() << " files, X = " << d.X.rows() << " x " << d.X.cols()
-              << " (" << d.dofs.size() << " DoFs, " << cycleSelectionName(d.selection) << " cycle), neutral style '"
-              << d.neutralStyle << "'\n";
+    std::cout << "data: " << usable << " usable of " << d.trials.size() << " files, X = " << d.X.rows() << " x "
+              << d.X.cols() << " (" << d.dofs.size() << " DoFs, " << cycleSelectionName(d.selection)
+              << " cycle), neutral style '" << d.neutralStyle << "'\n";
     for (const TrialSummary& t : d.trials)
         if (!t.usable) std::cout << "  unusable: " << t.name << ": " << t.reason << '\n';
     std::cout << "\nVAF = 1 - ||X - X^||^2 / ||X - row means||^2\n" << std::left << std::setw(20) << "method";
@@ -449,20 +531,26 @@ void printTables(const AnalysisResult& r, const SweepResult& table) {
         for (double v : table.vaf[m]) std::cout << std::setw(8) << (std::isfinite(v) ? fixed(v) : "");
     }
     const int n = r.separation.sources.count();
-    std::cout << "\n(fitted model, n = " << n << ": VAF " << fixed(r.separation.vaf) << "; " << stopReasonName(r.separation.stopReason) << " after " << r.separation.history.size() - 1
-              << " iterations, restart " << r.separation.restartUsed + 1 << " of " << r.separation.restartCosts.size() << ")\n";
+    std::cout << "\n(fitted model, n = " << n << ": VAF " << fixed(r.separation.vaf) << "; "
+              << stopReasonName(r.separation.stopReason) << " after " << r.separation.history.size() - 1
+              << " iterations, restart " << r.separation.restartUsed + 1 << " of " << r.separation.restartCosts.size()
+              << ")\n";
     if (r.cancelled) return;
-    std::cout << "\nVAF per DoF (n = " << n << ")\n" << std::setw(22) << "dof" << std::setw(10) << "anechoic" << "PCA\n";
+    std::cout << "\nVAF per DoF (n = " << n << ")\n"
+              << std::setw(22) << "dof" << std::setw(10) << "anechoic"
+              << "PCA\n";
     const std::vector<std::string> names = r.dofNames();
     for (std::size_t k = 0; k < names.size(); ++k)
-        std::cout << std::setw(22) << names[k] << std::setw(10) << fixed(r.vafPerDof[k]) << fixed(r.pcaVafPerDof[k]) << '\n';
+        std::cout << std::setw(22) << names[k] << std::setw(10) << fixed(r.vafPerDof[k]) << fixed(r.pcaVafPerDof[k])
+                  << '\n';
     std::cout << std::right;
     if (!r.emotionFitted) {
         std::cout << "\nemotion model: not fitted: " << r.emotionReason << '\n';
         return;
     }
-    std::cout << "\nemotion model: gamma " << r.emotion.model.gamma << (r.emotion.crossValidated ? " (cross-validated)" : "")
-              << ", " << r.emotion.model.nonZeroCount() << " non-zero effects of " << r.emotion.model.styleEffects.size() << '\n';
+    std::cout << "\nemotion model: gamma " << r.emotion.model.gamma
+              << (r.emotion.crossValidated ? " (cross-validated)" : "") << ", " << r.emotion.model.nonZeroCount()
+              << " non-zero effects of " << r.emotion.model.styleEffects.size() << '\n';
     for (const std::string& line : r.featureDescription) std::cout << "  " << line << '\n';
     std::cout << "delays: " << r.delays.summary << '\n';
 }
@@ -509,7 +597,9 @@ int analyze(const std::vector<std::string>& args) {
     }
 
     const auto started = std::chrono::steady_clock::now();
-    s.analysis.stage = [&](AnalysisStage stage) { progress.show(std::string("analyze: ") + analysisStageName(stage), true); };
+    s.analysis.stage = [&](AnalysisStage stage) {
+        progress.show(std::string("analyze: ") + analysisStageName(stage), true);
+    };
     s.analysis.separation.progress = [&](const FitProgress& p) {
         progress.show("analyze: separation, start " + std::to_string(p.restart + 1) + " of " +
                       std::to_string(s.analysis.separation.restarts) + ", iteration " + std::to_string(p.iteration) +
@@ -542,8 +632,10 @@ int analyze(const std::vector<std::string>& args) {
         }
     if (!s.quiet && s.sweep) std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << "\n";
     const SweepResult table = vafTable(*result, s);
-    if (s.json) writeDocument(parsed, trialOfFile, result.get(), "", s, table);
-    else printTables(*result, table);
+    if (s.json)
+        writeDocument(parsed, trialOfFile, result.get(), "", s, table);
+    else
+        printTables(*result, table);
 
     if (!s.out.empty()) {
         std::string modelText;
@@ -569,12 +661,15 @@ int analyze(const std::vector<std::string>& args) {
         }
     }
     if (!s.quiet)
-        std::cerr << "analyze: done in " << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1)
-                  << " s" << (s.out.empty() ? "" : ", model written to " + s.out) << (s.csv.empty() ? "" : ", CSV written to " + s.csv) << '\n';
+        std::cerr << "analyze: done in "
+                  << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) << " s"
+                  << (s.out.empty() ? "" : ", model written to " + s.out)
+                  << (s.csv.empty() ? "" : ", CSV written to " + s.csv) << '\n';
     return status;
 }
 
-const RegisterCommand registered{{"analyze", "the whole pipeline over a corpus: VAF table, emotion model, model file, CSV", analyze}};
+const RegisterCommand registered{
+    {"analyze", "the whole pipeline over a corpus: VAF table, emotion model, model file, CSV", analyze}};
 
 }  // namespace
 }  // namespace anechoic::cli

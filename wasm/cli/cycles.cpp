@@ -39,7 +39,9 @@ int cycles(const std::vector<std::string>& args) {
             char* end = nullptr;
             options.unitScale = std::strtod(value.c_str(), &end);
             if (value.empty() || *end != '\0' || !(options.unitScale > 0) || !std::isfinite(options.unitScale)) {
-                std::cerr << "anechoic cycles: --scale needs a positive number of metres per unit, not '" << value << "'\n" << kHelp;
+                std::cerr << "anechoic cycles: --scale needs a positive number of metres per unit, not '" << value
+                          << "'\n"
+                          << kHelp;
                 return kUsageError;
             }
         } else if (args[i].size() > 1 && args[i][0] == '-') {
@@ -74,24 +76,28 @@ int cycles(const std::vector<std::string>& args) {
             const JointAngles angles = computeJointAngles(motion, track, roles, path);
             const GaitAnalysis gait = analyseGait(track, roles, angles, options);
             std::cout << path << ": " << cycleMethodName(gait.method) << ", " << gait.keptCycles << " cycle(s) kept of "
-                      << gait.cycles.size() << ", up (" << angles.body.up.transpose() << "), leg " << angles.body.legLength
-                      << " units, scale " << gait.unitScale << " m/unit" << (gait.unitScaleInferred ? " (inferred)" : "")
+                      << gait.cycles.size() << ", up (" << angles.body.up.transpose() << "), leg "
+                      << angles.body.legLength << " units, scale " << gait.unitScale << " m/unit"
+                      << (gait.unitScaleInferred ? " (inferred)" : "")
                       << (angles.positionsReplaceOffsets ? ", position channels replace offsets" : "") << '\n';
             for (const std::string& note : gait.notes) std::cout << "  note: " << note << '\n';
             for (const GaitCycle& c : gait.cycles) {
                 double kneeMax[2] = {-1e9, -1e9}, hipMin[2] = {1e9, 1e9}, hipMax[2] = {-1e9, -1e9};
                 for (int f = c.startFrame; f <= c.endFrame; ++f)
                     for (int s = 0; s < 2; ++s) {
-                        const auto side = [&](AngleJoint j) { return static_cast<AngleJoint>(static_cast<int>(j) + s); };
-                        kneeMax[s] = std::max(kneeMax[s], angles.at(f, side(AngleJoint::KneeL), AngleComponent::Flexion));
+                        const auto side = [&](AngleJoint j) {
+                            return static_cast<AngleJoint>(static_cast<int>(j) + s);
+                        };
+                        kneeMax[s] =
+                            std::max(kneeMax[s], angles.at(f, side(AngleJoint::KneeL), AngleComponent::Flexion));
                         const double hip = angles.at(f, side(AngleJoint::HipL), AngleComponent::Flexion);
                         hipMin[s] = std::min(hipMin[s], hip);
                         hipMax[s] = std::max(hipMax[s], hip);
                     }
-                std::cout << "  frames " << c.startFrame << ".." << c.endFrame << "  " << c.duration << " s  " << c.speed
-                          << " m/s  left contact at " << c.leftContactPhase << "  knee max L/R " << kneeMax[0] << "/"
-                          << kneeMax[1] << "  hip L " << hipMin[0] << ".." << hipMax[0] << "  R " << hipMin[1] << ".."
-                          << hipMax[1] << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
+                std::cout << "  frames " << c.startFrame << ".." << c.endFrame << "  " << c.duration << " s  "
+                          << c.speed << " m/s  left contact at " << c.leftContactPhase << "  knee max L/R "
+                          << kneeMax[0] << "/" << kneeMax[1] << "  hip L " << hipMin[0] << ".." << hipMax[0] << "  R "
+                          << hipMin[1] << ".." << hipMax[1] << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
             }
             if (gait.usable) {
                 DatasetOptions mean;
@@ -104,8 +110,7 @@ int cycles(const std::vector<std::string>& args) {
                           << gait.speed << " m/s; mean cycle: knee peak L/R " << m.row(2).maxCoeff() << "/"
                           << m.row(3).maxCoeff() << " deg, hip L " << m.row(0).minCoeff() << ".." << m.row(0).maxCoeff()
                           << " R " << m.row(1).minCoeff() << ".." << m.row(1).maxCoeff() << " deg\n";
-            }
-            else {
+            } else {
                 std::cout << "  unusable: " << gait.reason << '\n';
                 status = kInputError;
             }
@@ -117,7 +122,8 @@ int cycles(const std::vector<std::string>& args) {
     return status;
 }
 
-const RegisterCommand registered{{"cycles", "gait cycles, cadence, speed and joint-angle ranges of walking trials", cycles}};
+const RegisterCommand registered{
+    {"cycles", "gait cycles, cadence, speed and joint-angle ranges of walking trials", cycles}};
 
 }  // namespace
 }  // namespace anechoic::cli

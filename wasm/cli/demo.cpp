@@ -50,13 +50,17 @@ int demo(const std::vector<std::string>& args) {
             std::cerr << "anechoic demo: " << arg << " needs a whole non-negative number, not '" << value << "'\n";
             return kUsageError;
         }
-        if (arg == "--seed") options.seed = static_cast<std::uint64_t>(number);
+        if (arg == "--seed")
+            options.seed = static_cast<std::uint64_t>(number);
         else if (number > 1000) {
             std::cerr << "anechoic demo: " << arg << " " << value << " is out of range\n";
             return kUsageError;
-        } else if (arg == "--actors") options.actors = static_cast<int>(number);
-        else if (arg == "--takes") options.takes = static_cast<int>(number);
-        else options.fps = static_cast<int>(number);
+        } else if (arg == "--actors")
+            options.actors = static_cast<int>(number);
+        else if (arg == "--takes")
+            options.takes = static_cast<int>(number);
+        else
+            options.fps = static_cast<int>(number);
     }
     if (out.empty()) {
         std::cerr << "anechoic demo: --out DIR is required\n" << kHelp;
@@ -89,8 +93,8 @@ int demo(const std::vector<std::string>& args) {
         ++files;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "wrote " << files << " synthetic demo files (" << bytes / 1000 << " kB) to " << out << " in " << seconds
-              << " s (seed " << options.seed << ", " << options.fps << " fps)\n";
+    std::cout << "wrote " << files << " synthetic demo files (" << bytes / 1000 << " kB) to " << out << " in "
+              << seconds << " s (seed " << options.seed << ", " << options.fps << " fps)\n";
     return kSuccess;
 }
 

@@ -8,7 +8,7 @@
 namespace anechoic::cli {
 
 struct InputFile {
-    std::string name;   // as shown in messages: the path, or "<stdin>"
+    std::string name;  // as shown in messages: the path, or "<stdin>"
     std::string text;
     std::string error;  // why it could not be read (then text is empty)
 };

@@ -56,7 +56,8 @@ void printText(const Inspection& in) {
     std::cout << "  roles:";
     for (int r = 0; r < kBodyRoleCount; ++r)
         std::cout << ' ' << roleName(roleAt(r)) << '='
-                  << (in.roles.joint[r] >= 0 ? m.joints[static_cast<std::size_t>(in.roles.joint[r])].name : std::string("-"));
+                  << (in.roles.joint[r] >= 0 ? m.joints[static_cast<std::size_t>(in.roles.joint[r])].name
+                                             : std::string("-"));
     std::cout << '\n';
     if (!in.gaitError.empty()) {
         std::cout << "  gait: not analysed: " << in.gaitError << '\n';
@@ -83,7 +84,8 @@ void writeJson(const std::vector<Inspection>& all) {
     for (const Inspection& in : all) {
         json.beginObject().field("file", in.file.name).field("ok", in.parsed.ok());
         json.key("diagnostics").beginArray();
-        if (!in.file.error.empty()) writeDiagnostic(json, Diagnostic{Severity::Error, in.file.name, 0, 0, in.file.error});
+        if (!in.file.error.empty())
+            writeDiagnostic(json, Diagnostic{Severity::Error, in.file.name, 0, 0, in.file.error});
         for (const Diagnostic& d : in.parsed.diagnostics) writeDiagnostic(json, d);
         json.endArray();
         if (!in.parsed.ok()) {
@@ -102,7 +104,12 @@ void writeJson(const std::vector<Inspection>& all) {
         json.field("frames", m.frameCount).field("frameTime", m.frameTime).field("fps", m.fps());
         json.field("duration", m.frameCount * m.frameTime);
         const TrialLabel label = labelFromFileName(in.file.name);
-        json.key("label").beginObject().field("actor", label.actor).field("style", label.style).field("take", label.take).endObject();
+        json.key("label")
+            .beginObject()
+            .field("actor", label.actor)
+            .field("style", label.style)
+            .field("take", label.take)
+            .endObject();
         json.key("roles");
         writeRoles(json, m, in.roles);
         json.key("gait");
@@ -116,7 +123,12 @@ void writeJson(const std::vector<Inspection>& all) {
         json.endObject();
     }
     json.endArray();
-    json.key("summary").beginObject().field("files", all.size()).field("errors", errors).field("unusableForGait", unusable).endObject();
+    json.key("summary")
+        .beginObject()
+        .field("files", all.size())
+        .field("errors", errors)
+        .field("unusableForGait", unusable)
+        .endObject();
     json.endObject();
     std::cout << '\n';
 }
@@ -157,7 +169,8 @@ int inspect(const std::vector<std::string>& args) {
     return status;
 }
 
-const RegisterCommand registered{{"inspect", "skeleton, frames, joint roles, gait cycles and diagnostics of BVH files", inspect}};
+const RegisterCommand registered{
+    {"inspect", "skeleton, frames, joint roles, gait cycles and diagnostics of BVH files", inspect}};
 
 }  // namespace
 }  // namespace anechoic::cli

@@ -36,7 +36,9 @@ void printUsage(std::ostream& out) {
     auto& all = anechoic::cli::commands();
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
     out << "usage: anechoic <command> [options]    (anechoic <command> --help for each)\n\ncommands:\n";
-    for (const auto& command : all) out << "  " << command.name << std::string(12 - std::min<std::size_t>(11, command.name.size()), ' ') << command.summary << '\n';
+    for (const auto& command : all)
+        out << "  " << command.name << std::string(12 - std::min<std::size_t>(11, command.name.size()), ' ')
+            << command.summary << '\n';
     out << "\nexit codes: 0 success, 1 some input had errors, 2 wrong usage, 3 internal error\n";
 }
 

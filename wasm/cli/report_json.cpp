@@ -17,14 +17,19 @@ void writeRoles(JsonWriter& json, const Motion& motion, const JointRoles& roles)
     json.beginObject();
     for (int r = 0; r < kBodyRoleCount; ++r) {
         json.key(roleName(roleAt(r)));
-        if (roles.joint[r] >= 0) json.value(motion.joints[static_cast<std::size_t>(roles.joint[r])].name);
-        else json.null();
+        if (roles.joint[r] >= 0)
+            json.value(motion.joints[static_cast<std::size_t>(roles.joint[r])].name);
+        else
+            json.null();
     }
     json.endObject();
 }
 
 void writeGait(JsonWriter& json, const GaitAnalysis& gait) {
-    json.beginObject().field("usable", gait.usable).field("reason", gait.reason).field("method", cycleMethodName(gait.method));
+    json.beginObject()
+        .field("usable", gait.usable)
+        .field("reason", gait.reason)
+        .field("method", cycleMethodName(gait.method));
     json.key("cycles").beginArray();
     for (const GaitCycle& c : gait.cycles)
         json.beginObject()

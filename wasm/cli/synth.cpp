@@ -1,7 +1,7 @@
-// anechoic synth MODEL.json --style angry=1 [--style sad=0.5] [--cycles 4] [--fps 60] --out walk.bvh [--points walk.csv]
-// anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--mean-skeleton]
-// Synthesises an emotional walk from a saved model (BVH on the model's reference skeleton, and
-// optionally a CSV of 3-D joint positions per frame), or fits a model to BVH files and saves it.
+// anechoic synth MODEL.json --style angry=1 [--style sad=0.5] [--cycles 4] [--fps 60] --out walk.bvh [--points
+// walk.csv] anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--mean-skeleton] Synthesises
+// an emotional walk from a saved model (BVH on the model's reference skeleton, and optionally a CSV of 3-D joint
+// positions per frame), or fits a model to BVH files and saves it.
 #include "analysis.hpp"
 #include "bvh.hpp"
 #include "command.hpp"
@@ -46,7 +46,8 @@ double number(const std::string& option, const std::string& text) {
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != text.size() || text.empty() || !std::isfinite(v)) throw Usage(option + " needs a number, not '" + text + "'");
+    if (used != text.size() || text.empty() || !std::isfinite(v))
+        throw Usage(option + " needs a number, not '" + text + "'");
     return v;
 }
 
@@ -56,7 +57,8 @@ void writeText(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error(path + ": cannot write the file");
 }
 
-int fit(const std::vector<std::string>& files, const std::string& modelOut, const AnalysisOptions& options, const SynthesisOptions& synthesis) {
+int fit(const std::vector<std::string>& files, const std::string& modelOut, const AnalysisOptions& options,
+        const SynthesisOptions& synthesis) {
     std::vector<std::unique_ptr<Motion>> motions;
     std::vector<TrialInput> inputs;
     int failures = 0;
@@ -79,7 +81,9 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
     const SynthesisModel model = buildSynthesisModel(analysis, inputs, synthesis);
     writeText(modelOut, synthesisModelToJson(model));
     std::cout << modelOut << ": model of " << inputs.size() << " files, reference '" << model.referenceTrial << "'"
-              << (model.skeletonTrials > 0 ? ", mean skeleton of " + std::to_string(model.skeletonTrials) + " trials" : std::string()) << ", styles";
+              << (model.skeletonTrials > 0 ? ", mean skeleton of " + std::to_string(model.skeletonTrials) + " trials"
+                                           : std::string())
+              << ", styles";
     for (const std::string& s : model.styles) std::cout << ' ' << s;
     std::cout << " (neutral " << model.neutral << "), VAF " << model.vaf << '\n';
     for (const std::string& note : model.notes) std::cout << "  note: " << note << '\n';
@@ -148,7 +152,8 @@ int synth(const std::vector<std::string>& args) {
             if (fitFiles.empty() || modelOut.empty()) throw Usage("--fit needs FILES and --model-out MODEL.json");
         } else {
             if (modelPath.empty()) throw Usage("no model file given");
-            if (out.empty() && points.empty()) throw Usage("nothing to write: give --out WALK.bvh and/or --points WALK.csv");
+            if (out.empty() && points.empty())
+                throw Usage("nothing to write: give --out WALK.bvh and/or --points WALK.csv");
             if (!(cycles > 0) || !(fps > 0)) throw Usage("--cycles and --fps must be positive");
         }
     } catch (const Usage& error) {
@@ -168,8 +173,8 @@ int synth(const std::vector<std::string>& args) {
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), styles);
         if (!out.empty()) writeText(out, synthesisBvh(synthesizer, e, cycles, fps));
         if (!points.empty()) writeText(points, synthesisPointsCsv(synthesizer, e, cycles, fps));
-        std::cout << (out.empty() ? points : out) << ": " << cycles << " cycles of " << synthesizer.cycleSeconds(e) << " s at " << fps
-                  << " fps on '" << synthesizer.model().referenceTrial << "'\n";
+        std::cout << (out.empty() ? points : out) << ": " << cycles << " cycles of " << synthesizer.cycleSeconds(e)
+                  << " s at " << fps << " fps on '" << synthesizer.model().referenceTrial << "'\n";
         return kSuccess;
     } catch (const InputError& error) {
         std::cerr << error.diagnostic().toString() << '\n';
@@ -180,7 +185,8 @@ int synth(const std::vector<std::string>& args) {
     }
 }
 
-const RegisterCommand registered{{"synth", "synthesise an emotional walk (BVH, CSV) from a model file, or fit and save a model", synth}};
+const RegisterCommand registered{
+    {"synth", "synthesise an emotional walk (BVH, CSV) from a model file, or fit and save a model", synth}};
 
 }  // namespace
 }  // namespace anechoic::cli

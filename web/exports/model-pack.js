@@ -52,7 +52,7 @@ export function packModel(modelText, steps = packSteps) {
     return rest;
   });
   writeRows(tables, model.sources.coefficients, steps.sources);
-  const { coefficients, ...sources } = model.sources;
+  const { coefficients: _packed, ...sources } = model.sources;
   const header = roundAll({ ...model, perStyle, sources });
   header.packSteps = steps;
   return concatBytes(header, Uint8Array.from(tables.bytes));

@@ -5,7 +5,7 @@ export { writeSettings } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
 
 // otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
-export function wireAnalysis({ getClient, store, restartWorker, setStatus, onResult, otherRunButtons = [] }) {
+export function wireAnalysis({ getClient, store, restartWorker, onResult, otherRunButtons = [] }) {
   const $ = (id) => document.getElementById(id);
   const form = $('analysis-form');
   const run = $('run-analysis');

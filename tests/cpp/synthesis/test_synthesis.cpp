@@ -1,0 +1,447 @@
+// Whole-body synthesis on a small demo corpus (3 actors x 5 styles x 2 takes, designed effects):
+// one-hot style values reproduce that style's mean reconstructed cycle, the flexions of the
+// synthesised poses are exactly the model's, a synthesised walk run back through the pipeline
+// gives back its weights, BVH and CSV exports parse back, root speed matches the stride.
+#include "analysis.hpp"
+#include "bvh.hpp"
+#include "demo_corpus.hpp"
+#include "joint_roles.hpp"
+#include "synthesis.hpp"
+
+#include "trial_sets.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+using namespace anechoic;
+
+namespace {
+
+const anechoic::testing::ParsedTrials& corpus() {
+    static const anechoic::testing::ParsedTrials c = anechoic::testing::demoTrials(3, 2);
+    return c;
+}
+
+const AnalysisResult& analysis() {
+    static const AnalysisResult result = analyse(corpus().inputs, anechoic::testing::quickAnalysisOptions());
+    return result;
+}
+
+const Synthesizer& synthesizer() {
+    static const Synthesizer s(buildSynthesisModel(analysis(), corpus().inputs));
+    return s;
+}
+
+Eigen::VectorXd oneHot(int style) {  // -1 = neutral
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(synthesizer().model().styleCount());
+    if (style >= 0) e[style] = 1.0;
+    return e;
+}
+
+std::string styleName(int style) {
+    return style < 0 ? synthesizer().model().neutral : synthesizer().model().styles[style];
+}
+
+// Mean over the style's samples of the separation's reconstruction of each DoF (dofs x N).
+Eigen::MatrixXd meanReconstructedCycle(const std::string& style) {
+    const AnalysisResult& r = analysis();
+    const int dofs = static_cast<int>(r.dataset.dofs.size());
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(dofs, r.dataset.samples);
+    int count = 0;
+    for (int s = 0; s < r.dataset.sampleCount(); ++s) {
+        if (r.emotionTrials.styles[s] != style) continue;
+        ++count;
+        for (int d = 0; d < dofs; ++d) sum.row(d) += r.separation.reconstruction.row(r.dataset.row(s, d));
+    }
+    return sum / count;
+}
+
+double vaf(const Eigen::MatrixXd& truth, const Eigen::MatrixXd& estimate) {
+    const Eigen::MatrixXd centred = truth.colwise() - truth.rowwise().mean();
+    return 1.0 - (truth - estimate).squaredNorm() / centred.squaredNorm();
+}
+
+Dataset datasetOf(const Motion& motion, const std::string& name) {
+    TrialInput input;
+    input.name = name;
+    input.motion = &motion;
+    DatasetOptions options = anechoic::testing::quickAnalysisOptions().dataset;
+    options.selection = CycleSelection::Mean;
+    return buildDataset({input}, options);
+}
+
+// How much the planted foot slides in a walk (Y up), measured without the model: each foot's
+// ankle, toe and their end sites; per frame the foot whose point is nearest the height that point
+// has when planted (its 5th percentile over the walk) is the stance foot, and that point's
+// horizontal speed is the slip. Median and 90th percentile over the frames, m/s.
+struct FootSlip {
+    double median = 0, p90 = 0;
+};
+FootSlip stanceFootSlip(const Motion& walk, bool positionsReplaceOffsets, double metresPerUnit) {
+    const SkeletonTrack track =
+        sampleSkeleton(walk, positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    const JointRoles roles = findJointRoles(walk);
+    struct Point {
+        int joint, site;
+    };
+    std::array<std::vector<Point>, 2> feet;
+    for (int side = 0; side < 2; ++side)
+        for (BodyRole role : {side ? BodyRole::AnkleR : BodyRole::AnkleL, side ? BodyRole::ToeR : BodyRole::ToeL}) {
+            if (!roles.has(role)) continue;
+            feet[side].push_back({roles[role], -1});
+            for (std::size_t e = 0; e < walk.endSites.size(); ++e)
+                if (walk.endSites[e].parent == roles[role]) feet[side].push_back({roles[role], static_cast<int>(e)});
+        }
+    const auto at = [&](const Point& p, int f) {
+        Eigen::Vector3d x = track.position(f, p.joint);
+        if (p.site >= 0) x += track.rotation(f, p.joint) * walk.endSites[p.site].offset;
+        return x;
+    };
+    std::array<std::vector<double>, 2> planted;
+    for (int side = 0; side < 2; ++side)
+        for (const Point& p : feet[side]) {
+            std::vector<double> h(track.frameCount);
+            for (int f = 0; f < track.frameCount; ++f) h[f] = at(p, f).y();
+            std::sort(h.begin(), h.end());
+            planted[side].push_back(h[static_cast<std::size_t>(0.05 * (h.size() - 1))]);
+        }
+    std::vector<double> speeds;
+    for (int f = 1; f + 1 < track.frameCount; ++f) {
+        double best = 1e300;
+        const Point* stance = nullptr;
+        for (int side = 0; side < 2; ++side)
+            for (std::size_t i = 0; i < feet[side].size(); ++i)
+                if (at(feet[side][i], f).y() - planted[side][i] < best) {
+                    best = at(feet[side][i], f).y() - planted[side][i];
+                    stance = &feet[side][i];
+                }
+        const Eigen::Vector3d v = (at(*stance, f + 1) - at(*stance, f - 1)) / (2 * walk.frameTime);
+        speeds.push_back(std::hypot(v.x(), v.z()) * metresPerUnit);
+    }
+    std::sort(speeds.begin(), speeds.end());
+    return {speeds[speeds.size() / 2], speeds[static_cast<std::size_t>(0.9 * (speeds.size() - 1))]};
+}
+
+// Carrier travel from the poses at cycles 0 and 2, per cycle.
+Eigen::Vector3d travelPerCycle(const Synthesizer& s, const Eigen::VectorXd& e) {
+    const SynthesisModel& m = s.model();
+    const BlendedStyle b = s.blend(e);
+    Motion two = m.skeleton;
+    two.frameCount = 2;
+    two.frames.assign(2 * two.channelCount, 0.0);
+    s.pose(b, 0.0, two.frame(0));
+    s.pose(b, 2.0, two.frame(1));
+    const SkeletonTrack track = sampleSkeleton(
+        two, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    return (track.position(1, m.translationJoint) - track.position(0, m.translationJoint)) / 2;
+}
+
+// Stance-foot slip of the walks of a few style vectors with ground contact (the default,
+// following the feet), with the data's stride kept, and without ground contact (constant
+// root speed); the travel per cycle; the lowest foot point on the ground.
+void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::string, Eigen::VectorXd>>& walks,
+                       double metresPerUnit, double bound) {
+    const SynthesisModel& m = s.model();
+    ASSERT_TRUE(m.ground.available);
+    ASSERT_FALSE(m.ground.keepDataStride);
+    SynthesisModel variant = m;
+    variant.ground.keepDataStride = true;
+    const Synthesizer dataStride(variant);
+    variant.ground.available = false;
+    const Synthesizer constantSpeed(variant);
+    for (const auto& [name, e] : walks) {
+        const FootSlip before =
+            stanceFootSlip(constantSpeed.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        const FootSlip kept = stanceFootSlip(dataStride.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        const Motion walk = s.motion(e, 3, 120);
+        const FootSlip after = stanceFootSlip(walk, m.positionsReplaceOffsets, metresPerUnit);
+        const Eigen::Vector3d legs = s.stride(e), data = constantSpeed.stride(e);
+        std::cout << "[ synthesis ] " << name << ": stance-foot slip median " << 100 * after.median << " cm/s (90% "
+                  << 100 * after.p90 << "); keeping the data's stride " << 100 * kept.median << " cm/s (90% "
+                  << 100 * kept.p90 << "); constant root speed " << 100 * before.median << " cm/s (90% "
+                  << 100 * before.p90 << "); stride of the legs / data "
+                  << std::hypot(legs.x(), legs.z()) / std::hypot(data.x(), data.z()) << "\n";
+        EXPECT_LT(after.median, bound) << name;
+        // A whole cycle travels exactly stride(e): the legs' stride, or the data's when kept.
+        const Eigen::Vector3d travel = travelPerCycle(s, e), keptTravel = travelPerCycle(dataStride, e);
+        EXPECT_NEAR((travel - legs).norm(), 0.0, 1e-9 * (1 + legs.norm())) << name;
+        EXPECT_NEAR(keptTravel.x(), data.x(), 1e-9 * (1 + data.norm())) << name;
+        EXPECT_NEAR(keptTravel.z(), data.z(), 1e-9 * (1 + data.norm())) << name;
+        EXPECT_GT(std::hypot(legs.x(), legs.z()), 0.2 * m.ground.legLength) << name;
+        // In every frame some foot point is at the height it has when planted.
+        const SkeletonTrack frames = sampleSkeleton(
+            walk, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+        double worst = 0;
+        for (int f = 0; f < frames.frameCount; ++f) {
+            double lowest = 1e300;
+            for (const auto& foot : m.ground.feet)
+                for (const FootPoint& p : foot) {
+                    Eigen::Vector3d x = frames.position(f, p.joint);
+                    if (p.endSite >= 0) x += frames.rotation(f, p.joint) * m.skeleton.endSites[p.endSite].offset;
+                    lowest = std::min(lowest, x[m.ground.verticalAxis] - p.plantedHeight);
+                }
+            worst = std::max(worst, std::abs(lowest));
+        }
+        EXPECT_LT(worst, 0.01 * m.ground.legLength) << name;
+    }
+}
+
+std::vector<std::pair<std::string, Eigen::VectorXd>> slipWalks(const SynthesisModel& m, const std::string& angry,
+                                                               const std::string& sad) {
+    return {{"neutral", styleValuesFrom(m, {})},
+            {angry, styleValuesFrom(m, {{angry, 1.0}})},
+            {sad, styleValuesFrom(m, {{sad, 1.0}})},
+            {"blend", styleValuesFrom(m, {{angry, 0.5}, {sad, 0.4}})},
+            {angry + " x2", styleValuesFrom(m, {{angry, 2.0}})}};
+}
+
+}  // namespace
+
+TEST(Synthesis, ModelHoldsEveryStyleAndAppliesEveryFlexion) {
+    const SynthesisModel& m = synthesizer().model();
+    EXPECT_EQ(m.neutral, "neutral");
+    EXPECT_EQ(m.styleCount(), 4);
+    ASSERT_EQ(m.dofs.size(), 10u);
+    for (const SynthesisDof& d : m.dofs) EXPECT_TRUE(d.applied) << d.dof.name();
+    for (int count : m.cyclesAveraged) EXPECT_GE(count, 6);
+    EXPECT_EQ(m.referenceTrial, corpus().inputs[0].name);
+}
+
+TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
+    const AnalysisResult& r = analysis();
+    const int N = r.dataset.samples;
+    for (int style = -1; style < synthesizer().model().styleCount(); ++style) {
+        const BlendedStyle b = synthesizer().blend(oneHot(style));
+        const Eigen::MatrixXd expected = meanReconstructedCycle(styleName(style));
+        // The model's trajectories (a_0 + C e, mean delays, mean DoF means).
+        Eigen::MatrixXd model(expected.rows(), N);
+        for (int d = 0; d < model.rows(); ++d)
+            for (int k = 0; k < N; ++k) model(d, k) = synthesizer().dofValue(b, d, static_cast<double>(k) / N);
+        EXPECT_GE(vaf(expected, model), 0.95) << styleName(style);
+        // The walk itself, measured by the pipeline on the exported BVH.
+        const std::string name = "synth_" + styleName(style) + ".bvh";
+        const Motion walk = readBvh(synthesisBvh(synthesizer(), oneHot(style), 4, 120), name);
+        const Dataset measured = datasetOf(walk, name);
+        ASSERT_TRUE(measured.trials[0].usable) << measured.trials[0].reason;
+        // Phase 0 is where the gait stage sees the right-foot contact; on a synthesised walk it may
+        // see it a little later than in the data's average, so the cycle is compared at the best
+        // common circular shift (one lag for all DoFs).
+        double walkedVaf = -1e300;
+        int bestLag = 0;
+        for (int lag = -N / 2; lag < N / 2; ++lag) {
+            Eigen::MatrixXd walked(expected.rows(), N);
+            for (int d = 0; d < walked.rows(); ++d)
+                for (int k = 0; k < N; ++k) walked(d, k) = measured.X(measured.row(0, d), ((k + lag) % N + N) % N);
+            if (vaf(expected, walked) > walkedVaf) {
+                walkedVaf = vaf(expected, walked);
+                bestLag = lag;
+            }
+        }
+        EXPECT_LE(std::abs(bestLag), N / 4) << styleName(style);
+        EXPECT_GE(walkedVaf, 0.95) << styleName(style);
+        std::cout << "[ synthesis ] " << styleName(style) << ": VAF model " << vaf(expected, model) << ", walked BVH "
+                  << walkedVaf << " (phase shift " << bestLag << " of " << N << " samples)\n";
+    }
+}
+
+TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
+    const Synthesizer& s = synthesizer();
+    const SynthesisModel& m = s.model();
+    const BlendedStyle b = s.blend(oneHot(1) * 1.5 - oneHot(3) * 0.5);
+    Motion walk = s.motion(b.styleValues, 1, 60);
+    const SkeletonTrack track = sampleSkeleton(
+        walk, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    for (int f = 0; f < walk.frameCount; ++f) {
+        const double phase = f * walk.frameTime / b.cycleSeconds;
+        for (int d = 0; d < static_cast<int>(m.dofs.size()); ++d) {
+            const AngleJointFrames& fr = m.dofs[d].frames;
+            const double measured = anglesBetweenFrames(
+                m.dofs[d].dof.joint, track.rotation(f, fr.parentJoint).toRotationMatrix() * fr.parentLocal,
+                track.rotation(f, fr.childJoint).toRotationMatrix() * fr.childLocal, fr.side)[0];
+            const double target = s.flexionTarget(b, d, phase - std::floor(phase));
+            EXPECT_NEAR(std::remainder(measured - target, 360.0), 0.0, 1e-6) << m.dofs[d].dof.name() << " frame " << f;
+        }
+    }
+}
+
+TEST(Synthesis, SynthesisedWalkGivesBackItsWeights) {
+    const Synthesizer& s = synthesizer();
+    const AnalysisResult& r = analysis();
+    SeparationOptions fit = anechoic::testing::quickAnalysisOptions().separation;
+    for (int style : {-1, 1, 2}) {  // neutral, and two emotions
+        const Eigen::VectorXd e = oneHot(style);
+        const std::string name = "synth_" + styleName(style) + ".bvh";
+        const Motion walk = readBvh(synthesisBvh(s, e, 4, 120), name);
+        const Dataset measured = datasetOf(walk, name);
+        ASSERT_TRUE(measured.trials[0].usable) << measured.trials[0].reason;
+        const RowFit rows = fitRowsToSources(measured.X, r.separation.sources, fit);
+        const Eigen::VectorXd expected = s.blend(e).weights;
+        Eigen::VectorXd got(expected.size());
+        for (int d = 0; d < static_cast<int>(measured.dofs.size()); ++d)
+            for (int j = 0; j < r.separation.sources.count(); ++j)
+                got[d * r.separation.sources.count() + j] = rows.weights(d, j);
+        const double relative = (got - expected).norm() / expected.norm();
+        EXPECT_LT(relative, 0.15) << styleName(style);
+        EXPECT_GT(rows.vaf, 0.95) << styleName(style);
+        std::cout << "[ synthesis ] " << styleName(style) << ": weights back within " << 100 * relative << "% (VAF "
+                  << rows.vaf << ")\n";
+    }
+}
+
+TEST(Synthesis, ExportParsesBackIdentically) {
+    const Synthesizer& s = synthesizer();
+    const Eigen::VectorXd e = oneHot(0) * 0.7 + oneHot(2) * 0.4;
+    const Motion walk = s.motion(e, 2.5, 50);
+    EXPECT_EQ(walk.frameCount, static_cast<int>(std::floor(2.5 * s.cycleSeconds(e) * 50 + 1e-9)) + 1);
+    const BvhParseResult parsed = parseBvh(synthesisBvh(s, e, 2.5, 50), "walk.bvh");
+    ASSERT_TRUE(parsed.ok());
+    const Motion& back = *parsed.motion;
+    ASSERT_EQ(back.joints.size(), walk.joints.size());
+    for (std::size_t j = 0; j < walk.joints.size(); ++j) {
+        EXPECT_EQ(back.joints[j].name, walk.joints[j].name);
+        EXPECT_EQ(back.joints[j].channels, walk.joints[j].channels);
+    }
+    ASSERT_EQ(back.frameCount, walk.frameCount);
+    EXPECT_NEAR(back.frameTime, 0.02, 1e-9);
+    for (std::size_t i = 0; i < walk.frames.size(); ++i) ASSERT_NEAR(back.frames[i], walk.frames[i], 1e-6) << i;
+}
+
+TEST(Synthesis, PointsCsvAndViewerPositionsAgree) {
+    const Synthesizer& s = synthesizer();
+    const Eigen::VectorXd e = oneHot(3);
+    const std::string csv = synthesisPointsCsv(s, e, 1, 30);
+    std::istringstream lines(csv);
+    std::string header, first;
+    std::getline(lines, header);
+    std::getline(lines, first);
+    const int points = s.model().pointCount();
+    EXPECT_EQ(std::count(header.begin(), header.end(), ','), 1 + 3 * points);
+    EXPECT_EQ(header.rfind("frame,time,", 0), 0u);
+    const std::vector<double> viewer = s.pointPositions(e, 30);
+    ASSERT_EQ(viewer.size(), static_cast<std::size_t>(30 * points * 3));
+    std::istringstream cells(first);
+    std::string cell;
+    std::vector<double> values;
+    while (std::getline(cells, cell, ',')) values.push_back(std::stod(cell));
+    ASSERT_EQ(values.size(), static_cast<std::size_t>(2 + 3 * points));
+    for (int i = 0; i < 3 * points; ++i) EXPECT_NEAR(values[2 + i], viewer[i], 1e-5 * (1 + std::abs(viewer[i])));
+    const auto rows = std::count(csv.begin(), csv.end(), '\n');
+    EXPECT_EQ(rows, 1 + s.motion(e, 1, 30).frameCount);
+}
+
+TEST(Synthesis, RootSpeedMatchesTheStrideAndCycleDuration) {
+    const Synthesizer& s = synthesizer();
+    for (int style = -1; style < s.model().styleCount(); ++style) {
+        const Eigen::VectorXd e = oneHot(style);
+        const std::string name = "synth_" + styleName(style) + ".bvh";
+        const Motion walk = readBvh(synthesisBvh(s, e, 5, 120), name);
+        const Dataset measured = datasetOf(walk, name);
+        const GaitAnalysis& gait = measured.trials[0].gait;
+        ASSERT_TRUE(gait.usable) << gait.reason;
+        EXPECT_NEAR(gait.cycleDuration, s.cycleSeconds(e), 0.03 * s.cycleSeconds(e)) << styleName(style);
+        const Eigen::Vector3d stride = s.stride(e);
+        const double horizontal = std::hypot(stride.x(), stride.z());  // the demo skeleton is Y-up
+        EXPECT_NEAR(gait.speed, horizontal * gait.unitScale / s.cycleSeconds(e), 0.05 * gait.speed) << styleName(style);
+    }
+    // Styles differ in cycle duration as the data do (the demo's designed cadence changes).
+    EXPECT_NE(s.cycleSeconds(oneHot(-1)), s.cycleSeconds(oneHot(3)));
+}
+
+TEST(Synthesis, BlendsAreLinearInTheStyleValues) {
+    const Synthesizer& s = synthesizer();
+    const Eigen::VectorXd a = oneHot(0), b = oneHot(2) * 2.0 - oneHot(1);
+    const BlendedStyle ba = s.blend(a), bb = s.blend(b), mid = s.blend(0.5 * (a + b));
+    EXPECT_LT((mid.weights - 0.5 * (ba.weights + bb.weights)).norm(), 1e-12);
+    EXPECT_NEAR(mid.cycleSeconds, 0.5 * (ba.cycleSeconds + bb.cycleSeconds), 1e-12);
+    EXPECT_LT((mid.channelCoefficients - 0.5 * (ba.channelCoefficients + bb.channelCoefficients)).norm(), 1e-9);
+}
+
+TEST(Synthesis, RefusesBadInput) {
+    const Synthesizer& s = synthesizer();
+    EXPECT_THROW(s.blend(Eigen::VectorXd::Zero(2)), std::invalid_argument);
+    Eigen::VectorXd nan = oneHot(0);
+    nan[0] = std::nan("");
+    EXPECT_THROW(s.blend(nan), std::invalid_argument);
+    EXPECT_THROW(s.motion(oneHot(0), 0, 60), std::invalid_argument);
+    EXPECT_THROW(s.motion(oneHot(0), 1e9, 60), std::invalid_argument);
+    EXPECT_THROW(s.pointPositions(oneHot(0), 0), std::invalid_argument);
+    EXPECT_THROW(styleValuesFrom(s.model(), {{"joyful", 1.0}}), std::invalid_argument);
+    EXPECT_EQ(styleValuesFrom(s.model(), {{"sad", 0.5}})[2], 0.5);
+    // An analysis without an emotion model, and a mismatched trial list.
+    AnalysisResult noEmotion = analysis();
+    noEmotion.emotionFitted = false;
+    EXPECT_THROW(buildSynthesisModel(noEmotion, corpus().inputs), std::invalid_argument);
+    std::vector<TrialInput> fewer(corpus().inputs.begin(), corpus().inputs.begin() + 3);
+    EXPECT_THROW(buildSynthesisModel(analysis(), fewer), std::invalid_argument);
+}
+
+TEST(Synthesis, StanceFootStaysPlanted) {
+    const Synthesizer& s = synthesizer();
+    const std::string name = "synth.bvh";
+    const double metresPerUnit =
+        datasetOf(readBvh(synthesisBvh(s, oneHot(-1), 4, 120), name), name).trials[0].gait.unitScale;
+    expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+}
+
+TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
+    if (!std::filesystem::exists(anechoic::testing::bandaiFolder()))
+        GTEST_SKIP() << "shared data absent at " << anechoic::testing::bandaiFolder();
+    const anechoic::testing::ParsedTrials bandai = anechoic::testing::bandaiTrials();
+    const AnalysisResult r = analyse(bandai.inputs, anechoic::testing::quickAnalysisOptions());
+    ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
+    const Synthesizer s(buildSynthesisModel(r, bandai.inputs));
+    EXPECT_EQ(s.model().skeleton.joints[s.model().translationJoint].name, "Hips");  // below the dummy joint_Root
+    const std::string name = "synth.bvh";
+    const double metresPerUnit = datasetOf(readBvh(synthesisBvh(s, styleValuesFrom(s.model(), {}), 4, 120), name), name)
+                                     .trials[0]
+                                     .gait.unitScale;
+    expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+}
+
+TEST(Synthesis, MeanSkeletonAveragesTheTrialsOffsetsAndWalks) {
+    SynthesisOptions options;
+    options.meanSkeleton = true;
+    const Synthesizer mean(buildSynthesisModel(analysis(), corpus().inputs, options));
+    const SynthesisModel& m = mean.model();
+    EXPECT_EQ(synthesizer().model().skeletonTrials, 0);
+    ASSERT_EQ(m.skeletonTrials, static_cast<int>(corpus().inputs.size()));  // every demo trial has the same layout
+    // The offsets are the average over the trials; names and hierarchy are the reference's.
+    const Motion& reference = *corpus().inputs[0].motion;
+    double spread = 0;
+    for (std::size_t j = 0; j < reference.joints.size(); ++j) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const TrialInput& t : corpus().inputs) sum += t.motion->joints[j].offset;
+        EXPECT_LT((m.skeleton.joints[j].offset - sum / corpus().inputs.size()).norm(), 1e-9)
+            << reference.joints[j].name;
+        EXPECT_EQ(m.skeleton.joints[j].name, reference.joints[j].name);
+        EXPECT_EQ(m.skeleton.joints[j].parent, reference.joints[j].parent);
+        spread = std::max(spread, (m.skeleton.joints[j].offset - reference.joints[j].offset).norm());
+    }
+    EXPECT_GT(spread, 0.1);  // the demo's actors differ in size: the mean is not the reference
+    for (std::size_t e = 0; e < reference.endSites.size(); ++e) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const TrialInput& t : corpus().inputs) sum += t.motion->endSites[e].offset;
+        EXPECT_LT((m.skeleton.endSites[e].offset - sum / corpus().inputs.size()).norm(), 1e-9);
+    }
+    // An exported walk on it parses, has the mean offsets, and walks: cycles found, the speed of
+    // the stride, the stance foot planted.
+    const Eigen::VectorXd e = styleValuesFrom(m, {{"angry", 0.6}});
+    const std::string name = "mean.bvh";
+    const Motion walk = readBvh(synthesisBvh(mean, e, 5, 120), name);
+    for (std::size_t j = 0; j < walk.joints.size(); ++j)
+        EXPECT_LT((walk.joints[j].offset - m.skeleton.joints[j].offset).norm(), 1e-6);
+    const Dataset measured = datasetOf(walk, name);
+    const GaitAnalysis& gait = measured.trials[0].gait;
+    ASSERT_TRUE(gait.usable) << gait.reason;
+    EXPECT_NEAR(gait.cycleDuration, mean.cycleSeconds(e), 0.03 * mean.cycleSeconds(e));
+    const Eigen::Vector3d stride = mean.stride(e);
+    EXPECT_NEAR(gait.speed, std::hypot(stride.x(), stride.z()) * gait.unitScale / mean.cycleSeconds(e),
+                0.05 * gait.speed);
+    EXPECT_LT(stanceFootSlip(walk, m.positionsReplaceOffsets, gait.unitScale).median, 0.05);
+}

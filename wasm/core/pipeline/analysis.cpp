@@ -1,0 +1,196 @@
+#include "analysis.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace anechoic {
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string withThousands(std::size_t value) {
+    std::string digits = std::to_string(value), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+std::vector<double> withNaNForEmpty(const std::vector<double>& byLabel, const std::vector<int>& labels, int groups) {
+    std::vector<bool> present(static_cast<std::size_t>(groups), false);
+    for (int label : labels) present[static_cast<std::size_t>(label)] = true;
+    std::vector<double> out(static_cast<std::size_t>(groups), std::numeric_limits<double>::quiet_NaN());
+    for (int g = 0; g < groups && g < static_cast<int>(byLabel.size()); ++g)
+        if (present[static_cast<std::size_t>(g)])
+            out[static_cast<std::size_t>(g)] = byLabel[static_cast<std::size_t>(g)];
+    return out;
+}
+
+void announce(const AnalysisOptions& options, AnalysisStage stage) {
+    if (options.stage) options.stage(stage);
+}
+
+// Why the emotion model cannot be fitted to these samples, or "" when it can.
+std::string emotionBlocker(const EmotionTrials& trials, bool actorOffsets) {
+    if (trials.neutral.empty())
+        return "no neutral walk: no trial has the style \"normal\" or \"neutral\" (set the neutral style)";
+    std::set<std::string> styles(trials.styles.begin(), trials.styles.end());
+    if (!styles.count(trials.neutral)) return "no usable trial has the neutral style \"" + trials.neutral + "\"";
+    if (styles.size() < 2) return "only the neutral style \"" + trials.neutral + "\" is present: no emotion to model";
+    if (actorOffsets &&
+        std::any_of(trials.actors.begin(), trials.actors.end(), [](const std::string& a) { return a.empty(); }))
+        return "actor offsets need an actor in every file name (<actor>_<style>_<take>)";
+    return "";
+}
+
+}  // namespace
+
+const char* analysisStageName(AnalysisStage stage) {
+    switch (stage) {
+        case AnalysisStage::Dataset:
+            return "dataset";
+        case AnalysisStage::Separation:
+            return "separation";
+        case AnalysisStage::Comparison:
+            return "comparison";
+        case AnalysisStage::EmotionModel:
+            return "emotion model";
+    }
+    return "unknown";
+}
+
+std::vector<std::string> AnalysisResult::dofNames() const {
+    std::vector<std::string> names;
+    for (const DegreeOfFreedom& d : dataset.dofs) names.push_back(d.name());
+    return names;
+}
+
+void checkMatrixSize(std::size_t rows, std::size_t samples, std::size_t limit) {
+    if (limit == 0 || samples == 0 || rows <= limit / samples) return;
+    throw AnalysisTooLarge("the data matrix would have " + withThousands(rows) + " rows x " + withThousands(samples) +
+                           " samples = " + withThousands(rows * samples) + " values; the limit is " +
+                           withThousands(limit) + " values (" + withThousands(limit / samples) + " rows of " +
+                           withThousands(samples) +
+                           " samples), set so the browser's memory suffices: use fewer files, fewer DoFs, fewer "
+                           "samples, or one cycle per file, or the command-line tool");
+}
+
+Eigen::MatrixXd delayedSourceGram(const SourceSignals& sources, const Eigen::VectorXd& delays) {
+    const int n = sources.count(), P = sources.period;
+    if (delays.size() != n) throw std::invalid_argument("delayedSourceGram: one delay per source is needed");
+    // The product of two sources has harmonics below 2 * bandLimit < period, so the mean over the
+    // period's samples is the exact mean over the continuous cycle.
+    Eigen::MatrixXd values(n, P);
+    for (int j = 0; j < n; ++j)
+        for (int t = 0; t < P; ++t) values(j, t) = sources.value(j, t - delays[j]);
+    return values * values.transpose() / P;
+}
+
+AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOptions& options) {
+    AnalysisResult result;
+    const std::size_t dofCount = options.dataset.dofs.size(),
+                      samples = static_cast<std::size_t>(std::max(0, options.dataset.samples));
+    // One sample per file, known before any work; every-cycle data is checked once it is cut.
+    if (options.dataset.selection != CycleSelection::Every)
+        checkMatrixSize(trials.size() * dofCount, samples, options.maxMatrixValues);
+
+    announce(options, AnalysisStage::Dataset);
+    result.dataset = buildDataset(trials, options.dataset);
+    const Dataset& d = result.dataset;
+    if (d.X.rows() == 0) {
+        std::string reasons;
+        for (const TrialSummary& t : d.trials) reasons += "\n  " + t.name + ": " + t.reason;
+        throw std::invalid_argument("no usable trial: nothing to analyse" + reasons);
+    }
+    checkMatrixSize(static_cast<std::size_t>(d.X.rows()), static_cast<std::size_t>(d.X.cols()),
+                    options.maxMatrixValues);
+
+    announce(options, AnalysisStage::Separation);
+    SeparationOptions separation = options.separation;
+    if (d.selection == CycleSelection::WholeClip) separation.periodic = false;  // a clip does not wrap around
+    result.separation = separate(d.X, separation);
+    const SeparationResult& s = result.separation;
+    if (s.stopReason == StopReason::Cancelled) {
+        result.cancelled = true;
+        return result;
+    }
+
+    announce(options, AnalysisStage::Comparison);
+    const int n = s.sources.count(), dofs = static_cast<int>(d.dofs.size()),
+              trialCount = static_cast<int>(d.trials.size());
+    result.pca = pca(d.X, std::min<int>(n, static_cast<int>(std::min(d.X.rows(), d.X.cols()))));
+    result.pcaVaf = result.pca.vaf;
+    std::vector<int> dofLabel, trialLabel;
+    for (const RowLabel& r : d.rows) {
+        dofLabel.push_back(r.dof);
+        trialLabel.push_back(r.trial);
+    }
+    const Eigen::MatrixXd pcaReconstruction = result.pca.reconstruction();
+    result.vafPerDof = withNaNForEmpty(vafByLabel(d.X, s.reconstruction, dofLabel), dofLabel, dofs);
+    result.vafPerTrial = withNaNForEmpty(vafByLabel(d.X, s.reconstruction, trialLabel), trialLabel, trialCount);
+    result.pcaVafPerDof = withNaNForEmpty(vafByLabel(d.X, pcaReconstruction, dofLabel), dofLabel, dofs);
+    result.pcaVafPerTrial = withNaNForEmpty(vafByLabel(d.X, pcaReconstruction, trialLabel), trialLabel, trialCount);
+
+    // Per sample: the DoFs x sources block of weights and delays, flattened row-major.
+    EmotionTrials& e = result.emotionTrials;
+    const int sampleCount = d.sampleCount(), features = dofs * n;
+    e.dofs = dofs;
+    e.sources = n;
+    e.weights.resize(sampleCount, features);
+    result.sampleDelays.resize(sampleCount, features);
+    for (int sample = 0; sample < sampleCount; ++sample) {
+        for (int dof = 0; dof < dofs; ++dof)
+            for (int j = 0; j < n; ++j) {
+                e.weights(sample, dof * n + j) = s.weights(d.row(sample, dof), j);
+                result.sampleDelays(sample, dof * n + j) = s.delays(d.row(sample, dof), j);
+            }
+        const TrialSummary& t = d.trials[static_cast<std::size_t>(d.sampleTrial[static_cast<std::size_t>(sample)])];
+        e.styles.push_back(t.label.style);
+        e.actors.push_back(t.label.actor);
+        e.folds.push_back(t.name);
+    }
+    // The neutral label as the files spell it (the dataset finds "normal"/"neutral" in any case).
+    for (const std::string& style : e.styles)
+        if (!d.neutralStyle.empty() && lower(style) == lower(d.neutralStyle)) {
+            e.neutral = style;
+            break;
+        }
+    if (e.neutral.empty()) e.neutral = d.neutralStyle;
+    if (!options.emotion.actorOffsets) e.actors.clear();
+
+    if (!options.fitEmotions) {
+        result.emotionReason = "the emotion model was not requested";
+        return result;
+    }
+    result.emotionReason = emotionBlocker(e, options.emotion.actorOffsets);
+    if (!result.emotionReason.empty()) return result;
+
+    announce(options, AnalysisStage::EmotionModel);
+    result.emotion = fitEmotionModel(e, options.emotion);
+    result.emotionFitted = true;
+    result.delays =
+        delayStatistics(result.sampleDelays, s.period, e.styles, e.neutral, n, e.weights, options.delayWeightFraction);
+    result.gram.assign(static_cast<std::size_t>(dofs), Eigen::MatrixXd::Zero(n, n));
+    int neutralSamples = 0;
+    for (int sample = 0; sample < sampleCount; ++sample) {
+        if (e.styles[static_cast<std::size_t>(sample)] != e.neutral) continue;
+        ++neutralSamples;
+        for (int dof = 0; dof < dofs; ++dof)
+            result.gram[static_cast<std::size_t>(dof)] +=
+                delayedSourceGram(s.sources, result.sampleDelays.row(sample).segment(dof * n, n).transpose());
+    }
+    for (Eigen::MatrixXd& G : result.gram) G /= neutralSamples;
+    const std::vector<std::string> names = result.dofNames();
+    result.features = emotionFeatures(result.emotion.model, names, result.gram);
+    result.featureDescription = describeEmotionFeatures(result.features, names);
+    return result;
+}
+
+}  // namespace anechoic

@@ -1,0 +1,50 @@
+// The paper's Fig. 1: VAF against the number of sources n for PCA, FastICA, the anechoic model
+// and the anechoic model with positive weights, all on the same X and with the same VAF
+// definition (1 - ||X - X^||^2 / ||X - row means||^2). The app runs it in its worker, so it
+// reports progress and can be cancelled.
+#pragma once
+
+#include "separation.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace anechoic {
+
+enum class BaselineMethod { Pca, FastIca, Anechoic, AnechoicPositive };
+const char* baselineMethodName(BaselineMethod method);  // "pca", "fastica", "anechoic", "anechoic-positive"
+
+struct SweepProgress {
+    BaselineMethod method = BaselineMethod::Pca;
+    int sources = 0;
+    int cell = 0;        // cells (method, n) finished so far
+    int cells = 0;       // cells in the sweep
+    int iteration = -1;  // iteration of the anechoic fit in progress; -1 when a cell has finished
+    double vaf = 0;      // of the finished cell, or of the fit so far
+};
+// Returning false cancels: the cells finished so far are returned.
+using SweepProgressCallback = std::function<bool(const SweepProgress&)>;
+
+struct SweepOptions {
+    int minSources = 1;
+    int maxSources = 8;
+    std::vector<BaselineMethod> methods{BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic,
+                                        BaselineMethod::AnechoicPositive};
+    SeparationOptions separation;  // for the anechoic fits (sources and positive are set per cell)
+    std::uint64_t fastIcaSeed = 1;
+    SweepProgressCallback progress;
+};
+
+struct SweepResult {
+    std::vector<int> sources;  // minSources..maxSources
+    std::vector<BaselineMethod> methods;
+    std::vector<std::vector<double>> vaf;  // [method][n - minSources]; NaN for a cell not run
+    bool cancelled = false;
+};
+
+SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options);
+
+}  // namespace anechoic

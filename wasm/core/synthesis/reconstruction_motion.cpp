@@ -1,0 +1,166 @@
+#include "reconstruction_motion.hpp"
+
+#include "anatomy.hpp"
+#include "diagnostics.hpp"
+#include "flexion_setting.hpp"
+#include "fourier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+namespace anechoic {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The trigonometric interpolant of one period of N samples (exact at the samples; the Nyquist
+// bin of an even N enters once, as a cosine, so the interpolant stays real).
+class PeriodicInterpolant {
+public:
+    explicit PeriodicInterpolant(const std::vector<double>& samples)
+        : n_(static_cast<int>(samples.size())), spectrum_(realFft(samples)) {}
+    double operator()(double phase) const {
+        double sum = spectrum_[0].real();
+        const int top = (n_ - 1) / 2;
+        for (int k = 1; k <= top; ++k) sum += 2.0 * (spectrum_[k] * std::polar(1.0, 2.0 * kPi * k * phase)).real();
+        if (n_ % 2 == 0) sum += spectrum_[n_ / 2].real() * std::cos(kPi * n_ * phase);
+        return sum / n_;
+    }
+
+private:
+    int n_;
+    Spectrum spectrum_;
+};
+
+// The kept cycle whose middle is nearest the clip's middle (the dataset's "middle" rule).
+int middleCycle(const GaitAnalysis& gait, int frameCount) {
+    const std::vector<int> kept = gait.keptCycleIndices();
+    const double middle = 0.5 * (frameCount - 1);
+    const auto distance = [&](int c) {
+        return std::abs(0.5 * (gait.cycles[c].startFrame + gait.cycles[c].endFrame) - middle);
+    };
+    return *std::min_element(kept.begin(), kept.end(), [&](int a, int b) { return distance(a) < distance(b); });
+}
+
+}  // namespace
+
+CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptions& options, int sampleOfTrial,
+                                     const std::vector<Eigen::MatrixXd>& reconstructions) {
+    if (!trial.motion) throw std::invalid_argument("reconstruction: trial '" + trial.name + "' has no motion");
+    if (options.selection == CycleSelection::WholeClip)
+        throw std::invalid_argument("reconstruction: the analysis was run on whole clips; a walk needs gait cycles");
+    const Motion& motion = *trial.motion;
+    TrialSummary summary;
+    summary.name = trial.name;
+    const JointRoles roles = trial.roles ? *trial.roles : findJointRoles(motion);
+    std::vector<int> cycleOfSample;
+    std::vector<Eigen::MatrixXd> samples;
+    try {
+        samples = normalisedSamples(motion, roles, options, summary, &cycleOfSample);
+    } catch (const InputError& error) {
+        summary.reason = error.diagnostic().message;
+    }
+    if (!summary.usable)
+        throw std::invalid_argument("reconstruction: trial '" + trial.name + "' is not usable: " + summary.reason);
+    const int sampleCount = static_cast<int>(samples.size());
+    if (sampleOfTrial < 0 || sampleOfTrial >= sampleCount)
+        throw std::invalid_argument("reconstruction: sample " + std::to_string(sampleOfTrial) + " of trial '" +
+                                    trial.name + "' is outside 0.." + std::to_string(sampleCount - 1));
+    const int dofCount = static_cast<int>(options.dofs.size());
+    for (std::size_t i = 0; i < reconstructions.size(); ++i)
+        if (reconstructions[i].rows() != dofCount || reconstructions[i].cols() != options.samples ||
+            !reconstructions[i].allFinite())
+            throw std::invalid_argument("reconstruction " + std::to_string(i) + ": expected " +
+                                        std::to_string(dofCount) + " x " + std::to_string(options.samples) +
+                                        " finite values, got " + std::to_string(reconstructions[i].rows()) + " x " +
+                                        std::to_string(reconstructions[i].cols()));
+
+    CycleReconstruction out;
+    out.measured = samples[sampleOfTrial];
+    out.cycle = cycleOfSample[sampleOfTrial];
+    if (out.cycle < 0) {
+        out.cycle = middleCycle(summary.gait, motion.frameCount);
+        out.notes.push_back(
+            "the analysis used the mean cycle: the walk shown is the cycle nearest the clip's middle, with the mean "
+            "cycle's reconstruction error");
+    }
+    const GaitCycle& cycle = summary.gait.cycles[out.cycle];
+    out.startFrame = cycle.startFrame;
+    out.endFrame = cycle.endFrame;
+    out.positionsReplaceOffsets = summary.positionsReplaceOffsets;
+    const int m = cycle.endFrame - cycle.startFrame;
+    const int loop = summary.gait.loopPeriod;
+    const auto sourceFrame = [&](int i) {
+        int frame = cycle.startFrame + i;
+        if (loop > 0) frame %= loop;
+        return std::min(frame, motion.frameCount - 1);
+    };
+
+    out.original.joints = motion.joints;
+    out.original.endSites = motion.endSites;
+    out.original.channelCount = motion.channelCount;
+    out.original.frameTime = motion.frameTime;
+    out.original.frameCount = m;
+    out.original.frames.resize(static_cast<std::size_t>(m) * motion.channelCount);
+    for (int i = 0; i < m; ++i) std::copy_n(motion.frame(sourceFrame(i)), motion.channelCount, out.original.frame(i));
+
+    // The flexions as the dataset measured them, in the trial's own segment frames.
+    const SkeletonTrack track = sampleSkeleton(
+        motion, summary.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+    const AnatomicalFrames frames = anatomicalFrames(motion, track, roles, trial.name);
+    const JointAngles angles = computeJointAngles(motion, track, roles, trial.name);
+    std::vector<int> setOrder;
+    out.applied.assign(dofCount, false);
+    for (int d = 0; d < dofCount; ++d) {
+        const DegreeOfFreedom& dof = options.dofs[d];
+        const AngleJointFrames& f = frames.joints[static_cast<int>(dof.joint)];
+        EulerOrder order;
+        std::array<int, 3> columns;
+        if (dof.component != AngleComponent::Flexion)
+            out.notes.push_back(dof.name() + ": only flexions are set on the walk; it keeps its measured value");
+        else if (!f.available || !isStrictAncestor(motion.joints, f.parentJoint, f.childJoint))
+            out.notes.push_back(
+                dof.name() + ": its segments are not carried by a joint and its ancestor; it keeps its measured value");
+        else if (!eulerChannels(motion.joints[f.childJoint], order, columns))
+            out.notes.push_back(dof.name() + ": joint '" + motion.joints[f.childJoint].name +
+                                "' has not three distinct rotation channels; it keeps its measured value");
+        else {
+            out.applied[d] = true;
+            setOrder.push_back(d);
+        }
+    }
+    // Parents first, so a DoF set earlier is never moved by a later one.
+    std::stable_sort(setOrder.begin(), setOrder.end(), [&](int a, int b) {
+        return frames.joints[static_cast<int>(options.dofs[a].joint)].childJoint <
+               frames.joints[static_cast<int>(options.dofs[b].joint)].childJoint;
+    });
+
+    std::vector<Eigen::Quaterniond> locals, rotations;
+    for (const Eigen::MatrixXd& reconstruction : reconstructions) {
+        std::vector<PeriodicInterpolant> difference;
+        for (int d = 0; d < dofCount; ++d) {
+            std::vector<double> row(options.samples);
+            for (int k = 0; k < options.samples; ++k) row[k] = reconstruction(d, k) - out.measured(d, k);
+            difference.emplace_back(row);
+        }
+        Motion walk = out.original;
+        for (int i = 0; i < m; ++i) {
+            double* channels = walk.frame(i);
+            jointRotations(walk.joints, channels, locals, rotations);
+            const double phase = static_cast<double>(i) / m;
+            for (int d : setOrder) {
+                const DegreeOfFreedom& dof = options.dofs[d];
+                const double target =
+                    angles.at(sourceFrame(i), dof.joint, AngleComponent::Flexion) + difference[d](phase);
+                setFlexion(walk.joints, dof.joint, frames.joints[static_cast<int>(dof.joint)], target, channels, locals,
+                           rotations);
+            }
+        }
+        out.reconstructions.push_back(std::move(walk));
+    }
+    return out;
+}
+
+}  // namespace anechoic

@@ -1,0 +1,193 @@
+// Whole-body synthesis of emotional walking from a fitted analysis (Omlor & Giese 2007, Eq. 8-9).
+//
+// For a slider vector e (one value per non-neutral style, any real: blends and exaggerations),
+// every per-style quantity Q of the model is Q(e) = Q_neutral + sum_k e_k (Q_k - Q_neutral):
+//   - the modelled DoFs (flexions of the analysis): f_d(φ) = mean_d(e) + sum_j a_dj(e) s_j(φP - τ_dj(e))
+//     with a(e) = a_0 + C e (the emotion model), τ(e) per-style delays (fitted to the style's mean
+//     reconstructed cycle) blended, differences taken on the circle, s_j the learned sources (closed-form Fourier
+//     series);
+//   - every BVH channel of the reference skeleton: a style's mean gait cycle (rotation channels
+//     unwrapped before averaging), held as a Fourier series in the phase φ in [0, 1) (0 = right-foot
+//     contact, as the gait stage cuts cycles);
+//   - position channels of the joint that carries the body (the root, or the first joint below
+//     roots whose channels never change, like Bandai's dummy joint_Root): per-cycle displacement
+//     (the stride) plus a periodic residual;
+//   - the cycle duration.
+// Ground contact, per blend: the carrier's height is set so that the foot nearest the ground
+// touches it at the height its points had when planted in the reference trial, and its
+// horizontal path follows the planted foot (root velocity = - the stance foot's velocity
+// relative to the root, weighted across double support), so a cycle travels the stride the
+// legs make (or, with ground.keepDataStride, rescaled to the data's stride). The blend samples one cycle to tabulate
+// the correction; a pose interpolates it (a few additions), so it stays closed-form and cheap. A pose at phase φ: the
+// base pose from the blended channel cycles, then for each modelled flexion the carrying joint is turned about the
+// parent segment's flexion axis (anatomy.hpp's frames of the reference trial) by f_d(φ) + calibration_d(φ) - (flexion
+// of the base pose), and the new local rotation is written back in that joint's own channel order (euler.hpp). Cost: a
+// few microseconds.
+#pragma once
+
+#include "analysis.hpp"
+#include "anatomy.hpp"
+#include "dataset.hpp"
+#include "emotion_model.hpp"
+#include "motion.hpp"
+#include "separation.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace anechoic {
+
+// A modelled DoF as synthesis applies it.
+struct SynthesisDof {
+    DegreeOfFreedom dof;
+    AngleJointFrames frames;  // of the reference trial
+    bool applied = false;     // false: the DoF keeps its base-pose value (reason in the model's notes)
+};
+
+// A point of a foot that can touch the ground: a joint or one of its end sites.
+struct FootPoint {
+    int joint = -1;
+    int endSite = -1;  // index into the skeleton's end sites; -1 = the joint itself
+    double plantedHeight =
+        0;  // its height along the vertical axis when planted (5th percentile over the reference trial)
+};
+
+struct GroundContact {
+    bool available = false;                      // false: the carrier travels at constant speed (feet not known)
+    int verticalAxis = 1;                        // the file axis that points up
+    double legLength = 0;                        // hip -> knee -> ankle of the reference trial, file units
+    std::array<std::vector<FootPoint>, 2> feet;  // left, right: ankle, toe and their end sites
+    // false (default): a cycle travels as far as the synthesised legs step, so the planted foot
+    // stays put. true: it travels the data's mean stride, and the feet slide by the difference
+    // (the sparse emotion model's legs need not step exactly the style's recorded stride).
+    bool keepDataStride = false;
+};
+
+struct SynthesisModel {
+    // Reference skeleton: joints, offsets, channel layout, end sites of one trial (no frames).
+    Motion skeleton;
+    std::string referenceTrial;
+    // 0: the skeleton is the reference trial's; n > 0: its bone offsets (joints and end sites)
+    // are the mean over n trials with the reference's joints and channels.
+    int skeletonTrials = 0;
+    bool positionsReplaceOffsets = false;  // how non-root position channels combine with OFFSET
+    int translationJoint = 0;              // the joint whose position channels carry the body (see above)
+    GroundContact ground;
+    std::string neutral;
+    std::vector<std::string> styles;  // non-neutral: one slider each, the order of e
+    std::vector<SynthesisDof> dofs;
+    SourceSignals sources;
+    Eigen::VectorXd neutralWeights;  // a_0, features = dofs * sources (feature = dof * sources + source)
+    Eigen::MatrixXd styleEffects;    // C, features x styles
+    // Per style (neutral first, then `styles`): mean delays (features, samples of sources.period),
+    // DoF means (dofs), channel mean cycles (channelCount x (harmonics + 1) complex Fourier
+    // coefficients c_k, value = Re c_0 + 2 Re sum_k c_k e^{2 pi i k φ}), per-cycle displacement of
+    // each channel (0 except root positions), cycle duration (s) and the number of cycles averaged.
+    std::vector<Eigen::VectorXd> styleDelays;
+    std::vector<Eigen::VectorXd> styleDofMeans;
+    std::vector<Eigen::MatrixXcd> channelCycles;
+    std::vector<Eigen::VectorXd> channelDisplacement;
+    std::vector<double> cycleSeconds;
+    std::vector<int> cyclesAveraged;
+    // Per style: dofs x (harmonics + 1) Fourier coefficients of (flexion of the style's base pose
+    // in the reference trial's segment frames) - (the style's mean measured flexion cycle). The
+    // dataset measures each trial in its own frames (the pelvis' up is that trial's mean posture),
+    // so the same angle differs between the two by a style-dependent offset; adding it to the
+    // model's value makes the synthesised walk, measured like the data, show the model's flexion.
+    std::vector<Eigen::MatrixXcd> flexionCalibration;
+    int harmonics = 0;
+    // Preprocessing the model was fitted with (for the model file and the report).
+    int samples = 0;
+    std::string cycleSelection;
+    double vaf = 0;
+    std::vector<std::string> notes;
+
+    int styleCount() const { return static_cast<int>(styles.size()); }
+    int channelCount() const { return skeleton.channelCount; }
+    // The point count of pointPositions: joints, then end sites.
+    int pointCount() const { return static_cast<int>(skeleton.joints.size() + skeleton.endSites.size()); }
+};
+
+struct SynthesisOptions {
+    int referenceTrial = -1;  // index into the trials; -1 = the first usable neutral trial
+    int harmonics = 20;       // of the channel mean cycles (capped below samples / 2)
+    // The skeleton of the walk: the reference trial's, or bone offsets averaged over every usable
+    // trial with its joint names, hierarchy and channels (root translations and foot heights then
+    // scale to the mean body's leg length).
+    bool meanSkeleton = false;
+};
+
+// Throws std::invalid_argument when the analysis has no emotion model, was fitted on whole clips
+// (not periodic), `trials` is not the list it was run on, the reference trial is unusable, or a
+// style has no trial with the reference skeleton's joints and channel layout.
+SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::vector<TrialInput>& trials,
+                                   const SynthesisOptions& options = {});
+
+// Everything that depends on e, blended once; poses at any phase are then cheap.
+struct BlendedStyle {
+    Eigen::VectorXd styleValues;
+    // Column c = the Fourier coefficients of channel c (harmonics + 1 rows, contiguous).
+    Eigen::MatrixXcd channelCoefficients;
+    Eigen::VectorXd displacement;  // per channel, per cycle
+    // Ground contact: added to the carrier's position channel of axis a (column a), at phases
+    // i / rows (rows = 0 when the model has no ground contact), interpolated periodically.
+    Eigen::MatrixXd groundCorrection;
+    // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
+    Eigen::MatrixXcd dofCoefficients;
+    Eigen::MatrixXcd flexionCalibration;  // column d: DoF d's calibration (harmonics + 1 rows)
+    Eigen::VectorXd weights;              // a_0 + C e
+    Eigen::VectorXd delays;               // features
+    double cycleSeconds = 0;
+};
+
+class Synthesizer {
+public:
+    explicit Synthesizer(SynthesisModel model);
+    const SynthesisModel& model() const { return model_; }
+
+    // Throws std::invalid_argument when e has the wrong length or is not finite.
+    BlendedStyle blend(const Eigen::VectorXd& styleValues) const;
+
+    // Channel values of the frame at `cycles` cycles from the start (any real >= 0; the
+    // fractional part is the phase): writes channelCount values.
+    void pose(const BlendedStyle& style, double cycles, double* channels) const;
+    // The modelled value of DoF d at phase φ (degrees), as the data measure it.
+    double dofValue(const BlendedStyle& style, int dof, double phase) const;
+    // The flexion the pose gets in the reference trial's segment frames: dofValue + calibration.
+    double flexionTarget(const BlendedStyle& style, int dof, double phase) const;
+
+    // One cycle, framesPerCycle frames at phases k / framesPerCycle: frames x pointCount x 3
+    // (joints then end sites), the root travelling one stride over the cycle.
+    std::vector<double> pointPositions(const Eigen::VectorXd& styleValues, int framesPerCycle) const;
+    // `cycles` cycles at `fps` on the reference skeleton (frames cover [0, cycles x duration]).
+    Motion motion(const Eigen::VectorXd& styleValues, double cycles, double fps) const;
+    double cycleSeconds(const Eigen::VectorXd& styleValues) const;
+    // Displacement of the carrier per cycle, in its channels' axes (x, y, z): with ground contact
+    // the stride the legs make (unless ground.keepDataStride), else the data's mean stride.
+    Eigen::Vector3d stride(const Eigen::VectorXd& styleValues) const;
+
+private:
+    void forwardKinematics(const double* channels, std::vector<Eigen::Quaterniond>& rotations,
+                           std::vector<Eigen::Vector3d>* positions, int fromJoint) const;
+    void applyGroundContact(BlendedStyle& style) const;
+    Eigen::Vector3d translationOf(int joint, const double* channels) const;
+
+    SynthesisModel model_;
+    std::vector<int> rootPositionAxis_;                // per channel: the carrier's position axis 0..2, or -1
+    std::array<int, 3> carrierChannel_{{-1, -1, -1}};  // per axis: the carrier's position channel, or -1
+    std::vector<int> dofOrder_;                        // applied DoFs by child joint (parents first)
+};
+
+// BVH text of a synthesised walk (writeBvh), readable by readBvh and three.js BVHLoader.
+std::string synthesisBvh(const Synthesizer& synthesizer, const Eigen::VectorXd& styleValues, double cycles, double fps);
+// CSV of 3-D joint and end-site positions per frame: header "frame,time,<point>_x,<point>_y,<point>_z,...".
+std::string synthesisPointsCsv(const Synthesizer& synthesizer, const Eigen::VectorXd& styleValues, double cycles,
+                               double fps);
+
+// The slider vector from "style=value" pairs (unlisted styles 0); throws naming an unknown style.
+Eigen::VectorXd styleValuesFrom(const SynthesisModel& model, const std::vector<std::pair<std::string, double>>& values);
+
+}  // namespace anechoic
