@@ -1,26 +1,59 @@
 #!/usr/bin/env bash
-# Every test: C++ (ctest), the wasm module under Node, the page in headless Chromium.
-# Runs all stages even when one fails, then exits non-zero if any did.
+# Every test: the style check, C++ (ctest), the wasm module under Node, the page in headless Chromium.
+# Two lanes run side by side, each stage after the one it needs: native (build -> ctest -> sanitizer run)
+# and web (wasm build -> Node tests -> front-end build). The browser tests start when both lanes are
+# done, so their frame timings are not taken on a machine busy compiling. Every stage runs even when
+# another fails; the exit code is non-zero if any did.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-failed=()
+logs=build/test-logs
+mkdir -p "$logs"
+rm -f "$logs"/*.failed
+
+# stage LANE NAME COMMAND...: runs the command, its output to the lane's log, and records a failure.
 stage() {
-  local name=$1; shift
+  local lane=$1 name=$2; shift 2
+  local start=$SECONDS
   printf '\n==== %s ====\n' "$name"
-  "$@" || failed+=("$name")
+  if "$@"; then
+    printf '==== %s: passed in %d s\n' "$name" $((SECONDS - start))
+  else
+    printf '==== %s: FAILED after %d s\n' "$name" $((SECONDS - start))
+    echo "$name" >> "$logs/$lane.failed"
+  fi
 }
 
-stage "format and lint" bash scripts/lint.sh
-stage "native build" bash scripts/build-native.sh
-stage "C++ tests (ctest)" ctest --preset native -j 2
-stage "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh
-stage "wasm build" bash scripts/build-wasm.sh
-stage "wasm module under Node" node --test tests/js/
-stage "front-end build" npx vite build --logLevel warn
-stage "browser end-to-end (headless Chromium)" node --test --test-concurrency=1 tests/e2e/
+native_lane() {
+  stage native "native build" bash scripts/build-native.sh
+  stage native "C++ tests (ctest)" ctest --preset native -j 2
+  stage native "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh
+}
 
-if [ ${#failed[@]} -gt 0 ]; then
-  printf '\nFAILED stages: %s\n' "${failed[*]}"
+web_lane() {
+  stage web "wasm build" bash scripts/build-wasm.sh
+  stage web "wasm module under Node" node --test tests/js/
+  stage web "front-end build" npx vite build --logLevel warn
+}
+
+stage main "format and lint" bash scripts/lint.sh
+
+printf '\nRunning the native and the web lane side by side (logs: %s/native.log, %s/web.log)\n' "$logs" "$logs"
+native_lane > "$logs/native.log" 2>&1 &
+native_pid=$!
+web_lane > "$logs/web.log" 2>&1 &
+web_pid=$!
+wait "$web_pid"
+printf '\n######## web lane (wasm build, Node tests, front-end build)\n'
+cat "$logs/web.log"
+wait "$native_pid"
+printf '\n######## native lane (build, ctest, sanitizers)\n'
+cat "$logs/native.log"
+
+stage main "browser end-to-end (headless Chromium)" node --test --test-concurrency=1 tests/e2e/
+
+failed=$(cat "$logs"/*.failed 2>/dev/null | paste -sd ',' -)
+if [ -n "$failed" ]; then
+  printf '\nFAILED stages: %s\n' "$failed"
   exit 1
 fi
 printf '\nall test stages passed\n'
