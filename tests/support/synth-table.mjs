@@ -1,0 +1,71 @@
+// The table of issue #15: synthesises walks from a model file with the native CLI and measures
+// each with walk-measure.mjs (three.js forward kinematics, independent of the C++ core).
+//
+//   node tests/support/synth-table.mjs MODEL.json [--all] [--cli build/native/anechoic]
+//
+// Vectors: the issue's seven (neutral, angry 1, old 1, angry 0.5 + sad 0.5, proud 0.5 + old 0.5,
+// sad 1.5, angry 2), or with --all every one-hot style, every 50/50 pair and each style at 1.5
+// and 2. Walks: `synth --cycles 6 --fps 60`. Prints a markdown table.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { measureWalk } from './walk-measure.mjs';
+
+export const issueVectors = [
+  [],
+  [['angry', 1]],
+  [['old', 1]],
+  [['angry', 0.5], ['sad', 0.5]],
+  [['proud', 0.5], ['old', 0.5]],
+  [['sad', 1.5]],
+  [['angry', 2]],
+];
+
+export function allVectors(styles) {
+  const out = [[]];
+  for (const s of styles) out.push([[s, 1]]);
+  for (let i = 0; i < styles.length; ++i)
+    for (let j = i + 1; j < styles.length; ++j) out.push([[styles[i], 0.5], [styles[j], 0.5]]);
+  for (const s of styles) out.push([[s, 1.5]], [[s, 2]]);
+  return out;
+}
+
+export const vectorName = (v) => (v.length ? v.map(([s, x]) => `${s} ${x}`).join(' + ') : 'neutral');
+
+// Synthesises and measures one vector; `cli` is the native anechoic binary.
+export function measureVector(cli, model, vector, dir) {
+  const out = join(dir, 'walk.bvh');
+  const args = ['synth', model, '--cycles', '6', '--fps', '60', '--out', out];
+  for (const [s, x] of vector) args.push('--style', `${s}=${x}`);
+  execFileSync(cli, args, { stdio: ['ignore', 'ignore', 'inherit'] });
+  return measureWalk(readFileSync(out, 'utf8'));
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const args = process.argv.slice(2);
+  const cliAt = args.indexOf('--cli');
+  const cli = cliAt >= 0 ? args.splice(cliAt, 2)[1] : 'build/native/anechoic';
+  const all = args.includes('--all');
+  const model = args.find((a) => !a.startsWith('--'));
+  if (!model) {
+    console.error('usage: node tests/support/synth-table.mjs MODEL.json [--all] [--cli PATH]');
+    process.exit(2);
+  }
+  const styles = JSON.parse(readFileSync(model, 'utf8')).styles;
+  const vectors = all ? allVectors(styles) : issueVectors;
+  const dir = mkdtempSync(join(tmpdir(), 'synth-table-'));
+  try {
+    console.log('| style vector | slip median / 90th pct (cm/s) | balance | penetration (cm) |');
+    console.log('|---|---|---|---|');
+    for (const v of vectors) {
+      const m = measureVector(cli, model, v, dir);
+      console.log(
+        `| ${vectorName(v)} | ${m.slipMedian.toFixed(1)} / ${m.slip90.toFixed(0)} | ${m.balance.toFixed(2)} | ` +
+          `${m.penetration.toFixed(1)} |`,
+      );
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
