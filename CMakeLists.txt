@@ -44,9 +44,12 @@ endif()
 # ---- core: plain C++17, no Emscripten ---------------------------------------
 # One static library per stage of the pipeline (wasm/core/<stage>/). A stage's headers are on
 # the include path only of the stages that link it, so the layering is enforced by the build:
-#   io -> kinematics -> gait -> pipeline -> synthesis;  math -> separation, emotion -> pipeline;
+#   io -> kinematics -> gait -> pipeline -> synthesis -> stimuli;  math -> separation, emotion -> pipeline;
 #   demo (generated data) sits beside the pipeline and nothing of the product links it.
 set(ANECHOIC_CORE_DIR ${CMAKE_SOURCE_DIR}/wasm/core)
+# The app version the stimulus manifests record: package.json's, for the CLI and the page alike.
+file(READ ${CMAKE_SOURCE_DIR}/package.json ANECHOIC_PACKAGE_JSON)
+string(JSON ANECHOIC_APP_VERSION GET ${ANECHOIC_PACKAGE_JSON} version)
 function(anechoic_stage stage)
   file(GLOB sources CONFIGURE_DEPENDS ${ANECHOIC_CORE_DIR}/${stage}/*.cpp)
   add_library(anechoic_${stage} STATIC ${sources})
@@ -69,10 +72,11 @@ anechoic_stage(separation anechoic_math)
 anechoic_stage(emotion anechoic_math)
 anechoic_stage(pipeline anechoic_gait anechoic_separation anechoic_emotion)
 anechoic_stage(synthesis anechoic_pipeline)
+anechoic_stage(stimuli anechoic_synthesis)
 anechoic_stage(demo anechoic_io anechoic_separation)
 # Everything the bindings, the CLI and the benchmarks use.
 add_library(anechoic_core INTERFACE)
-target_link_libraries(anechoic_core INTERFACE anechoic_synthesis anechoic_demo)
+target_link_libraries(anechoic_core INTERFACE anechoic_stimuli anechoic_demo)
 
 if(EMSCRIPTEN)
   # ---- wasm: core + thin Embind layer -> ES module + .wasm in public/wasm ----
@@ -80,6 +84,7 @@ if(EMSCRIPTEN)
   add_executable(anechoic_wasm ${ANECHOIC_BINDING_SOURCES})
   target_link_libraries(anechoic_wasm PRIVATE anechoic_core)
   target_compile_options(anechoic_wasm PRIVATE -Wall -Wextra -fexceptions)
+  target_compile_definitions(anechoic_wasm PRIVATE ANECHOIC_APP_VERSION="${ANECHOIC_APP_VERSION}")
   set_target_properties(anechoic_wasm PROPERTIES
     OUTPUT_NAME anechoic
     SUFFIX ".js"
@@ -113,7 +118,7 @@ else()
   # (io and math tests build without the rest of the core), plus the demo generator for the
   # stages whose tests run on generated walks; the demo's tests measure its walks with gait/.
   include(GoogleTest)
-  set(ANECHOIC_TEST_STAGES io math kinematics gait separation emotion pipeline synthesis demo)
+  set(ANECHOIC_TEST_STAGES io math kinematics gait separation emotion pipeline synthesis stimuli demo)
   foreach(stage ${ANECHOIC_TEST_STAGES})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cpp/${stage}/test_*.cpp)
     foreach(src ${sources})
@@ -137,6 +142,7 @@ else()
   add_executable(anechoic ${ANECHOIC_CLI_SOURCES})
   target_link_libraries(anechoic PRIVATE anechoic_core Threads::Threads)
   target_compile_options(anechoic PRIVATE -Wall -Wextra)
+  target_compile_definitions(anechoic PRIVATE ANECHOIC_APP_VERSION="${ANECHOIC_APP_VERSION}")
   install(TARGETS anechoic RUNTIME DESTINATION bin)
 
   # Native benchmarks: each bench/bench_*.cpp is its own executable (run by npm run bench).
@@ -151,12 +157,19 @@ else()
 
   if(ANECHOIC_FUZZ)
     # The code under test needs coverage feedback and sanitizer checks, not only the harness.
-    target_compile_options(anechoic_io PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+    # fuzz_bvh links io; fuzz_stimulus_manifest links stimuli (whose spec and manifest readers it drives).
+    foreach(stage io stimuli)
+      target_compile_options(anechoic_${stage} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+    endforeach()
     file(GLOB ANECHOIC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
     foreach(src ${ANECHOIC_FUZZ_SOURCES})
       get_filename_component(name ${src} NAME_WE)
       add_executable(${name} ${src})
-      target_link_libraries(${name} PRIVATE anechoic_io)
+      if(name MATCHES "stimul")
+        target_link_libraries(${name} PRIVATE anechoic_stimuli)
+      else()
+        target_link_libraries(${name} PRIVATE anechoic_io)
+      endif()
       target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
       target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     endforeach()
