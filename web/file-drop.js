@@ -40,3 +40,23 @@ async function readEntry(entry) {
   }
   return (await Promise.all(children.map(readEntry))).flat();
 }
+
+// Larger files would not fit the worker's memory next to their parsed values.
+export const maxFileBytes = 200 * 2 ** 20;
+
+/**
+ * Dropped or picked files sorted for the file store: BVH files to parse ({name, text()}), errors
+ * for BVH files over the size limit, and the count of other files (ignored).
+ */
+export function sortDropped(files) {
+  const isBvh = (f) => /\.bvh$/i.test(f.name);
+  const tooLarge = files.filter((f) => isBvh(f) && f.size > maxFileBytes);
+  const bvh = files.filter((f) => isBvh(f) && f.size <= maxFileBytes)
+    .map((f) => ({ name: f.webkitRelativePath || f.name, text: () => f.text() }));
+  return {
+    bvh,
+    problems: tooLarge.map((f) => ({ severity: 'error',
+      text: `${f.name}: error: the file is ${(f.size / 2 ** 20).toFixed(0)} MB; the browser app reads BVH files up to 200 MB (use the command-line tool for larger ones)` })),
+    ignored: files.length - bvh.length - tooLarge.length,
+  };
+}

@@ -1,10 +1,10 @@
 // A second worker for the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with
 // and without positivity, n = 1..8), so the sliders stay live in the main worker meanwhile.
-import { serve, loadModule } from './worker-protocol.js';
+import { serve, loadModule, sweepMethods } from './worker-protocol.js';
 
 let moduleReady = null;
 
-serve({
+serve(sweepMethods, {
   async init({ wasmBase }) {
     moduleReady = loadModule(wasmBase);
     await moduleReady;

@@ -3,7 +3,7 @@
 // Parsed motions stay here, as Embind handles, until the page removes them; every handle
 // created here is deleted here. Only plain values and transferable typed arrays leave.
 
-import { serve, loadModule } from './worker-protocol.js';
+import { serve, loadModule, sessionMethods } from './worker-protocol.js';
 
 let moduleReady = null; // set by init, before any other request
 const motions = new Map(); // file id -> Motion handle
@@ -312,4 +312,4 @@ const handlers = {
   },
 };
 
-serve(handlers);
+serve(sessionMethods, handlers);

@@ -1,12 +1,13 @@
 // Runs the analysis from the Analyse tab: settings -> worker, progress bar, cancel, results
 // into the Analyse and Emotions tabs.
-import { readSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
-export { writeSettings } from './analysis-panel.js';
+import { readSettings, writeSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
+import { parts } from './dom.js';
 
+// root: the Analyse tab; emotionsRoot: the Emotions tab (its results follow each analysis).
 // otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
-export function wireAnalysis({ getClient, store, restartWorker, onResult, otherRunButtons = [] }) {
-  const $ = (id) => document.getElementById(id);
+export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [] }) {
+  const $ = parts(root, emotionsRoot);
   const form = $('analysis-form');
   const run = $('run-analysis');
   const cancel = $('cancel-analysis');
@@ -54,7 +55,7 @@ export function wireAnalysis({ getClient, store, restartWorker, onResult, otherR
   form.addEventListener('submit', async (event) => {
     event.preventDefault();
     if (running) return;
-    const settings = readSettings();
+    const settings = readSettings(root);
     const problem = settingsProblem(settings);
     if (problem) {
       status.textContent = problem;
@@ -112,5 +113,12 @@ export function wireAnalysis({ getClient, store, restartWorker, onResult, otherR
     finish();
   });
 
-  return { showResults };
+  return {
+    showResults,
+    writeSettings: (settings) => writeSettings(root, settings),
+    /** Starts the analysis with the form's settings, as the Analyse button does. */
+    run: () => form.requestSubmit(),
+    /** The results pane, where the background sweep puts Fig. 1. */
+    results: $('analysis-results'),
+  };
 }

@@ -1,9 +1,11 @@
 // The Analyse tab: settings, run with progress and cancel, and the results as plots.
 import * as Plot from '@observablehq/plot';
 import { showFigure, toCsv, palette } from '../plots/figure.js';
+import { parts } from './dom.js';
 
-export function readSettings() {
-  const $ = (id) => document.getElementById(id);
+/** The settings form inside `root` (the Analyse tab) as a settings object. */
+export function readSettings(root) {
+  const $ = parts(root);
   return {
     dofs: $('set-dofs').value,
     samples: Math.round(Number($('set-samples').value)),
@@ -15,8 +17,8 @@ export function readSettings() {
   };
 }
 
-export function writeSettings(settings) {
-  const $ = (id) => document.getElementById(id);
+export function writeSettings(root, settings) {
+  const $ = parts(root);
   if (!settings) return;
   $('set-dofs').value = settings.dofs;
   $('set-samples').value = String(settings.samples);

@@ -1,6 +1,9 @@
 // The Avatar panel and the transport bar: display mode, dots, camera, travel, speed, play/scrub.
-export function wireAvatarControls(stage, { onPointJoints = () => {} } = {}) {
-  const $ = (id) => document.getElementById(id);
+// The stage holds the state (stage.viewState()); these controls set it and show it.
+import { parts } from './dom.js';
+
+export function wireAvatarControls(stage, { panel, transport, onPointJoints = () => {} }) {
+  const $ = parts(panel, transport);
   // Point-light joints: one checkbox per point of the skeleton shown; the choice (joint names) is kept across files.
   const jointList = $('point-joint-list');
   const jointCount = $('point-joint-count');
@@ -32,23 +35,23 @@ export function wireAvatarControls(stage, { onPointJoints = () => {} } = {}) {
     jointCount.textContent = `(${selected.size} of ${choices.names.length})`;
   }
   $('point-joints-default').addEventListener('click', () => chooseJoints(null));
-  for (const radio of document.querySelectorAll('input[name=display]')) {
+  for (const radio of panel.querySelectorAll('input[name=display]')) {
     radio.addEventListener('change', () => radio.checked && stage.setMode(radio.value));
   }
   $('dot-size').addEventListener('input', (e) => stage.setPointOptions({ dotSize: Number(e.target.value) }));
   $('dot-lines').addEventListener('change', (e) => stage.setPointOptions({ lines: e.target.checked }));
-  for (const button of document.querySelectorAll('button[data-view]')) {
+  for (const button of panel.querySelectorAll('button[data-view]')) {
     button.addEventListener('click', () => stage.setView(button.dataset.view));
   }
-  for (const radio of document.querySelectorAll('input[name=travel]')) {
+  for (const radio of panel.querySelectorAll('input[name=travel]')) {
     radio.addEventListener('change', () => {
       if (radio.checked) stage.inPlace = radio.value === 'in-place';
     });
   }
+  const showSpeed = () => { $('speed-label').textContent = `${stage.speed.toFixed(2)}×`; };
   $('speed').addEventListener('input', (e) => {
-    const speed = Number(e.target.value);
-    if (stage.playback) stage.playback.speed = speed;
-    $('speed-label').textContent = `${speed.toFixed(2)}×`;
+    stage.setSpeed(Number(e.target.value));
+    showSpeed();
   });
 
   const play = $('play');
@@ -86,8 +89,18 @@ export function wireAvatarControls(stage, { onPointJoints = () => {} } = {}) {
       scrubber.max = String(playback.frameCount - 1);
       scrubber.disabled = false;
       play.disabled = false;
-      playback.speed = Number($('speed').value);
       setPlaying(playback.playing);
+    },
+    /** Shows the stage's view state (after stage.applyViewState) in the controls. */
+    showViewState() {
+      const { mode, inPlace, speed, dotSize, lines } = stage.viewState();
+      panel.querySelector(`input[name=display][value="${mode}"]`).checked = true;
+      panel.querySelector(`input[name=travel][value="${inPlace ? 'in-place' : 'travel'}"]`).checked = true;
+      $('dot-size').value = String(dotSize);
+      $('dot-lines').checked = lines;
+      $('speed').value = String(speed);
+      showSpeed();
+      renderJoints();
     },
   };
 }

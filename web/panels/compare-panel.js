@@ -1,6 +1,7 @@
 // The Compare tab: pick a trial of the last analysis, and one of its analysed cycles, and play, side by side and in sync, its
 // recorded cycle, its anechoic reconstruction and its PCA reconstruction with as many sources
 // (the paper's validation). Names and notes are set as text.
+import { parts } from './dom.js';
 
 // Okabe-Ito: recorded (grey-blue), anechoic (bluish green), PCA (vermillion).
 const methods = [
@@ -11,8 +12,9 @@ const methods = [
 
 const percent = (v) => (Number.isFinite(v) ? `${(100 * v).toFixed(2)}%` : '—');
 
-export function wireCompare({ getClient, stage, onShown, setStatus }) {
-  const $ = (id) => document.getElementById(id);
+// present({actors, ...}) puts the walkers on the stage (presentation.js); r is compareTrial's answer.
+export function wireCompare(root, { getClient, present, setStatus }) {
+  const $ = parts(root);
   const picker = $('compare-trial');
   const cyclePicker = $('compare-cycle');
   const show = $('compare-show');
@@ -64,11 +66,16 @@ export function wireCompare({ getClient, stage, onShown, setStatus }) {
       // With several cycles per trial the walkers show one of them: their captions give that cycle's VAF.
       const several = r.sampleCount > 1;
       const cycleVaf = { original: 1, ...r.cycleVaf };
-      stage.setActors(methods.map(({ key, color }, i) => ({ skeleton: r.skeleton, motion: r.motions[i], color,
+      const actors = methods.map(({ key, color }, i) => ({ skeleton: r.skeleton, motion: r.motions[i], color,
         label: key === 'original' ? names.original
-          : several ? `${names[key]}\nVAF ${percent(cycleVaf[key])} (this cycle)` : `${names[key]}\nVAF ${percent(vaf[key])}` })));
+          : several ? `${names[key]}\nVAF ${percent(cycleVaf[key])} (this cycle)` : `${names[key]}\nVAF ${percent(vaf[key])}` }));
       renderDetails(r, names, vaf, several ? cycleVaf : null);
-      onShown(r);
+      present({
+        kind: 'compare', actors, loaded: 'compare',
+        name: `compare_${r.name.replace(/\.bvh$/i, '')}_recorded-anechoic-pca`,
+        info: `Compare ${r.name}: recorded, anechoic and PCA reconstructions of one gait cycle ` +
+          `(${(r.motions[0].frameCount * r.motions[0].frameTime).toFixed(2)} s)`,
+      });
       setStatus(`Comparing ${r.name}`);
       document.body.dataset.compare = r.name;
       document.body.dataset.compareCycle = String(r.cycle.index);

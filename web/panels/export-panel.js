@@ -2,9 +2,10 @@
 import { recordCanvas } from '../exports/video.js';
 import { pointLightCsv } from '../exports/point-light-csv.js';
 import { download, safeName } from '../exports/download.js';
+import { parts } from './dom.js';
 
-export function wireExportPanel({ stage, viewer, currentName, setStatus }) {
-  const $ = (id) => document.getElementById(id);
+export function wireExportPanel(root, { stage, viewer, currentName, setStatus }) {
+  const $ = parts(root);
   const videoButton = $('export-video');
   const pointsButton = $('export-points');
   const size = () => $('video-size').value.split('x').map(Number);

@@ -27,6 +27,7 @@ export class Stage {
     this.mode = 'mannequin';
     this.pointOptions = { dotSize: 1.2, lines: false, joints: null }; // joints: names with dots, null = default
     this.view = 'side';
+    this.speed = 1; // playback speed factor, kept across motions
     this.forward = new THREE.Vector3(0, 0, 1);
     this.height = 1;
     this.middleY = 0.5;
@@ -70,10 +71,8 @@ export class Stage {
     for (const actor of this.actors) this.viewer.scene.add(actor.group);
     const keep = this.playback;
     this.playback = new Playback(first.motion.frameCount, first.motion.frameTime);
-    if (keep) {
-      this.playback.playing = keep.playing;
-      this.playback.speed = keep.speed;
-    }
+    this.playback.speed = this.speed;
+    if (keep) this.playback.playing = keep.playing;
     let ground = Infinity;
     for (let i = 1; i < first.motion.positions.length; i += 3) ground = Math.min(ground, first.motion.positions[i]);
     this.viewer.setGround(this.height, ground);
@@ -91,6 +90,26 @@ export class Stage {
     this.mode = mode;
     for (const actor of this.actors) actor.setMode(mode);
     this.viewer.setDarkRoom(mode === 'points');
+  }
+
+  setSpeed(speed) {
+    this.speed = speed;
+    if (this.playback) this.playback.speed = speed;
+  }
+
+  /** How the walk is shown (display, dots, camera preset, travel, speed): saved in sessions and share links. */
+  viewState() {
+    const { dotSize, lines, joints } = this.pointOptions;
+    return { mode: this.mode, view: this.view, inPlace: this.inPlace, speed: this.speed, dotSize, lines, pointJoints: joints };
+  }
+
+  /** Applies a viewState(); missing fields take the defaults (older links and sessions). */
+  applyViewState({ mode = 'mannequin', view = 'side', inPlace = true, speed = 1, dotSize = 1.2, lines = false, pointJoints = null } = {}) {
+    this.setPointOptions({ dotSize, lines, joints: pointJoints });
+    this.setMode(mode);
+    this.inPlace = inPlace;
+    this.setSpeed(speed);
+    this.setView(presets[view] ? view : 'side');
   }
 
   setPointOptions(options) {

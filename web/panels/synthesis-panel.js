@@ -1,0 +1,124 @@
+// The synthesis panel: the style sliders drive a walker made by the model (one cycle re-synthesised
+// in the worker per move), the synthesised walk is saved as BVH or joint CSV, and the model is
+// saved, loaded or packed into a share link. root: the sliders' section; sharing: the
+// "Model and sharing" controls. Events: 'analyse' when "Analyse the walks" is pressed.
+import { StyleSliders, coalesce } from './style-sliders.js';
+import { makeShareLink } from '../exports/share-link.js';
+import { download, describeStyles } from '../exports/download.js';
+import { parts } from './dom.js';
+
+const framesPerCycle = 90;
+const clampInt = (value, lo, hi, fallback) => Math.max(lo, Math.min(hi, Math.round(Number(value) || fallback)));
+
+export class SynthesisPanel extends EventTarget {
+  #$;
+  #getClient;
+  #presentation;
+  #setStatus;
+  #showErrors;
+
+  /** getClient() -> the session worker's client; presentation: presentation.js; setStatus(text); showErrors([{severity, text}]). */
+  constructor(root, sharing, { getClient, presentation, setStatus, showErrors }) {
+    super();
+    const $ = (this.#$ = parts(root, sharing));
+    this.#getClient = getClient;
+    this.#presentation = presentation;
+    this.#setStatus = setStatus;
+    this.#showErrors = showErrors;
+    this.model = null; // {styles, skeleton, ...} of the current model
+    this.analyseButton = $('styles-analyse');
+    this.sliders = new StyleSliders({
+      container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-start'),
+      onValues: (values) => this.#resynthesise(values),
+    });
+    this.analyseButton.addEventListener('click', () => this.dispatchEvent(new Event('analyse')));
+    $('export-bvh').addEventListener('click', () => this.#saveWalk('synthBvh', 'bvh'));
+    $('export-synth-csv').addEventListener('click', () => this.#saveWalk('synthCsv', 'csv'));
+    $('export-model').addEventListener('click', () => this.#saveModel());
+    $('model-input').addEventListener('change', (event) => this.#loadModelFile(event));
+    $('share-link').addEventListener('click', () => this.#copyShareLink());
+  }
+
+  /** Makes `model` (the worker's answer) the sliders' model; values: one per style (default 0). */
+  useModel(model, values = null) {
+    if (!this.model) this.#setStatus('Model ready: the sliders on the right shape the walk');
+    this.model = model;
+    this.sliders.build(model.styles, values);
+    for (const id of ['export-bvh', 'export-synth-csv', 'export-model', 'share-link']) this.#$(id).disabled = false;
+    return this.#resynthesise(this.sliders.values);
+  }
+
+  /** The "No synthesis model: …" line under the sliders. */
+  setEmptyReason(text) {
+    this.#$('styles-empty').textContent = text;
+  }
+
+  /** Opens a share link's state ({model, styles, view}): the model, its slider values and the view. */
+  async openShared(state) {
+    const { model } = await this.#getClient().call('loadModel', { text: state.model });
+    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0));
+    this.#presentation.applyViewState(state.view ?? {});
+  }
+
+  #resynthesise = coalesce(async (styleValues) => {
+    const { motion } = await this.#getClient().call('synthCycle', { styleValues, framesPerCycle });
+    const showing = this.#presentation.kind === 'synthesis';
+    if (showing) this.#presentation.stage.updateMotion(0, motion);
+    const named = describeStyles(this.sliders.named);
+    this.#presentation.show({
+      kind: 'synthesis',
+      actors: showing ? null : [{ skeleton: this.model.skeleton, motion }],
+      name: `synth_${named}`,
+      loaded: 'synthesis',
+      info: `Synthesised walk (${named.replace(/_/g, ', ')}): ${(motion.frameCount * motion.frameTime).toFixed(2)} s per cycle`,
+    });
+    document.body.dataset.synthStyles = named;
+  });
+
+  #walkOptions() {
+    return {
+      styleValues: this.sliders.values,
+      cycles: clampInt(this.#$('synth-cycles').value, 1, 50, 4),
+      fps: clampInt(this.#$('synth-fps').value, 10, 240, 60),
+    };
+  }
+
+  async #saveWalk(method, kind) {
+    const o = this.#walkOptions();
+    const { text } = await this.#getClient().call(method, o);
+    const stem = `synth_${describeStyles(this.sliders.named)}_${o.cycles}cycles_${o.fps}fps`;
+    if (kind === 'bvh') {
+      download(text, `${stem}.bvh`);
+      this.#setStatus(`Saved ${stem}.bvh (${(text.length / 1024).toFixed(0)} kB)`);
+    } else {
+      download(text, `${stem}_joint-positions.csv`, 'text/csv');
+    }
+  }
+
+  async #saveModel() {
+    const { text } = await this.#getClient().call('modelJson');
+    download(text, `anechoic-model_${this.model.styles.length + 1}-styles.json`, 'application/json');
+  }
+
+  async #loadModelFile(event) {
+    const file = event.target.files?.[0];
+    event.target.value = '';
+    if (!file) return;
+    try {
+      const { model } = await this.#getClient().call('loadModel', { text: await file.text() });
+      await this.useModel(model);
+      this.#setStatus(`Loaded the model ${file.name}`);
+    } catch (error) {
+      this.#showErrors([{ severity: 'error', text: `${file.name}: ${error.message}` }]);
+    }
+  }
+
+  async #copyShareLink() {
+    const { text } = await this.#getClient().call('modelJson');
+    const link = makeShareLink({ model: text, styles: this.sliders.named, view: this.#presentation.viewState() });
+    await navigator.clipboard?.writeText(link).catch(() => {});
+    const output = this.#$('share-output');
+    output.textContent = `Link of ${(link.length / 1024).toFixed(1)} kB copied: ${link.slice(0, 80)}…`;
+    output.dataset.link = link;
+  }
+}
