@@ -1,7 +1,7 @@
 // The table of issue #15: synthesises walks from a model file with the native CLI and measures
 // each with walk-measure.mjs (three.js forward kinematics, independent of the C++ core).
 //
-//   node tests/support/synth-table.mjs MODEL.json [--all] [--cli build/native/anechoic]
+//   node tests/support/synth-table.mjs MODEL.json [--all] [--cli build/native/anechoic] [-- SYNTH OPTIONS]
 //
 // Vectors: the issue's seven (neutral, angry 1, old 1, angry 0.5 + sad 0.5, proud 0.5 + old 0.5,
 // sad 1.5, angry 2), or with --all every one-hot style, every 50/50 pair and each style at 1.5
@@ -34,9 +34,9 @@ export function allVectors(styles) {
 export const vectorName = (v) => (v.length ? v.map(([s, x]) => `${s} ${x}`).join(' + ') : 'neutral');
 
 // Synthesises and measures one vector; `cli` is the native anechoic binary.
-export function measureVector(cli, model, vector, dir) {
+export function measureVector(cli, model, vector, dir, extra = []) {
   const out = join(dir, 'walk.bvh');
-  const args = ['synth', model, '--cycles', '6', '--fps', '60', '--out', out];
+  const args = ['synth', model, '--cycles', '6', '--fps', '60', '--out', out, ...extra];
   for (const [s, x] of vector) args.push('--style', `${s}=${x}`);
   execFileSync(cli, args, { stdio: ['ignore', 'ignore', 'inherit'] });
   return measureWalk(readFileSync(out, 'utf8'));
@@ -44,12 +44,14 @@ export function measureVector(cli, model, vector, dir) {
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const args = process.argv.slice(2);
+  const dash = args.indexOf('--');
+  const extra = dash >= 0 ? args.splice(dash).slice(1) : [];
   const cliAt = args.indexOf('--cli');
   const cli = cliAt >= 0 ? args.splice(cliAt, 2)[1] : 'build/native/anechoic';
   const all = args.includes('--all');
   const model = args.find((a) => !a.startsWith('--'));
   if (!model) {
-    console.error('usage: node tests/support/synth-table.mjs MODEL.json [--all] [--cli PATH]');
+    console.error('usage: node tests/support/synth-table.mjs MODEL.json [--all] [--cli PATH] [-- SYNTH OPTIONS]');
     process.exit(2);
   }
   const styles = JSON.parse(readFileSync(model, 'utf8')).styles;
@@ -59,7 +61,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     console.log('| style vector | slip median / 90th pct (cm/s) | balance | penetration (cm) |');
     console.log('|---|---|---|---|');
     for (const v of vectors) {
-      const m = measureVector(cli, model, v, dir);
+      const m = measureVector(cli, model, v, dir, extra);
       console.log(
         `| ${vectorName(v)} | ${m.slipMedian.toFixed(1)} / ${m.slip90.toFixed(0)} | ${m.balance.toFixed(2)} | ` +
           `${m.penetration.toFixed(1)} |`,

@@ -21,7 +21,8 @@ namespace anechoic::cli {
 namespace {
 
 const char* const kHelp =
-    "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride] --out WALK.bvh\n"
+    "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
+    "                      [--lock-feet] --out WALK.bvh\n"
     "                      [--points WALK.csv]\n"
     "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] [--mean-skeleton]\n"
     "Synthesis: style values are one number per non-neutral style (unlisted = 0, all 0 = neutral), any real:\n"
@@ -29,6 +30,8 @@ const char* const kHelp =
     "  --cycles C   gait cycles to write (default 4)      --fps F   frame rate (default 60)\n"
     "  --out FILE   the BVH walk                          --points FILE   CSV of joint positions per frame\n"
     "  --keep-data-stride   a cycle travels the data's mean stride (default: the stride the legs make, feet planted)\n"
+    "  --lock-feet          stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
+    "                       then leave the model's values)\n"
     "  --mean-skeleton      the model's skeleton: bone offsets averaged over the trials (default: the reference trial's)\n"
     "Fitting: runs the analysis (positive weights, CV gamma) on FILES (paths, folders, globs) and writes the\n"
     "model as an anechoic-lab-model version 1 JSON document (docs/synthesis.md).\n"
@@ -95,7 +98,7 @@ int synth(const std::vector<std::string>& args) {
     std::vector<std::string> fitFiles;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = 4, fps = 60;
-    bool fitting = false, keepDataStride = false;
+    bool fitting = false, keepDataStride = false, lockFeet = false;
     AnalysisOptions analysis;
     analysis.maxMatrixValues = 0;
     analysis.separation.positive = true;
@@ -138,6 +141,8 @@ int synth(const std::vector<std::string>& args) {
                 synthesis.meanSkeleton = true;
             } else if (arg == "--keep-data-stride") {
                 keepDataStride = true;
+            } else if (arg == "--lock-feet") {
+                lockFeet = true;
             } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
                 throw Usage("unknown option " + arg);
             } else if (fitting) {
@@ -169,6 +174,7 @@ int synth(const std::vector<std::string>& args) {
         }
         SynthesisModel model = synthesisModelFromJson(text, modelPath);
         if (keepDataStride) model.ground.keepDataStride = true;
+        if (lockFeet) model.ground.lockFeet = true;
         const Synthesizer synthesizer(std::move(model));
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), styles);
         if (!out.empty()) writeText(out, synthesisBvh(synthesizer, e, cycles, fps));

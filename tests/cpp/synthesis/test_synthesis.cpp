@@ -189,6 +189,15 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
             worst = std::max(worst, std::abs(lowest));
         }
         EXPECT_LT(worst, 0.01 * m.ground.legLength) << name;
+        // Feet locked by the leg IK: the stance foot's short slips (the 90th percentile) shrink.
+        SynthesisModel lockedModel = m;
+        lockedModel.ground.lockFeet = true;
+        const Synthesizer locked(lockedModel);
+        const FootSlip lockedSlip = stanceFootSlip(locked.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        std::cout << "[ synthesis ] " << name << ": feet locked: slip median " << 100 * lockedSlip.median
+                  << " cm/s (90% " << 100 * lockedSlip.p90 << ")\n";
+        EXPECT_LT(lockedSlip.median, bound) << name;
+        EXPECT_LE(lockedSlip.p90, after.p90 + 0.01) << name;
     }
 }
 

@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,18 @@ struct GroundContact {
     // stays put. true: it travels the data's mean stride, and the feet slide by the difference
     // (the sparse emotion model's legs need not step exactly the style's recorded stride).
     bool keepDataStride = false;
+    // true: stance feet are locked where they were planted by a two-bone leg IK (and swing feet
+    // clear the ground), at the price of hip and knee flexions moving off the model's values. A
+    // run-time option (not in the model file); off by default until the one-hot walks keep their
+    // VAF with it (issue #15).
+    bool lockFeet = false;
+};
+
+// Hip, knee and ankle joints of one leg, each with three distinct rotation channels and the parent
+// of the next; valid() false when the skeleton's leg is not such a chain (no foot lock then).
+struct LegChain {
+    int hip = -1, knee = -1, ankle = -1;
+    bool valid() const { return ankle >= 0; }
 };
 
 struct SynthesisModel {
@@ -135,6 +148,9 @@ struct BlendedStyle {
     // Ground contact: added to the carrier's position channel of axis a (column a), at phases
     // i / rows (rows = 0 when the model has no ground contact), interpolated periodically.
     Eigen::MatrixXd groundCorrection;
+    // Stance feet locked (detail/foot_lock.hpp): per sample (phases i / rows), the world offsets of
+    // the left then the right ankle (6 columns); rows = 0 without ground contact or leg chains.
+    Eigen::MatrixXd footLock;
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;
     Eigen::MatrixXcd flexionCalibration;  // column d: DoF d's calibration (harmonics + 1 rows)
@@ -173,12 +189,16 @@ private:
     void forwardKinematics(const double* channels, std::vector<Eigen::Quaterniond>& rotations,
                            std::vector<Eigen::Vector3d>* positions, int fromJoint) const;
     void applyGroundContact(BlendedStyle& style) const;
+    void applyFootLock(BlendedStyle& style) const;
+    void setFlexions(const BlendedStyle& style, const std::complex<double>* powers, double* channels) const;
+    void lockFeet(const BlendedStyle& style, double phase, double* channels) const;
     Eigen::Vector3d translationOf(int joint, const double* channels) const;
 
     SynthesisModel model_;
     std::vector<int> rootPositionAxis_;                // per channel: the carrier's position axis 0..2, or -1
     std::array<int, 3> carrierChannel_{{-1, -1, -1}};  // per axis: the carrier's position channel, or -1
     std::vector<int> dofOrder_;                        // applied DoFs by child joint (parents first)
+    std::array<LegChain, 2> legs_;                     // hip, knee, ankle of the left and right leg
 };
 
 // BVH text of a synthesised walk (writeBvh), readable by readBvh and three.js BVHLoader.

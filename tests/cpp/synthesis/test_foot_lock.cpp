@@ -1,0 +1,59 @@
+// The stance-foot lock (detail/foot_lock.hpp): the two-bone IK puts the ankle where it is asked,
+// keeps the foot's world orientation and leaves the rest of the body alone; the lock table is 0
+// at touch-down and holds the pivot still through a stance.
+#include "anatomy.hpp"
+#include "detail/foot_lock.hpp"
+#include "joint_roles.hpp"
+#include "synthesis.hpp"
+
+#include "trial_sets.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace anechoic;
+
+namespace {
+
+const anechoic::testing::ParsedTrials& corpus() {
+    static const anechoic::testing::ParsedTrials c = anechoic::testing::demoTrials(2, 1);
+    return c;
+}
+
+SkeletonTrack trackOf(const Motion& skeleton, const std::vector<double>& channels) {
+    Motion m = skeleton;
+    m.frameCount = 1;
+    m.frames = channels;
+    return sampleSkeleton(m, PositionChannels::AddToOffset);
+}
+
+}  // namespace
+
+TEST(FootLock, TwoBoneIkPutsTheAnkleAtTheTargetAndKeepsTheFoot) {
+    const Motion& motion = *corpus().inputs[0].motion;
+    const JointRoles roles = findJointRoles(motion);
+    for (int side = 0; side < 2; ++side) {
+        const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + side)];
+        const LegChain leg = detail::legChainOf(motion.joints, ankle);
+        ASSERT_TRUE(leg.valid());
+        for (int frame : {0, 7, 19}) {
+            std::vector<double> channels(motion.frame(frame), motion.frame(frame) + motion.channelCount);
+            const SkeletonTrack before = trackOf(motion, channels);
+            std::vector<Eigen::Quaterniond> rotations(before.jointCount);
+            std::vector<Eigen::Vector3d> positions(before.jointCount);
+            for (int j = 0; j < before.jointCount; ++j) {
+                rotations[j] = before.rotation(0, j);
+                positions[j] = before.position(0, j);
+            }
+            // Within reach: a little towards the hip and sideways (a stretched leg cannot go further).
+            const Eigen::Vector3d offset =
+                0.05 * (positions[leg.hip] - positions[ankle]) + Eigen::Vector3d(2.0, 0.0, -1.5);
+            detail::moveAnkle(motion.joints, leg, offset, channels.data(), rotations, positions);
+            const SkeletonTrack after = trackOf(motion, channels);
+            EXPECT_LT((after.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
+            EXPECT_LT(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), 1e-9) << frame;
+            EXPECT_LT((after.position(0, leg.hip) - before.position(0, leg.hip)).norm(), 1e-9);
+            const int otherAnkle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + 1 - side)];
+            EXPECT_LT((after.position(0, otherAnkle) - before.position(0, otherAnkle)).norm(), 1e-9);
+        }
+    }
+}

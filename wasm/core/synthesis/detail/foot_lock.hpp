@@ -1,0 +1,49 @@
+// Stance feet locked to the ground (issue #15, item 3): the carrier's path follows the planted
+// foot on average (ground_contact.cpp), but within a stance the blended legs still
+// move the foot over the ground (double support, hand-over between heel and toe, blends whose
+// legs step less than the body travels). Per blend, one cycle of poses is sampled: a foot is in
+// stance while its lowest point is within the contact band of its planted height and moves
+// slowly over the ground; through a
+// stance the offset D that keeps that lowest point (the pivot: heel, then toe) where it was is
+// integrated, with D = 0 at touch-down (the foot lands where the pose puts it) and the pivot at
+// its planted height; over the swing D returns smoothly to the next touch-down's value, raised
+// to a clearance while the other foot is in stance. A pose moves each ankle by D with a
+// closed-form two-bone IK (hip and knee turned, the foot's world orientation kept), so every
+// foot point moves by D.
+#pragma once
+
+#include "motion.hpp"
+#include "synthesis.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <vector>
+
+namespace anechoic::detail {
+
+LegChain legChainOf(const std::vector<Joint>& joints, int ankle);
+
+// One cycle of sampled poses, per sample i and foot: the clearance of the foot's lowest point
+// (the pivot) above its planted height, the pivot's world position, and the same point's at i + 1.
+struct FootSamples {
+    std::vector<std::array<double, 2>> clearance;
+    std::vector<std::array<Eigen::Vector3d, 2>> from, to;
+};
+// M x 6: per sample, the world offset of the left then the right ankle. A foot is in stance where
+// its pivot is within `band` of the ground and moves less than `slow` over it to the next sample
+// (a swing foot skimming the floor is not planted); a swing foot is raised to `clearance` at least.
+Eigen::MatrixXd footLockTable(const FootSamples& samples, int verticalAxis, double band, double slow, double clearance);
+
+// Moves the ankle of `leg` by `offset` (world) on the pose `channels`: hip and knee turned, foot
+// orientation kept, written back in each joint's channel order nearest the current angles.
+// `locals`, `rotations`, `positions` hold the pose's forward kinematics; rotations are updated
+// for the leg's joints only (the caller recomputes what it needs below them).
+void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,
+               const std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions);
+
+// Row interpolation of a table sampled at phases i / rows, periodic (Catmull-Rom): writes cols values.
+void periodicCatmullRom(const Eigen::MatrixXd& table, double phase, double* out);
+
+}  // namespace anechoic::detail

@@ -1,0 +1,116 @@
+#include "detail/foot_lock.hpp"
+
+#include "euler.hpp"
+#include "flexion_setting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace anechoic::detail {
+namespace {
+
+// Writes a joint's new local rotation into its three rotation channels, nearest the current angles.
+void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* channels) {
+    EulerOrder order;
+    std::array<int, 3> columns;
+    eulerChannels(joint, order, columns);
+    const Eigen::Vector3d near(channels[columns[0]], channels[columns[1]], channels[columns[2]]);
+    const Eigen::Vector3d angles = quaternionToEuler(local, order, near);
+    for (int i = 0; i < 3; ++i) channels[columns[i]] = angles[i];
+}
+
+double smoothstep(double t) { return t * t * (3 - 2 * t); }
+
+}  // namespace
+
+LegChain legChainOf(const std::vector<Joint>& joints, int ankle) {
+    LegChain leg;
+    if (ankle < 0 || ankle >= static_cast<int>(joints.size())) return leg;
+    const int knee = joints[ankle].parent;
+    const int hip = knee >= 0 ? joints[knee].parent : -1;
+    if (hip < 0) return leg;
+    EulerOrder order;
+    std::array<int, 3> columns;
+    for (int j : {hip, knee, ankle})
+        if (!eulerChannels(joints[j], order, columns)) return leg;
+    leg.hip = hip;
+    leg.knee = knee;
+    leg.ankle = ankle;
+    return leg;
+}
+
+Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, double slow, double clearance) {
+    const int M = static_cast<int>(samples.clearance.size());
+    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(M, 6);
+    std::array<std::vector<bool>, 2> stance{{std::vector<bool>(M), std::vector<bool>(M)}};
+    for (int side = 0; side < 2; ++side)
+        for (int i = 0; i < M; ++i) {
+            Eigen::Vector3d step = samples.to[i][side] - samples.from[i][side];
+            step[up] = 0;
+            stance[side][i] = samples.clearance[i][side] < band && step.norm() < slow;
+        }
+    for (int side = 0; side < 2; ++side) {
+        const std::vector<bool>& on = stance[side];
+        int first = -1;  // a touch-down: stance after swing
+        for (int i = 0; i < M && first < 0; ++i)
+            if (on[i] && !on[(i + M - 1) % M]) first = i;
+        if (first < 0) continue;  // always or never on the ground: nothing to lock against
+        std::vector<Eigen::Vector3d> d(M, Eigen::Vector3d::Zero());
+        // Stances: integrate against the pivot's motion from touch-down on.
+        for (int k = 0; k < M; ++k) {
+            const int i = (first + k) % M, previous = (i + M - 1) % M;
+            if (!on[i]) continue;
+            Eigen::Vector3d value = Eigen::Vector3d::Zero();
+            if (on[previous] && k > 0)
+                value = d[previous] - (samples.to[previous][side] - samples.from[previous][side]);
+            value[up] = -samples.clearance[i][side];
+            d[i] = value;
+        }
+        // Swings: from the lift-off's offset to the next touch-down's; raised to the clearance
+        // while the other foot carries the body (raising both would float the walker).
+        for (int k = 0; k < M; ++k) {
+            const int i = (first + k) % M;
+            if (on[i] || !on[(i + M - 1) % M]) continue;
+            int length = 0;
+            while (!on[(i + length) % M]) ++length;
+            const Eigen::Vector3d start = d[(i + M - 1) % M], end = d[(i + length) % M];
+            for (int s = 0; s < length; ++s) {
+                const int j = (i + s) % M;
+                d[j] = start + (end - start) * smoothstep((s + 1.0) / (length + 1.0));
+                if (stance[1 - side][j]) d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
+            }
+        }
+        for (int i = 0; i < M; ++i) table.block<1, 3>(i, 3 * side) = d[i].transpose();
+    }
+    return table;
+}
+
+void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,
+               const std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions) {
+    const Eigen::Vector3d hip = positions[leg.hip], knee = positions[leg.knee], ankle = positions[leg.ankle];
+    const Eigen::Vector3d target = ankle + offset;
+    const Eigen::Vector3d u = hip - knee, v = ankle - knee;
+    const double a = u.norm(), b = v.norm();
+    if (!(a > 0) || !(b > 0)) return;
+    // Knee: the interior angle that puts the ankle at the target's distance from the hip.
+    const double reach = std::clamp((target - hip).norm(), std::abs(a - b) + 1e-6 * (a + b), (1 - 1e-4) * (a + b));
+    const auto interior = [&](double c) {
+        return std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0));
+    };
+    const Eigen::Vector3d bend = u.cross(v);
+    Eigen::Quaterniond kneeTurn = Eigen::Quaterniond::Identity();
+    if (bend.norm() > 1e-9 * a * b)
+        kneeTurn = Eigen::AngleAxisd(interior(reach) - interior((ankle - hip).norm()), bend.normalized());
+    // Hip: swing the leg so the ankle points at the target.
+    const Eigen::Vector3d bent = knee + kneeTurn * v;
+    const Eigen::Quaterniond hipTurn = Eigen::Quaterniond::FromTwoVectors(bent - hip, target - hip);
+    const Eigen::Quaterniond hipWorld = hipTurn * rotations[leg.hip];
+    const Eigen::Quaterniond kneeWorld = hipTurn * kneeTurn * rotations[leg.knee];
+    const int hipParent = joints[leg.hip].parent;
+    const Eigen::Quaterniond parent = hipParent >= 0 ? rotations[hipParent] : Eigen::Quaterniond::Identity();
+    writeLocal(joints[leg.hip], parent.conjugate() * hipWorld, channels);
+    writeLocal(joints[leg.knee], hipWorld.conjugate() * kneeWorld, channels);
+    writeLocal(joints[leg.ankle], kneeWorld.conjugate() * rotations[leg.ankle], channels);
+}
+
+}  // namespace anechoic::detail

@@ -1,0 +1,217 @@
+// Ground contact of a blend (synthesis.hpp): the carrier's height and horizontal path from one
+// sampled cycle, then the stance feet locked with a two-bone IK (detail/foot_lock.hpp).
+#include "synthesis.hpp"
+
+#include "detail/foot_lock.hpp"
+#include "fourier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace anechoic {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846;
+// Poses per cycle sampled for the ground contact (its table; the poses' harmonics need several
+// samples per period for the interpolation), the clearance (fraction of the leg length) below
+// which a foot may carry weight, and the ground speed (fraction of the data's walking speed)
+// above which it does not.
+constexpr int kGroundSamples = 256;
+constexpr double kContactBand = 0.04;
+constexpr double kPlantedSpeed = 0.5;
+// The least height (fraction of the leg length) of a swing foot's lowest point above its planted height.
+constexpr double kSwingClearance = 0.025;
+
+}  // namespace
+
+void Synthesizer::applyGroundContact(BlendedStyle& b) const {
+    const SynthesisModel& m = model_;
+    const GroundContact& g = m.ground;
+    if (!g.available) return;
+    // One cycle of poses without the correction: feet relative to the carrier, and their clearance.
+    const int M = kGroundSamples;
+    const int up = g.verticalAxis;
+    const int joints = static_cast<int>(m.skeleton.joints.size());
+    const int carrier = m.translationJoint, carrierParent = m.skeleton.joints[carrier].parent;
+    std::vector<const FootPoint*> points;
+    std::array<std::vector<int>, 2> sidePoints;
+    for (int side = 0; side < 2; ++side)
+        for (const FootPoint& point : g.feet[side]) {
+            sidePoints[side].push_back(static_cast<int>(points.size()));
+            points.push_back(&point);
+        }
+    const int P = static_cast<int>(points.size());
+    std::vector<double> channels(m.channelCount());
+    std::vector<Eigen::Quaterniond> rotations(joints);
+    std::vector<Eigen::Vector3d> positions(joints);
+    std::vector<Eigen::Vector3d> carrierPath(M);
+    std::vector<std::vector<double>> relative(2 * P, std::vector<double>(M));  // point p, horizontal axis h: row 2p + h
+    std::vector<double> clearance(static_cast<std::size_t>(M) * P), lift(M);
+    std::array<int, 2> horizontal{{(up + 1) % 3, (up + 2) % 3}};
+    Eigen::Matrix3d parentAxes =
+        Eigen::Matrix3d::Identity();  // constant: the carrier's ancestors have constant channels
+    for (int i = 0; i < M; ++i) {
+        pose(b, static_cast<double>(i) / M, channels.data());
+        forwardKinematics(channels.data(), rotations, &positions, 0);
+        if (i == 0 && carrierParent >= 0) parentAxes = rotations[carrierParent].toRotationMatrix();
+        carrierPath[i] = positions[carrier];
+        double lowest = 1e300;
+        for (int p = 0; p < P; ++p) {
+            Eigen::Vector3d world = positions[points[p]->joint];
+            if (points[p]->endSite >= 0)
+                world += rotations[points[p]->joint] * m.skeleton.endSites[points[p]->endSite].offset;
+            for (int h = 0; h < 2; ++h) relative[2 * p + h][i] = world[horizontal[h]] - carrierPath[i][horizontal[h]];
+            clearance[static_cast<std::size_t>(i) * P + p] = world[up] - points[p]->plantedHeight;
+            lowest = std::min(lowest, clearance[static_cast<std::size_t>(i) * P + p]);
+        }
+        // The foot nearest the ground touches it.
+        lift[i] = -lowest;
+        for (int p = 0; p < P; ++p) clearance[static_cast<std::size_t>(i) * P + p] += lift[i];
+    }
+    // Velocities of the points relative to the carrier (per cycle), spectrally.
+    std::vector<std::vector<double>> velocity(2 * P);
+    for (int r = 0; r < 2 * P; ++r) {
+        Spectrum spectrum = realFft(relative[r]);
+        for (int k = 0; k < static_cast<int>(spectrum.size()); ++k)
+            spectrum[k] *= (2 * k < M) ? cd(0.0, 2.0 * kPi * k) : cd(0.0);
+        velocity[r] = inverseRealFft(spectrum, M);
+    }
+    // The data's stride, in world axes.
+    Eigen::Vector3d strideLocal = Eigen::Vector3d::Zero();
+    for (int c = 0; c < m.channelCount(); ++c)
+        if (rootPositionAxis_[c] >= 0) strideLocal[rootPositionAxis_[c]] += b.displacement[c];
+    const Eigen::Vector3d strideWorld = parentAxes * strideLocal;
+    const Eigen::Vector2d stride(strideWorld[horizontal[0]], strideWorld[horizontal[1]]);
+    // The carrier moves against the planted foot: each foot's lowest point, weighted by how near
+    // the ground it is and how slowly it would move over the ground at the data's speed (a swing
+    // foot skimming the floor is not planted); both feet share the double support. When neither
+    // passes, the foot lowest in clearance plus forward speed relative to the carrier carries the
+    // body (a stance foot moves backwards, a swing foot forwards: moving forwards at `slow` counts
+    // as one band of clearance).
+    const double band = kContactBand * g.legLength, slow = kPlantedSpeed * std::max(stride.norm(), 1e-12);
+    const Eigen::Vector2d direction =
+        stride.norm() > 0 ? Eigen::Vector2d(stride.normalized()) : Eigen::Vector2d::UnitX();
+    std::array<std::vector<double>, 2> carrierVelocity{{std::vector<double>(M), std::vector<double>(M)}};
+    Eigen::Vector2d footTravel = Eigen::Vector2d::Zero();
+    for (int i = 0; i < M; ++i) {
+        double weightSum = 0, best = 1e300;
+        Eigen::Vector2d v = Eigen::Vector2d::Zero(), stanceVelocity = Eigen::Vector2d::Zero();
+        for (int side = 0; side < 2; ++side) {
+            int nearest = sidePoints[side][0];
+            for (int p : sidePoints[side])
+                if (clearance[static_cast<std::size_t>(i) * P + p] <
+                    clearance[static_cast<std::size_t>(i) * P + nearest])
+                    nearest = p;
+            const Eigen::Vector2d relativeVelocity(velocity[2 * nearest][i], velocity[2 * nearest + 1][i]);
+            const double x = clearance[static_cast<std::size_t>(i) * P + nearest] / band;
+            const double y = (relativeVelocity + stride).norm() / slow;
+            const double rank = x + std::max(0.0, relativeVelocity.dot(direction)) / slow;
+            if (rank < best) {
+                best = rank;
+                stanceVelocity = relativeVelocity;
+            }
+            if (x >= 1 || y >= 1) continue;
+            const double weight = (1 - x) * (1 - x) * (1 - y) * (1 - y);
+            v -= weight * relativeVelocity;
+            weightSum += weight;
+        }
+        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-stanceVelocity);
+        carrierVelocity[0][i] = v[0];
+        carrierVelocity[1][i] = v[1];
+        footTravel += v / M;
+    }
+    // Following the feet, a cycle travels as far as the legs step (footTravel). Keeping the data's
+    // stride instead: v -> alpha v + beta with alpha footTravel + beta = stride (the feet then slide
+    // by alpha - 1 of their speed); either way only the periodic part alpha (v - footTravel) is new.
+    const double alpha = !g.keepDataStride                  ? 1.0
+                         : footTravel.squaredNorm() > 1e-24 ? stride.dot(footTravel) / footTravel.squaredNorm()
+                                                            : 0.0;
+    // World-space correction per sample: the new horizontal path (the integral of the periodic
+    // part, trapezoids) minus the carrier's periodic horizontal motion, both centred; and the lift.
+    Eigen::MatrixXd world = Eigen::MatrixXd::Zero(M, 3);
+    for (int h = 0; h < 2; ++h) {
+        const double travel = footTravel[h];
+        std::vector<double> path(M, 0.0);
+        for (int i = 1; i < M; ++i)
+            path[i] = path[i - 1] + alpha * 0.5 * (carrierVelocity[h][i - 1] + carrierVelocity[h][i] - 2 * travel) / M;
+        double mean = 0;
+        for (int i = 0; i < M; ++i) {
+            world(i, horizontal[h]) = path[i] - (carrierPath[i][horizontal[h]] - strideWorld[horizontal[h]] * i / M);
+            mean += world(i, horizontal[h]) / M;
+        }
+        world.col(horizontal[h]).array() -= mean;
+    }
+    for (int i = 0; i < M; ++i) world(i, up) = lift[i];
+    // Into the carrier's channel axes (rows: (parentAxes^T w)^T = w^T parentAxes).
+    b.groundCorrection = world * parentAxes;
+    if (!g.keepDataStride) {
+        Eigen::Vector3d travel = strideWorld;
+        travel[horizontal[0]] = footTravel[0];
+        travel[horizontal[1]] = footTravel[1];
+        const Eigen::Vector3d local = parentAxes.transpose() * travel;
+        for (int a = 0; a < 3; ++a)
+            if (carrierChannel_[a] >= 0) b.displacement[carrierChannel_[a]] = local[a];
+    }
+}
+
+void Synthesizer::applyFootLock(BlendedStyle& b) const {
+    const SynthesisModel& m = model_;
+    if (!m.ground.available || !m.ground.lockFeet || !legs_[0].valid() || !legs_[1].valid()) return;
+    const int M = kGroundSamples, up = m.ground.verticalAxis;
+    const int joints = static_cast<int>(m.skeleton.joints.size());
+    std::vector<double> channels(m.channelCount());
+    std::vector<Eigen::Quaterniond> rotations(joints);
+    std::vector<Eigen::Vector3d> positions(joints);
+    // Foot points in world space at samples 0..M (M: the next cycle's start, one stride on).
+    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
+    detail::FootSamples samples;
+    samples.clearance.resize(M);
+    samples.from.resize(M);
+    samples.to.resize(M);
+    std::array<std::vector<int>, 2> pivot{{std::vector<int>(M), std::vector<int>(M)}};
+    Eigen::Vector3d stride = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= M; ++i) {
+        pose(b, static_cast<double>(i) / M, channels.data());
+        forwardKinematics(channels.data(), rotations, &positions, 0);
+        if (i == 0 || i == M) stride += (i == 0 ? -1.0 : 1.0) * positions[m.translationJoint];
+        for (int side = 0; side < 2; ++side) {
+            double lowest = 1e300;
+            for (std::size_t p = 0; p < m.ground.feet[side].size(); ++p) {
+                const FootPoint& point = m.ground.feet[side][p];
+                Eigen::Vector3d at = positions[point.joint];
+                if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
+                world[i][side].push_back(at);
+                if (i < M && at[up] - point.plantedHeight < lowest) {
+                    lowest = at[up] - point.plantedHeight;
+                    pivot[side][i] = static_cast<int>(p);
+                }
+            }
+            if (i < M) samples.clearance[i][side] = lowest;
+        }
+    }
+    for (int i = 0; i < M; ++i)
+        for (int side = 0; side < 2; ++side) {
+            samples.from[i][side] = world[i][side][pivot[side][i]];
+            samples.to[i][side] = world[i + 1][side][pivot[side][i]];
+        }
+    stride[up] = 0;
+    b.footLock =
+        detail::footLockTable(samples, up, kContactBand * m.ground.legLength,
+                              kPlantedSpeed * std::max(stride.norm(), 1e-12) / M, kSwingClearance * m.ground.legLength);
+}
+
+void detail::periodicCatmullRom(const Eigen::MatrixXd& table, double phase, double* out) {
+    const int M = static_cast<int>(table.rows());
+    const double x = phase * M;
+    const int i = std::min(static_cast<int>(x), M - 1);
+    const double t = x - i;
+    const int i0 = (i + M - 1) % M, i2 = (i + 1) % M, i3 = (i + 2) % M;
+    const double w0 = t * ((2 - t) * t - 1) / 2, w1 = (t * t * (3 * t - 5) + 2) / 2, w2 = t * ((4 - 3 * t) * t + 1) / 2,
+                 w3 = (t - 1) * t * t / 2;
+    for (int c = 0; c < table.cols(); ++c)
+        out[c] = w0 * table(i0, c) + w1 * table(i, c) + w2 * table(i2, c) + w3 * table(i3, c);
+}
+
+}  // namespace anechoic
