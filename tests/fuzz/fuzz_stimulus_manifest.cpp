@@ -2,7 +2,7 @@
 // or let anything but its documented errors escape; what it accepts must expand within the limits
 // and survive designToJson -> designFromJson unchanged. Build and run: docs/stimuli.md ("Fuzzing").
 #include "diagnostics.hpp"
-#include "stimulus_set.hpp"
+#include "stimulus_spec.hpp"
 
 #include <cstdint>
 #include <cstdlib>

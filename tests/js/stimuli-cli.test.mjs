@@ -10,22 +10,12 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { twelveStimuliDesign } from '../support/stimuli.mjs';
 
 const binary = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
 const skip = existsSync(binary) ? false : `native CLI not built at ${binary} (bash scripts/build-native.sh)`;
 let dir;
 let model;
-
-export const twelveStimuliDesign = {
-  format: 'anechoic-lab-stimulus-design',
-  version: 1,
-  base: { dotSet: 'troje15', duration: 1, durationUnit: 's', fps: 30, seed: 11, walkerHeight: 300 },
-  factors: [
-    { name: 'angry', parameter: 'style.angry', levels: [0, 0.5, 1] },
-    { name: 'view', parameter: 'azimuthDeg', levels: [0, 90] },
-    { name: 'manipulation', levels: [{ inverted: true, noiseDots: 10 }, { spatialScramble: true, phaseScramble: true, lifetimeDots: 6, lifetimeFrames: 4 }] },
-  ],
-};
 
 function run(args) {
   const r = spawnSync(binary, args, { encoding: 'utf8', maxBuffer: 1 << 28 });

@@ -119,49 +119,4 @@ std::string stimulusManifestCsv(const StimulusDesign& design, const std::vector<
     return out;
 }
 
-ManifestPromise manifestPromiseFromJson(const std::string& text, const std::string& fileName,
-                                        const StimulusLimits& limits) {
-    const StimulusDesign design = designFromJson(text, fileName, limits);  // format, version, size, design
-    auto refuse = [&](const std::string& message) { return InputError({Severity::Error, fileName, 0, 0, message}); };
-    const json doc = json::parse(text);
-    if (doc.value("format", std::string()) != kManifestFormat)
-        throw refuse("not a manifest (format " + std::string(kManifestFormat) + ")");
-    ManifestPromise promise;
-    const json& app = doc.value("app", json::object());
-    const json& model = doc.value("model", json::object());
-    if (!app.is_object() || !model.is_object()) throw refuse("app and model must be objects");
-    const json version = app.value("version", json());
-    const json sha = model.value("sha256", json());
-    if (!version.is_string() || !sha.is_string()) throw refuse("app.version and model.sha256 must be strings");
-    promise.appVersion = version.get<std::string>();
-    promise.modelSha256 = sha.get<std::string>();
-    const json& stimuli = doc.value("stimuli", json());
-    if (!stimuli.is_array()) throw refuse("stimuli must be an array");
-    std::vector<DesignedStimulus> expected;
-    try {
-        expected = expandDesign(design, limits);
-    } catch (const std::invalid_argument& error) {
-        throw refuse(error.what());
-    }
-    if (stimuli.size() != expected.size())
-        throw refuse("stimuli lists " + std::to_string(stimuli.size()) + " stimuli, its design makes " +
-                     std::to_string(expected.size()));
-    for (std::size_t i = 0; i < stimuli.size(); ++i) {
-        const std::string at = "stimuli[" + std::to_string(i) + "]";
-        const json& s = stimuli[i];
-        if (!s.is_object()) throw refuse(at + " must be an object");
-        const json id = s.value("id", json()), parameters = s.value("parameters", json());
-        const json hashes = s.value("sha256", json::object());
-        if (!id.is_string() || id.get<std::string>() != expected[i].id)
-            throw refuse(at + ".id must be '" + expected[i].id + "'");
-        // The listed parameters must be what the design gives (a hand-edited list would not regenerate).
-        if (!parameters.is_object() || parameters != json::parse(specToJson(expected[i].spec)))
-            throw refuse(at + ".parameters differ from what the manifest's design gives for " + expected[i].id);
-        if (!hashes.is_object() || !hashes.value("csv", json()).is_string())
-            throw refuse(at + ".sha256.csv must be a string");
-        promise.csvSha256.emplace_back(expected[i].id, hashes["csv"].get<std::string>());
-    }
-    return promise;
-}
-
 }  // namespace anechoic

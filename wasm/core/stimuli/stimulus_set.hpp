@@ -34,14 +34,4 @@ std::string stimulusManifestJson(const StimulusDesign& design, const std::vector
                                  const StimulusSetInfo& info);
 std::string stimulusManifestCsv(const StimulusDesign& design, const std::vector<StimulusRecord>& records);
 
-// What a manifest promises: the model it was made from and each stimulus's CSV hash.
-struct ManifestPromise {
-    std::string appVersion, modelSha256;
-    std::vector<std::pair<std::string, std::string>> csvSha256;  // id, hash in manifest order
-};
-// Throws InputError (as designFromJson) for a malformed, oversized or newer manifest, or one whose
-// stimuli do not match its own design's expansion.
-ManifestPromise manifestPromiseFromJson(const std::string& text, const std::string& fileName,
-                                        const StimulusLimits& limits = {});
-
 }  // namespace anechoic

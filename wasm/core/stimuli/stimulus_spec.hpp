@@ -99,4 +99,14 @@ long long designCount(const StimulusDesign& design, const StimulusLimits& limits
 
 const char* dotSetName(DotSet set);
 
+// What a manifest promises: the model it was made from and each stimulus's CSV hash.
+struct ManifestPromise {
+    std::string appVersion, modelSha256;
+    std::vector<std::pair<std::string, std::string>> csvSha256;  // id, hash in manifest order
+};
+// Throws InputError (as designFromJson) for a malformed, oversized or newer manifest, or one whose
+// stimuli do not match its own design's expansion.
+ManifestPromise manifestPromiseFromJson(const std::string& text, const std::string& fileName,
+                                        const StimulusLimits& limits = {});
+
 }  // namespace anechoic
