@@ -6,6 +6,34 @@
 
 namespace anechoic {
 
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+
+struct Twiddles {
+    int frames = 0, samples = 0;
+    std::vector<double> cosFrame, sinFrame, cosSample, sinSample;  // at 2 pi j / frames, 2 pi j / samples
+};
+
+// The tables of the last (frames, samples) asked for: a corpus has few distinct cycle lengths.
+const Twiddles& twiddles(int frames, int samples) {
+    thread_local Twiddles w;
+    if (w.frames == frames && w.samples == samples) return w;
+    const auto fill = [](int count, std::vector<double>& c, std::vector<double>& s) {
+        c.resize(count);
+        s.resize(count);
+        for (int j = 0; j < count; ++j) {
+            c[j] = std::cos(kTwoPi * j / count);
+            s[j] = std::sin(kTwoPi * j / count);
+        }
+    };
+    fill(frames, w.cosFrame, w.sinFrame);
+    fill(samples, w.cosSample, w.sinSample);
+    w.frames = frames;
+    w.samples = samples;
+    return w;
+}
+}  // namespace
+
 std::vector<double> normaliseCycle(const FrameSignal& x, int start, int end, int samples, bool removeDrift) {
     const int m = end - start;
     if (m < 2 || samples < 1)
@@ -15,26 +43,27 @@ std::vector<double> normaliseCycle(const FrameSignal& x, int start, int end, int
     const double drift = removeDrift ? x(end) - x(start) : 0.0;
     std::vector<double> y(m);
     for (int t = 0; t < m; ++t) y[t] = x(start + t) - drift * t / m;
-    // DFT of the m cycle values (m is a few dozen to a few hundred frames: direct is fine).
-    constexpr double kTwoPi = 6.28318530717958647692;
+    // DFT of the m cycle values (m is a few dozen to a few hundred frames: direct is fine), with
+    // the sines and cosines from tables: phase 2 pi k t / m only takes the m values 2 pi j / m
+    // (j = k t mod m), and the resampling phase 2 pi k u / m = 2 pi k s / samples the samples
+    // values 2 pi j / samples. Calling sin and cos for every term made this the cost of the
+    // synthesis model (every channel of every kept cycle; 16 s of the page's analysis).
+    const Twiddles& w = twiddles(m, samples);
     const int half = m / 2;
     std::vector<double> re(half + 1, 0.0), im(half + 1, 0.0);
     for (int k = 0; k <= half; ++k)
-        for (int t = 0; t < m; ++t) {
-            const double phase = kTwoPi * k * t / m;
-            re[k] += y[t] * std::cos(phase);
-            im[k] -= y[t] * std::sin(phase);
+        for (int t = 0, j = 0; t < m; ++t, j = j + k < m ? j + k : j + k - m) {
+            re[k] += y[t] * w.cosFrame[j];
+            im[k] -= y[t] * w.sinFrame[j];
         }
     std::vector<double> out(samples);
     for (int s = 0; s < samples; ++s) {
-        const double u = static_cast<double>(s) * m / samples;  // position in frames
         double v = re[0];
-        for (int k = 1; k <= half; ++k) {
+        for (int k = 1, j = s; k <= half; ++k, j = j + s < samples ? j + s : j + s - samples) {
             // The Nyquist bin of an even m counts once, as a cosine: this keeps the result real
             // and still passes through every frame value.
             const double weight = (m % 2 == 0 && k == half) ? 1.0 : 2.0;
-            const double phase = kTwoPi * k * u / m;
-            v += weight * (re[k] * std::cos(phase) - im[k] * std::sin(phase));
+            v += weight * (re[k] * w.cosSample[j] - im[k] * w.sinSample[j]);
         }
         out[s] = v / m;
     }
