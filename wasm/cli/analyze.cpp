@@ -229,14 +229,28 @@ constexpr int kSweep = 8;
 
 // The VAF table of every method and n. With --no-sweep: PCA from the one SVD and the fitted
 // model at its own n (the other cells NaN); otherwise every method refitted for every n.
-SweepResult vafTable(const AnalysisResult& r, const Settings& s) {
+// The sweep's cells run in parallel on --threads threads; progress names the cells finished and
+// the fit in progress.
+SweepResult vafTable(const AnalysisResult& r, const Settings& s, ProgressLine& progress) {
     const int upTo = std::max(kSweep, r.separation.sources.count());
     if (s.sweep && !r.cancelled) {
         SweepOptions o;
         o.maxSources = std::min<int>(upTo, static_cast<int>(std::min(r.dataset.X.rows(), r.dataset.X.cols())));
         o.separation = s.analysis.separation;
         o.separation.progress = nullptr;
-        return baselineSweep(r.dataset.X, o);
+        const auto started = std::chrono::steady_clock::now();
+        o.progress = [&](const SweepProgress& p) {
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            progress.show("analyze: VAF table, " + std::to_string(p.cell) + " of " + std::to_string(p.cells) +
+                              " cells done, " + fixed(seconds, 0) + " s; " + baselineMethodName(p.method) +
+                              " n = " + std::to_string(p.sources) +
+                              (p.iteration >= 0 ? ", iteration " + std::to_string(p.iteration) : " done"),
+                          p.cell == p.cells && p.iteration < 0);
+            return true;
+        };
+        SweepResult table = baselineSweep(r.dataset.X, o);
+        progress.finish();
+        return table;
     }
     SweepResult t;
     const std::vector<double> pca = pcaVafSweep(r.pca, upTo);
@@ -630,8 +644,10 @@ int analyze(const std::vector<std::string>& args) {
             status = kInputError;
             if (!s.json) std::cerr << t.name << ": unusable: " << t.reason << '\n';
         }
-    if (!s.quiet && s.sweep) std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << "\n";
-    const SweepResult table = vafTable(*result, s);
+    if (!s.quiet && s.sweep)
+        std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << " on "
+                  << s.analysis.separation.threads << " thread(s)\n";
+    const SweepResult table = vafTable(*result, s, progress);
     if (s.json)
         writeDocument(parsed, trialOfFile, result.get(), "", s, table);
     else

@@ -76,3 +76,35 @@ TEST(BaselineSweep, CancelStopsAndKeepsFinishedCells) {
     o.minSources = 0;
     EXPECT_THROW(baselineSweep(m.X, o), std::invalid_argument);
 }
+
+TEST(BaselineSweep, TableIsIdenticalForAnyThreadCountAndGrowsNByN) {
+    SyntheticMixtureOptions data;
+    data.rows = 40;
+    data.positive = true;
+    data.maxDelay = 15;
+    data.noise = 0.01;
+    data.seed = 5;
+    const SyntheticMixture m = makeSyntheticMixture(data);
+    SweepOptions o = quickSweep();
+    o.separation.maxIterations = 40;
+    std::vector<int> order;  // n of each finished cell, single thread
+    o.progress = [&](const SweepProgress& p) {
+        if (p.iteration < 0) order.push_back(p.sources);
+        return true;
+    };
+    const SweepResult one = baselineSweep(m.X, o);
+    o.progress = nullptr;
+    o.separation.threads = 2;
+    const SweepResult two = baselineSweep(m.X, o);
+    o.separation.threads = 3;
+    const SweepResult three = baselineSweep(m.X, o);
+    for (std::size_t k = 0; k < one.methods.size(); ++k)
+        for (std::size_t c = 0; c < one.sources.size(); ++c) {
+            EXPECT_FALSE(std::isnan(one.vaf[k][c]));
+            EXPECT_EQ(one.vaf[k][c], two.vaf[k][c]) << baselineMethodName(one.methods[k]) << " n=" << one.sources[c];
+            EXPECT_EQ(one.vaf[k][c], three.vaf[k][c]) << baselineMethodName(one.methods[k]) << " n=" << one.sources[c];
+        }
+    // PCA's four cells first (one SVD), then the other methods n by n.
+    const std::vector<int> expected{1, 2, 3, 4, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
+    EXPECT_EQ(order, expected);
+}

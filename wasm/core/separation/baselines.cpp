@@ -1,9 +1,12 @@
 #include "baselines.hpp"
 
 #include "fastica.hpp"
+#include "parallel_for.hpp"
 #include "pca.hpp"
 
+#include <atomic>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 namespace anechoic {
@@ -22,6 +25,22 @@ const char* baselineMethodName(BaselineMethod method) {
     return "unknown";
 }
 
+namespace {
+// PCA's VAF for n = 1..upTo from one SVD: the share of the centred energy in the first n
+// singular values (equal to 1 - ||X - X^_n||^2 / ||X - row means||^2 up to rounding).
+std::vector<double> pcaVafs(const Eigen::MatrixXd& X, int upTo) {
+    const PcaResult p = pca(X, upTo);
+    const double total = p.singularValues.squaredNorm();
+    std::vector<double> out;
+    double sum = 0;
+    for (int k = 0; k < upTo; ++k) {
+        sum += p.singularValues[k] * p.singularValues[k];
+        out.push_back(total > 0 ? sum / total : 1.0);
+    }
+    return out;
+}
+}  // namespace
+
 SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options) {
     if (options.minSources < 1 || options.maxSources < options.minSources)
         throw std::invalid_argument("baselineSweep: need 1 <= minSources <= maxSources, got " +
@@ -33,15 +52,44 @@ SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options)
     const std::size_t count = result.sources.size();
     result.vaf.assign(options.methods.size(), std::vector<double>(count, std::numeric_limits<double>::quiet_NaN()));
     const int cells = static_cast<int>(options.methods.size() * count);
-    int cell = 0;
-    for (std::size_t m = 0; m < options.methods.size() && !result.cancelled; ++m)
-        for (std::size_t c = 0; c < count && !result.cancelled; ++c) {
+
+    // Progress and cancel are serialised: the callback may be called from the cells' threads.
+    std::mutex lock;
+    std::atomic<bool> stop{false};
+    int finished = 0;
+    const auto report = [&](const SweepProgress& p) {
+        if (!options.progress) return;
+        if (!options.progress(p)) stop = true;
+    };
+    const auto done = [&](std::size_t m, std::size_t c, double vaf) {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (stop) return;  // cancelled meanwhile: the cell is not kept
+        result.vaf[m][c] = vaf;
+        report({options.methods[m], result.sources[c], ++finished, cells, -1, vaf});
+    };
+
+    // PCA first, every n from one SVD (it is instant and draws the linear baseline at once).
+    std::vector<std::pair<std::size_t, std::size_t>> queue;  // (method, n index), n by n
+    for (std::size_t m = 0; m < options.methods.size(); ++m)
+        if (options.methods[m] == BaselineMethod::Pca) {
+            const std::vector<double> v = pcaVafs(X, options.maxSources);
+            for (std::size_t c = 0; c < count && !stop; ++c) done(m, c, v[options.minSources - 1 + c]);
+        }
+    for (std::size_t c = 0; c < count; ++c)
+        for (std::size_t m = 0; m < options.methods.size(); ++m)
+            if (options.methods[m] != BaselineMethod::Pca) queue.emplace_back(m, c);
+
+    // The remaining cells, one per thread at a time in that order (the cells are the parallel
+    // grain, each fit runs on one thread): every cell is computed independently, so the table
+    // does not depend on the thread count.
+    std::atomic<std::size_t> next{0};
+    parallelFor(options.separation.threads, options.separation.threads, [&](int, int, int) {
+        for (std::size_t q = next++; q < queue.size() && !stop; q = next++) {
+            const auto [m, c] = queue[q];
             const BaselineMethod method = options.methods[m];
             const int n = result.sources[c];
             double vaf = 0;
-            if (method == BaselineMethod::Pca) {
-                vaf = pca(X, n).vaf;
-            } else if (method == BaselineMethod::FastIca) {
+            if (method == BaselineMethod::FastIca) {
                 FastIcaOptions ica;
                 ica.components = n;
                 ica.seed = options.fastIcaSeed;
@@ -50,23 +98,18 @@ SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options)
                 SeparationOptions fit = options.separation;
                 fit.sources = n;
                 fit.positive = method == BaselineMethod::AnechoicPositive;
-                bool stop = false;
-                if (options.progress)
-                    fit.progress = [&](const FitProgress& p) {
-                        stop = !options.progress({method, n, cell, cells, p.iteration, p.vaf});
-                        return !stop;
-                    };
-                const SeparationResult r = separate(X, fit);
-                if (stop) {
-                    result.cancelled = true;
-                    break;
-                }
-                vaf = r.vaf;
+                fit.threads = 1;
+                fit.progress = [&, method, n](const FitProgress& p) {
+                    const std::lock_guard<std::mutex> guard(lock);
+                    if (!stop) report({method, n, finished, cells, p.iteration, p.vaf});
+                    return !stop;
+                };
+                vaf = separate(X, fit).vaf;
             }
-            result.vaf[m][c] = vaf;
-            ++cell;
-            if (options.progress && !options.progress({method, n, cell, cells, -1, vaf})) result.cancelled = true;
+            if (!stop) done(m, c, vaf);
         }
+    });
+    result.cancelled = stop;
     return result;
 }
 

@@ -2,6 +2,10 @@
 // and the anechoic model with positive weights, all on the same X and with the same VAF
 // definition (1 - ||X - X^||^2 / ||X - row means||^2). The app runs it in its worker, so it
 // reports progress and can be cancelled.
+// Order: PCA for every n at once (one SVD), then n by n the other methods (FastICA, anechoic,
+// anechoic positive for n, then for n + 1), so the curves grow from the left as cells finish.
+// With separation.threads > 1 (native) the cells run in parallel, one fit per thread; the table
+// is identical for any thread count.
 #pragma once
 
 #include "separation.hpp"
@@ -35,7 +39,7 @@ struct SweepOptions {
                                         BaselineMethod::AnechoicPositive};
     SeparationOptions separation;  // for the anechoic fits (sources and positive are set per cell)
     std::uint64_t fastIcaSeed = 1;
-    SweepProgressCallback progress;
+    SweepProgressCallback progress;  // called from one thread at a time (possibly not the caller's)
 };
 
 struct SweepResult {
