@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 using namespace anechoic;
@@ -286,4 +287,21 @@ TEST(StimulusDisplay, TranslatingWalkerTravelsForwardTreadmillStaysInPlace) {
     const double inPlace = static_cast<double>(treadmill.at(last, 8, 2) - treadmill.at(0, 8, 2)) * kPositionGrid;
     EXPECT_GT(travelled, 50) << "the pelvis moves forward (cm) over 1.5 s";
     EXPECT_LT(std::fabs(inPlace), 10);
+}
+
+TEST(StimulusDots, FoundFromRolesOnTheBandaiLayout) {
+    if (!std::filesystem::exists(anechoic::testing::bandaiFolder()))
+        GTEST_SKIP() << "shared data absent at " << anechoic::testing::bandaiFolder();
+    const anechoic::testing::ParsedTrials bandai = anechoic::testing::bandaiTrials();
+    ASSERT_FALSE(bandai.motions.empty());
+    SynthesisModel model;  // the dot sets need only the skeleton
+    model.skeleton = *bandai.motions[0];
+    std::vector<std::string> labels;
+    StimulusSpec s;
+    for (DotSet set : {DotSet::Johansson13, DotSet::Troje15}) {
+        s.dotSet = set;
+        const std::vector<int> joints = stimulusDotJoints(model, s, labels);
+        EXPECT_EQ(std::set<int>(joints.begin(), joints.end()).size(), set == DotSet::Troje15 ? 15u : 13u);
+        for (int j : joints) EXPECT_NE(model.skeleton.joints[j].name, "joint_Root") << "no dot on the dummy root";
+    }
 }

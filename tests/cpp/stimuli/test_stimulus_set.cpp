@@ -74,6 +74,10 @@ TEST(StimulusDesign, ExpandsEveryCombinationLastFactorFastest) {
 TEST(StimulusDesign, RefusesBadDocumentsWithAMessage) {
     EXPECT_NE(refusal("{\"format\": \"anechoic-lab-stimulus-design\",\n \"version\": 1,, }").find("design.json:2:"),
               std::string::npos);
+    // Found by fuzzing: a number beyond double's range threw nlohmann's out_of_range, not a parse error.
+    EXPECT_NE(refusal(R"({"format": "anechoic-lab-stimulus-design", "version": 1, "base": {"fps": 1e316}})")
+                  .find("design.json: error: not valid JSON: [json.exception.out_of_range.406] number overflow"),
+              std::string::npos);
     EXPECT_NE(refusal(R"({"format": "anechoic-lab-model", "version": 1})").find("is not anechoic-lab-stimulus-design"),
               std::string::npos);
     EXPECT_NE(refusal(R"({"format": "anechoic-lab-stimuli", "version": 2})").find("newer"), std::string::npos);

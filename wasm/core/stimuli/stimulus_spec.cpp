@@ -268,6 +268,8 @@ StimulusDesign designFromJson(const std::string& source, const std::string& file
             line += source[i] == '\n';
         }
         throw refuse(std::string("not valid JSON: ") + error.what(), line, column);
+    } catch (const json::exception& error) {  // e.g. out_of_range: a number beyond double (found by fuzzing)
+        throw refuse(std::string("not valid JSON: ") + error.what());
     }
     try {
         if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
