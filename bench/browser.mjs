@@ -3,7 +3,8 @@
 // the wasm core being ready, to the built-in demo corpus's first file being shown, and to the
 // first animation frame drawn after it; then the time from dropping a demo BVH file to its first
 // drawn frame; frames per second of the avatar, idle and while an input is moved; frames per
-// second of the compare view (three walkers: recorded, anechoic, PCA). Median of repeated page
+// second of the compare view (three walkers: recorded, anechoic, PCA); the first-use times
+// (click on "Analyse the walks" -> sliders -> Fig. 1 complete). Median of repeated page
 // loads, one JSON line per measurement. The render scale the viewer settled on (it lowers the
 // resolution while frames miss 1/60 s) is reported with each frame rate.
 //
@@ -78,12 +79,13 @@ function instrument() {
     const d = document.body?.dataset;
     if (!d) return;
     if (d.wasm === 'ready' && !window.__bench.marks.wasmReady) window.__bench.marks.wasmReady = performance.now();
+    if (d.sweep === 'done' && !window.__bench.marks.sweepDone) window.__bench.marks.sweepDone = performance.now();
     if (d.loaded && !window.__bench.marks.loaded) {
       window.__bench.marks.loaded = performance.now();
       requestAnimationFrame(() => requestAnimationFrame(() => { window.__bench.marks.firstFrame = performance.now(); }));
     }
   };
-  new MutationObserver(mark).observe(document, { attributes: true, subtree: true, attributeFilter: ['data-wasm', 'data-loaded'] });
+  new MutationObserver(mark).observe(document, { attributes: true, subtree: true, attributeFilter: ['data-wasm', 'data-loaded', 'data-sweep'] });
   const count = () => { window.__bench.frames++; requestAnimationFrame(count); };
   requestAnimationFrame(count);
 }
@@ -112,6 +114,7 @@ const server = await startServer();
 const browser = await launchBrowser();
 const startup = { wasmReady: [], loaded: [], firstFrame: [] };
 const drop = [];
+const firstUse = { clickToSliders: [], slidersToFig1: [] };
 const phases = { idle: [], moving: [], compare: [] };
 let note = '';
 let sweepRunning = false;
@@ -124,11 +127,18 @@ try {
     await page.waitForFunction(() => window.__bench.marks.firstFrame, null, { timeout: 60_000 });
     const marks = await page.evaluate(() => window.__bench.marks);
     for (const key of Object.keys(startup)) startup[key].push(marks[key]);
-    // The rest of the corpus, then an analysis, so that the style sliders exist.
+    // The rest of the corpus, then an analysis as a first-time visitor starts it (the sliders
+    // panel's "Analyse the walks"): the time until the style sliders exist, and until the
+    // background Fig. 1 sweep that follows has finished.
     await page.waitForFunction(() => document.body.dataset.session, null, { timeout: 120_000 });
-    await page.click('#tab-analysis');
-    await page.click('#run-analysis');
-    await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 300_000 });
+    const clicked = await page.evaluate(() => performance.now());
+    await page.click('#styles-analyse');
+    await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 600_000, polling: 50 });
+    const slidersReady = await page.evaluate(() => performance.now());
+    firstUse.clickToSliders.push(slidersReady - clicked);
+    const sweepFinished = await page.waitForFunction(() => window.__bench.marks.sweepDone, null, { timeout: 900_000 })
+      .then(() => true, () => false);
+    if (sweepFinished) firstUse.slidersToFig1.push((await page.evaluate(() => window.__bench.marks.sweepDone)) - slidersReady);
 
     // A dropped demo file: from the drop to its first drawn frame.
     const t0 = await page.evaluate(() => {
@@ -143,11 +153,9 @@ try {
     drop.push((await page.evaluate(() => window.__bench.marks.firstFrame)) - t0);
 
     // Frames per second over 3 s, idle and while an input moves at 30 Hz; then the compare view.
-    // First the explained-variance sweep that follows a fit ends: it computes in a second worker
-    // and would take the frames' CPU.
-    const sweepDone = await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 })
-      .then(() => true, () => false);
-    if (!sweepDone) sweepRunning = true;
+    // Measured after the explained-variance sweep ended (waited for above): it computes in a
+    // second worker and would take the frames' CPU.
+    if (!sweepFinished) sweepRunning = true;
     await page.evaluate(() => {
       const emotion = [...document.querySelectorAll('#style-sliders input[type="range"]')].filter((i) => !i.disabled);
       const inputs = emotion.length ? emotion : [document.getElementById('speed')];
@@ -200,6 +208,12 @@ const ms = (v) => +median(v).toFixed(0);
 console.log(JSON.stringify({ bench: 'browser', measure: 'startup', repeats, wasm_ready_ms: ms(startup.wasmReady),
   demo_file_shown_ms: ms(startup.loaded), first_frame_ms: ms(startup.firstFrame),
   note: 'navigation start -> wasm ready -> demo corpus generated and its first file shown -> next animation frame' }));
+console.log(JSON.stringify({ bench: 'browser', measure: 'first use', repeats, viewport: '1280x720', open_to_first_frame_ms: ms(startup.firstFrame),
+  click_to_sliders_ms: ms(firstUse.clickToSliders),
+  sliders_to_fig1_ms: firstUse.slidersToFig1.length ? ms(firstUse.slidersToFig1) : null,
+  load_average: existsSync('/proc/loadavg') ? +readFileSync('/proc/loadavg', 'utf8').split(' ')[0] : null,
+  note: 'demo corpus (195 walks): "Analyse the walks" clicked -> style sliders on the page -> background Fig. 1 sweep done' +
+    (firstUse.slidersToFig1.length < firstUse.clickToSliders.length ? `; the sweep did not finish within 15 min in ${firstUse.clickToSliders.length - firstUse.slidersToFig1.length} load(s)` : '') }));
 console.log(JSON.stringify({ bench: 'browser', measure: 'drop', repeats, file: demoFile.name, bytes: demoFile.text.length,
   drop_to_first_frame_ms: ms(drop) }));
 const of = (phase, pick) => median(phases[phase].map(pick));

@@ -100,8 +100,13 @@ export function ratios(byBench) {
   const startup = browser.find((r) => r.measure === 'startup');
   const drop = browser.find((r) => r.measure === 'drop');
   const fps = browser.find((r) => r.measure === 'fps');
+  const firstUse = browser.find((r) => r.measure === 'first use');
   if (startup) lines.push(`Browser (headless Chromium, SwiftShader): page open → wasm ready ${startup.wasm_ready_ms} ms → demo file shown ${startup.demo_file_shown_ms} ms → first frame ${startup.first_frame_ms} ms`);
   else missing('Browser timings');
+  // Issue #18's targets: open -> walker <= 2 s, "Analyse the walks" -> sliders <= 8 s, Fig. 1 <= 30 s after.
+  if (firstUse) lines.push(`Browser first use (demo, 1280x720, load average ${firstUse.load_average}): open → first walker ${firstUse.open_to_first_frame_ms} ms (target 2000), ` +
+    `"Analyse the walks" → sliders ${f(firstUse.click_to_sliders_ms / 1000, 1)} s (target 8), → Fig. 1 complete ${firstUse.sliders_to_fig1_ms === null ? 'not finished' : `${f(firstUse.sliders_to_fig1_ms / 1000, 1)} s`} after (target 30)`);
+  else missing('Browser first-use timings');
   if (drop) lines.push(`Browser: dropped demo BVH (${Math.round(drop.bytes / 1000)} kB) → first frame ${drop.drop_to_first_frame_ms} ms`);
   if (fps) lines.push(`Browser: ${fps.fps_moving_input} fps while moving an input / ${fps.fps_idle} fps idle = ${f(fps.fps_moving_input / fps.fps_idle)} (${fps.note})`);
   return lines;

@@ -1,9 +1,10 @@
 // Embind: the whole analysis (wasm/core/pipeline/analysis.hpp) in one call, for the app's worker.
 // Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
-//   progress({stage}) at the start of each stage, and {stage: 'separation', restart, iteration,
-//   cost, vaf} after every iteration of the fit; returning false from the latter cancels (the
-//   result then has cancelled = true and the best model so far).
+//   progress({stage}) at the start of each stage (and 'synthesis model' when options.synthesis),
+//   and {stage: 'separation', restart, iteration, cost, vaf} after every iteration of the fit;
+//   returning false from the latter cancels (the result then has cancelled = true and the best
+//   model so far).
 #include "analysis.hpp"
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
@@ -145,6 +146,11 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
         if (r.emotionFitted) out.set("emotion", emotionToJs(r));
         // The synthesis model (anechoic-lab-model JSON) for the sliders, or why there is none.
         if (has(options, "synthesis") && options["synthesis"].as<bool>()) {
+            if (report) {
+                val p = val::object();
+                p.set("stage", std::string("synthesis model"));
+                progress(p);
+            }
             try {
                 out.set("synthesisModel", synthesisModelToJson(buildSynthesisModel(r, inputs)));
             } catch (const std::exception& error) {

@@ -276,7 +276,7 @@ export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, Separati
 }
 
 export type AnalysisProgress =
-  | { stage: 'dataset' | 'separation' | 'comparison' | 'emotion model' }
+  | { stage: 'dataset' | 'separation' | 'comparison' | 'emotion model' | 'synthesis model' }
   | { stage: 'separation'; restart: number; iteration: number; cost: number; vaf: number };
 
 export interface AnalysisResult {

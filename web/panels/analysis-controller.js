@@ -3,6 +3,7 @@
 import { readSettings, writeSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
 import { parts } from './dom.js';
+import { createAnalysisProgress } from './analysis-progress.js';
 
 // root: the Analyse tab; emotionsRoot: the Emotions tab (its results follow each analysis).
 // otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
@@ -70,21 +71,20 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     setRunEnabled(false);
     cancel.disabled = false;
     bar.hidden = false;
-    bar.removeAttribute('value');
+    bar.max = 1;
+    bar.value = 0;
     document.body.dataset.analysis = 'running';
     // Cross-origin isolated pages share memory with the worker: cancel lands at the next iteration.
     cancelFlag = globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null;
     status.textContent = `Analysing ${files.length} files…`;
+    // The worker fits with the separation's defaults (3 starts of at most 100 iterations).
+    const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
     try {
       const result = await getClient().call('analyse', { files, settings, cancel: cancelFlag?.buffer ?? null }, {
         onProgress: (p) => {
-          if (p.iteration === undefined) {
-            status.textContent = `Stage: ${p.stage}…`;
-            return;
-          }
-          bar.max = 1;
-          bar.value = Math.min(1, p.iteration / 100);
-          status.textContent = `Fitting: restart ${p.restart + 1}, iteration ${p.iteration}, VAF ${(100 * p.vaf).toFixed(2)}%`;
+          const { fraction, text } = progress(p);
+          bar.value = fraction;
+          status.textContent = text;
         },
       });
       showResults(result, settings);

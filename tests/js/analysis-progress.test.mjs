@@ -1,0 +1,44 @@
+// The Analyse tab's progress (web/panels/analysis-progress.js): one bar over every stage that
+// never goes back, and a VAF only when it means something.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createAnalysisProgress, stageWeights } from '../../web/panels/analysis-progress.js';
+
+// The worker's messages for 3 starts, the second running past maxIterations (source replacement).
+function messages() {
+  const out = [{ stage: 'dataset' }, { stage: 'separation' }];
+  for (const [restart, iterations] of [[0, 40], [1, 170], [2, 60]])
+    for (let iteration = 0; iteration <= iterations; ++iteration) out.push({ stage: 'separation', restart, iteration, vaf: iteration === 0 ? -0.1154 : 0.9 });
+  out.push({ stage: 'comparison' }, { stage: 'emotion model' }, { stage: 'synthesis model' });
+  return out;
+}
+
+test('the fraction rises monotonically from the first stage to the last and stays within 0..1', () => {
+  const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
+  let last = -1;
+  for (const p of messages()) {
+    const { fraction } = progress(p);
+    assert.ok(fraction >= last, `went back from ${last} to ${fraction} at ${JSON.stringify(p)}`);
+    assert.ok(fraction >= 0 && fraction <= 1);
+    last = fraction;
+  }
+  const weightBeforeSynthesis = 1 - stageWeights['synthesis model'];
+  assert.ok(Math.abs(last - weightBeforeSynthesis) < 1e-12, `the last stage starts at ${last}`);
+});
+
+test('the fit fills its share start by start: halfway through the second of three starts is half of it', () => {
+  const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
+  progress({ stage: 'dataset' });
+  const { fraction } = progress({ stage: 'separation', restart: 1, iteration: 50, vaf: 0.9 });
+  assert.ok(Math.abs(fraction - (stageWeights.dataset + stageWeights.separation / 2)) < 1e-12, String(fraction));
+});
+
+test('no VAF before the first iteration or when it is not positive; every stage says what it does', () => {
+  const progress = createAnalysisProgress();
+  assert.doesNotMatch(progress({ stage: 'separation', restart: 0, iteration: 0, vaf: -0.1154 }).text, /VAF|−|-11/);
+  assert.doesNotMatch(progress({ stage: 'separation', restart: 0, iteration: 3, vaf: -0.02 }).text, /VAF/);
+  assert.match(progress({ stage: 'separation', restart: 0, iteration: 4, vaf: 0.8512 }).text, /start 1 of 3, iteration 4, VAF so far 85\.1%/);
+  for (const stage of Object.keys(stageWeights)) assert.match(progress({ stage }).text, /\w{4,}.*…$/);
+  const sum = Object.values(stageWeights).reduce((a, w) => a + w, 0);
+  assert.ok(Math.abs(sum - 1) < 1e-12, `weights sum to ${sum}`);
+});
