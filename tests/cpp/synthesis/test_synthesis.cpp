@@ -5,6 +5,8 @@
 #include "analysis.hpp"
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
+#include "euler.hpp"
+#include "flexion_setting.hpp"
 #include "joint_roles.hpp"
 #include "synthesis.hpp"
 
@@ -362,13 +364,61 @@ TEST(Synthesis, RootSpeedMatchesTheStrideAndCycleDuration) {
     EXPECT_NE(s.cycleSeconds(oneHot(-1)), s.cycleSeconds(oneHot(3)));
 }
 
+// Weights, durations, the modelled trajectories and the position channels blend linearly; joint
+// rotations blend as rotations (detail/rotation_blend.hpp).
 TEST(Synthesis, BlendsAreLinearInTheStyleValues) {
     const Synthesizer& s = synthesizer();
+    const SynthesisModel& m = s.model();
     const Eigen::VectorXd a = oneHot(0), b = oneHot(2) * 2.0 - oneHot(1);
     const BlendedStyle ba = s.blend(a), bb = s.blend(b), mid = s.blend(0.5 * (a + b));
     EXPECT_LT((mid.weights - 0.5 * (ba.weights + bb.weights)).norm(), 1e-12);
     EXPECT_NEAR(mid.cycleSeconds, 0.5 * (ba.cycleSeconds + bb.cycleSeconds), 1e-12);
-    EXPECT_LT((mid.channelCoefficients - 0.5 * (ba.channelCoefficients + bb.channelCoefficients)).norm(), 1e-9);
+    EXPECT_LT((mid.dofCoefficients - 0.5 * (ba.dofCoefficients + bb.dofCoefficients)).norm(), 1e-9);
+    for (const Joint& joint : m.skeleton.joints)
+        for (std::size_t c = 0; c < joint.channels.size(); ++c)
+            if (!isRotation(joint.channels[c])) {
+                const int column = joint.firstChannel + static_cast<int>(c);
+                EXPECT_LT((mid.channelCoefficients.col(column) -
+                           0.5 * (ba.channelCoefficients.col(column) + bb.channelCoefficients.col(column)))
+                              .norm(),
+                          1e-9)
+                    << joint.name;
+            }
+}
+
+// A one-hot style keeps its own channel cycles; half a style is the geodesic midpoint (slerp) of
+// the neutral's and the style's rotation at every phase, for every joint.
+TEST(Synthesis, RotationsBlendAsRotations) {
+    const Synthesizer& s = synthesizer();
+    const SynthesisModel& m = s.model();
+    const BlendedStyle full = s.blend(oneHot(1)), half = s.blend(oneHot(1) * 0.5), neutral = s.blend(oneHot(-1));
+    EXPECT_LT((full.channelCoefficients - m.channelCycles[2].transpose()).norm(), 1e-9);
+    const auto value = [&](const BlendedStyle& blended, int column, double phase) {
+        double sum = 0;
+        for (int k = 1; k <= m.harmonics; ++k)
+            sum += (blended.channelCoefficients(k, column) * std::polar(1.0, 2.0 * 3.14159265358979323846 * k * phase))
+                       .real();
+        return blended.channelCoefficients(0, column).real() + 2.0 * sum;
+    };
+    double worst = 0;
+    for (const Joint& joint : m.skeleton.joints) {
+        EulerOrder order;
+        std::array<int, 3> columns;
+        if (!eulerChannels(joint, order, columns)) continue;
+        for (int i = 0; i < 20; ++i) {
+            const double phase = i / 20.0;
+            const auto rotation = [&](const BlendedStyle& blended) {
+                return eulerToQuaternion(
+                    order, Eigen::Vector3d(value(blended, columns[0], phase), value(blended, columns[1], phase),
+                                           value(blended, columns[2], phase)));
+            };
+            const Eigen::Quaterniond expected = rotation(neutral).slerp(0.5, rotation(full));
+            worst = std::max(worst, rotation(half).angularDistance(expected));
+        }
+    }
+    // The refit to the model's harmonics smooths the product of two cycles a little.
+    EXPECT_LT(worst * 180 / 3.14159265358979323846, 0.5);
+    std::cout << "[ synthesis ] half a style vs slerp: within " << worst * 180 / 3.14159265358979323846 << " deg\n";
 }
 
 TEST(Synthesis, RefusesBadInput) {

@@ -2,6 +2,7 @@
 
 #include "bvh.hpp"
 #include "detail/foot_lock.hpp"
+#include "detail/rotation_blend.hpp"
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
@@ -522,6 +523,7 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     BlendedStyle b;
     b.styleValues = e;
     b.channelCoefficients = mix(m.channelCycles);
+    detail::blendRotationChannels(m, e, b.channelCoefficients);
     b.displacement = mix(m.channelDisplacement);
     b.delays = mix(m.styleDelays);
     b.weights = m.neutralWeights + m.styleEffects * e;
@@ -534,19 +536,30 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     const int dofs = static_cast<int>(m.dofs.size()), n = m.sources.count(), K = m.sources.bandLimit();
     const double period = m.sources.period;
     b.flexionCalibration = mix(m.flexionCalibration);
-    b.dofCoefficients = Eigen::MatrixXcd::Zero(dofs, K + 1);
-    for (int d = 0; d < dofs; ++d) {
-        b.dofCoefficients(d, 0) = means[d];
-        for (int j = 0; j < n; ++j) {
-            const int p = d * n + j;
-            const cd step = std::polar(1.0, -2.0 * kPi * b.delays[p] / period);
-            cd ramp = step;
-            for (int k = 1; k <= K; ++k) {
-                b.dofCoefficients(d, k) += b.weights[p] / period * m.sources.coefficients(j, k) * ramp;
-                ramp *= step;
+    // Each style's modelled trajectories (its weights a_0 + C e_k and fitted delays), blended
+    // linearly. Blending the delays instead mixed the phases of sources that trade delay for
+    // weight between styles, and the legs of blends stepped as little as a quarter stride.
+    const auto trajectories = [&](const Eigen::VectorXd& weights, const Eigen::VectorXd& delays) {
+        Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(dofs, K + 1);
+        for (int d = 0; d < dofs; ++d)
+            for (int j = 0; j < n; ++j) {
+                const int p = d * n + j;
+                const cd step = std::polar(1.0, -2.0 * kPi * delays[p] / period);
+                cd ramp = step;
+                for (int k = 1; k <= K; ++k) {
+                    out(d, k) += weights[p] / period * m.sources.coefficients(j, k) * ramp;
+                    ramp *= step;
+                }
             }
-        }
-    }
+        return out;
+    };
+    const Eigen::MatrixXcd neutral = trajectories(m.neutralWeights, m.styleDelays[0]);
+    b.dofCoefficients = neutral;
+    for (int k = 0; k < m.styleCount(); ++k)
+        if (e[k] != 0)
+            b.dofCoefficients +=
+                e[k] * (trajectories(m.neutralWeights + m.styleEffects.col(k), m.styleDelays[k + 1]) - neutral);
+    b.dofCoefficients.col(0) = means.cast<cd>();
     // Row-major access in pose(): transpose once so each row's coefficients are contiguous.
     b.channelCoefficients.transposeInPlace();
     b.dofCoefficients.transposeInPlace();

@@ -1,0 +1,89 @@
+// Rotations blended as rotations (issue #15, item 1): see detail/rotation_blend.hpp.
+#include "detail/rotation_blend.hpp"
+
+#include "euler.hpp"
+#include "flexion_setting.hpp"
+#include "fourier.hpp"
+
+#include <cmath>
+#include <complex>
+
+namespace anechoic::detail {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846;
+
+// Rotation vector (axis x angle, angle in [0, pi]) of a unit quaternion, and back.
+Eigen::Vector3d logMap(Eigen::Quaterniond q) {
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    const double s = q.vec().norm();
+    if (s < 1e-12) return 2.0 * q.vec();
+    return 2.0 * std::atan2(s, q.w()) / s * q.vec();
+}
+
+Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
+    const double angle = v.norm();
+    if (angle < 1e-12) return Eigen::Quaterniond(1.0, v.x() / 2, v.y() / 2, v.z() / 2).normalized();
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+// Re c_0 + 2 Re sum_k c_k e^{2 pi i k phase} of row `row` (coefficients: channels x (H + 1)).
+double rowValue(const Eigen::MatrixXcd& coefficients, int row, const std::vector<cd>& powers) {
+    double sum = 0;
+    for (int k = 1; k < coefficients.cols(); ++k) sum += (coefficients(row, k) * powers[k]).real();
+    return coefficients(row, 0).real() + 2.0 * sum;
+}
+
+}  // namespace
+
+void blendRotationChannels(const SynthesisModel& m, const Eigen::VectorXd& e, Eigen::MatrixXcd& coefficients) {
+    const int H = m.harmonics;
+    const int S = 4 * (H + 1);  // samples per cycle: well above 2H, so the refit is exact for one-hot styles
+    std::vector<int> styles;    // the styles in the blend (index into channelCycles)
+    for (int k = 0; k < m.styleCount(); ++k)
+        if (e[k] != 0) styles.push_back(k + 1);
+    if (styles.empty()) return;  // neutral: its own cycles
+    std::vector<const Joint*> joints;
+    for (const Joint& joint : m.skeleton.joints) {
+        EulerOrder order;
+        std::array<int, 3> columns;
+        if (eulerChannels(joint, order, columns)) joints.push_back(&joint);
+    }
+    std::vector<std::vector<double>> samples(joints.size() * 3, std::vector<double>(S));
+    std::vector<cd> powers(H + 1);
+    for (int i = 0; i < S; ++i) {
+        const cd step = std::polar(1.0, 2.0 * kPi * i / S);
+        powers[0] = 1.0;
+        for (int k = 1; k <= H; ++k) powers[k] = powers[k - 1] * step;
+        for (std::size_t j = 0; j < joints.size(); ++j) {
+            EulerOrder order;
+            std::array<int, 3> columns;
+            eulerChannels(*joints[j], order, columns);
+            const auto angles = [&](const Eigen::MatrixXcd& c) {
+                return Eigen::Vector3d(rowValue(c, columns[0], powers), rowValue(c, columns[1], powers),
+                                       rowValue(c, columns[2], powers));
+            };
+            const Eigen::Quaterniond neutral = eulerToQuaternion(order, angles(m.channelCycles[0]));
+            Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
+            for (int s : styles)
+                tangent +=
+                    e[s - 1] * logMap(neutral.conjugate() * eulerToQuaternion(order, angles(m.channelCycles[s])));
+            // Written back nearest the Euler blend's angles: the same branch, continuous in the phase.
+            const Eigen::Vector3d out = quaternionToEuler(neutral * expMap(tangent), order, angles(coefficients));
+            for (int a = 0; a < 3; ++a) samples[3 * j + a][i] = out[a];
+        }
+    }
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        EulerOrder order;
+        std::array<int, 3> columns;
+        eulerChannels(*joints[j], order, columns);
+        for (int a = 0; a < 3; ++a) {
+            const Spectrum spectrum = realFft(samples[3 * j + a]);
+            for (int k = 0; k <= H; ++k) coefficients(columns[a], k) = spectrum[k] / static_cast<double>(S);
+            coefficients(columns[a], 0) = coefficients(columns[a], 0).real();
+        }
+    }
+}
+
+}  // namespace anechoic::detail
