@@ -24,6 +24,51 @@ constexpr double kPlantedSpeed = 0.5;
 // The least height (fraction of the leg length) of a swing foot's lowest point above its planted height.
 constexpr double kSwingClearance = 0.025;
 
+// The carrier's horizontal velocity per sample (per cycle) against the planted feet: each foot's
+// lowest point, weighted by how near the ground it is (clearance per sample and point, rows of P)
+// and how slowly it would move over the ground at the data's speed (`velocity`: per point and
+// horizontal axis, relative to the carrier); returns the mean (the travel per cycle).
+Eigen::Vector2d carrierVelocityFromFeet(const std::vector<double>& clearance,
+                                        const std::vector<std::vector<double>>& velocity,
+                                        const std::array<std::vector<int>, 2>& sidePoints,
+                                        const Eigen::Vector2d& stride, double band, double slow,
+                                        std::array<std::vector<double>, 2>& carrierVelocity) {
+    const int M = static_cast<int>(velocity[0].size());
+    const int P = static_cast<int>(velocity.size()) / 2;
+    const Eigen::Vector2d direction =
+        stride.norm() > 0 ? Eigen::Vector2d(stride.normalized()) : Eigen::Vector2d::UnitX();
+    carrierVelocity = {{std::vector<double>(M), std::vector<double>(M)}};
+    Eigen::Vector2d footTravel = Eigen::Vector2d::Zero();
+    for (int i = 0; i < M; ++i) {
+        double weightSum = 0, best = 1e300;
+        Eigen::Vector2d v = Eigen::Vector2d::Zero(), stanceVelocity = Eigen::Vector2d::Zero();
+        for (int side = 0; side < 2; ++side) {
+            int nearest = sidePoints[side][0];
+            for (int p : sidePoints[side])
+                if (clearance[static_cast<std::size_t>(i) * P + p] <
+                    clearance[static_cast<std::size_t>(i) * P + nearest])
+                    nearest = p;
+            const Eigen::Vector2d relativeVelocity(velocity[2 * nearest][i], velocity[2 * nearest + 1][i]);
+            const double x = clearance[static_cast<std::size_t>(i) * P + nearest] / band;
+            const double y = (relativeVelocity + stride).norm() / slow;
+            const double rank = x + std::max(0.0, relativeVelocity.dot(direction)) / slow;
+            if (rank < best) {
+                best = rank;
+                stanceVelocity = relativeVelocity;
+            }
+            if (x >= 1 || y >= 1) continue;
+            const double weight = (1 - x) * (1 - x) * (1 - y) * (1 - y);
+            v -= weight * relativeVelocity;
+            weightSum += weight;
+        }
+        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-stanceVelocity);
+        carrierVelocity[0][i] = v[0];
+        carrierVelocity[1][i] = v[1];
+        footTravel += v / M;
+    }
+    return footTravel;
+}
+
 }  // namespace
 
 void Synthesizer::applyGroundContact(BlendedStyle& b) const {
@@ -91,37 +136,9 @@ void Synthesizer::applyGroundContact(BlendedStyle& b) const {
     // body (a stance foot moves backwards, a swing foot forwards: moving forwards at `slow` counts
     // as one band of clearance).
     const double band = kContactBand * g.legLength, slow = kPlantedSpeed * std::max(stride.norm(), 1e-12);
-    const Eigen::Vector2d direction =
-        stride.norm() > 0 ? Eigen::Vector2d(stride.normalized()) : Eigen::Vector2d::UnitX();
-    std::array<std::vector<double>, 2> carrierVelocity{{std::vector<double>(M), std::vector<double>(M)}};
-    Eigen::Vector2d footTravel = Eigen::Vector2d::Zero();
-    for (int i = 0; i < M; ++i) {
-        double weightSum = 0, best = 1e300;
-        Eigen::Vector2d v = Eigen::Vector2d::Zero(), stanceVelocity = Eigen::Vector2d::Zero();
-        for (int side = 0; side < 2; ++side) {
-            int nearest = sidePoints[side][0];
-            for (int p : sidePoints[side])
-                if (clearance[static_cast<std::size_t>(i) * P + p] <
-                    clearance[static_cast<std::size_t>(i) * P + nearest])
-                    nearest = p;
-            const Eigen::Vector2d relativeVelocity(velocity[2 * nearest][i], velocity[2 * nearest + 1][i]);
-            const double x = clearance[static_cast<std::size_t>(i) * P + nearest] / band;
-            const double y = (relativeVelocity + stride).norm() / slow;
-            const double rank = x + std::max(0.0, relativeVelocity.dot(direction)) / slow;
-            if (rank < best) {
-                best = rank;
-                stanceVelocity = relativeVelocity;
-            }
-            if (x >= 1 || y >= 1) continue;
-            const double weight = (1 - x) * (1 - x) * (1 - y) * (1 - y);
-            v -= weight * relativeVelocity;
-            weightSum += weight;
-        }
-        v = weightSum > 0 ? Eigen::Vector2d(v / weightSum) : Eigen::Vector2d(-stanceVelocity);
-        carrierVelocity[0][i] = v[0];
-        carrierVelocity[1][i] = v[1];
-        footTravel += v / M;
-    }
+    std::array<std::vector<double>, 2> carrierVelocity;
+    const Eigen::Vector2d footTravel =
+        carrierVelocityFromFeet(clearance, velocity, sidePoints, stride, band, slow, carrierVelocity);
     // Following the feet, a cycle travels as far as the legs step (footTravel). Keeping the data's
     // stride instead: v -> alpha v + beta with alpha footTravel + beta = stride (the feet then slide
     // by alpha - 1 of their speed); either way only the periodic part alpha (v - footTravel) is new.
