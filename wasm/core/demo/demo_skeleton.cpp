@@ -18,12 +18,6 @@ const int kParents[kDemoJointCount] = {
 
 }  // namespace
 
-const char* demoJointName(int joint) {
-    if (joint < 0 || joint >= kDemoJointCount)
-        throw std::out_of_range("demo joint " + std::to_string(joint) + " does not exist");
-    return kNames[joint];
-}
-
 BodyProportions proportionsForHeight(double h) {
     BodyProportions b;
     b.height = h;

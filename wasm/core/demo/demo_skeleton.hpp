@@ -33,8 +33,6 @@ enum DemoJoint : int {
     kDemoJointCount
 };
 
-const char* demoJointName(int joint);
-
 // Segment lengths in centimetres. proportionsForHeight gives the anthropometric means
 // (Winter, "Biomechanics and Motor Control of Human Movement", segment lengths as
 // fractions of body height); actors then vary each one a little.

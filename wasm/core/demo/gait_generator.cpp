@@ -1,8 +1,10 @@
 #include "gait_generator.hpp"
 
+#include "detail/gait_template.hpp"
 #include "portable_math.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -15,178 +17,11 @@ using portable::kPi;
 using portable::Quat;
 using portable::Vec3;
 
-struct Keypoint {
-    double percent;  // of the ipsilateral gait cycle, heel strike at 0, toe-off at 60
-    double degrees;
-};
-
-// Normative shapes of level walking at a comfortable speed (after Perry, "Gait Analysis",
-// and Winter's normative data), smoothed by the 8-harmonic fit below.
-const std::vector<Keypoint>& keypoints(int angle) {
-    static const std::vector<Keypoint> table[kGaitAngleCount] = {
-        /* PelvisTilt: about 8 deg anterior, so thighs lean 8 deg less than the clinical hip angle */
-        {{0, 8}, {10, 7}, {25, 9}, {40, 8.5}, {50, 8}, {60, 7}, {75, 9}, {90, 8.5}},
-        /* PelvisObliquity */ {{0, 0}, {12, 4.5}, {30, 2}, {50, 0}, {62, -4.5}, {80, -2}},
-        /* PelvisRotation */ {{0, 4.5}, {10, 4}, {30, -1}, {50, -4.5}, {60, -4}, {80, 1}},
-        /* TrunkFlexion */ {{0, 3}, {12, 4}, {30, 2.5}, {50, 3}, {62, 4}, {80, 2.5}},
-        /* TrunkLateral */ {{0, 0}, {20, 1.5}, {50, 0}, {70, -1.5}},
-        /* ThoraxRotation */ {{0, -3}, {25, 0}, {50, 3}, {75, 0}},
-        /* NeckFlexion */ {{0, -1}, {25, 0}, {50, -1}, {75, 0}},
-        /* HeadFlexion */ {{0, -4}, {15, -2}, {35, -3.5}, {50, -4}, {65, -2}, {85, -3.5}},
-        /* HipFlexion: flexed at heel strike, extension peak in late stance, flexion peak in late swing */
-        {{0, 30},
-         {10, 27},
-         {20, 18},
-         {30, 8},
-         {40, 0},
-         {50, -8},
-         {55, -10},
-         {60, -5},
-         {65, 2},
-         {70, 12},
-         {75, 22},
-         {80, 30},
-         {87, 34},
-         {95, 32}},
-        /* HipAdduction */ {{0, 0}, {10, 4}, {20, 6}, {35, 4}, {50, 0}, {60, -4}, {70, -5}, {85, -2}},
-        /* HipRotation: slightly external on average, so the toes point out */
-        {{0, -1}, {15, 2}, {40, -1}, {60, -6}, {80, -7}, {95, -3}},
-        /* KneeFlexion: loading peak ~18 at 15 %, nearly straight at 40 %, swing peak ~60 at 72 % */
-        {{0, 4},
-         {5, 10},
-         {12, 17},
-         {15, 18},
-         {20, 15},
-         {30, 8},
-         {40, 5},
-         {45, 6},
-         {50, 12},
-         {55, 23},
-         {60, 38},
-         {65, 52},
-         {70, 59},
-         {73, 60},
-         {78, 55},
-         {85, 38},
-         {90, 20},
-         {95, 7}},
-        /* AnkleDorsiflexion: plantarflexion after heel strike, dorsiflexion in stance, push-off */
-        {{0, 0},
-         {8, -5},
-         {15, 0},
-         {25, 5},
-         {35, 8},
-         {45, 11},
-         {50, 9},
-         {55, 2},
-         {60, -10},
-         {63, -16},
-         {66, -18},
-         {70, -12},
-         {75, -5},
-         {80, -1},
-         {85, 1},
-         {92, 1}},
-        /* ToeExtension */ {{0, 10}, {8, 0}, {40, 0}, {50, 12}, {58, 30}, {65, 20}, {72, 8}, {85, 2}, {95, 8}},
-        /* ClavicleProtraction: with the arm swinging forward */ {{5, -3}, {30, 0}, {55, 3}, {80, 0}},
-        /* ClavicleElevation */ {{0, 1}, {20, -0.5}, {50, 1}, {70, -0.5}},
-        /* ShoulderFlexion: arm back at ipsilateral heel strike, forward at mid-cycle */
-        {{0, -19}, {5, -20}, {20, -14}, {35, -2}, {50, 8}, {57, 10}, {70, 4}, {85, -10}},
-        /* ShoulderAbduction */ {{0, 8}, {15, 9.5}, {35, 7}, {50, 8}, {65, 9.5}, {85, 7}},
-        /* ElbowFlexion: most flexed when the arm is forward */ {{5, 12}, {30, 18}, {58, 30}, {80, 22}},
-        /* WristFlexion */ {{0, 5}, {25, 7}, {50, 10}, {75, 7}},
-    };
-    return table[angle];
-}
-
-const char* const kAngleNames[kGaitAngleCount] = {
-    "PelvisTilt",        "PelvisObliquity", "PelvisRotation",    "TrunkFlexion", "TrunkLateral",
-    "ThoraxRotation",    "NeckFlexion",     "HeadFlexion",       "HipFlexion",   "HipAdduction",
-    "HipRotation",       "KneeFlexion",     "AnkleDorsiflexion", "ToeExtension", "ClavicleProtraction",
-    "ClavicleElevation", "ShoulderFlexion", "ShoulderAbduction", "ElbowFlexion", "WristFlexion"};
-
-// Periodic cubic Hermite (Catmull-Rom tangents) through the keypoints, at `percent`.
-double interpolateKeypoints(const std::vector<Keypoint>& points, double percent) {
-    const int n = static_cast<int>(points.size());
-    auto at = [&](int i) {  // keypoint i of the periodic extension
-        const int wraps = (i >= 0 ? i / n : -((-i + n - 1) / n));
-        const Keypoint& k = points[i - wraps * n];
-        return Keypoint{k.percent + 100.0 * wraps, k.degrees};
-    };
-    int i = -1;
-    while (at(i + 1).percent <= percent) ++i;
-    const Keypoint a = at(i), b = at(i + 1), before = at(i - 1), after = at(i + 2);
-    const double h = b.percent - a.percent;
-    const double ma = (b.degrees - before.degrees) / (b.percent - before.percent);
-    const double mb = (after.degrees - a.degrees) / (after.percent - a.percent);
-    const double u = (percent - a.percent) / h, u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * a.degrees + (u3 - 2 * u2 + u) * h * ma + (-2 * u3 + 3 * u2) * b.degrees +
-           (u3 - u2) * h * mb;
-}
-
-struct Harmonics {
-    double mean = 0;
-    std::array<double, kGaitHarmonics> cosine{}, sine{};
-};
-
-// The templates' Fourier series, fitted once from densely sampled keypoint curves.
-const std::array<Harmonics, kGaitAngleCount>& templateHarmonics() {
-    static const std::array<Harmonics, kGaitAngleCount> fitted = [] {
-        constexpr int samples = 200;
-        std::array<Harmonics, kGaitAngleCount> out{};
-        for (int a = 0; a < kGaitAngleCount; ++a) {
-            for (int n = 0; n < samples; ++n) {
-                const double y = interpolateKeypoints(keypoints(a), 100.0 * n / samples);
-                out[a].mean += y / samples;
-                for (int k = 0; k < kGaitHarmonics; ++k) {
-                    const double theta = 2 * kPi * (k + 1) * n / samples;
-                    out[a].cosine[k] += 2.0 / samples * y * portable::portableCos(theta);
-                    out[a].sine[k] += 2.0 / samples * y * portable::portableSin(theta);
-                }
-            }
-        }
-        return out;
-    }();
-    return fitted;
-}
-
-// cos and sin of 2 pi k phase for k = 1..8, shared by every angle of one leg's cycle.
-struct PhaseBasis {
-    std::array<double, kGaitHarmonics> cosine{}, sine{};
-    explicit PhaseBasis(double phase) {
-        const double c1 = portable::portableCos(2 * kPi * phase), s1 = portable::portableSin(2 * kPi * phase);
-        double c = c1, s = s1;
-        for (int k = 0; k < kGaitHarmonics; ++k) {
-            cosine[k] = c;
-            sine[k] = s;
-            const double next = c * c1 - s * s1;
-            s = s * c1 + c * s1;
-            c = next;
-        }
-    }
-};
-
-// Sum of the harmonics (without the mean).
-double evaluateHarmonics(const Harmonics& h, const PhaseBasis& basis) {
-    double sum = 0;
-    for (int k = 0; k < kGaitHarmonics; ++k) sum += h.cosine[k] * basis.cosine[k] + h.sine[k] * basis.sine[k];
-    return sum;
-}
-
-// A walker's harmonics: gain g and phase shift d of harmonic k turn a cos + b sin into
-// g (a cos(x - d) + b sin(x - d)).
-Harmonics shapeHarmonics(const Harmonics& h, const AngleShape& shape) {
-    Harmonics out;
-    out.mean = h.mean;
-    for (int k = 0; k < kGaitHarmonics; ++k) {
-        const double g = shape.harmonicGain[k];
-        const double cd = portable::portableCos(shape.harmonicShift[k]),
-                     sd = portable::portableSin(shape.harmonicShift[k]);
-        out.cosine[k] = g * (h.cosine[k] * cd - h.sine[k] * sd);
-        out.sine[k] = g * (h.cosine[k] * sd + h.sine[k] * cd);
-    }
-    return out;
-}
+using detail::evaluateHarmonics;
+using detail::Harmonics;
+using detail::PhaseBasis;
+using detail::shapeHarmonics;
+using detail::templateHarmonics;
 
 double smoothstep(double x) {
     x = x < 0 ? 0 : (x > 1 ? 1 : x);
@@ -206,6 +41,10 @@ constexpr double kReleaseCycles = 0.04;
 // At the slow ends of a walk (envelope 0) excursions and cadence are this fraction of full walking.
 constexpr double kSlowestAmplitude = 0.6;
 constexpr double kSlowestCadence = 0.75;
+// Phases of a leg's cycle (0 = its heel strike): mid-stance, from which a foot pushes off until
+// its toe-off at the stance fraction, and the late swing from which a foot may take the weight.
+constexpr double kMidStance = 0.3;
+constexpr double kLateSwing = 0.85;
 
 // Random factors at whole cycles of progress, blended smoothly in between.
 class CycleKnots {
@@ -451,12 +290,12 @@ void raiseFoot(const Quat& pelvis, AngleValues& v, int side, double reference, d
 }
 
 // How far (cm) a foot pushing off may still be below the other foot, by the other foot's
-// phase: no limit until that foot nears heel strike, none left from heel strike on, so
-// the weight passes to the leading heel and the trailing toes leave the ground.
-double pushOffAllowance(double otherPhase) {
-    if (otherPhase < 0.3) return 0;
-    if (otherPhase < 0.85) return 1e9;
-    return 5.0 * (1 - otherPhase) / 0.15;
+// phase: no limit (nullopt) until that foot nears heel strike, none left from heel strike on,
+// so the weight passes to the leading heel and the trailing toes leave the ground.
+std::optional<double> pushOffAllowance(double otherPhase) {
+    if (otherPhase < kMidStance) return 0.0;
+    if (otherPhase < kLateSwing) return std::nullopt;
+    return 5.0 * (1 - otherPhase) / 0.15;  // 0.15: the late swing's length (1 - kLateSwing, as written)
 }
 
 Vec3 toVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -513,58 +352,194 @@ void holdTrailingFoot(const Quat& pelvis, AngleValues& v, int side, int pointInd
     angleOf(v, kToeExtension, side) -= weight * (u[0] + u[1]);
 }
 
-}  // namespace
+// Which foot carries the body and which of its points (0 heel, 1 ball, 2 toe tip) is pinned
+// where on the ground, and the trailing foot of double support, held where it stands until its
+// toe-off. Which point is pinned follows the noise-free pose (the error must not make the lock
+// hop); where it is pinned, the measured pose of the previous frame.
+class FootLock {
+public:
+    // The first frame: the walk starts on the foot nearer to mid-stance; the other one, if in
+    // late stance, is held.
+    void start(const Leg (&legs)[2], const double (&legPhase)[2], double stance) {
+        auto fromMidStance = [&](int side) { return std::fabs(legPhase[side] - kMidStance); };
+        lockedSide_ = fromMidStance(kLeft) < fromMidStance(kRight) ? kLeft : kRight;
+        lockedPoint_ = lowestPoint(legs[lockedSide_]);
+        anchorX_ = legs[lockedSide_].points[lockedPoint_].x;
+        anchorZ_ = legs[lockedSide_].points[lockedPoint_].z;
+        const int other = 1 - lockedSide_;
+        if (legPhase[other] >= kMidStance && legPhase[other] < stance) {
+            trailingSide_ = other;
+            trailingPoint_ = lowestPoint(legs[other]) == 0 ? 0 : 1;
+            trailingX_ = legs[other].points[trailingPoint_].x;
+            trailingZ_ = legs[other].points[trailingPoint_].z;
+        }
+    }
 
-const char* gaitAngleName(int angle) {
-    if (angle < 0 || angle >= kGaitAngleCount)
-        throw std::out_of_range("gait angle " + std::to_string(angle) + " does not exist");
-    return kAngleNames[angle];
-}
+    // Every later frame. The foot rolls heel -> ball -> toe tip: a point clearly lower than the
+    // pinned one takes over where it stands (the margin keeps a flat foot from hopping between
+    // points). The other foot takes the weight once it is lower, around its own heel strike only
+    // (never back to a foot that is pushing off, which would make the lock flip); the foot it
+    // takes over from is then held at its ball (the toes lie flat and the foot rolls over them),
+    // or at its heel.
+    void step(const Leg (&legs)[2], const double (&legPhase)[2]) {
+        auto point = [&](int side, int k) -> const Vec3& { return legs[side].points[k]; };
+        const int lowPoint = lowestPoint(legs[lockedSide_]);
+        if (point(lockedSide_, lowPoint).y < point(lockedSide_, lockedPoint_).y - kRollMarginCm) {
+            lockedPoint_ = lowPoint;
+            anchorX_ = previousRoot_.x + previousPoints_[lockedSide_][lowPoint].x;
+            anchorZ_ = previousRoot_.z + previousPoints_[lockedSide_][lowPoint].z;
+        }
+        const int other = 1 - lockedSide_;
+        const bool otherStrikes = legPhase[other] > kLateSwing || legPhase[other] < kMidStance;
+        const int otherPoint = lowestPoint(legs[other]);
+        if (otherStrikes && point(other, otherPoint).y < point(lockedSide_, lockedPoint_).y) {
+            trailingSide_ = lockedSide_;
+            trailingPoint_ = lockedPoint_ == 0 ? 0 : 1;
+            trailingX_ = previousRoot_.x + previousPoints_[lockedSide_][trailingPoint_].x;
+            trailingZ_ = previousRoot_.z + previousPoints_[lockedSide_][trailingPoint_].z;
+            lockedSide_ = other;
+            lockedPoint_ = otherPoint;
+            anchorX_ = previousRoot_.x + previousPoints_[other][otherPoint].x;
+            anchorZ_ = previousRoot_.z + previousPoints_[other][otherPoint].z;
+        }
+    }
 
-double gaitTemplate(int angle, double phase) {
-    const Harmonics& h = templateHarmonics().at(static_cast<std::size_t>(angle));
-    return h.mean + evaluateHarmonics(h, PhaseBasis(fraction(phase)));
-}
-double gaitTemplateMean(int angle) { return templateHarmonics().at(static_cast<std::size_t>(angle)).mean; }
+    // The trailing foot is let go once it carries the lock or has left late stance.
+    void releaseTrailing(const double (&legPhase)[2], double stance) {
+        if (trailingSide_ >= 0 &&
+            (trailingSide_ == lockedSide_ || legPhase[trailingSide_] < kMidStance || legPhase[trailingSide_] >= stance))
+            trailingSide_ = -1;
+    }
 
-GeneratedWalk generateWalk(const GaitParameters& p) {
-    validate(p);
-    const std::array<Harmonics, kGaitAngleCount>& templates = templateHarmonics();
+    int trailingSide() const { return trailingSide_; }  // -1: none held
+    int trailingPoint() const { return trailingPoint_; }
+
+    // Where the held point goes: relative to the root the locked foot gives, on the locked
+    // foot's ground.
+    Vec3 trailingTarget(const Leg (&legs)[2]) const {
+        const Vec3& locked = legs[lockedSide_].points[lockedPoint_];
+        return {trailingX_ - anchorX_ + locked.x, lowestHeight(legs[lockedSide_]), trailingZ_ - anchorZ_ + locked.z};
+    }
+
+    // The root position that keeps the pinned point where it is in the measured pose (the error
+    // moves the joints, as a motion-capture solver's does, but does not make a planted foot
+    // slide), with the lowest measured point on the ground. Remembered for the next frame.
+    Vec3 placeRoot(const Leg (&measured)[2]) {
+        const Vec3& pinned = measured[lockedSide_].points[lockedPoint_];
+        const double ground = std::min(lowestHeight(measured[kRight]), lowestHeight(measured[kLeft]));
+        const Vec3 root{anchorX_ - pinned.x, -ground, anchorZ_ - pinned.z};
+        previousRoot_ = root;
+        for (int side : {kRight, kLeft})
+            for (int k = 0; k < 3; ++k) previousPoints_[side][k] = measured[side].points[k];
+        return root;
+    }
+
+private:
+    static int lowestPoint(const Leg& leg) {
+        int best = 0;
+        for (int k = 1; k < 3; ++k)
+            if (leg.points[k].y < leg.points[best].y) best = k;
+        return best;
+    }
+
+    int lockedSide_ = kRight, lockedPoint_ = 0;
+    double anchorX_ = 0, anchorZ_ = 0;
+    int trailingSide_ = -1, trailingPoint_ = 0;
+    double trailingX_ = 0, trailingZ_ = 0;
+    Vec3 previousRoot_, previousPoints_[2][3];
+};
+
+// The walker's curves: the template harmonics reshaped per angle and side, the phase warp that
+// moves toe-off to the stance fraction, the start/stop envelope and the per-cycle jitter.
+struct WalkCurves {
     std::array<std::array<Harmonics, 2>, kGaitAngleCount> shaped;
-    for (int a = 0; a < kGaitAngleCount; ++a)
-        for (int side : {kRight, kLeft}) shaped[a][side] = shapeHarmonics(templates[a], p.shapes[a][side]);
+    double stance = 0, warpStrength = 0, totalCycles = 0;
+    double toeOut[2] = {0, 0};  // each foot's heading on the ground: its hip's mean external rotation
 
-    // Phase warp x - c sin(2 pi x) / (2 pi): monotone, fixes heel strike, and moves the
-    // template's toe-off (0.6) to the walker's stance fraction.
-    const double s = p.stanceFraction;
-    const double warpStrength = 2 * kPi * (s - 0.6) / portable::portableSin(2 * kPi * s);
-    auto warp = [&](double phase) { return phase - warpStrength * portable::portableSin(2 * kPi * phase) / (2 * kPi); };
-
-    const double totalCycles = p.startCycles + p.steadyCycles + p.stopCycles;
-    auto envelopeAt = [&](double progress) {
+    explicit WalkCurves(const GaitParameters& p) {
+        const std::array<Harmonics, kGaitAngleCount>& templates = templateHarmonics();
+        for (int a = 0; a < kGaitAngleCount; ++a)
+            for (int side : {kRight, kLeft}) shaped[a][side] = shapeHarmonics(templates[a], p.shapes[a][side]);
+        // Phase warp x - c sin(2 pi x) / (2 pi): monotone, fixes heel strike, and moves the
+        // template's toe-off (0.6) to the walker's stance fraction.
+        stance = p.stanceFraction;
+        warpStrength = 2 * kPi * (stance - 0.6) / portable::portableSin(2 * kPi * stance);
+        totalCycles = p.startCycles + p.steadyCycles + p.stopCycles;
+        for (int side : {kRight, kLeft})
+            toeOut[side] = -(shaped[kHipRotation][side].mean + p.shapes[kHipRotation][side].offset);
+    }
+    double warp(double phase) const {
+        return phase - warpStrength * portable::portableSin(2 * kPi * phase) / (2 * kPi);
+    }
+    double envelopeAt(const GaitParameters& p, double progress) const {
         if (progress < p.startCycles) return smoothstep(progress / p.startCycles);
         if (progress > totalCycles - p.stopCycles) return smoothstep((totalCycles - progress) / p.stopCycles);
         return 1.0;
-    };
+    }
+};
 
-    portable::PortableRandom variability(portable::mixSeed(p.seed, 1));
-    MeasurementError measurementError(portable::mixSeed(p.seed, 2), kDemoJointCount * 3 + 3, p.fps, p.positionNoiseCm,
-                                      p.angleNoiseDegrees);
-    const int knots = static_cast<int>(std::ceil(totalCycles)) + 2;
-    const CycleKnots cycleAmplitude(variability, knots, 1, p.cycleAmplitudeJitter);
-    const CycleKnots cyclePeriod(variability, knots, 1, p.cyclePeriodJitter);
-    const CycleKnots angleAmplitude(variability, knots, 2 * kGaitAngleCount, p.angleJitter);
+// The random factors of one walk, drawn in a fixed order from the walk's seed.
+struct WalkJitter {
+    portable::PortableRandom variability;
+    CycleKnots cycleAmplitude, cyclePeriod, angleAmplitude;
+    WalkJitter(const GaitParameters& p, int knots)
+        : variability(portable::mixSeed(p.seed, 1)),
+          cycleAmplitude(variability, knots, 1, p.cycleAmplitudeJitter),
+          cyclePeriod(variability, knots, 1, p.cyclePeriodJitter),
+          angleAmplitude(variability, knots, 2 * kGaitAngleCount, p.angleJitter) {}
+};
 
-    // Each foot's heading on the ground: the external rotation of its hip, on average.
-    double toeOut[2];
-    for (int side : {kRight, kLeft})
-        toeOut[side] = -(shaped[kHipRotation][side].mean + p.shapes[kHipRotation][side].offset);
+// Every angle's template value at this frame, shaped, jittered and scaled by the envelope.
+AngleValues templateAngles(const GaitParameters& p, const WalkCurves& curves, const WalkJitter& jitter, double progress,
+                           double envelope, const PhaseBasis (&legBasis)[2]) {
+    AngleValues values{};
+    for (int a = 0; a < kGaitAngleCount; ++a) {
+        for (int side : {kRight, kLeft}) {
+            if (side == kLeft && !isPerSideAngle(a)) continue;
+            const AngleShape& shape = p.shapes[a][side];
+            const Harmonics& h = curves.shaped[a][side];
+            const double factor =
+                jitter.cycleAmplitude.at(progress, 0) * jitter.angleAmplitude.at(progress, 2 * a + side);
+            const double walking = h.mean + shape.amplitude * factor * evaluateHarmonics(h, legBasis[side]);
+            const double mean = h.mean;
+            double value =
+                shape.offset + mean + (kSlowestAmplitude + (1 - kSlowestAmplitude) * envelope) * (walking - mean);
+            if (a == kKneeFlexion || a == kElbowFlexion) value = softNonNegative(value);
+            values[2 * a + side] = value;
+        }
+    }
+    return values;
+}
 
-    GeneratedWalk walk;
-    Motion& motion = walk.motion;
-    motion = makeDemoSkeleton(p.body);
-    motion.frameTime = 1.0 / p.fps;
-    const BodyProportions& body = p.body;
+// The closed-chain rules on the template angles: feet heading and lying flat, swing feet
+// clearing the ground, a foot pushing off lifted so that the leading heel can strike. Both legs'
+// rules use the other foot's lowest point as the ground. `trailingSide`: the foot held on the
+// ground behind the leading one, which is not lifted.
+void closeChains(const Quat& pelvis, const WalkCurves& curves, const double (&legPhase)[2], int trailingSide,
+                 const LegGeometry& geometry, AngleValues& values) {
+    const double s = curves.stance;
+    for (int side : {kRight, kLeft}) {
+        applyFootHeading(pelvis, values, side, curves.toeOut[side], toesFlatWeight(legPhase[side], s));
+        applyFootFlat(pelvis, values, side, footFlatWeight(legPhase[side], s));
+        applyToesFlat(pelvis, values, side, toesFlatWeight(legPhase[side], s));
+    }
+    for (int side : {kRight, kLeft}) {
+        const double weight = swingWeight(legPhase[side], s);
+        if (weight > 0) {
+            const double reference = lowestHeight(poseLeg(pelvis, values, 1 - side, geometry));
+            raiseFoot(pelvis, values, side, reference, kSwingClearanceCm * weight, 0.5, 30 * weight, geometry);
+        }
+    }
+    for (int side : {kRight, kLeft}) {
+        const std::optional<double> allowance = pushOffAllowance(legPhase[1 - side]);
+        if (legPhase[side] >= kMidStance && legPhase[side] < s && allowance && side != trailingSide) {
+            const double reference = lowestHeight(poseLeg(pelvis, values, 1 - side, geometry));
+            raiseFoot(pelvis, values, side, reference, -*allowance, 0.0, 30, geometry);
+        }
+    }
+}
+
+LegGeometry legGeometry(const Motion& motion, const BodyProportions& body) {
     LegGeometry geometry;
     geometry.hip[kRight] = toVec3(motion.joints[kRightUpLeg].offset);
     geometry.hip[kLeft] = toVec3(motion.joints[kLeftUpLeg].offset);
@@ -573,14 +548,55 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
     geometry.ankleToBall = toVec3(motion.joints[kLeftToeBase].offset);
     geometry.heel = toVec3(demoHeelOffset(body));
     geometry.toeTip = Vec3{0, 0, body.ballToToeTip};
+    return geometry;
+}
 
-    // Foot lock state: which foot and which of its points (heel, ball, toe tip) is pinned where.
-    int lockedSide = kRight, lockedPoint = 0;
-    double anchorX = 0, anchorZ = 0;
-    // The foot the weight has left, held until toe-off: side (-1 = none), point, where.
-    int trailingSide = -1, trailingPoint = 0;
-    double trailingX = 0, trailingZ = 0;
-    Vec3 previousRoot, previousPoints[2][3];
+// One frame's rotation channels: each joint's rotation in its parent's frame, with measurement
+// error (the root position's error is drawn first, into positionError).
+void writeRotations(const Motion& motion, const Orientations& o, MeasurementError& error, double* out,
+                    double (&positionError)[3]) {
+    for (int c = 0; c < 3; ++c) positionError[c] = error.next(c);
+    for (int j = 0; j < kDemoJointCount; ++j) {
+        const Quat local = j == kHips ? o.segment[j] : conjugate(o.segment[motion.joints[j].parent]) * o.segment[j];
+        const portable::EulerZxy euler = portable::toEulerZxy(local);
+        const int column = motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
+        out[column] = euler.z + error.next(column);
+        out[column + 1] = euler.x + error.next(column + 1);
+        out[column + 2] = euler.y + error.next(column + 2);
+    }
+}
+
+// The legs as the frame's channels state them (with their measurement error).
+void measuredLegs(const Motion& motion, const double* out, const LegGeometry& geometry, Leg (&measured)[2]) {
+    const Quat measuredPelvis = fromEulerZxy(out + 3);
+    for (int side : {kRight, kLeft}) {
+        const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
+        auto rotation = [&](int joint) { return fromEulerZxy(out + motion.joints[joint].firstChannel); };
+        measured[side].thigh = measuredPelvis * rotation(thigh);
+        measured[side].shank = measured[side].thigh * rotation(thigh + 1);
+        measured[side].foot = measured[side].shank * rotation(thigh + 2);
+        measured[side].toes = measured[side].foot * rotation(thigh + 3);
+        placeFootPoints(measuredPelvis, measured[side], side, geometry);
+    }
+}
+
+}  // namespace
+
+GeneratedWalk generateWalk(const GaitParameters& p) {
+    validate(p);
+    const WalkCurves curves(p);
+    const double s = curves.stance;
+    const double totalCycles = curves.totalCycles;
+    const WalkJitter jitter(p, static_cast<int>(std::ceil(totalCycles)) + 2);
+    MeasurementError measurementError(portable::mixSeed(p.seed, 2), kDemoJointCount * 3 + 3, p.fps, p.positionNoiseCm,
+                                      p.angleNoiseDegrees);
+
+    GeneratedWalk walk;
+    Motion& motion = walk.motion;
+    motion = makeDemoSkeleton(p.body);
+    motion.frameTime = 1.0 / p.fps;
+    const LegGeometry geometry = legGeometry(motion, p.body);
+    FootLock lock;
 
     double progress = 0;
     const double dt = 1.0 / p.fps;
@@ -592,114 +608,28 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
     walk.envelope.reserve(frameEstimate);
     walk.angles.reserve(frameEstimate);
     for (int frame = 0; progress < totalCycles; ++frame) {
-        const double envelope = envelopeAt(progress);
+        const double envelope = curves.envelopeAt(p, progress);
         const double rightPhase = p.startPhase + progress;
-        const PhaseBasis legBasis[2] = {PhaseBasis(warp(fraction(rightPhase))),
-                                        PhaseBasis(warp(fraction(rightPhase + 0.5)))};
-        std::array<double, 2 * kGaitAngleCount> values{};
-        for (int a = 0; a < kGaitAngleCount; ++a) {
-            for (int side : {kRight, kLeft}) {
-                if (side == kLeft && !isPerSideAngle(a)) continue;
-                const AngleShape& shape = p.shapes[a][side];
-                const double jitter = cycleAmplitude.at(progress, 0) * angleAmplitude.at(progress, 2 * a + side);
-                const double walking = shaped[a][side].mean +
-                                       shape.amplitude * jitter * evaluateHarmonics(shaped[a][side], legBasis[side]);
-                const double mean = shaped[a][side].mean;
-                double value =
-                    shape.offset + mean + (kSlowestAmplitude + (1 - kSlowestAmplitude) * envelope) * (walking - mean);
-                if (a == kKneeFlexion || a == kElbowFlexion) value = softNonNegative(value);
-                values[2 * a + side] = value;
-            }
-        }
+        const PhaseBasis legBasis[2] = {PhaseBasis(curves.warp(fraction(rightPhase))),
+                                        PhaseBasis(curves.warp(fraction(rightPhase + 0.5)))};
+        AngleValues values = templateAngles(p, curves, jitter, progress, envelope, legBasis);
         // Closed-chain rules first (they change the ankle and the swing leg), then the whole body.
         Orientations o;
         orientUpperBody(values, o);
         const double legPhase[2] = {fraction(rightPhase), fraction(rightPhase + 0.5)};
-        for (int side : {kRight, kLeft}) {
-            applyFootHeading(o.segment[kHips], values, side, toeOut[side], toesFlatWeight(legPhase[side], s));
-            applyFootFlat(o.segment[kHips], values, side, footFlatWeight(legPhase[side], s));
-            applyToesFlat(o.segment[kHips], values, side, toesFlatWeight(legPhase[side], s));
-        }
-        // Both legs' rules use the other foot's lowest point as the ground: swing feet clear it,
-        // a foot pushing off lifts so that the leading heel can strike.
-        for (int side : {kRight, kLeft}) {
-            const double weight = swingWeight(legPhase[side], s);
-            if (weight > 0) {
-                const double reference = lowestHeight(poseLeg(o.segment[kHips], values, 1 - side, geometry));
-                raiseFoot(o.segment[kHips], values, side, reference, kSwingClearanceCm * weight, 0.5, 30 * weight,
-                          geometry);
-            }
-        }
-        for (int side : {kRight, kLeft}) {
-            const double allowance = pushOffAllowance(legPhase[1 - side]);
-            // (A foot already held on the ground behind the leading one is not lifted.)
-            if (legPhase[side] >= 0.3 && legPhase[side] < s && allowance < 1e8 && side != trailingSide) {
-                const double reference = lowestHeight(poseLeg(o.segment[kHips], values, 1 - side, geometry));
-                raiseFoot(o.segment[kHips], values, side, reference, -allowance, 0.0, 30, geometry);
-            }
-        }
+        closeChains(o.segment[kHips], curves, legPhase, lock.trailingSide(), geometry, values);
         Leg legs[2];
         for (int side : {kRight, kLeft}) legs[side] = poseLeg(o.segment[kHips], values, side, geometry);
-
-        // Which point is pinned follows the noise-free pose (the error must not make the lock hop);
-        // where it is pinned, the measured pose (previousRoot, previousPoints).
-        auto lowest = [&](int side) {
-            int best = 0;
-            for (int k = 1; k < 3; ++k)
-                if (legs[side].points[k].y < legs[side].points[best].y) best = k;
-            return best;
-        };
-        auto point = [&](int side, int k) -> const Vec3& { return legs[side].points[k]; };
-        if (frame == 0) {
-            // The walk starts on the foot nearer to mid-stance; the other one, if in late stance, is held.
-            auto fromMidStance = [&](int side) { return std::fabs(legPhase[side] - 0.3); };
-            lockedSide = fromMidStance(kLeft) < fromMidStance(kRight) ? kLeft : kRight;
-            lockedPoint = lowest(lockedSide);
-            anchorX = point(lockedSide, lockedPoint).x;
-            anchorZ = point(lockedSide, lockedPoint).z;
-            const int other = 1 - lockedSide;
-            if (legPhase[other] >= 0.3 && legPhase[other] < s) {
-                trailingSide = other;
-                trailingPoint = lowest(other) == 0 ? 0 : 1;
-                trailingX = point(other, trailingPoint).x;
-                trailingZ = point(other, trailingPoint).z;
-            }
-        } else {
-            // The foot rolls heel -> ball -> toe tip: a point clearly lower than the pinned one
-            // takes over where it stands (the margin keeps a flat foot from hopping between points).
-            const int lowPoint = lowest(lockedSide);
-            if (point(lockedSide, lowPoint).y < point(lockedSide, lockedPoint).y - kRollMarginCm) {
-                lockedPoint = lowPoint;
-                anchorX = previousRoot.x + previousPoints[lockedSide][lowPoint].x;
-                anchorZ = previousRoot.z + previousPoints[lockedSide][lowPoint].z;
-            }
-            // The other foot takes the weight once it is lower, around its own heel strike only
-            // (never back to a foot that is pushing off, which would make the lock flip).
-            const int other = 1 - lockedSide;
-            const bool otherStrikes = legPhase[other] > 0.85 || legPhase[other] < 0.3;
-            const int otherPoint = lowest(other);
-            if (otherStrikes && point(other, otherPoint).y < point(lockedSide, lockedPoint).y) {
-                // Held at its ball (the toes lie flat and the foot rolls over them), or at its heel.
-                trailingSide = lockedSide;
-                trailingPoint = lockedPoint == 0 ? 0 : 1;
-                trailingX = previousRoot.x + previousPoints[lockedSide][trailingPoint].x;
-                trailingZ = previousRoot.z + previousPoints[lockedSide][trailingPoint].z;
-                lockedSide = other;
-                lockedPoint = otherPoint;
-                anchorX = previousRoot.x + previousPoints[other][otherPoint].x;
-                anchorZ = previousRoot.z + previousPoints[other][otherPoint].z;
-            }
-        }
-        if (trailingSide >= 0 &&
-            (trailingSide == lockedSide || legPhase[trailingSide] < 0.3 || legPhase[trailingSide] >= s))
-            trailingSide = -1;
-        if (trailingSide >= 0) {
-            // Its target relative to the root the locked foot gives, on the locked foot's ground.
-            const Vec3 target{trailingX - anchorX + point(lockedSide, lockedPoint).x, lowestHeight(legs[lockedSide]),
-                              trailingZ - anchorZ + point(lockedSide, lockedPoint).z};
-            const double weight = 1 - smoothstep((legPhase[trailingSide] - (s - kReleaseCycles)) / kReleaseCycles);
-            holdTrailingFoot(o.segment[kHips], values, trailingSide, trailingPoint, target, weight, geometry);
-            legs[trailingSide] = poseLeg(o.segment[kHips], values, trailingSide, geometry);
+        if (frame == 0)
+            lock.start(legs, legPhase, s);
+        else
+            lock.step(legs, legPhase);
+        lock.releaseTrailing(legPhase, s);
+        if (const int held = lock.trailingSide(); held >= 0) {
+            const double weight = 1 - smoothstep((legPhase[held] - (s - kReleaseCycles)) / kReleaseCycles);
+            holdTrailingFoot(o.segment[kHips], values, held, lock.trailingPoint(), lock.trailingTarget(legs), weight,
+                             geometry);
+            legs[held] = poseLeg(o.segment[kHips], values, held, geometry);
         }
         for (int side : {kRight, kLeft}) {
             const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
@@ -708,42 +638,14 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
             o.segment[thigh + 2] = legs[side].foot;
             o.segment[thigh + 3] = legs[side].toes;
         }
-        // Channels: each joint's rotation in its parent's frame, with measurement error.
         const std::size_t row = motion.frames.size();
         motion.frames.resize(row + static_cast<std::size_t>(motion.channelCount));
         double* out = motion.frames.data() + row;
         double positionError[3];
-        for (int c = 0; c < 3; ++c) positionError[c] = measurementError.next(c);
-        for (int j = 0; j < kDemoJointCount; ++j) {
-            const Quat local = j == kHips ? o.segment[j] : conjugate(o.segment[motion.joints[j].parent]) * o.segment[j];
-            const portable::EulerZxy euler = portable::toEulerZxy(local);
-            const int column = motion.joints[j].firstChannel + (j == kHips ? 3 : 0);
-            out[column] = euler.z + measurementError.next(column);
-            out[column + 1] = euler.x + measurementError.next(column + 1);
-            out[column + 2] = euler.y + measurementError.next(column + 2);
-        }
-        // The legs as the channels state them. The root is placed so that the pinned foot point
-        // stays put in this measured pose: the error moves the joints, as a motion-capture
-        // solver's does, but does not make a planted foot slide.
-        const Quat measuredPelvis = fromEulerZxy(out + 3);
+        writeRotations(motion, o, measurementError, out, positionError);
         Leg measured[2];
-        for (int side : {kRight, kLeft}) {
-            const int thigh = side == kLeft ? kLeftUpLeg : kRightUpLeg;
-            auto rotation = [&](int joint) { return fromEulerZxy(out + motion.joints[joint].firstChannel); };
-            measured[side].thigh = measuredPelvis * rotation(thigh);
-            measured[side].shank = measured[side].thigh * rotation(thigh + 1);
-            measured[side].foot = measured[side].shank * rotation(thigh + 2);
-            measured[side].toes = measured[side].foot * rotation(thigh + 3);
-            placeFootPoints(measuredPelvis, measured[side], side, geometry);
-        }
-
-        auto measuredPoint = [&](int side, int k) -> const Vec3& { return measured[side].points[k]; };
-        const double ground = std::min(lowestHeight(measured[kRight]), lowestHeight(measured[kLeft]));
-        const Vec3 root{anchorX - measuredPoint(lockedSide, lockedPoint).x, -ground,
-                        anchorZ - measuredPoint(lockedSide, lockedPoint).z};
-        previousRoot = root;
-        for (int side : {kRight, kLeft})
-            for (int k = 0; k < 3; ++k) previousPoints[side][k] = measured[side].points[k];
+        measuredLegs(motion, out, geometry, measured);
+        const Vec3 root = lock.placeRoot(measured);
         out[0] = root.x + positionError[0];
         out[1] = root.y + positionError[1];
         out[2] = root.z + positionError[2];
@@ -751,8 +653,8 @@ GeneratedWalk generateWalk(const GaitParameters& p) {
         walk.envelope.push_back(envelope);
         walk.angles.push_back(values);
 
-        progress +=
-            dt * (kSlowestCadence + (1 - kSlowestCadence) * envelope) / (p.cycleSeconds * cyclePeriod.at(progress, 0));
+        progress += dt * (kSlowestCadence + (1 - kSlowestCadence) * envelope) /
+                    (p.cycleSeconds * jitter.cyclePeriod.at(progress, 0));
     }
     motion.frameCount = static_cast<int>(walk.progress.size());
     return walk;

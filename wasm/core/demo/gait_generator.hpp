@@ -50,14 +50,8 @@ enum GaitAngle : int {
     kGaitAngleCount
 };
 inline bool isPerSideAngle(int angle) { return angle >= kHipFlexion; }
-const char* gaitAngleName(int angle);
 
 enum Side : int { kRight = 0, kLeft = 1 };
-
-// The template curve of an angle at a phase of its cycle (cycles; 0 = heel strike of the
-// ipsilateral leg, toe-off at 0.6), and its mean over the cycle.
-double gaitTemplate(int angle, double phase);
-double gaitTemplateMean(int angle);
 
 // How one walk's curve of one angle differs from the template.
 struct AngleShape {

@@ -158,91 +158,47 @@ double inferUnitScale(double legLengthUnits) {
     return scale;
 }
 
-GaitAnalysis analyseGait(const SkeletonTrack& track, const JointRoles& roles, const JointAngles& angles,
-                         const GaitOptions& options) {
-    GaitAnalysis out;
-    const BodyAxes& body = angles.body;
+namespace {
+
+// Contact runs and gaps shorter than this are marker jitter, not steps (see debounce).
+constexpr double kDebounceSeconds = 0.08;
+
+// One cycle from the right-foot contact (or the first frame) once around the loop of a clip
+// whose last frame runs into its first.
+void useLoopingClip(const SkeletonTrack& track, int pelvis, const Vec& up, int period, GaitAnalysis& out) {
     const int n = track.frameCount;
     const double dt = track.frameTime;
-    out.unitScaleInferred = !(options.unitScale > 0);
-    out.unitScale = out.unitScaleInferred ? inferUnitScale(body.legLength) : options.unitScale;
-    if (!(dt > 0)) {
-        out.reason = "the frame time is not positive";
-        return out;
+    out.method = CycleMethod::LoopingClip;
+    out.loopPeriod = period;
+    const int start = out.rightContacts.empty() ? 0 : out.rightContacts.front() % period;
+    GaitCycle cycle;
+    cycle.startFrame = start;
+    cycle.endFrame = start + period;
+    cycle.duration = period * dt;
+    Vec travel = track.position(n - 1, pelvis) - track.position(0, pelvis);
+    travel -= travel.dot(up) * up;
+    cycle.speed = travel.norm() / ((n - 1) * dt) * out.unitScale;
+    for (int l : out.leftContacts) {
+        const int unrolled = l < start ? l + period : l;
+        if (unrolled > start && unrolled < start + period) cycle.leftContactPhase = double(unrolled - start) / period;
     }
-    const int minFrames = std::max(2, static_cast<int>(std::ceil(options.minCycleSeconds / dt)));
-    const int maxFrames = static_cast<int>(std::floor(options.maxCycleSeconds / dt));
+    out.cycles.push_back(cycle);
+    out.keptCycles = 1;
+    out.cycleDuration = cycle.duration;
+    out.cadence = 120.0 / cycle.duration;
+    out.speed = cycle.speed;
+    out.usable = true;
+    out.notes.push_back(
+        std::string("the clip loops (") +
+        (period == n - 1 ? "its last frame repeats the first" : "its last frame runs on into the first") +
+        "): used as one cycle of " + std::to_string(period) + " frames");
+}
 
-    std::vector<char> right =
-        footContact(track, body.up, body.legLength, {roles[BodyRole::AnkleR], roles[BodyRole::ToeR]});
-    std::vector<char> left =
-        footContact(track, body.up, body.legLength, {roles[BodyRole::AnkleL], roles[BodyRole::ToeL]});
-    const int debounceFrames = std::max(1, static_cast<int>(std::round(0.08 / dt)));
-    debounce(right, debounceFrames);
-    debounce(left, debounceFrames);
-    out.rightContacts = onsets(right);
-    out.leftContacts = onsets(left);
-
-    std::vector<int> starts = out.rightContacts;
-    out.method = CycleMethod::FootContacts;
-    if (starts.size() < 2) {
-        // Feet never seen planting twice (no floor contact, skating, missing feet): use the
-        // rhythm of the right hip instead, cutting at its maxima of flexion (late swing).
-        std::vector<double> hip(n);
-        for (int f = 0; f < n; ++f) hip[f] = angles.at(f, AngleJoint::HipR, AngleComponent::Flexion);
-        const int period = dominantPeriod(hip, minFrames, std::min(maxFrames, n / 2));
-        if (period > 0) {
-            starts = periodicMaxima(hip, period);
-            out.method = CycleMethod::HipFlexionPeriod;
-            out.notes.push_back("right-foot contacts found " + std::to_string(out.rightContacts.size()) +
-                                " times: cycles cut at maxima of right hip flexion (period " + format(period * dt, 2) +
-                                " s)");
-        }
-    }
-    const Vec up = body.up;
-    const int pelvis = roles[BodyRole::Pelvis];
-    const int period = starts.size() < 2 ? loopPeriod(angles) : 0;
-    const bool periodPlausible = period >= minFrames && period <= maxFrames;
-    if (starts.size() < 2 && options.useLoopingClips && periodPlausible) {
-        // One cycle from the right-foot contact (or the first frame) once around the loop.
-        out.method = CycleMethod::LoopingClip;
-        out.loopPeriod = period;
-        const int start = out.rightContacts.empty() ? 0 : out.rightContacts.front() % period;
-        GaitCycle cycle;
-        cycle.startFrame = start;
-        cycle.endFrame = start + period;
-        cycle.duration = period * dt;
-        Vec travel = track.position(n - 1, pelvis) - track.position(0, pelvis);
-        travel -= travel.dot(up) * up;
-        cycle.speed = travel.norm() / ((n - 1) * dt) * out.unitScale;
-        for (int l : out.leftContacts) {
-            const int unrolled = l < start ? l + period : l;
-            if (unrolled > start && unrolled < start + period)
-                cycle.leftContactPhase = double(unrolled - start) / period;
-        }
-        out.cycles.push_back(cycle);
-        out.keptCycles = 1;
-        out.cycleDuration = cycle.duration;
-        out.cadence = 120.0 / cycle.duration;
-        out.speed = cycle.speed;
-        out.usable = true;
-        out.notes.push_back(
-            std::string("the clip loops (") +
-            (period == n - 1 ? "its last frame repeats the first" : "its last frame runs on into the first") +
-            "): used as one cycle of " + std::to_string(period) + " frames");
-        return out;
-    }
-    if (starts.size() < 2) {
-        out.method = CycleMethod::None;
-        const double seconds = n * dt;
-        out.reason = "no full gait cycle: " + std::to_string(out.rightContacts.size()) + " right-foot contact(s) in " +
-                     std::to_string(n) + " frames (" + format(seconds, 2) + " s), pelvis travel " +
-                     format(body.travel * out.unitScale, 2) + " m, and no periodic hip flexion";
-        if (periodPlausible)
-            out.reason += "; the clip looks like one looping cycle of " + std::to_string(period) +
-                          " frames (allow looping clips to use it)";
-        return out;
-    }
+// The cycles between consecutive starts, each checked for a plausible duration
+// (minFrames..maxFrames) and then against the median duration of the plausible ones.
+void cutCycles(const SkeletonTrack& track, const std::vector<int>& starts, int pelvis, const Vec& up, int minFrames,
+               int maxFrames, const GaitOptions& options, GaitAnalysis& out) {
+    const double dt = track.frameTime;
     for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
         GaitCycle cycle;
         cycle.startFrame = starts[i];
@@ -275,7 +231,72 @@ GaitAnalysis analyseGait(const SkeletonTrack& track, const JointRoles& roles, co
                           " s";
         }
     }
-    durations.clear();
+}
+
+}  // namespace
+
+GaitAnalysis analyseGait(const SkeletonTrack& track, const JointRoles& roles, const JointAngles& angles,
+                         const GaitOptions& options) {
+    GaitAnalysis out;
+    const BodyAxes& body = angles.body;
+    const int n = track.frameCount;
+    const double dt = track.frameTime;
+    out.unitScaleInferred = !(options.unitScale > 0);
+    out.unitScale = out.unitScaleInferred ? inferUnitScale(body.legLength) : options.unitScale;
+    if (!(dt > 0)) {
+        out.reason = "the frame time is not positive";
+        return out;
+    }
+    const int minFrames = std::max(2, static_cast<int>(std::ceil(options.minCycleSeconds / dt)));
+    const int maxFrames = static_cast<int>(std::floor(options.maxCycleSeconds / dt));
+
+    std::vector<char> right =
+        footContact(track, body.up, body.legLength, {roles[BodyRole::AnkleR], roles[BodyRole::ToeR]});
+    std::vector<char> left =
+        footContact(track, body.up, body.legLength, {roles[BodyRole::AnkleL], roles[BodyRole::ToeL]});
+    const int debounceFrames = std::max(1, static_cast<int>(std::round(kDebounceSeconds / dt)));
+    debounce(right, debounceFrames);
+    debounce(left, debounceFrames);
+    out.rightContacts = onsets(right);
+    out.leftContacts = onsets(left);
+
+    std::vector<int> starts = out.rightContacts;
+    out.method = CycleMethod::FootContacts;
+    if (starts.size() < 2) {
+        // Feet never seen planting twice (no floor contact, skating, missing feet): use the
+        // rhythm of the right hip instead, cutting at its maxima of flexion (late swing).
+        std::vector<double> hip(n);
+        for (int f = 0; f < n; ++f) hip[f] = angles.at(f, AngleJoint::HipR, AngleComponent::Flexion);
+        const int period = dominantPeriod(hip, minFrames, std::min(maxFrames, n / 2));
+        if (period > 0) {
+            starts = periodicMaxima(hip, period);
+            out.method = CycleMethod::HipFlexionPeriod;
+            out.notes.push_back("right-foot contacts found " + std::to_string(out.rightContacts.size()) +
+                                " times: cycles cut at maxima of right hip flexion (period " + format(period * dt, 2) +
+                                " s)");
+        }
+    }
+    const Vec up = body.up;
+    const int pelvis = roles[BodyRole::Pelvis];
+    const int period = starts.size() < 2 ? loopPeriod(angles) : 0;
+    const bool periodPlausible = period >= minFrames && period <= maxFrames;
+    if (starts.size() < 2 && options.useLoopingClips && periodPlausible) {
+        useLoopingClip(track, pelvis, up, period, out);
+        return out;
+    }
+    if (starts.size() < 2) {
+        out.method = CycleMethod::None;
+        const double seconds = n * dt;
+        out.reason = "no full gait cycle: " + std::to_string(out.rightContacts.size()) + " right-foot contact(s) in " +
+                     std::to_string(n) + " frames (" + format(seconds, 2) + " s), pelvis travel " +
+                     format(body.travel * out.unitScale, 2) + " m, and no periodic hip flexion";
+        if (periodPlausible)
+            out.reason += "; the clip looks like one looping cycle of " + std::to_string(period) +
+                          " frames (allow looping clips to use it)";
+        return out;
+    }
+    cutCycles(track, starts, pelvis, up, minFrames, maxFrames, options, out);
+    std::vector<double> durations;
     double speedSum = 0;
     for (const GaitCycle& c : out.cycles) {
         if (!c.kept) continue;

@@ -23,7 +23,7 @@
 // every placement, and the fit is rerun if any moved. Signed fits need more restarts than positive ones (about 1
 // blind start in 10 reaches the right basin on hard ground truth; 32 recover it in the tests).
 // See docs/separation.md.
-// Portability: all trigonometry comes from demo_math's portable sine/cosine and every sum runs in
+// Portability: all trigonometry comes from math/portable_math's sine/cosine and every sum runs in
 // a fixed order without Eigen's SIMD paths, so native and wasm fits agree to the bit (the NMF
 // start, Eigen-based, is the exception).
 //
