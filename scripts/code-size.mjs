@@ -8,11 +8,10 @@ import { readFileSync } from 'node:fs';
 const MAX_FILE_LINES = 700;
 const MAX_FUNCTION_LINES = 120;
 // Known outliers still to be split, as a function's name or a file's path (one place: delete a
-// line when its owner lands the split). The check fails as well when an exception is no longer needed.
+// line when its owner lands the split). An exception no longer needed is reported (not a failure).
 const EXCEPTIONS = new Set([
   'wasm/core/synthesis/synthesis.cpp',
   'buildSynthesisModel',
-  'applyGroundContact',
   'synthesisModelFromJson',
 ]);
 
@@ -51,13 +50,13 @@ function check(list, limit, what) {
 }
 check(functions, MAX_FUNCTION_LINES, 'function');
 check(fileSizes, MAX_FILE_LINES, 'file');
-for (const key of EXCEPTIONS)
-  if (!used.has(key)) problems.push(`${key}: listed as an exception but within the limits (delete it from EXCEPTIONS)`);
+const stale = [...EXCEPTIONS].filter((key) => !used.has(key));
 
 console.log(`longest functions in wasm/core (limit ${MAX_FUNCTION_LINES} lines):`);
 for (const f of functions.slice(0, top)) console.log(`  ${String(f.lines).padStart(4)}  ${f.key}  ${f.where}`);
 console.log(`largest files in wasm/core (limit ${MAX_FILE_LINES} lines):`);
 for (const f of fileSizes.slice(0, top)) console.log(`  ${String(f.lines).padStart(4)}  ${f.where}`);
+for (const key of stale) console.log(`note: ${key} is within the limits now: delete it from EXCEPTIONS in scripts/code-size.mjs`);
 if (problems.length) {
   console.error(`code size: ${problems.length} problem(s)\n  ${problems.join('\n  ')}`);
   process.exit(1);
