@@ -95,6 +95,13 @@ export function ratios(byBench) {
     else missing(`Emotion model CV (${model}), wasm / native`);
   }
 
+  // ---- CLI with the full Fig. 1 sweep (issue #18: <= 60 s on 2 threads) ----
+  const sweep = rows('cli_sweep');
+  const [oneThread, twoThreads] = [1, 2].map((t) => sweep.find((r) => r.threads === t));
+  if (oneThread && twoThreads) lines.push(`CLI analyze with the full Fig. 1 sweep, ${twoThreads.files} demo walks: 2 threads ${f(twoThreads.seconds, 1)} s (target 60; CPU ${f(twoThreads.cpu_seconds, 1)} s) / ` +
+    `1 thread ${f(oneThread.seconds, 1)} s (CPU ${f(oneThread.cpu_seconds, 1)} s) = ${f(oneThread.seconds / twoThreads.seconds)}× (load average ${twoThreads.load_average}; same table: ${oneThread.vaf_anechoic_positive_8 === twoThreads.vaf_anechoic_positive_8})`);
+  else missing('CLI sweep timings');
+
   // ---- browser ----
   const browser = rows('browser');
   const startup = browser.find((r) => r.measure === 'startup');
