@@ -62,7 +62,8 @@ val gaitToJs(const GaitAnalysis& g) {
         cycle.set("endFrame", c.endFrame);
         cycle.set("duration", c.duration);
         cycle.set("speed", c.speed);
-        cycle.set("leftContactPhase", c.leftContactPhase);
+        cycle.set("startFoot", std::string(footName(c.startFoot)));
+        cycle.set("otherContactPhase", c.otherContactPhase);
         cycle.set("kept", c.kept);
         cycle.set("rejection", c.rejection);
         cycles.call<void>("push", cycle);

@@ -95,9 +95,10 @@ int cycles(const std::vector<std::string>& args) {
                         hipMax[s] = std::max(hipMax[s], hip);
                     }
                 std::cout << "  frames " << c.startFrame << ".." << c.endFrame << "  " << c.duration << " s  "
-                          << c.speed << " m/s  left contact at " << c.leftContactPhase << "  knee max L/R "
-                          << kneeMax[0] << "/" << kneeMax[1] << "  hip L " << hipMin[0] << ".." << hipMax[0] << "  R "
-                          << hipMin[1] << ".." << hipMax[1] << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
+                          << c.speed << " m/s  " << footName(c.startFoot) << "-foot cycle, other foot at "
+                          << c.otherContactPhase << "  knee max L/R " << kneeMax[0] << "/" << kneeMax[1] << "  hip L "
+                          << hipMin[0] << ".." << hipMax[0] << "  R " << hipMin[1] << ".." << hipMax[1]
+                          << (c.kept ? "" : "  dropped: " + c.rejection) << '\n';
             }
             if (gait.usable) {
                 DatasetOptions mean;

@@ -37,7 +37,8 @@ void writeGait(JsonWriter& json, const GaitAnalysis& gait) {
             .field("endFrame", c.endFrame)
             .field("duration", c.duration)
             .field("speed", c.speed)
-            .field("leftContactPhase", c.leftContactPhase)
+            .field("startFoot", footName(c.startFoot))
+            .field("otherContactPhase", c.otherContactPhase)
             .field("kept", c.kept)
             .field("rejection", c.rejection)
             .endObject();

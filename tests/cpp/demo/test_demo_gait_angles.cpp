@@ -62,7 +62,7 @@ double rmsDifference(const JointAngles& angles, AngleJoint joint, const Generate
 
 TEST(DemoGaitAngles, GaitCycleStageFindsTheGeneratedCycles) {
     const DemoCorpusOptions options;
-    int files = 0, exact = 0, contacts = 0, onTime = 0, durationOk = 0;
+    int files = 0, exact = 0, contacts = 0, onTime = 0, durationOk = 0, kept = 0, candidates = 0;
     for (const DemoTrialId& id : demoCorpusLayout(options)) {
         const GaitParameters p = demoGaitParameters(options, id);
         const GeneratedWalk walk = generateWalk(p);
@@ -79,6 +79,8 @@ TEST(DemoGaitAngles, GaitCycleStageFindsTheGeneratedCycles) {
         const int expected = static_cast<int>(strikes.size()) - 1;
         const int found = static_cast<int>(s.gait.cycles.size());
         EXPECT_GE(s.gait.keptCycles, 1) << file.name;
+        kept += s.gait.keptCycles;
+        candidates += found;
         if (found == expected || found == expected + 1) ++exact;
         // Contacts within 8 frames (0.13 s) of a generated heel strike: the stage detects a
         // contact by the foot's height and speed, not by the heel.
@@ -92,6 +94,10 @@ TEST(DemoGaitAngles, GaitCycleStageFindsTheGeneratedCycles) {
         ++files;
     }
     EXPECT_EQ(files, 195);
+    // Every demo walk alternates its feet and travels: the walking checks drop none of the
+    // 690 cycles of 699 candidates kept before they existed (the rest by duration).
+    EXPECT_EQ(kept, 690);
+    EXPECT_EQ(candidates, 699);
     // Measured: 194 of 195 files exact, 678 of 678 contacts on time, 195 median cycle
     // durations within 15 % of the generated one. The miss is an edge effect of a slow (sad)
     // walk: a heel strike in the first frame, or in the last frames, cannot be seen as an onset.

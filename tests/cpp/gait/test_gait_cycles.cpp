@@ -40,7 +40,7 @@ TEST(Gait, SyntheticWalkerCyclesDurationSpeedAndPhase) {
     EXPECT_NEAR(g.cycleDuration, 1.0, 1e-9);
     EXPECT_NEAR(g.cadence, 120.0, 1e-6);
     EXPECT_NEAR(g.speed, 1.2, 1e-9);
-    for (const GaitCycle& c : g.cycles) EXPECT_NEAR(c.leftContactPhase, 0.5, 0.05);
+    for (const GaitCycle& c : g.cycles) EXPECT_NEAR(c.otherContactPhase, 0.5, 0.05);
 }
 
 TEST(Gait, UnitScaleOverrideChangesSpeedOnly) {
@@ -119,6 +119,70 @@ TEST(Gait, CycleFarFromTheMedianIsDropped) {
     EXPECT_FALSE(last.kept);
     EXPECT_NE(last.rejection.find("median"), std::string::npos) << last.rejection;
     EXPECT_EQ(g.keptCycles, static_cast<int>(g.cycles.size()) - 1);
+}
+
+TEST(Gait, JumpingJacksAreNotAWalk) {
+    // Both feet land together every 0.57 s (210 jumps a minute), drifting at 0.037 m/s: by
+    // contacts alone these are five-plus "cycles"; none is walking.
+    const synthetic::JumpingJacks jacks;
+    synthetic::Encoding e;
+    const Motion m = synthetic::makeMotion(
+        static_cast<int>(5.0 / e.frameTime), [&](int f) { return synthetic::jumpingJacksPose(f * e.frameTime, jacks); },
+        e);
+    const GaitAnalysis g = gaitOf(m);
+    ASSERT_GE(g.rightContacts.size(), 6u);
+    ASSERT_GE(g.leftContacts.size(), 6u);
+    EXPECT_FALSE(g.usable);
+    EXPECT_EQ(g.keptCycles, 0);
+    ASSERT_FALSE(g.cycles.empty());
+    for (const GaitCycle& c : g.cycles) {
+        EXPECT_FALSE(c.kept);
+        EXPECT_NE(c.rejection.find("the feet do not alternate"), std::string::npos) << c.rejection;
+        EXPECT_LT(std::min(c.otherContactPhase, 1 - c.otherContactPhase), 0.1);
+    }
+    EXPECT_NE(g.reason.find("not walking: the feet do not alternate"), std::string::npos) << g.reason;
+    EXPECT_NE(g.reason.find("jumping"), std::string::npos) << g.reason;
+}
+
+TEST(Gait, OneAndAHalfCycleWalkIsCutAtTheLeftFoot) {
+    // 1.5 s of walking with 1 s cycles: the right foot lands once (0.6 s), the left twice
+    // (0.1 and 1.1 s), so only the left foot delimits a full cycle.
+    synthetic::Walk walk;
+    walk.strikeOffset = 0.6;
+    const Motion shortWalk = synthetic::makeWalk(1.5, walk);
+    const GaitAnalysis g = gaitOf(shortWalk);
+    ASSERT_TRUE(g.usable) << g.reason;
+    EXPECT_EQ(g.rightContacts.size(), 1u);
+    EXPECT_EQ(g.cycleFoot, Foot::Left);
+    ASSERT_EQ(g.keptCycles, 1);
+    const GaitCycle& c = g.cycles[g.keptCycleIndices()[0]];
+    EXPECT_EQ(c.startFoot, Foot::Left);
+    EXPECT_NEAR(c.startFrame, 3, 1);
+    EXPECT_NEAR(c.duration, 1.0, 1.0 / 30 + 1e-9);
+    EXPECT_NEAR(c.otherContactPhase, 0.5, 0.05);
+    EXPECT_NEAR(c.alignPhase, c.otherContactPhase, 1e-12);
+    EXPECT_NEAR(g.speed, 1.2, 0.05);
+    EXPECT_FALSE(g.notes.empty());
+
+    // Its time-normalised cycle starts at the right foot's contact, like a long walk's.
+    DatasetOptions options;
+    options.selection = CycleSelection::Middle;
+    options.dofs = parseDegreesOfFreedom("hip_l, hip_r, knee_l, knee_r");
+    TrialSummary shortSummary, longSummary;
+    const std::vector<Eigen::MatrixXd> a =
+        normalisedSamples(shortWalk, findJointRoles(shortWalk), options, shortSummary);
+    const Motion longWalk = synthetic::makeWalk(6.0);
+    const std::vector<Eigen::MatrixXd> b = normalisedSamples(longWalk, findJointRoles(longWalk), options, longSummary);
+    ASSERT_TRUE(shortSummary.usable) << shortSummary.reason;
+    ASSERT_TRUE(longSummary.usable) << longSummary.reason;
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    // Up to the contact detection's frame (1/30 of the cycle) the two agree; unrotated, the
+    // left-foot cycle would differ by the whole swing of the hips.
+    const double range = b[0].row(1).maxCoeff() - b[0].row(1).minCoeff();
+    EXPECT_GT(range, 20.0);
+    EXPECT_LT((a[0] - b[0]).cwiseAbs().maxCoeff(), 0.25 * range);
+    EXPECT_LT((a[0] - b[0]).cwiseAbs().mean(), 0.05 * range);
 }
 
 // ---- real walks ---------------------------------------------------------------------------
@@ -242,7 +306,7 @@ TEST(GaitRealData, EveryRealWalkHasPlausibleCyclesAndAngles) {
         if (summary.gait.method == CycleMethod::FootContacts) {
             std::vector<double> phases;
             for (const GaitCycle& c : summary.gait.cycles)
-                if (c.kept && c.leftContactPhase >= 0) phases.push_back(c.leftContactPhase);
+                if (c.kept && c.otherContactPhase >= 0) phases.push_back(c.otherContactPhase);
             ASSERT_FALSE(phases.empty());
             std::sort(phases.begin(), phases.end());
             EXPECT_NEAR(phases[phases.size() / 2], 0.5, 0.1);

@@ -239,6 +239,33 @@ inline ModelPose walkerPose(double t, const Walk& w) {
     }
     return pose;
 }
+// Jumping jacks, not a walk: both feet land together every `period` seconds, legs and arms
+// spread in one jump and closed in the next (changed in the air only, so the planted feet are
+// still), the pelvis bobbing in place and drifting forward at `drift` cm/s.
+struct JumpingJacks {
+    double period = 0.57, drift = 3.7;
+};
+inline ModelPose jumpingJacksPose(double t, const JumpingJacks& j) {
+    ModelPose pose;
+    const double phase = t / j.period - std::floor(t / j.period);
+    const bool open = static_cast<long>(std::floor(t / j.period)) % 2 == 1;
+    // On the ground for the first 40% of each jump, then a parabola 12 cm high.
+    const double air = phase < 0.4 ? 0 : (phase - 0.4) / 0.6;
+    const double height = 48 * air * (1 - air);
+    // Spread (or closed) on the ground; in the air the legs move to the next jump's position.
+    const double now = open ? 15 : 0, next = open ? 0 : 15;
+    const double spread = now + (next - now) * (air * air * (3 - 2 * air));
+    pose.root = Vector3d(0, 72 - 84 * (1 - std::cos(spread * kDeg)) + height, j.drift * t);
+    for (int side = 0; side < 2; ++side) {
+        const double s = side == 0 ? 1 : -1;
+        pose.local[side == 0 ? HipL : HipR] = limb(s, 0, spread, 0);
+        pose.local[side == 0 ? AnkL : AnkR] = rot(Vector3d::UnitZ(), -s * spread);
+        pose.local[side == 0 ? ShL : ShR] = limb(s, 0, 20 + 8 * spread, 0);
+        pose.local[side == 0 ? ElbL : ElbR] = elbow(10);
+    }
+    return pose;
+}
+
 inline anechoic::Motion makeWalk(double seconds, const Walk& w = {}, const Encoding& e = {}) {
     const int frames = static_cast<int>(std::round(seconds / e.frameTime)) + 1;
     return makeMotion(

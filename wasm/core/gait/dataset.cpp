@@ -237,7 +237,8 @@ std::vector<Eigen::MatrixXd> normalisedSamples(const Motion& motion, const Joint
     auto cycleMatrix = [&](const GaitCycle& c) {
         Eigen::MatrixXd m(d, options.samples);
         for (int k = 0; k < d; ++k) {
-            const std::vector<double> v = normaliseCycle(signal(k), c.startFrame, c.endFrame, options.samples);
+            std::vector<double> v = normaliseCycle(signal(k), c.startFrame, c.endFrame, options.samples);
+            rotateCycle(v, c.alignPhase);
             m.row(k) = Eigen::Map<const Eigen::RowVectorXd>(v.data(), options.samples);
         }
         return m;

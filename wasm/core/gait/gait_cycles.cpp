@@ -127,6 +127,120 @@ std::string format(double v, int digits) {
     return s.str();
 }
 
+std::string percent(double fraction) { return format(100 * fraction, 0) + "%"; }
+
+// Flexion of both hips over frames a..b (wrapping in a looping clip): ranges, degrees, and
+// their correlation (-1 when they swing exactly in turn, 0 when either is still).
+struct HipSwing {
+    double rangeL = 0, rangeR = 0, correlation = 0;
+    bool inTurn(double minDegrees) const { return correlation < -0.3 && std::min(rangeL, rangeR) >= minDegrees; }
+};
+HipSwing hipSwing(const JointAngles& angles, int a, int b, int loop) {
+    std::vector<double> l, r;
+    for (int f = a; f <= b; ++f) {
+        const int frame = loop > 0 ? f % loop : std::min(f, angles.frameCount - 1);
+        l.push_back(angles.at(frame, AngleJoint::HipL, AngleComponent::Flexion));
+        r.push_back(angles.at(frame, AngleJoint::HipR, AngleComponent::Flexion));
+    }
+    HipSwing out;
+    const auto [lMin, lMax] = std::minmax_element(l.begin(), l.end());
+    const auto [rMin, rMax] = std::minmax_element(r.begin(), r.end());
+    out.rangeL = *lMax - *lMin;
+    out.rangeR = *rMax - *rMin;
+    double ml = 0, mr = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) ml += l[i] / l.size(), mr += r[i] / r.size();
+    double slr = 0, sll = 0, srr = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+        slr += (l[i] - ml) * (r[i] - mr);
+        sll += (l[i] - ml) * (l[i] - ml);
+        srr += (r[i] - mr) * (r[i] - mr);
+    }
+    if (sll > 0 && srr > 0) out.correlation = slr / std::sqrt(sll * srr);
+    return out;
+}
+
+// Whether a candidate cycle is walking: the other foot lands near half the cycle (or, with no
+// contact seen, the hips swing in turn), and the pelvis travels or the hips swing in turn
+// (a treadmill). Fills the other foot's phase and the alignment; rejects the cycle in words.
+void judgeWalking(GaitCycle& c, const std::vector<int>& otherContacts, const JointAngles& angles, int loop,
+                  const GaitOptions& options) {
+    const std::string start = footName(c.startFoot);
+    const std::string other = footName(c.startFoot == Foot::Right ? Foot::Left : Foot::Right);
+    const int length = c.endFrame - c.startFrame;
+    for (int contact : otherContacts) {
+        for (int unrolled : {contact, contact + loop}) {
+            if (unrolled < c.startFrame || unrolled > c.endFrame || (loop == 0 && unrolled != contact)) continue;
+            const double phase = double(unrolled - c.startFrame) / length;
+            if (c.otherContactPhase < 0 || std::abs(phase - 0.5) < std::abs(c.otherContactPhase - 0.5))
+                c.otherContactPhase = phase;
+        }
+    }
+    if (c.startFoot == Foot::Left) c.alignPhase = c.otherContactPhase >= 0 ? c.otherContactPhase : 0.5;
+    if (!c.kept) return;
+    const HipSwing swing = hipSwing(angles, c.startFrame, c.endFrame, loop);
+    const bool inTurn = swing.inTurn(options.minHipSwingDegrees);
+    const std::string hips = "the hips do not swing in turn (flexion ranges " + format(swing.rangeL, 0) + "° and " +
+                             format(swing.rangeR, 0) + "°, correlation " + format(swing.correlation, 2) + ")";
+    if (c.otherContactPhase >= 0 && std::abs(c.otherContactPhase - 0.5) > options.maxContactPhaseDeviation) {
+        c.kept = false;
+        c.rejection = "not walking: the feet do not alternate (the " + other + " foot lands at " +
+                      percent(c.otherContactPhase) + " of the " + start +
+                      "-foot cycle, not near half: both feet together, as in jumping)";
+    } else if (c.otherContactPhase < 0 && !inTurn) {
+        c.kept = false;
+        c.rejection = "not walking: the " + other + " foot does not land within the cycle and " + hips;
+    } else if (c.speed < options.minTravelSpeed && !inTurn) {
+        c.kept = false;
+        c.rejection = "not walking: the pelvis travels at " + format(c.speed, 2) + " m/s and " + hips;
+    }
+}
+
+// The cycles between successive contacts (`starts`) of one foot, each checked for a plausible
+// duration and for walking, then against the median duration of those kept.
+std::vector<GaitCycle> candidateCycles(const std::vector<int>& starts, Foot foot, const std::vector<int>& otherContacts,
+                                       const SkeletonTrack& track, const JointAngles& angles, int pelvis,
+                                       double unitScale, const GaitOptions& options) {
+    const double dt = track.frameTime;
+    const int minFrames = std::max(2, static_cast<int>(std::ceil(options.minCycleSeconds / dt)));
+    const int maxFrames = static_cast<int>(std::floor(options.maxCycleSeconds / dt));
+    const Vec& up = angles.body.up;
+    std::vector<GaitCycle> cycles;
+    for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
+        GaitCycle cycle;
+        cycle.startFoot = foot;
+        cycle.startFrame = starts[i];
+        cycle.endFrame = starts[i + 1];
+        cycle.duration = (cycle.endFrame - cycle.startFrame) * dt;
+        Vec travel = track.position(cycle.endFrame, pelvis) - track.position(cycle.startFrame, pelvis);
+        travel -= travel.dot(up) * up;
+        cycle.speed = travel.norm() * unitScale / cycle.duration;
+        if (cycle.endFrame - cycle.startFrame < minFrames || cycle.endFrame - cycle.startFrame > maxFrames) {
+            cycle.kept = false;
+            cycle.rejection = "duration " + format(cycle.duration, 2) + " s is outside " +
+                              format(options.minCycleSeconds, 1) + ".." + format(options.maxCycleSeconds, 1) + " s";
+        }
+        judgeWalking(cycle, otherContacts, angles, 0, options);
+        cycles.push_back(cycle);
+    }
+    std::vector<double> durations;
+    for (const GaitCycle& c : cycles)
+        if (c.kept) durations.push_back(c.duration);
+    const double typical = median(durations);
+    for (GaitCycle& c : cycles) {
+        if (c.kept && std::abs(c.duration - typical) > options.maxDurationDeviation * typical) {
+            c.kept = false;
+            c.rejection = "duration " + format(c.duration, 2) + " s is more than " +
+                          format(100 * options.maxDurationDeviation, 0) + "% from the median " + format(typical, 2) +
+                          " s";
+        }
+    }
+    return cycles;
+}
+
+int keptCount(const std::vector<GaitCycle>& cycles) {
+    return static_cast<int>(std::count_if(cycles.begin(), cycles.end(), [](const GaitCycle& c) { return c.kept; }));
+}
+
 }  // namespace
 
 const char* cycleMethodName(CycleMethod method) {
@@ -142,6 +256,8 @@ const char* cycleMethodName(CycleMethod method) {
     }
     return "none";
 }
+
+const char* footName(Foot foot) { return foot == Foot::Right ? "right" : "left"; }
 
 std::vector<int> GaitAnalysis::keptCycleIndices() const {
     std::vector<int> out;
@@ -163,74 +279,19 @@ namespace {
 // Contact runs and gaps shorter than this are marker jitter, not steps (see debounce).
 constexpr double kDebounceSeconds = 0.08;
 
-// One cycle from the right-foot contact (or the first frame) once around the loop of a clip
-// whose last frame runs into its first.
-void useLoopingClip(const SkeletonTrack& track, int pelvis, const Vec& up, int period, GaitAnalysis& out) {
+// One cycle once around a looping clip, from the right-foot contact (or the first frame).
+GaitCycle loopingCycle(const GaitAnalysis& g, const SkeletonTrack& track, const JointAngles& angles, int pelvis,
+                       int period, const GaitOptions& options) {
     const int n = track.frameCount;
-    const double dt = track.frameTime;
-    out.method = CycleMethod::LoopingClip;
-    out.loopPeriod = period;
-    const int start = out.rightContacts.empty() ? 0 : out.rightContacts.front() % period;
     GaitCycle cycle;
-    cycle.startFrame = start;
-    cycle.endFrame = start + period;
-    cycle.duration = period * dt;
+    cycle.startFrame = g.rightContacts.empty() ? 0 : g.rightContacts.front() % period;
+    cycle.endFrame = cycle.startFrame + period;
+    cycle.duration = period * track.frameTime;
     Vec travel = track.position(n - 1, pelvis) - track.position(0, pelvis);
-    travel -= travel.dot(up) * up;
-    cycle.speed = travel.norm() / ((n - 1) * dt) * out.unitScale;
-    for (int l : out.leftContacts) {
-        const int unrolled = l < start ? l + period : l;
-        if (unrolled > start && unrolled < start + period) cycle.leftContactPhase = double(unrolled - start) / period;
-    }
-    out.cycles.push_back(cycle);
-    out.keptCycles = 1;
-    out.cycleDuration = cycle.duration;
-    out.cadence = 120.0 / cycle.duration;
-    out.speed = cycle.speed;
-    out.usable = true;
-    out.notes.push_back(
-        std::string("the clip loops (") +
-        (period == n - 1 ? "its last frame repeats the first" : "its last frame runs on into the first") +
-        "): used as one cycle of " + std::to_string(period) + " frames");
-}
-
-// The cycles between consecutive starts, each checked for a plausible duration
-// (minFrames..maxFrames) and then against the median duration of the plausible ones.
-void cutCycles(const SkeletonTrack& track, const std::vector<int>& starts, int pelvis, const Vec& up, int minFrames,
-               int maxFrames, const GaitOptions& options, GaitAnalysis& out) {
-    const double dt = track.frameTime;
-    for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
-        GaitCycle cycle;
-        cycle.startFrame = starts[i];
-        cycle.endFrame = starts[i + 1];
-        cycle.duration = (cycle.endFrame - cycle.startFrame) * dt;
-        Vec travel = track.position(cycle.endFrame, pelvis) - track.position(cycle.startFrame, pelvis);
-        travel -= travel.dot(up) * up;
-        cycle.speed = travel.norm() * out.unitScale / cycle.duration;
-        for (int l : out.leftContacts)
-            if (l > cycle.startFrame && l < cycle.endFrame) {
-                cycle.leftContactPhase = double(l - cycle.startFrame) / (cycle.endFrame - cycle.startFrame);
-                break;
-            }
-        if (cycle.endFrame - cycle.startFrame < minFrames || cycle.endFrame - cycle.startFrame > maxFrames) {
-            cycle.kept = false;
-            cycle.rejection = "duration " + format(cycle.duration, 2) + " s is outside " +
-                              format(options.minCycleSeconds, 1) + ".." + format(options.maxCycleSeconds, 1) + " s";
-        }
-        out.cycles.push_back(cycle);
-    }
-    std::vector<double> durations;
-    for (const GaitCycle& c : out.cycles)
-        if (c.kept) durations.push_back(c.duration);
-    const double typical = median(durations);
-    for (GaitCycle& c : out.cycles) {
-        if (c.kept && std::abs(c.duration - typical) > options.maxDurationDeviation * typical) {
-            c.kept = false;
-            c.rejection = "duration " + format(c.duration, 2) + " s is more than " +
-                          format(100 * options.maxDurationDeviation, 0) + "% from the median " + format(typical, 2) +
-                          " s";
-        }
-    }
+    travel -= travel.dot(angles.body.up) * angles.body.up;
+    cycle.speed = travel.norm() / ((n - 1) * track.frameTime) * g.unitScale;
+    judgeWalking(cycle, g.leftContacts, angles, period, options);
+    return cycle;
 }
 
 }  // namespace
@@ -259,43 +320,62 @@ GaitAnalysis analyseGait(const SkeletonTrack& track, const JointRoles& roles, co
     debounce(left, debounceFrames);
     out.rightContacts = onsets(right);
     out.leftContacts = onsets(left);
+    const int pelvis = roles[BodyRole::Pelvis];
+    const auto cyclesOf = [&](const std::vector<int>& starts, Foot foot, const std::vector<int>& other) {
+        return candidateCycles(starts, foot, other, track, angles, pelvis, out.unitScale, options);
+    };
 
-    std::vector<int> starts = out.rightContacts;
+    // Right-foot cycles; left-foot ones when the right foot gives none that is kept (a short clip).
     out.method = CycleMethod::FootContacts;
-    if (starts.size() < 2) {
+    out.cycles = cyclesOf(out.rightContacts, Foot::Right, out.leftContacts);
+    if (keptCount(out.cycles) == 0 && out.leftContacts.size() >= 2) {
+        std::vector<GaitCycle> leftCycles = cyclesOf(out.leftContacts, Foot::Left, out.rightContacts);
+        if (keptCount(leftCycles) > 0 || out.cycles.empty()) {
+            out.cycles = std::move(leftCycles);
+            out.cycleFoot = Foot::Left;
+            out.notes.push_back("the right foot lands " + std::to_string(out.rightContacts.size()) +
+                                " time(s): cycles delimited by left-foot contacts (rotated to start at the right "
+                                "foot's contact)");
+        }
+    }
+    if (out.cycles.empty()) {
         // Feet never seen planting twice (no floor contact, skating, missing feet): use the
         // rhythm of the right hip instead, cutting at its maxima of flexion (late swing).
         std::vector<double> hip(n);
         for (int f = 0; f < n; ++f) hip[f] = angles.at(f, AngleJoint::HipR, AngleComponent::Flexion);
         const int period = dominantPeriod(hip, minFrames, std::min(maxFrames, n / 2));
-        if (period > 0) {
-            starts = periodicMaxima(hip, period);
+        const std::vector<int> starts = period > 0 ? periodicMaxima(hip, period) : std::vector<int>{};
+        if (starts.size() >= 2) {
+            out.cycles = cyclesOf(starts, Foot::Right, out.leftContacts);
             out.method = CycleMethod::HipFlexionPeriod;
-            out.notes.push_back("right-foot contacts found " + std::to_string(out.rightContacts.size()) +
-                                " times: cycles cut at maxima of right hip flexion (period " + format(period * dt, 2) +
-                                " s)");
+            out.notes.push_back("foot contacts found " + std::to_string(out.rightContacts.size()) + " (right) and " +
+                                std::to_string(out.leftContacts.size()) +
+                                " (left) times: cycles cut at maxima of right hip flexion (period " +
+                                format(period * dt, 2) + " s)");
         }
     }
-    const Vec up = body.up;
-    const int pelvis = roles[BodyRole::Pelvis];
-    const int period = starts.size() < 2 ? loopPeriod(angles) : 0;
+    const int period = out.cycles.empty() ? loopPeriod(angles) : 0;
     const bool periodPlausible = period >= minFrames && period <= maxFrames;
-    if (starts.size() < 2 && options.useLoopingClips && periodPlausible) {
-        useLoopingClip(track, pelvis, up, period, out);
-        return out;
+    if (out.cycles.empty() && options.useLoopingClips && periodPlausible) {
+        out.method = CycleMethod::LoopingClip;
+        out.loopPeriod = period;
+        out.cycles.push_back(loopingCycle(out, track, angles, pelvis, period, options));
+        out.notes.push_back(
+            std::string("the clip loops (") +
+            (period == n - 1 ? "its last frame repeats the first" : "its last frame runs on into the first") +
+            "): used as one cycle of " + std::to_string(period) + " frames");
     }
-    if (starts.size() < 2) {
+    if (out.cycles.empty()) {
         out.method = CycleMethod::None;
-        const double seconds = n * dt;
-        out.reason = "no full gait cycle: " + std::to_string(out.rightContacts.size()) + " right-foot contact(s) in " +
-                     std::to_string(n) + " frames (" + format(seconds, 2) + " s), pelvis travel " +
-                     format(body.travel * out.unitScale, 2) + " m, and no periodic hip flexion";
+        out.reason = "no full gait cycle: " + std::to_string(out.rightContacts.size()) + " right-foot contact(s) and " +
+                     std::to_string(out.leftContacts.size()) + " left-foot contact(s) in " + std::to_string(n) +
+                     " frames (" + format(n * dt, 2) + " s), pelvis travel " + format(body.travel * out.unitScale, 2) +
+                     " m, and no periodic hip flexion";
         if (periodPlausible)
             out.reason += "; the clip looks like one looping cycle of " + std::to_string(period) +
                           " frames (allow looping clips to use it)";
         return out;
     }
-    cutCycles(track, starts, pelvis, up, minFrames, maxFrames, options, out);
     std::vector<double> durations;
     double speedSum = 0;
     for (const GaitCycle& c : out.cycles) {
@@ -306,7 +386,7 @@ GaitAnalysis analyseGait(const SkeletonTrack& track, const JointRoles& roles, co
     }
     if (out.keptCycles == 0) {
         out.reason = "no full gait cycle passed the checks (" + std::to_string(out.cycles.size()) +
-                     " candidate(s): " + out.cycles.front().rejection + ")";
+                     " candidate(s); the first: " + out.cycles.front().rejection + ")";
         return out;
     }
     out.cycleDuration = median(durations);

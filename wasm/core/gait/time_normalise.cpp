@@ -1,5 +1,6 @@
 #include "time_normalise.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,13 @@ std::vector<double> normaliseCycle(const FrameSignal& x, int start, int end, int
         out[s] = v / m;
     }
     return out;
+}
+
+void rotateCycle(std::vector<double>& cycle, double phase) {
+    const int n = static_cast<int>(cycle.size());
+    if (n == 0) return;
+    const int shift = ((static_cast<int>(std::lround(phase * n)) % n) + n) % n;
+    std::rotate(cycle.begin(), cycle.begin() + shift, cycle.end());
 }
 
 std::vector<double> normaliseClip(const FrameSignal& x, int frameCount, int samples) {

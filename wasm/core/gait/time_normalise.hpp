@@ -17,6 +17,11 @@ using FrameSignal = std::function<double(int frame)>;
 std::vector<double> normaliseCycle(const FrameSignal& x, int start, int end, int samples = 100,
                                    bool removeDrift = true);
 
+// Rotates a time-normalised cycle so that its sample 0 is the one at `phase` (a fraction of
+// the cycle, rounded to the nearest sample): a cycle delimited by the left foot's contacts then
+// starts at the right foot's, like every other cycle.
+void rotateCycle(std::vector<double>& cycle, double phase);
+
 // The whole clip, frames 0..frameCount-1, to `samples` values at frames k (frameCount-1) /
 // (samples-1), k = 0..samples-1, by natural cubic splines: for movements that are not cyclic.
 std::vector<double> normaliseClip(const FrameSignal& x, int frameCount, int samples = 100);

@@ -149,7 +149,9 @@ CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptio
         for (int i = 0; i < m; ++i) {
             double* channels = walk.frame(i);
             jointRotations(walk.joints, channels, locals, rotations);
-            const double phase = static_cast<double>(i) / m;
+            // The samples start at a right-foot contact; frame i of a left-foot cycle is alignPhase later.
+            double phase = static_cast<double>(i) / m - cycle.alignPhase;
+            if (phase < 0) phase += 1;
             for (int d : setOrder) {
                 const DegreeOfFreedom& dof = options.dofs[d];
                 const double target =

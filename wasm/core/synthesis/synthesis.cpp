@@ -356,6 +356,7 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
                 }
                 std::vector<double> y = normaliseCycle([&](int frame) { return sequence[frame - cycle.startFrame]; },
                                                        cycle.startFrame, cycle.endFrame, N, true);
+                rotateCycle(y, cycle.alignPhase);
                 double mean = 0;
                 for (double v : y) mean += v / N;
                 if (rotation[c]) {
