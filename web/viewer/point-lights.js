@@ -53,6 +53,9 @@ export class PointLights {
       this.dots.setMatrixAt(i, this.matrix);
     });
     this.dots.instanceMatrix.needsUpdate = true;
+    // three.js computes an instanced mesh's bounding sphere once; a travelling walker leaves it
+    // and was culled (a black view) unless it is recomputed with the poses.
+    this.dots.computeBoundingSphere();
     if (!this.lines.visible) return;
     const out = this.lineGeometry.attributes.position.array;
     let k = 0;
