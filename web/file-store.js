@@ -10,10 +10,14 @@ export class FileStore {
     this.files = [];
     this.demo = null; // options of the loaded demo corpus, or null
     this.shown = null;
-    this.results = null; // {settings, summary, modelText} of the last analysis
-    this.view = {}; // view settings kept with the session: {pointJoints: names | null}
+    // The last analysis: {settings, summary, modelText, sweep (Fig. 1 rows), dataKey and data (what it was of)}
+    this.results = null;
+    // View settings kept with the session: {pointJoints: names | null, stage: stage.viewState(),
+    // camera: viewer.cameraState(), styleValues: {style: value}, tab: id}
+    this.view = {};
     this.gaitOptions = { useLoopingClips: false }; // as the analysis settings say
     this.nextId = 1;
+    this.loading = null; // a promise while the demo corpus is being generated
     this.onChange = onChange;
     this.onStatus = onStatus;
   }
@@ -26,8 +30,34 @@ export class FileStore {
     return this.files.find((f) => f.id === id);
   }
 
+  /** The files an analysis would use now. */
+  get inUse() {
+    return this.usable.filter((f) => f.included);
+  }
+
+  /** What the data in use are, as text equal for equal data: names, styles and role edits of the files in use. */
+  dataKey(files = this.inUse) {
+    return JSON.stringify(files.map(({ name, style, roleEdits, demo }) => [name, style, roleEdits ?? null, Boolean(demo)]));
+  }
+
+  /** The data in use in words: "195 demo walks", "3 of your files", "195 demo walks + 3 of your files". */
+  describeData(files = this.inUse) {
+    const demo = files.filter((f) => f.demo).length;
+    const own = files.length - demo;
+    const parts = [demo ? `${demo} demo walk${demo === 1 ? '' : 's'}` : '', own ? `${own} of your files` : ''].filter(Boolean);
+    return parts.join(' + ') || 'no files';
+  }
+
   /** The built-in synthetic corpus, generated in the worker; onFirst(file) runs as soon as the first walk exists. */
-  async loadDemo(options = demoOptions, { onFirst } = {}) {
+  loadDemo(options = demoOptions, { onFirst } = {}) {
+    this.loading = this.#generateDemo(options, onFirst).finally(() => {
+      this.loading = null;
+      this.onChange();
+    });
+    return this.loading;
+  }
+
+  async #generateDemo(options, onFirst) {
     this.onStatus('Generating the demo corpus…');
     const firstId = this.nextId;
     const add = (files) => {
@@ -107,6 +137,12 @@ export class FileStore {
     this.scanGait(this.files);
   }
 
+  /** Forgets the analysis and its model (the files stay). */
+  forgetResults() {
+    this.results = null;
+    this.persist();
+  }
+
   async removeDemo() {
     for (const f of this.files.filter((file) => file.demo)) await this.client.call('removeFile', { id: f.id });
     this.files = this.files.filter((f) => !f.demo);
@@ -148,9 +184,11 @@ export class FileStore {
     this.scanGait([file]);
   }
 
+  /** View settings kept with the session (stage view, camera, slider values, open tab): saved a moment after the last change. */
   setView(settings) {
     Object.assign(this.view, settings);
-    this.persist();
+    clearTimeout(this.viewTimer);
+    this.viewTimer = setTimeout(() => this.persist(), 200);
   }
 
   setResults(results) {

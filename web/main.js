@@ -15,6 +15,8 @@ import { wireAnalysis } from './panels/analysis-controller.js';
 import { RoleEditor } from './panels/role-editor.js';
 import { SynthesisPanel } from './panels/synthesis-panel.js';
 import { wireCompare } from './panels/compare-panel.js';
+import { Provenance, settingsInWords } from './panels/provenance.js';
+import { askHowToAdd } from './panels/add-files-dialog.js';
 import { BackgroundSweep } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
 
@@ -40,12 +42,17 @@ function showErrors(lines) {
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
 const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus });
+// How the walk is shown, the camera, the slider values and the open tab are kept with the session.
+const saveView = () => store.setView({ stage: stage.viewState(), camera: viewer.cameraState() });
 const avatar = wireAvatarControls(stage, {
   panel: $('avatar-panel'), transport: $('transport'),
   onPointJoints: (names) => store.setView({ pointJoints: names }),
+  onViewChange: saveView,
 });
+viewer.controls.addEventListener('end', saveView);
 const presentation = new Presentation({ stage, avatar, info: $('motion-info'), dropHint: $('drop-hint'),
-  exportPanel: wireExportPanel($('export-panel'), { stage, viewer, currentName: () => presentation.name, setStatus }) });
+  exportPanel: wireExportPanel($('export-panel'), { stage, viewer, currentName: () => presentation.name, setStatus,
+    markerMotion: async () => (presentation.kind === 'synthesis' ? synthesis.exportMotion() : null) }) });
 
 const fileList = new FileList({
   table: $('file-table'),
@@ -64,6 +71,7 @@ presentation.addEventListener('shown', ({ detail }) => {
 function renderFiles() {
   fileList.render(store.files);
   $('demo-banner').hidden = !store.demo;
+  refreshDerived();
 }
 
 async function showFile(id) {
@@ -85,6 +93,12 @@ async function showFirstUsable(preferredName = null) {
 
 async function addFiles(dropped) {
   const { bvh, problems: refused, ignored } = sortDropped(dropped);
+  // The demo walks and the user's files are never mixed without asking.
+  if (bvh.length && store.demo) {
+    const choice = await askHowToAdd($('add-dialog'), bvh.length);
+    if (choice === 'cancel') return;
+    if (choice === 'replace') await replaceDemo();
+  }
   const before = store.files.length;
   const problems = [...(await store.addFiles(bvh)), ...refused];
   showErrors(problems);
@@ -96,39 +110,95 @@ async function addFiles(dropped) {
 
 acceptFiles({ zone: document.body, inputs: [$('file-input'), $('folder-input')], onFiles: addFiles });
 
-$('use-own').addEventListener('click', async () => {
+// The demo walks go, and with them every result computed from them.
+async function replaceDemo() {
+  await store.loading?.catch(() => {});
   await store.removeDemo();
+  await forgetResults();
   presentation.clear();
+}
+
+$('use-own').addEventListener('click', async () => {
+  await replaceDemo();
+  setStatus('The demo walks and their results are removed: open your BVH files');
   $('file-input').click();
 });
 
 $('clear-session').addEventListener('click', async () => {
   await store.clear();
+  await forgetResults();
   presentation.clear();
   $('errors').replaceChildren();
   setStatus('Session cleared: drop BVH files or a folder');
 });
 
-const tabs = wireTabs(document.querySelector('.tabs'));
+const tabs = wireTabs(document.querySelector('.tabs'), { onSelect: (tab) => store.setView({ tab }) });
 const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), { getClient, presentation, setStatus, showErrors });
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
 const sweep = new BackgroundSweep({ wasmBase });
+
+// The analysis, its model and everything shown from them, forgotten (the files stay).
+async function forgetResults() {
+  sweep.cancel();
+  store.forgetResults();
+  analysis.clearResults();
+  compare.setTrials(null);
+  synthesis.clear();
+  await client.call('forgetResults');
+  refreshDerived();
+}
+
+// One line in each derived view saying what it was computed from, and "out of date" when the files
+// in use changed since (one click re-runs).
+const provenance = new Provenance(['analysis', 'emotions', 'compare', 'styles'].map((view) => ({
+  holder: $(`${view}-provenance`),
+  dims: { analysis: $('analysis-results'), emotions: $('emotion-results'), compare: $('compare-details'), styles: $('style-sliders') }[view],
+})), { onRerun: () => {
+  tabs.select('tab-analysis');
+  analysis.run();
+} });
+
+function refreshDerived() {
+  const r = store.results;
+  const from = r && `Computed from ${r.data ?? 'the files loaded then'} with ${settingsInWords(r.settings)}.`;
+  const stale = r?.dataKey !== undefined && r.dataKey !== store.dataKey()
+    ? `The files in use have changed since (${r.data} then, ${store.describeData()} now): these results are out of date.` : null;
+  provenance.show({ text: from, stale }, [0, 1, 2]);
+  const source = synthesis.source;
+  const model = !source ? null
+    : source.kind === 'file' ? { text: `Model loaded from ${source.name}, not computed from the files here.` }
+      : source.kind === 'link' ? { text: 'Model opened from a share link.' }
+        : { text: from && `Model ${from[0].toLowerCase()}${from.slice(1)}`, stale };
+  provenance.show(model ?? { text: null }, [3]);
+}
+synthesis.addEventListener('model', refreshDerived);
+synthesis.addEventListener('values', () => store.setView({ styleValues: synthesis.sliders.named }));
 
 const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
-  onResult: async (result, settings) => {
-    if (!result.cancelled) sweep.run(analysis.results, client, settings);
+  onResult: async (result, settings, data) => {
     compare.setTrials(result, settings);
-    if (result.model) {
-      await synthesis.useModel(result.model);
-      const { text } = await client.call('modelJson');
-      store.setResults({ settings, summary: result, modelText: text });
-    } else {
-      if (!result.cancelled) synthesis.setEmptyReason(`No synthesis model: ${result.synthesisReason || result.emotionReason}`);
-      store.setResults({ settings, summary: result, modelText: null });
+    const results = { settings, summary: result, modelText: null, sweep: null, ...data };
+    if (!result.cancelled) {
+      // Fig. 1 is kept with these results once it is done (a reload shows it without recomputing).
+      sweep.run(analysis.results, client, settings).then((rows) => {
+        if (rows && store.results === results) store.setResults({ ...results, sweep: rows });
+      });
     }
+    if (result.model) {
+      results.modelText = (await client.call('modelJson')).text;
+      store.setResults(results);
+      await synthesis.useModel(result.model);
+    } else {
+      // The worker dropped the old model with this analysis: its sliders go too.
+      store.setResults(results);
+      synthesis.clear(result.cancelled ? 'The analysis was cancelled before the synthesis model.'
+        : `No synthesis model: ${result.synthesisReason || result.emotionReason}`);
+      if (presentation.kind === 'synthesis') await showFirstUsable();
+    }
+    refreshDerived();
   },
   otherRunButtons: [synthesis.analyseButton],
   restartWorker: async () => {
@@ -174,14 +244,25 @@ async function start() {
     setStatus(`Could not restore the last session: ${error.message}`);
   }
   if (restored) {
-    if (store.view.pointJoints !== undefined) avatar.setPointJoints(store.view.pointJoints);
+    const { view } = store;
+    if (view.pointJoints !== undefined) avatar.setPointJoints(view.pointJoints);
     await showFirstUsable(store.shown);
-    if (store.results) {
-      analysis.writeSettings(store.results.settings);
+    const r = store.results;
+    if (r) {
+      analysis.writeSettings(r.settings);
       store.setGaitOptions({ useLoopingClips: $('set-loops').checked });
-      analysis.showResults(store.results.summary, store.results.settings);
-      if (store.results.modelText) await synthesis.useModel((await client.call('loadModel', { text: store.results.modelText })).model);
+      analysis.showResults(r.summary, r.settings);
+      if (r.sweep) sweep.show(analysis.results, r.sweep, r.settings);
+      if (r.modelText) {
+        const { model } = await client.call('loadModel', { text: r.modelText });
+        await synthesis.useModel(model, model.styles.map((style) => view.styleValues?.[style] ?? 0));
+      }
     }
+    // How it was shown: display, dots, speed, travel, then the camera where it was left, and the tab.
+    if (view.stage) presentation.applyViewState({ ...view.stage, pointJoints: view.pointJoints ?? view.stage.pointJoints });
+    if (view.camera) viewer.applyCameraState(view.camera);
+    if (view.tab) tabs.select(view.tab);
+    refreshDerived();
     setStatus('Restored your last session');
   } else {
     // First visit (or after "Clear session" and a reload): the built-in demo corpus.

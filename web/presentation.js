@@ -44,6 +44,7 @@ export class Presentation extends EventTarget {
   /** Nothing on the stage: the drop hint again. */
   clear() {
     this.stage.setActors([]);
+    this.avatar.motionCleared();
     this.kind = null;
     this.name = 'walk';
     this.fileId = null;

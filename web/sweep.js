@@ -15,16 +15,24 @@ export class BackgroundSweep {
     this.#wasmBase = wasmBase;
   }
 
-  /** Computes and draws Fig. 1 at the top of `container` for the session's last analysis (`settings`). */
+  /** Draws Fig. 1 from `rows` (a finished run's, e.g. from the saved session) at the top of `container`. */
+  show(container, rows, settings) {
+    const holder = this.#holder(container);
+    renderSweep(holder, rows, settings);
+    document.body.dataset.sweep = 'done';
+  }
+
+  /**
+   * Computes and draws Fig. 1 at the top of `container` for the session's last analysis (`settings`).
+   * Resolves the rows drawn, or null when it failed or was cancelled.
+   */
   async run(container, sessionClient, settings) {
     this.cancel();
     const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
     this.#client = mine;
-    const holder = document.createElement('div');
-    holder.id = 'sweep-figure';
+    const holder = this.#holder(container);
     const note = Object.assign(document.createElement('p'), { className: 'help', textContent: 'Explained variance for 1–8 sources: computing in the background…' });
     holder.append(note);
-    container.prepend(holder);
     try {
       const { X } = await sessionClient.call('datasetMatrix');
       await mine.call('init', { wasmBase: this.#wasmBase });
@@ -34,14 +42,24 @@ export class BackgroundSweep {
       });
       renderSweep(holder, rows, settings);
       document.body.dataset.sweep = 'done';
+      return rows;
     } catch (error) {
       if (error.message !== 'cancelled') note.textContent = `The sweep failed: ${error.message}`;
+      return null;
     } finally {
       if (this.#client === mine) {
         mine.terminate();
         this.#client = null;
       }
     }
+  }
+
+  #holder(container) {
+    container.querySelector('#sweep-figure')?.remove();
+    const holder = document.createElement('div');
+    holder.id = 'sweep-figure';
+    container.prepend(holder);
+    return holder;
   }
 
   /** Stops a running sweep (its figure keeps the note it had). */

@@ -6,8 +6,8 @@
 
 /** The session worker (worker.js): files, analysis, synthesis model. */
 export const sessionMethods = Object.freeze([
-  'init', 'addFile', 'loadDemo', 'analyse', 'loadModel', 'synthCycle', 'synthBvh', 'synthCsv', 'compareTrial',
-  'gaitSummary', 'datasetMatrix', 'modelJson', 'removeFile', 'clearFiles', 'motionForViewer',
+  'init', 'addFile', 'loadDemo', 'analyse', 'loadModel', 'synthCycle', 'synthBvh', 'synthCsv', 'synthMotion', 'compareTrial',
+  'gaitSummary', 'datasetMatrix', 'modelJson', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer',
 ]);
 
 /** The background sweep worker (sweep-worker.js). */

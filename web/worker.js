@@ -32,6 +32,11 @@ function synthesizerOrThrow() {
   return synthesizer;
 }
 
+function forgetModel() {
+  synthesizer?.delete();
+  synthesizer = null;
+}
+
 // Makes `text` the current model; returns what the page needs to build its sliders.
 function useModel(module, text) {
   const next = module.synthesizerFromJson(text);
@@ -85,20 +90,6 @@ function summariseAnalysis(module, result) {
   return out;
 }
 
-// PCA scaled to unit-RMS sources (weights take the scale, X^ unchanged), like the other two methods' sources.
-function unitRmsPca(module, X, n) {
-  const { vaf, weights, sources } = module.pca(X.data, X.rows, X.cols, n);
-  const w = weights.data.slice();
-  const s = sources.data.slice();
-  for (let j = 0; j < n; ++j) {
-    const row = s.subarray(j * sources.cols, (j + 1) * sources.cols);
-    const rms = Math.sqrt(row.reduce((a, v) => a + v * v, 0) / row.length) || 1;
-    for (let t = 0; t < row.length; ++t) row[t] /= rms;
-    for (let r = 0; r < weights.rows; ++r) w[r * n + j] *= rms;
-  }
-  return { vaf, sources: { ...sources, data: s }, weights: { ...weights, data: w } };
-}
-
 // The synchronous decompositions (PCA, FastICA) of the same X with the same n as the anechoic fit,
 // for the Analyse tab's method choice; a method that cannot run says why instead.
 function synchronousDecompositions(module, X, n) {
@@ -110,7 +101,8 @@ function synchronousDecompositions(module, X, n) {
     }
   };
   return {
-    pca: attempt(() => unitRmsPca(module, X, n)),
+    // Unit-RMS sources (the scale in the weights, X^ unchanged), like the other two methods' sources.
+    pca: attempt(() => module.pcaUnitRms(X, n)),
     fastica: attempt(() => {
       const { vaf, sources, weights, iterations, converged } = module.fastIca(X, { components: n, seed: 1 });
       return { vaf, sources, weights, iterations, converged };
@@ -178,6 +170,7 @@ const handlers = {
     const milliseconds = performance.now() - started;
     lastAnalysis = { result, files, settings, pcaReconstruction: null };
     const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
+    if (!model) forgetModel(); // the sliders of an older model must not outlive a failed one
     const decompositions = synchronousDecompositions(module, result.dataset.X, result.separation.weights.cols);
     return { ...summariseAnalysis(module, result), decompositions, milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
   },
@@ -203,6 +196,18 @@ const handlers = {
     return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
   },
 
+  // `cycles` cycles at `fps` as viewer positions (joints then end sites, the points of synthCycle), e.g. for the marker CSV.
+  async synthMotion({ styleValues, cycles, fps }) {
+    const module = await wasm();
+    const motion = synthesizerOrThrow().motion(styleValues, cycles, fps);
+    try {
+      const { positions } = module.viewerPositions(motion, {});
+      return { motion: { positions, frameCount: motion.frameCount, frameTime: motion.frameTime, cyclic: false }, transfer: [positions.buffer] };
+    } finally {
+      motion.delete();
+    }
+  },
+
   // The compare view: sample `sample` (0-based among the trial's rows, e.g. its third cycle when the
   // analysis used every cycle) of trial `trial` of the last analysis as three walks: the recorded
   // cycle, its anechoic reconstruction and its PCA reconstruction with as many sources.
@@ -223,17 +228,8 @@ const handlers = {
     const rowsOfSample = (matrix) => ({ rows: dofs, cols: matrix.cols,
       data: matrix.data.slice(first * dofs * matrix.cols, (first + 1) * dofs * matrix.cols) });
     // This cycle's VAF, defined as the trial's: 1 - ||X - X^||^2 / ||X - row means||^2 over its rows.
-    const measured = rowsOfSample(X).data;
-    const rowMean = (r) => measured.subarray(r * X.cols, (r + 1) * X.cols).reduce((a, v) => a + v, 0) / X.cols;
-    const means = Array.from({ length: dofs }, (_, r) => rowMean(r));
-    const cycleVaf = (reconstruction) => {
-      let residual = 0, total = 0;
-      reconstruction.data.forEach((v, i) => {
-        residual += (measured[i] - v) ** 2;
-        total += (measured[i] - means[Math.floor(i / X.cols)]) ** 2;
-      });
-      return 1 - residual / total;
-    };
+    const measured = rowsOfSample(X);
+    const cycleVaf = (reconstruction) => module.varianceAccountedFor(measured, reconstruction);
     const anechoicRows = rowsOfSample(result.separation.reconstruction);
     const pcaRows = rowsOfSample(lastAnalysis.pcaReconstruction);
     const file = files[trial];
@@ -283,6 +279,13 @@ const handlers = {
 
   async modelJson() {
     return { text: synthesizerOrThrow().toJson() };
+  },
+
+  // The analysis and the model go (the files stay): after the data they came from were replaced.
+  async forgetResults() {
+    lastAnalysis = null;
+    forgetModel();
+    return {};
   },
 
   async removeFile({ id }) {

@@ -112,6 +112,8 @@ test('demo corpus → analysis → emotion features, with no request to another 
   assert.match(bvhText, /^HIERARCHY/);
   await page.click('#tab-files');
   await dropFiles(page, 'body', [{ name: 'synth_angry.bvh', text: bvhText }]);
+  // Over the demo walks the page asks whether to replace them or add to them.
+  await page.getByRole('dialog', { name: 'The demo walks are loaded' }).getByRole('button', { name: 'Add to the demo walks' }).click();
   await page.waitForFunction(() => document.body.dataset.loaded === 'synth_angry.bvh');
   assert.match(await page.textContent('#motion-info'), /synth_angry\.bvh: \d+ joints, \d+ frames, 60\.00 fps/);
 
@@ -125,7 +127,8 @@ test('demo corpus → analysis → emotion features, with no request to another 
 
   // Fig. 1, computed in the background meanwhile: four methods, n = 1..8, anechoic above PCA at n = 3.
   await page.click('#tab-analysis');
-  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 240_000 });
+  // 240 s was not enough on the shared machine at a load average of about 20 (two cores).
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 420_000 });
   assert.equal(await page.locator('#analysis-results figure.plot').count(), 4);
   await screenshot(page, '#sweep-figure', 'workflow-8-vaf-vs-sources');
 
@@ -150,7 +153,10 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
   assert.match(await page.textContent('#file-summary'), /^196 files/);
   await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length === 4);
-  assert.equal(await page.locator('#analysis-results figure.plot').count(), 3);
+  // The three result plots and Fig. 1, kept with the results (not recomputed).
+  assert.equal(await page.locator('#analysis-results figure.plot').count(), 4);
+  // The analysis was of the 195 demo walks; one file was added since: out of date, one click re-runs.
+  assert.match(await page.textContent('#analysis-provenance .stale-note'), /195 demo walks then, 195 demo walks \+ 1 of your files now/);
   assert.deepEqual(foreign, []);
   assert.deepEqual(errors, []);
   await page.close();

@@ -55,3 +55,28 @@ test('fastIca refuses a bad component count or a rank-deficient X with a message
   assert.throws(() => wasm.fastIca({ rows: 4, cols, data }, { components: 2 }), /rank below 2/);
   assert.throws(() => wasm.fastIca({ rows: 4, cols, data: data.subarray(1) }, { components: 1 }), /needs 200 values, got 199/);
 });
+
+test('pcaUnitRms: unit-RMS sources, the scale in the weights, the same X^ and VAF as pca; varianceAccountedFor agrees', () => {
+  const { X } = wasm.syntheticMixture({ rows: 20, sources: 3, harmonics: 5, maxDelay: 8, noise: 0.05, seed: 4 });
+  const n = 3;
+  const plain = wasm.pca(X.data, X.rows, X.cols, n);
+  const unit = wasm.pcaUnitRms(X, n);
+  assert.equal(unit.vaf, plain.vaf);
+  const rms = (row) => Math.sqrt(row.reduce((a, v) => a + v * v, 0) / row.length);
+  for (let j = 0; j < n; ++j) assert.ok(Math.abs(rms(rowOf(unit.sources, j)) - 1) < 1e-12, `source ${j}`);
+  // weights x sources is unchanged by the scaling.
+  const product = (p) => Float64Array.from({ length: X.rows * X.cols }, (_, k) => {
+    const r = Math.floor(k / X.cols), t = k % X.cols;
+    let v = 0;
+    for (let j = 0; j < n; ++j) v += p.weights.data[r * n + j] * p.sources.data[j * X.cols + t];
+    return v;
+  });
+  const a = product(plain), b = product(unit);
+  assert.ok(a.every((v, k) => Math.abs(v - b[k]) < 1e-9));
+  // The same VAF from the X^ (product plus row means), by the core's definition.
+  const means = Array.from({ length: X.rows }, (_, r) => rowOf(X, r).reduce((s, v) => s + v, 0) / X.cols);
+  const Xhat = { rows: X.rows, cols: X.cols, data: b.map((v, k) => v + means[Math.floor(k / X.cols)]) };
+  assert.ok(Math.abs(wasm.varianceAccountedFor(X, Xhat) - plain.vaf) < 1e-12);
+  assert.equal(wasm.varianceAccountedFor(X, X), 1);
+  assert.throws(() => wasm.varianceAccountedFor(X, { rows: 1, cols: X.cols, data: X.data.slice(0, X.cols) }), /shapes differ/);
+});

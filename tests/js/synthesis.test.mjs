@@ -110,3 +110,26 @@ test('mean skeleton: offsets averaged over the trials; keepDataStride walks the 
   legs.delete();
   mean.delete();
 });
+
+test('motion(values, cycles, fps): the frames the BVH export writes, with the viewer\'s points at the same phases', () => {
+  const e = [0, 1.5, 0, 0];
+  const seconds = synth.cycleSeconds(e);
+  const motion = synth.motion(e, 2, 60);
+  try {
+    assert.equal(motion.frameTime, 1 / 60);
+    assert.equal(motion.frameCount, Math.floor(2 * seconds * 60 + 1e-9) + 1);
+    const { positions } = wasm.viewerPositions(motion, {});
+    assert.equal(positions.length, motion.frameCount * synth.pointCount() * 3);
+    // Frame 0 is phase 0, the viewer's first frame; the frame one cycle later is the same pose one stride on.
+    const cycle = synth.pointPositions(e, 90);
+    const points = synth.pointCount();
+    for (let i = 0; i < points * 3; ++i) assert.ok(Math.abs(positions[i] - cycle[i]) < 1e-6, `point ${Math.floor(i / 3)}: ${positions[i]} vs ${cycle[i]}`);
+    const stride = synth.stride(e);
+    const later = Math.round(seconds * 60); // within half a frame of one cycle: compare the pelvis height only roughly
+    assert.ok(Math.abs(positions[later * points * 3 + 1] - cycle[1]) < 2, 'pelvis height one cycle on');
+    assert.ok(Math.abs(positions[later * points * 3 + 2] - cycle[2] - stride[2]) < 0.05 * Math.abs(stride[2]) + 2, 'one stride on');
+  } finally {
+    motion.delete();
+  }
+  assert.throws(() => synth.motion(e, 0, 60), /cycles and fps must be positive/);
+});

@@ -326,6 +326,8 @@ export interface Synthesizer {
   /** Root displacement per cycle (x, y, z in file units). */
   stride(styleValues: ArrayLike<number>): Float64Array;
   toBvh(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** `cycles` cycles at `fps` (frames cover [0, cycles x duration]) as a Motion; caller deletes it. */
+  motion(styleValues: ArrayLike<number>, cycles: number, fps: number): Motion;
   /** Header frame,time,<point>_x,_y,_z...; one row per frame. */
   pointsCsv(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
   /** The model as an anechoic-lab-model version 1 JSON document. */
@@ -362,6 +364,10 @@ export interface AnechoicModule {
   circularDelay(signal: Float64Array | number[], delaySamples: number): Float64Array;
   /** PCA of a rows x cols matrix given row-major (Eigen BDCSVD). */
   pca(data: Float64Array | number[], rows: number, cols: number, components: number): PcaResult;
+  /** PCA of X with each source scaled to unit RMS and its weights the other way (X^ and vaf as pca's). */
+  pcaUnitRms(X: Matrix, components: number): { vaf: number; weights: Matrix; sources: Matrix };
+  /** 1 - ||X - X^||^2 / ||X - row means of X||^2; throws an Error when the shapes differ. */
+  varianceAccountedFor(X: Matrix, Xhat: Matrix): number;
   /** FastICA (log-cosh, symmetric) on the rows of X; throws an Error naming a bad component count or rank. */
   fastIca(X: Matrix, options: { components?: number; seed?: number; maxIterations?: number; tolerance?: number }): FastIcaResult;
   /** Sparse emotion model (Eq. 8-9) with the whole gamma path; throws an Error naming bad input. */

@@ -28,6 +28,24 @@ val principalComponents(const val& data, int rows, int cols, int components) {
     });
 }
 
+// X as {data, rows, cols}; PCA with unit-RMS sources (the scale in the weights), as the other methods' sources.
+val unitRmsPrincipalComponents(const val& X, int components) {
+    return guarded([&] {
+        PcaResult result = pca(matrixArgument(X), components);
+        scaleSourcesToUnitRms(result);
+        val out = val::object();
+        out.set("vaf", result.vaf);
+        out.set("weights", matrixToJs(result.weights));
+        out.set("sources", matrixToJs(result.sources));
+        return out;
+    });
+}
+
+// 1 - ||X - X^||^2 / ||X - row means of X||^2 of two {data, rows, cols} matrices of one shape.
+double varianceAccountedForJs(const val& X, const val& Xhat) {
+    return guarded([&] { return varianceAccountedFor(matrixArgument(X), matrixArgument(Xhat)); });
+}
+
 // X as {data, rows, cols}; options {components, seed, maxIterations, tolerance} (any may be omitted);
 // returns {vaf, sources (n x N, unit variance), weights (M x n), unmixing, rowMeans, iterations, converged}.
 val independentComponents(const val& X, const val& options) {
@@ -55,6 +73,8 @@ val independentComponents(const val& X, const val& options) {
 EMSCRIPTEN_BINDINGS(signal) {
     emscripten::function("circularDelay", &delay);
     emscripten::function("pca", &principalComponents);
+    emscripten::function("pcaUnitRms", &unitRmsPrincipalComponents);
+    emscripten::function("varianceAccountedFor", &varianceAccountedForJs);
     emscripten::function("fastIca", &independentComponents);
 }
 

@@ -59,6 +59,10 @@ public:
     std::string toBvh(const val& styleValues, double cycles, double fps) const {
         return guarded([&] { return synthesisBvh(synthesizer_, values(styleValues), cycles, fps); });
     }
+    // `cycles` cycles at `fps` as a Motion handle (the caller deletes it): what toBvh writes, unwritten.
+    Motion motion(const val& styleValues, double cycles, double fps) const {
+        return guarded([&] { return synthesizer_.motion(values(styleValues), cycles, fps); });
+    }
     std::string pointsCsv(const val& styleValues, double cycles, double fps) const {
         return guarded([&] { return synthesisPointsCsv(synthesizer_, values(styleValues), cycles, fps); });
     }
@@ -124,6 +128,7 @@ EMSCRIPTEN_BINDINGS(synthesis) {
         .function("stride", &SynthesizerHandle::stride)
         .function("toBvh", &SynthesizerHandle::toBvh)
         .function("pointsCsv", &SynthesizerHandle::pointsCsv)
+        .function("motion", &SynthesizerHandle::motion)
         .function("toJson", &SynthesizerHandle::toJson)
         .function("notes", &SynthesizerHandle::notes);
     emscripten::function("synthesizerFromJson", &synthesizerFromJson, emscripten::allow_raw_pointers());

@@ -4,10 +4,12 @@
 import * as THREE from 'three';
 import { defaultPointJoints } from '../viewer/point-lights.js';
 
-export function pointLightCsv(stage, { width, height }) {
+// motion: other frames of the shown walker's skeleton to write instead of the ones it plays (the
+// synthesised walk at the frame rate and cycle count asked for); by default the shown motion.
+export function pointLightCsv(stage, { width, height, motion = null }) {
   const actor = stage.actors[0];
   if (!actor) throw new Error('nothing to export: load or synthesise a walk first');
-  const { positions, frameCount, frameTime } = actor.motion;
+  const { positions, frameCount, frameTime } = motion ?? actor.motion;
   const names = actor.skeleton.jointNames;
   const joints = actor.figure.selected ?? defaultPointJoints(actor.skeleton.parents, positions, frameCount);
   const camera = stage.viewer.camera;
@@ -15,9 +17,13 @@ export function pointLightCsv(stage, { width, height }) {
   const v = new THREE.Vector3();
   const shift = new THREE.Vector3();
   const jointCount = actor.skeleton.parents.length;
+  // The horizontal root position at a frame, as Actor.rootAt, of these positions.
+  const rootAt = (f) => {
+    const o = (f * jointCount + actor.rootJoint) * 3;
+    return new THREE.Vector3(positions[o], 0, positions[o + 2]);
+  };
   for (let f = 0; f < frameCount; ++f) {
-    if (stage.inPlace) shift.copy(actor.rootAt(f)).sub(actor.slot);
-    else shift.copy(actor.rootAt(0)).sub(actor.slot);
+    shift.copy(rootAt(stage.inPlace ? f : 0)).sub(actor.slot);
     for (const j of joints) {
       v.fromArray(positions, (f * jointCount + j) * 3).sub(shift);
       const world = v.clone();

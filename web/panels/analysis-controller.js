@@ -62,7 +62,20 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       status.textContent = problem;
       return;
     }
-    const files = store.usable.filter((f) => f.included).map(({ id, name, style, roleEdits }) => ({ id, name, style, roleEdits }));
+    // A click while the demo walks are still being generated waits for all of them (not the few so far).
+    if (store.loading) {
+      running = true;
+      setRunEnabled(false);
+      document.body.dataset.analysis = 'waiting';
+      status.textContent = 'Waiting for the demo walks to be generated; the analysis starts as soon as they are all there…';
+      await store.loading.catch(() => {});
+      running = false;
+      setRunEnabled(true);
+      document.body.dataset.analysis = 'idle';
+    }
+    const inUse = store.inUse;
+    const data = { dataKey: store.dataKey(inUse), data: store.describeData(inUse) }; // what these results are of
+    const files = inUse.map(({ id, name, style, roleEdits }) => ({ id, name, style, roleEdits }));
     if (!files.length) {
       status.textContent = 'No file is in use: tick some in the Files tab.';
       return;
@@ -74,6 +87,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     bar.max = 1;
     bar.value = 0;
     document.body.dataset.analysis = 'running';
+    document.body.dataset.analysisFiles = String(files.length);
     // Cross-origin isolated pages share memory with the worker: cancel lands at the next iteration.
     cancelFlag = globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null;
     status.textContent = `Analysing ${files.length} files…`;
@@ -91,7 +105,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.` +
         (result.model ? ' Next: move the style sliders on the right, then Save BVH under them.' : '');
       document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
-      onResult?.(result, settings);
+      onResult?.(result, settings, data);
     } catch (error) {
       if (error.message !== 'cancelled') status.textContent = `Analysis failed: ${error.message}`;
     } finally {
@@ -113,8 +127,19 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     finish();
   });
 
+  /** No results: the Analyse and Emotions tabs as before any analysis. */
+  function clearResults() {
+    shown = null;
+    $('analysis-results').replaceChildren();
+    status.textContent = '';
+    $('emotions-empty').hidden = false;
+    $('emotions-empty').textContent = 'Run the analysis first (tab 2, or “Analyse the walks” on the right).';
+    $('emotion-results').replaceChildren();
+  }
+
   return {
     showResults,
+    clearResults,
     writeSettings: (settings) => writeSettings(root, settings),
     /** Starts the analysis with the form's settings, as the Analyse button does. */
     run: () => form.requestSubmit(),

@@ -2,8 +2,11 @@
 // The stage holds the state (stage.viewState()); these controls set it and show it.
 import { parts } from './dom.js';
 
-export function wireAvatarControls(stage, { panel, transport, onPointJoints = () => {} }) {
+// onViewChange() after a person changed how the walk is shown (the session keeps it).
+export function wireAvatarControls(stage, { panel, transport, onPointJoints = () => {}, onViewChange = () => {} }) {
   const $ = parts(panel, transport);
+  panel.addEventListener('change', () => onViewChange());
+  panel.addEventListener('click', (event) => event.target.closest('button[data-view]') && onViewChange());
   // Point-light joints: one checkbox per point of the skeleton shown; the choice (joint names) is kept across files.
   const jointList = $('point-joint-list');
   const jointCount = $('point-joint-count');
@@ -90,6 +93,15 @@ export function wireAvatarControls(stage, { panel, transport, onPointJoints = ()
       scrubber.disabled = false;
       play.disabled = false;
       setPlaying(playback.playing);
+    },
+    /** Nothing to play: the transport goes back to its empty state. */
+    motionCleared() {
+      renderJoints();
+      scrubber.value = '0';
+      scrubber.max = '0';
+      scrubber.disabled = true;
+      play.disabled = true;
+      frameLabel.textContent = '0 / 0';
     },
     /** Shows the stage's view state (after stage.applyViewState) in the controls. */
     showViewState() {

@@ -1,10 +1,13 @@
 // The Export panel: video of the view and point-light marker CSV (more exports join as the model does).
 import { recordCanvas } from '../exports/video.js';
 import { pointLightCsv } from '../exports/point-light-csv.js';
-import { download, safeName } from '../exports/download.js';
+import { download } from '../exports/download.js';
+import { safeName } from '../exports/file-names.js';
 import { parts } from './dom.js';
 
-export function wireExportPanel(root, { stage, viewer, currentName, setStatus }) {
+// markerMotion(): null, or {motion, tag} for the marker CSV instead of the frames shown (the
+// synthesised walk at the asked frame rate and cycles; the tag goes into the file name).
+export function wireExportPanel(root, { stage, viewer, currentName, setStatus, markerMotion = async () => null }) {
   const $ = parts(root);
   const videoButton = $('export-video');
   const pointsButton = $('export-points');
@@ -26,10 +29,16 @@ export function wireExportPanel(root, { stage, viewer, currentName, setStatus })
     }
   });
 
-  pointsButton.addEventListener('click', () => {
+  pointsButton.addEventListener('click', async () => {
     const [width, height] = size();
-    const csv = pointLightCsv(stage, { width, height });
-    download(csv, `${safeName(currentName())}_point-lights_${stage.view}-view_${stage.inPlace ? 'in-place' : 'travel'}.csv`, 'text/csv');
+    const name = safeName(currentName());
+    try {
+      const other = await markerMotion();
+      const csv = pointLightCsv(stage, { width, height, motion: other?.motion });
+      download(csv, `${name}${other ? `_${other.tag}` : ''}_point-lights_${stage.view}-view_${stage.inPlace ? 'in-place' : 'travel'}.csv`, 'text/csv');
+    } catch (error) {
+      setStatus(`Marker CSV failed: ${error.message}`);
+    }
   });
 
   return {

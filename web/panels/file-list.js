@@ -25,6 +25,8 @@ export class FileList {
 
   render(files) {
     const rows = [];
+    // With the demo walks and the user's files both loaded, each name says which it is.
+    const mixed = files.some((f) => f.demo) && files.some((f) => !f.demo);
     for (const file of files) {
       const row = document.createElement('tr');
       row.dataset.id = file.id;
@@ -61,6 +63,10 @@ export class FileList {
         }
         if (content instanceof Node) cell.append(content);
         else cell.textContent = String(content);
+        if (i === 1 && mixed) {
+          cell.append(Object.assign(document.createElement('span'), {
+            className: `origin-tag ${file.demo ? 'demo' : 'own'}`, textContent: file.demo ? 'demo' : 'yours' }));
+        }
         if (i === 1 && (needsRoles(file) || file.roleEdits)) {
           const map = document.createElement('button');
           map.type = 'button';
@@ -98,7 +104,8 @@ export class FileList {
     const broken = files.length - usable;
     this.summary.textContent = files.length
       ? `${files.length} file${files.length === 1 ? '' : 's'}: ${usable} loaded (${included} in use)` +
-        (broken ? `, ${broken} with errors` : '')
+        (broken ? `, ${broken} with errors` : '') +
+        (mixed ? `; ${files.filter((f) => f.demo).length} demo walks and ${files.filter((f) => !f.demo).length} of your files` : '')
       : 'No files yet.';
   }
 

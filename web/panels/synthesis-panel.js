@@ -1,10 +1,13 @@
 // The synthesis panel: the style sliders drive a walker made by the model (one cycle re-synthesised
 // in the worker per move), the synthesised walk is saved as BVH or joint CSV, and the model is
 // saved, loaded or packed into a share link. root: the sliders' section; sharing: the
-// "Model and sharing" controls. Events: 'analyse' when "Analyse the walks" is pressed.
+// "Model and sharing" controls. Events: 'analyse' when "Analyse the walks" is pressed, 'model'
+// when the model changes or goes (this.source says where it came from), 'values' when a person
+// moved a slider.
 import { StyleSliders, coalesce } from './style-sliders.js';
 import { makeShareLink } from '../exports/share-link.js';
-import { download, describeStyles } from '../exports/download.js';
+import { download } from '../exports/download.js';
+import { describeStyles } from '../exports/file-names.js';
 import { parts } from './dom.js';
 
 const framesPerCycle = 90;
@@ -26,10 +29,14 @@ export class SynthesisPanel extends EventTarget {
     this.#setStatus = setStatus;
     this.#showErrors = showErrors;
     this.model = null; // {styles, skeleton, ...} of the current model
+    this.source = null; // {kind: 'analysis'} | {kind: 'file', name} | {kind: 'link'}
     this.analyseButton = $('styles-analyse');
     this.sliders = new StyleSliders({
       container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-start'),
-      onValues: (values) => this.#resynthesise(values),
+      onValues: (values) => {
+        this.#resynthesise(values);
+        this.dispatchEvent(new Event('values'));
+      },
     });
     this.analyseButton.addEventListener('click', () => this.dispatchEvent(new Event('analyse')));
     $('export-bvh').addEventListener('click', () => this.#saveWalk('synthBvh', 'bvh'));
@@ -39,13 +46,30 @@ export class SynthesisPanel extends EventTarget {
     $('share-link').addEventListener('click', () => this.#copyShareLink());
   }
 
-  /** Makes `model` (the worker's answer) the sliders' model; values: one per style (default 0). */
-  useModel(model, values = null) {
+  /** Makes `model` (the worker's answer) the sliders' model; values: one per style (default 0); source as this.source. */
+  useModel(model, values = null, source = { kind: 'analysis' }) {
     if (!this.model) this.#setStatus('Model ready: the sliders on the right shape the walk');
     this.model = model;
+    this.source = source;
     this.sliders.build(model.styles, values);
-    for (const id of ['export-bvh', 'export-synth-csv', 'export-model', 'share-link']) this.#$(id).disabled = false;
+    this.#enable(true);
+    this.dispatchEvent(new Event('model'));
     return this.#resynthesise(this.sliders.values);
+  }
+
+  /** No model: the sliders go, with `reason` in their place (the worker forgets its model separately). */
+  clear(reason = 'The sliders appear once the walks are analysed (or a model is loaded).') {
+    this.model = null;
+    this.source = null;
+    this.sliders.build([]);
+    this.#enable(false);
+    this.setEmptyReason(reason);
+    delete document.body.dataset.synthStyles;
+    this.dispatchEvent(new Event('model'));
+  }
+
+  #enable(on) {
+    for (const id of ['export-bvh', 'export-synth-csv', 'export-model', 'share-link']) this.#$(id).disabled = !on;
   }
 
   /** The "No synthesis model: …" line under the sliders. */
@@ -56,7 +80,7 @@ export class SynthesisPanel extends EventTarget {
   /** Opens a share link's state ({model, styles, view}): the model, its slider values and the view. */
   async openShared(state) {
     const { model } = await this.#getClient().call('loadModel', { text: state.model });
-    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0));
+    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0), { kind: 'link' });
     this.#presentation.applyViewState(state.view ?? {});
   }
 
@@ -83,6 +107,13 @@ export class SynthesisPanel extends EventTarget {
     };
   }
 
+  /** The synthesised walk with the cycles and frames per second set for saving: {motion, tag} ("4cycles_60fps"). */
+  async exportMotion() {
+    const o = this.#walkOptions();
+    const { motion } = await this.#getClient().call('synthMotion', o);
+    return { motion, tag: `${o.cycles}cycles_${o.fps}fps` };
+  }
+
   async #saveWalk(method, kind) {
     const o = this.#walkOptions();
     const { text } = await this.#getClient().call(method, o);
@@ -106,7 +137,7 @@ export class SynthesisPanel extends EventTarget {
     if (!file) return;
     try {
       const { model } = await this.#getClient().call('loadModel', { text: await file.text() });
-      await this.useModel(model);
+      await this.useModel(model, null, { kind: 'file', name: file.name });
       this.#setStatus(`Loaded the model ${file.name}`);
     } catch (error) {
       this.#showErrors([{ severity: 'error', text: `${file.name}: ${error.message}` }]);

@@ -1,5 +1,6 @@
 // Keyboard-accessible tabs (WAI-ARIA pattern): click or arrow keys switch the visible panel.
-export function wireTabs(tablist) {
+// onSelect(tabId) after each switch (the session keeps the open tab).
+export function wireTabs(tablist, { onSelect = () => {} } = {}) {
   const tabs = Array.from(tablist.querySelectorAll('[role=tab]'));
   // The panels share one scrolling column: each tab keeps its own scroll position, so a tab opened
   // for the first time starts at its title rather than wherever the previous one was scrolled to.
@@ -17,6 +18,7 @@ export function wireTabs(tablist) {
     }
     if (scroller) scroller.scrollTop = scrollOf.get(tab) ?? 0;
     if (focus) tab.focus();
+    onSelect(tab.id);
   };
   for (const tab of tabs) tab.addEventListener('click', () => select(tab));
   tablist.addEventListener('keydown', (event) => {
@@ -27,5 +29,10 @@ export function wireTabs(tablist) {
     else return;
     event.preventDefault();
   });
-  return { select: (id) => select(tabs.find((t) => t.id === id)) };
+  return {
+    select: (id) => {
+      const tab = tabs.find((t) => t.id === id);
+      if (tab) select(tab);
+    },
+  };
 }

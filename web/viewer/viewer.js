@@ -103,6 +103,19 @@ export class Viewer {
     this.controls.update();
   }
 
+  /** Where the camera is and what it looks at: {position: [x, y, z], target: [x, y, z]}. */
+  cameraState() {
+    return { position: this.camera.position.toArray(), target: this.controls.target.toArray() };
+  }
+
+  /** Puts the camera back where cameraState() was taken. */
+  applyCameraState({ position, target }) {
+    this.controls.target.fromArray(target);
+    this.camera.position.fromArray(position);
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+  }
+
   /** Moves camera and target together (following a travelling walker); the grid stays. */
   follow(delta) {
     this.controls.target.add(delta);

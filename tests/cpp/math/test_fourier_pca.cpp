@@ -36,3 +36,25 @@ TEST(Pca, PcaIsTheSvdOptimumAndExactAtFullRank) {
     EXPECT_NEAR(pca(X, 20).vaf, 1.0, 1e-12);
     EXPECT_THROW(pca(X, 0), std::invalid_argument);
 }
+
+TEST(Pca, UnitRmsScalingMovesTheScaleIntoTheWeights) {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> normal;
+    Eigen::MatrixXd X(12, 40);
+    for (Eigen::Index i = 0; i < X.size(); ++i) X.data()[i] = 3.0 * normal(rng) + 1.0;
+    const PcaResult plain = pca(X, 3);
+    PcaResult scaled = plain;
+    scaleSourcesToUnitRms(scaled);
+    for (Eigen::Index j = 0; j < 3; ++j) {
+        EXPECT_NEAR(std::sqrt(scaled.sources.row(j).squaredNorm() / 40.0), 1.0, 1e-12);
+        // A principal time course's RMS is its singular value over sqrt(samples).
+        EXPECT_NEAR(scaled.weights.col(j).norm(), plain.singularValues(j) / std::sqrt(40.0), 1e-9);
+    }
+    EXPECT_LT((scaled.reconstruction() - plain.reconstruction()).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_EQ(scaled.vaf, plain.vaf);
+    // A zero source (rank-deficient X) stays zero rather than becoming NaN.
+    PcaResult zero = pca(Eigen::MatrixXd::Constant(4, 6, 2.0), 1);
+    scaleSourcesToUnitRms(zero);
+    EXPECT_TRUE(zero.sources.allFinite());
+    EXPECT_TRUE(zero.weights.allFinite());
+}

@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +24,17 @@ PcaResult pca(const Eigen::MatrixXd& X, int n) {
     result.sources = result.singularValues.head(n).asDiagonal() * svd.matrixV().leftCols(n).transpose();
     result.vaf = varianceAccountedFor(X, result.reconstruction());
     return result;
+}
+
+void scaleSourcesToUnitRms(PcaResult& result) {
+    const Eigen::Index samples = result.sources.cols();
+    for (Eigen::Index j = 0; j < result.sources.rows(); ++j) {
+        const double rms =
+            samples > 0 ? std::sqrt(result.sources.row(j).squaredNorm() / static_cast<double>(samples)) : 0.0;
+        if (!(rms > 0)) continue;
+        result.sources.row(j) /= rms;
+        result.weights.col(j) *= rms;
+    }
 }
 
 double varianceAccountedFor(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xhat) {

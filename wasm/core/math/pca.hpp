@@ -17,6 +17,11 @@ struct PcaResult {
 // X is M rows (trajectories) x N samples; n components, 1 <= n <= min(M, N).
 PcaResult pca(const Eigen::MatrixXd& X, int n);
 
+// The same decomposition with each source scaled to unit RMS over its samples and its weights
+// scaled the other way, as the anechoic and FastICA sources are (X^ and vaf unchanged). A source
+// of zero RMS is left as it is.
+void scaleSourcesToUnitRms(PcaResult& result);
+
 // Variance accounted for: 1 - ||X - Xhat||^2 / ||X - row means of X||^2.
 double varianceAccountedFor(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xhat);
 
