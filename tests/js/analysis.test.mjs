@@ -48,7 +48,7 @@ test('analyse: dataset, separation, PCA, per-sample vectors and the emotion mode
   assert.equal(r.emotionFitted, true, r.emotionReason);
   assert.equal(r.emotion.model.styles.length, 4);
   assert.equal(r.emotion.description.length, 4);
-  assert.equal(r.emotion.gram.length, 10 * 3 * 3);
+  assert.equal(r.emotion.gram.length, 5 * 10 * 4 * 4);  // per style, augmented (sources + 1) blocks
   assert.equal(r.emotion.delays.styles[0].style, 'neutral');
 
   // The same X and options through the separate binding give the same fit, bit for bit.

@@ -94,7 +94,7 @@ test('emotionFeatures describes the non-zero changes in words', () => {
   assert.match(features.description[1], /^sad: knee_l amplitude -\d+%/);
   const withGram = wasm.emotionFeatures(model, { dofNames, gram: [1, 0, 0, 1, 1, 0, 0, 1] });
   assert.equal(withGram.styles[0].dofs[0].changePercent, angryElbow.changePercent);
-  assert.throws(() => wasm.emotionFeatures(model, { dofNames, gram: [1, 0, 0] }), /gram needs dofs x sources x sources = 8 values, got 3/);
+  assert.throws(() => wasm.emotionFeatures(model, { dofNames, gram: [1, 0, 0] }), /gram needs dofs x sources x sources = 8 values \(or that per style, neutral first\), got 3/);
 });
 
 test('emotionDelayStatistics reports circular means and style independence', () => {

@@ -83,9 +83,10 @@ val emotionToJs(const AnalysisResult& r) {
     delays.set("medianRatio", r.delays.medianRatio);
     delays.set("styleIndependent", r.delays.styleIndependent);
     delays.set("summary", r.delays.summary);
-    std::vector<double> gram;
-    for (const Eigen::MatrixXd& G : r.gram)
-        gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
+    std::vector<double> gram;  // per style, neutral first: the augmented matrices (emotion_bindings.cpp)
+    for (const std::vector<Eigen::MatrixXd>& set : r.styleGram)
+        for (const Eigen::MatrixXd& G : set)
+            gram.insert(gram.end(), G.data(), G.data() + G.size());  // symmetric: order-free
     val out = val::object();
     out.set("model", emotionModelToJs(r.emotion.model));
     out.set("path", emotionPathToJs(r.emotion.path));

@@ -143,6 +143,8 @@ export interface EmotionDofEffect {
   changeDegrees: number;
   /** NaN when the neutral amplitude is 0. */
   changePercent: number;
+  /** The same change measured on the rows of X (analyse only; NaN from emotionFeatures). */
+  measuredChangePercent: number;
   sign: -1 | 0 | 1;
   /** Every C entry of this DoF for this style is exactly 0. */
   zero: boolean;
@@ -306,7 +308,7 @@ export interface AnalysisResult {
     features: EmotionFeatures['styles'];
     description: string[];
     delays: { styles: { style: string; trials: number; mean: Float64Array; spread: Float64Array }[]; medianRatio: number; styleIndependent: boolean; summary: string };
-    /** dofs x sources x sources: Gram matrices of the delayed sources at the neutral samples' delays. */
+    /** (styles + 1) x dofs x (sources + 1) x (sources + 1), neutral first: each style's augmented Gram matrices of the delayed sources at its own samples' delays (docs/emotion-model.md); pass as emotionFeatures' gram. */
     gram: Float64Array;
   };
 }
@@ -372,7 +374,7 @@ export interface AnechoicModule {
   fastIca(X: Matrix, options: { components?: number; seed?: number; maxIterations?: number; tolerance?: number }): FastIcaResult;
   /** Sparse emotion model (Eq. 8-9) with the whole gamma path; throws an Error naming bad input. */
   fitEmotionModel(options: EmotionFitOptions): EmotionFit;
-  /** Amplitude changes per style and DoF, and their description in words. gram: dofs x sources x sources. */
+  /** Amplitude changes per style and DoF, and their description in words. gram: dofs x sources x sources (all styles), that per style (neutral first), or per style with (sources + 1) square blocks (analyse's emotion.gram). */
   emotionFeatures(model: EmotionModel, options: { dofNames: string[]; gram?: Float64Array | number[] }): EmotionFeatures;
   /** Circular delay statistics per style and whether delays are style-independent. */
   emotionDelayStatistics(options: {

@@ -90,25 +90,39 @@ val fitEmotion(const val& options) {
     });
 }
 
-// (model as returned by fitEmotionModel, {dofNames, gram?: dofs x sources x sources values})
+// Gram matrices from JS, row-major blocks: one set for every style (dofs x n x n values), or one
+// set per style, neutral first (styles+1 sets of dofs x n x n, or of dofs x (n+1) x (n+1): the
+// augmented form analyse() returns). The three sizes never coincide.
+std::vector<std::vector<Eigen::MatrixXd>> gramFromJs(const val& gramJs, const EmotionModel& model) {
+    const std::size_t styles = model.styles.size() + 1, dofs = static_cast<std::size_t>(model.dofs),
+                      n = static_cast<std::size_t>(model.sources);
+    if (gramJs.isUndefined() || gramJs.isNull()) return std::vector<std::vector<Eigen::MatrixXd>>(styles);
+    const std::vector<double> values = toDoubles(gramJs);
+    std::size_t sets = 0, size = 0;
+    if (values.size() == dofs * n * n) sets = 1, size = n;
+    if (values.size() == styles * dofs * n * n) sets = styles, size = n;
+    if (values.size() == styles * dofs * (n + 1) * (n + 1)) sets = styles, size = n + 1;
+    if (sets == 0)
+        throw std::invalid_argument(
+            "emotionFeatures: gram needs dofs x sources x sources = " + std::to_string(dofs * n * n) +
+            " values (or that per style, neutral first), got " + std::to_string(values.size()));
+    std::vector<std::vector<Eigen::MatrixXd>> out(sets);
+    const double* at = values.data();
+    for (std::vector<Eigen::MatrixXd>& set : out)
+        for (std::size_t d = 0; d < dofs; ++d, at += size * size)
+            set.push_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                at, static_cast<Eigen::Index>(size), static_cast<Eigen::Index>(size)));
+    if (sets == 1) out.resize(styles, out[0]);
+    return out;
+}
+
+// (model as returned by fitEmotionModel, {dofNames, gram?: see gramFromJs})
 // -> {styles: [{style, dofs: [...]}], description: string[]}
 val features(const val& modelJs, const val& options) {
     return guarded([&] {
         const EmotionModel model = modelFromJs(modelJs);
         const std::vector<std::string> dofNames = strings(field(options, "dofNames", "emotionFeatures"));
-        const val gramJs = options["gram"];
-        std::vector<Eigen::MatrixXd> gram;
-        if (!gramJs.isUndefined() && !gramJs.isNull()) {
-            const std::vector<double> values = toDoubles(gramJs);
-            const std::size_t block = static_cast<std::size_t>(model.sources) * model.sources;
-            if (values.size() != block * model.dofs)
-                throw std::invalid_argument(
-                    "emotionFeatures: gram needs dofs x sources x sources = " + std::to_string(block * model.dofs) +
-                    " values, got " + std::to_string(values.size()));
-            for (int d = 0; d < model.dofs; ++d)
-                gram.push_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                    values.data() + d * block, model.sources, model.sources));
-        }
+        const std::vector<std::vector<Eigen::MatrixXd>> gram = gramFromJs(options["gram"], model);
         const std::vector<StyleFeatures> result = emotionFeatures(model, dofNames, gram);
         val out = val::object();
         out.set("styles", emotionFeaturesToJs(result, dofNames));

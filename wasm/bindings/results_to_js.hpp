@@ -118,6 +118,7 @@ inline val emotionFeaturesToJs(const std::vector<StyleFeatures>& features, const
             d.set("styleAmplitude", e.styleAmplitude);
             d.set("changeDegrees", e.changeDegrees);
             d.set("changePercent", e.changePercent);
+            d.set("measuredChangePercent", e.measuredChangePercent);
             d.set("sign", e.sign);
             d.set("zero", e.zero);
             d.set("sourceEffects", vectorToJs(e.sourceEffects));

@@ -505,6 +505,7 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
                         .field("styleAmplitude", e.styleAmplitude)
                         .field("changeDegrees", e.changeDegrees)
                         .field("changePercent", e.changePercent)
+                        .field("measuredChangePercent", e.measuredChangePercent)
                         .field("zero", e.zero)
                         .endObject();
                 json.endArray().endObject();

@@ -88,8 +88,32 @@ TEST(EmotionFeatures, GramMatricesAccountForCorrelatedDelayedSources) {
     EXPECT_NEAR(f[0].dofs[0].changePercent, 20.0, 1e-12);
     EXPECT_THROW(emotionFeatures(knownModel(), kDofNames, {Eigen::MatrixXd::Identity(2, 2)}), std::invalid_argument);
     EXPECT_THROW(emotionFeatures(knownModel(), {"elbow_l"}), std::invalid_argument);
-    gram[1] = Eigen::MatrixXd::Identity(3, 3);
+    gram[1] = Eigen::MatrixXd::Identity(4, 4);
     EXPECT_THROW(emotionFeatures(knownModel(), kDofNames, gram), std::invalid_argument);
+}
+
+TEST(EmotionFeatures, EachStyleUsesItsOwnGramMatricesAndTheAugmentedForm) {
+    // Neutral, angry, sad, fear: the identity except angry's elbow, whose sources are correlated
+    // by its delays, and sad's knee in the augmented form [[G, g], [g^T, q]].
+    std::vector<std::vector<Eigen::MatrixXd>> styleGram(
+        4, std::vector<Eigen::MatrixXd>(2, Eigen::MatrixXd::Identity(2, 2)));
+    styleGram[1][0] << 1, -0.5, -0.5, 1;
+    Eigen::MatrixXd augmented = Eigen::MatrixXd::Identity(3, 3);
+    augmented(0, 2) = augmented(2, 0) = 0.1;
+    augmented(2, 2) = 0.04;
+    styleGram[2][1] = augmented;
+    const std::vector<StyleFeatures> f = emotionFeatures(knownModel(), kDofNames, styleGram);
+    // angry elbow (3.6, 4.8): 3.6^2 + 4.8^2 - 3.6 * 4.8 = 18.72 against neutral's 25.
+    EXPECT_NEAR(f[0].dofs[0].neutralAmplitude, 5.0, 1e-12);
+    EXPECT_NEAR(f[0].dofs[0].styleAmplitude, std::sqrt(18.72), 1e-12);
+    EXPECT_EQ(f[0].dofs[0].sign, -1);  // larger weights, smaller amplitude: the delays decide
+    // sad knee (0.5, 0): 0.25 + 2 * 0.5 * 0.1 + 0.04 = 0.39.
+    EXPECT_NEAR(f[1].dofs[1].styleAmplitude, std::sqrt(0.39), 1e-12);
+    // fear has no C entry: no change and no sign, whatever its Gram matrices.
+    EXPECT_TRUE(f[2].dofs[1].zero);
+    EXPECT_EQ(f[2].dofs[1].sign, 0);
+    EXPECT_THROW(emotionFeatures(knownModel(), kDofNames, std::vector<std::vector<Eigen::MatrixXd>>(3)),
+                 std::invalid_argument);
 }
 
 TEST(EmotionFeatures, ChangeFromAZeroNeutralAmplitudeIsInDegreesOnly) {

@@ -122,8 +122,9 @@ Recovery compare(const GroundTruth& truth, const Eigen::MatrixXd& styleEffects, 
 // lasso's spurious entries (it selects for prediction) far below the smallest true effect
 // (0.4), and fewer at the one-standard-error gamma.
 void expectRecovery(const GroundTruth& truth, const EmotionFit& fit, int pathErrorsAllowed = 1) {
-    const Recovery atMinimum = compare(truth, fit.path.styleEffects[fit.path.minimumIndex], fit.model);
-    const Recovery atOneSe = compare(truth, fit.path.styleEffects[fit.path.oneStandardErrorIndex], fit.model);
+    // The lasso's own selection (the relaxed refit then refits whole DoFs).
+    const Recovery atMinimum = compare(truth, fit.path.penalisedEffects[fit.path.minimumIndex], fit.model);
+    const Recovery atOneSe = compare(truth, fit.path.penalisedEffects[fit.path.oneStandardErrorIndex], fit.model);
     EXPECT_EQ(atMinimum.missed, 0);
     EXPECT_EQ(atOneSe.missed, 0);
     EXPECT_LT(atMinimum.largestSpurious, 0.1);
@@ -134,7 +135,7 @@ void expectRecovery(const GroundTruth& truth, const EmotionFit& fit, int pathErr
     // into another style).
     int bestErrors = 1 << 20;
     for (std::size_t i = 0; i < fit.path.gammas.size(); ++i) {
-        const Recovery r = compare(truth, fit.path.styleEffects[i], fit.model);
+        const Recovery r = compare(truth, fit.path.penalisedEffects[i], fit.model);
         bestErrors = std::min(bestErrors, r.missed + r.spurious);
     }
     EXPECT_LE(bestErrors, pathErrorsAllowed);
@@ -162,7 +163,7 @@ TEST(EmotionModel, BalancedDesignPathHoldsTheExactZeroPattern) {
     const EmotionFit fit = fitEmotionModel(truth.trials, {});
     expectRecovery(truth, fit);
     bool exact = false;
-    for (const Eigen::MatrixXd& C : fit.path.styleEffects) {
+    for (const Eigen::MatrixXd& C : fit.path.penalisedEffects) {
         const Recovery r = compare(truth, C, fit.model);
         exact = exact || (r.missed == 0 && r.spurious == 0);
     }
@@ -176,8 +177,10 @@ TEST(EmotionModel, OneStandardErrorSelectionIsSparser) {
     const EmotionFit fit = fitEmotionModel(truth.trials, options);
     EXPECT_EQ(fit.path.selectedIndex, fit.path.oneStandardErrorIndex);
     EXPECT_EQ(fit.model.gamma, fit.path.gammas[fit.path.oneStandardErrorIndex]);
-    EXPECT_LT(fit.model.nonZeroCount(), fit.path.nonZeroCounts[fit.path.minimumIndex]);
+    // nonZeroCounts count the lasso's own entries.
+    EXPECT_LT((fit.model.penalisedEffects.array() != 0).count(), fit.path.nonZeroCounts[fit.path.minimumIndex]);
     EXPECT_EQ(fit.model.styleEffects, fit.path.styleEffects[fit.path.selectedIndex]);
+    EXPECT_EQ(fit.model.penalisedEffects, fit.path.penalisedEffects[fit.path.selectedIndex]);
 }
 
 TEST(EmotionModel, CrossValidationPicksAnInteriorGammaWithLowError) {
@@ -204,9 +207,20 @@ TEST(EmotionModel, GammaAtOrAboveGammaMaxGivesZeroC) {
         options.gamma = factor * probe.path.gammaMax;
         const EmotionFit fit = fitEmotionModel(truth.trials, options);
         EXPECT_EQ(fit.model.nonZeroCount(), 0) << "gamma = " << factor << " gammaMax";
-        // With C = 0, a_0 is the pooled mean of all trials.
-        EXPECT_LT((fit.model.neutralWeights - truth.trials.weights.colwise().mean().transpose()).cwiseAbs().maxCoeff(),
+        // With C = 0 the lasso's a_0 is the pooled mean of all trials; the relaxed refit keeps
+        // a_0 the neutral walk (the mean of the neutral trials).
+        EXPECT_LT((fit.model.penalisedNeutralWeights - truth.trials.weights.colwise().mean().transpose())
+                      .cwiseAbs()
+                      .maxCoeff(),
                   1e-12);
+        Eigen::VectorXd neutralMean = Eigen::VectorXd::Zero(truth.trials.weights.cols());
+        int neutrals = 0;
+        for (Eigen::Index r = 0; r < truth.trials.weights.rows(); ++r)
+            if (truth.trials.styles[static_cast<std::size_t>(r)] == "neutral") {
+                neutralMean += truth.trials.weights.row(r).transpose();
+                ++neutrals;
+            }
+        EXPECT_LT((fit.model.neutralWeights - neutralMean / neutrals).cwiseAbs().maxCoeff(), 1e-12);
     }
     options.gamma = 0.99 * probe.path.gammaMax;
     EXPECT_GE(fitEmotionModel(truth.trials, options).model.nonZeroCount(), 1);
@@ -239,6 +253,7 @@ TEST(EmotionModel, FitMinimisesTheObjectiveExactly) {
     const GroundTruth truth = makeGroundTruth(0.2, 5);
     EmotionModelOptions options;
     options.gamma = 3.0;
+    options.relaxed = false;  // the lasso's exact minimiser (the relaxed refit is not one)
     const EmotionFit fit = fitEmotionModel(truth.trials, options);
     EXPECT_LT(fit.solver.maxKktViolation, 1e-12);
     EXPECT_EQ(fit.solver.stopReason, "closed form");

@@ -105,6 +105,57 @@ struct FeatureFits {
     std::vector<OneHotLassoSolution> solutions;  // per feature
 };
 
+// Relaxed lasso, referenced to the neutral walks: the entries the penalty kept are refitted
+// without it on the neutral trials and the trials of the kept styles. The trials of a style
+// whose entry is 0 are left out of the refit rather than pooled into a_0 (as a plain refit on
+// the support would): a_0 stays the neutral walk (one group: the neutral mean exactly, and
+// C_k = m_k - a_0), so a dropped style cannot pull a_0 and with it every other style's effect.
+// Unpenalised problem: closed form, or descent from the penalised solution.
+OneHotLassoSolution relaxedRefit(const OneHotCells& cells, const OneHotLassoSolution& penalised,
+                                 const std::vector<bool>& keep, bool actorOffsets,
+                                 const CoordinateDescentOptions& descent) {
+    const int S = cells.styles();
+    std::vector<int> column(static_cast<std::size_t>(S), -1);
+    column[0] = 0;
+    int kept = 1;
+    for (int k = 1; k < S; ++k)
+        if (keep[k]) column[k] = kept++;
+    OneHotCells reduced{Eigen::MatrixXd::Zero(cells.groups(), kept), Eigen::MatrixXd::Zero(cells.groups(), kept)};
+    OneHotLassoSolution start;
+    start.effects = Eigen::VectorXd::Zero(kept);
+    for (int k = 0; k < S; ++k) {
+        if (column[k] < 0) continue;
+        reduced.count.col(column[k]) = cells.count.col(k);
+        reduced.sum.col(column[k]) = cells.sum.col(k);
+        if (column[k] > 0) start.effects[column[k]] = penalised.effects[k];
+    }
+    const OneHotLassoSolution refit =
+        actorOffsets ? solveByCoordinateDescent(reduced, 0.0, descent, start) : solveSingleGroup(reduced, 0.0);
+    Eigen::VectorXd effects = Eigen::VectorXd::Zero(S);
+    for (int k = 1; k < S; ++k)
+        if (column[k] > 0) effects[k] = refit.effects[column[k]];
+    return OneHotLassoSolution{refit.intercepts, effects, refit.sweeps, refit.converged};
+}
+
+// The unit of selection is the (style, DoF) effect, the amplitude a reader quotes: when the
+// lasso keeps any source entry of a DoF in a style, all of that DoF's entries are refitted for
+// it (a DoF's sources are correlated and trade against each other, so refitting only some of
+// them would misstate its amplitude).
+FeatureFits relaxAll(const Design& design, const std::vector<OneHotCells>& cells, const FeatureFits& penalised,
+                     const EmotionModelOptions& options, int sources) {
+    FeatureFits out;
+    const CoordinateDescentOptions descent{options.tolerance, options.maxSweeps};
+    for (std::size_t p = 0; p < cells.size(); ++p) {
+        const std::size_t first = p - p % static_cast<std::size_t>(sources);
+        std::vector<bool> keep(static_cast<std::size_t>(design.styles), false);
+        for (int k = 1; k < design.styles; ++k)
+            for (std::size_t q = first; q < first + static_cast<std::size_t>(sources); ++q)
+                if (penalised.solutions[q].effects[k] != 0) keep[static_cast<std::size_t>(k)] = true;
+        out.solutions.push_back(relaxedRefit(cells[p], penalised.solutions[p], keep, design.actorOffsets, descent));
+    }
+    return out;
+}
+
 FeatureFits solveAll(const Design& design, const std::vector<OneHotCells>& cells, double gamma,
                      const EmotionModelOptions& options, const FeatureFits* warm) {
     FeatureFits fits;
@@ -216,8 +267,13 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
     for (int i = 0; i < L; ++i) {
         FeatureFits fits = solveAll(design, design.cells, path.gammas[i], options, i > 0 ? &previous : nullptr);
         const EmotionModel m = assemble(design, trials, fits, path.gammas[i]);
-        path.styleEffects.push_back(m.styleEffects);
-        path.neutralWeights.push_back(m.neutralWeights);
+        const EmotionModel relaxed =
+            options.relaxed ? assemble(design, trials, relaxAll(design, design.cells, fits, options, trials.sources), 0)
+                            : m;
+        path.styleEffects.push_back(relaxed.styleEffects);
+        path.neutralWeights.push_back(relaxed.neutralWeights);
+        path.penalisedEffects.push_back(m.styleEffects);
+        path.penalisedNeutralWeights.push_back(m.neutralWeights);
         path.nonZeroCounts.push_back(m.nonZeroCount());
         previous = std::move(fits);
     }
@@ -285,7 +341,13 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
 
     const double gamma = crossValidate ? path.gammas[path.selectedIndex] : options.gamma;
     const FeatureFits fits = solveAll(design, design.cells, gamma, options, nullptr);
-    fit.model = assemble(design, trials, fits, gamma);
+    const EmotionModel penalised = assemble(design, trials, fits, gamma);
+    fit.model = options.relaxed
+                    ? assemble(design, trials, relaxAll(design, design.cells, fits, options, trials.sources), gamma)
+                    : penalised;
+    fit.model.penalisedEffects = penalised.styleEffects;
+    fit.model.penalisedNeutralWeights = penalised.neutralWeights;
+    fit.model.relaxed = options.relaxed;
     fit.solver = report(design, design.cells, fits, gamma, path.gammaMax);
     return fit;
 }
@@ -294,19 +356,38 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
 
 std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std::vector<std::string>& dofNames,
                                            const std::vector<Eigen::MatrixXd>& gram) {
+    return emotionFeatures(model, dofNames, std::vector<std::vector<Eigen::MatrixXd>>(model.styles.size() + 1, gram));
+}
+
+std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std::vector<std::string>& dofNames,
+                                           const std::vector<std::vector<Eigen::MatrixXd>>& styleGram) {
     const int D = model.dofs, n = model.sources;
     if (static_cast<int>(dofNames.size()) != D)
         throw std::invalid_argument("emotion features: " + std::to_string(dofNames.size()) + " DoF names for " +
                                     std::to_string(D) + " DoFs");
-    if (!gram.empty() && static_cast<int>(gram.size()) != D)
-        throw std::invalid_argument("emotion features: " + std::to_string(gram.size()) + " Gram matrices for " +
-                                    std::to_string(D) + " DoFs");
-    for (std::size_t d = 0; d < gram.size(); ++d)
-        if (gram[d].rows() != n || gram[d].cols() != n)
-            throw std::invalid_argument("emotion features: the Gram matrix of DoF '" + dofNames[d] + "' is not " +
-                                        std::to_string(n) + " x " + std::to_string(n));
-    auto amplitude = [&](int d, const Eigen::VectorXd& a) {
-        const double energy = gram.empty() ? a.squaredNorm() : a.dot(gram[d] * a);
+    if (styleGram.size() != model.styles.size() + 1)
+        throw std::invalid_argument("emotion features: " + std::to_string(styleGram.size()) +
+                                    " sets of Gram matrices for " + std::to_string(model.styles.size() + 1) +
+                                    " styles (neutral first)");
+    const bool identity = styleGram[0].empty();
+    for (const std::vector<Eigen::MatrixXd>& gram : styleGram) {
+        if (gram.empty() != identity || (!identity && static_cast<int>(gram.size()) != D))
+            throw std::invalid_argument("emotion features: " + std::to_string(gram.size()) + " Gram matrices for " +
+                                        std::to_string(D) + " DoFs");
+        for (std::size_t d = 0; d < gram.size(); ++d)
+            if (gram[d].rows() != gram[d].cols() || (gram[d].rows() != n && gram[d].rows() != n + 1))
+                throw std::invalid_argument("emotion features: the Gram matrix of DoF '" + dofNames[d] + "' is not " +
+                                            std::to_string(n) + " x " + std::to_string(n) + " or " +
+                                            std::to_string(n + 1) + " x " + std::to_string(n + 1));
+    }
+    auto amplitude = [&](int style, int d, const Eigen::VectorXd& a) {
+        double energy = a.squaredNorm();
+        if (!identity) {
+            const Eigen::MatrixXd& G = styleGram[style][d];
+            Eigen::VectorXd v = Eigen::VectorXd::Ones(G.rows());  // [a; 1] for the augmented form
+            v.head(n) = a;
+            energy = v.dot(G * v);
+        }
         return std::sqrt(std::max(0.0, energy));
     };
     std::vector<StyleFeatures> out;
@@ -317,8 +398,8 @@ std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std:
             e.dof = d;
             const Eigen::VectorXd a0 = model.neutralWeights.segment(d * n, n);
             e.sourceEffects = model.styleEffects.col(k).segment(d * n, n);
-            e.neutralAmplitude = amplitude(d, a0);
-            e.styleAmplitude = amplitude(d, a0 + e.sourceEffects);
+            e.neutralAmplitude = amplitude(0, d, a0);
+            e.styleAmplitude = amplitude(k + 1, d, a0 + e.sourceEffects);
             e.changeDegrees = e.styleAmplitude - e.neutralAmplitude;
             e.changePercent = e.neutralAmplitude > 0 ? 100 * e.changeDegrees / e.neutralAmplitude : kNaN;
             e.sourceChangePercent.resize(n);

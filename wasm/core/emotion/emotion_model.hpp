@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct EmotionModelOptions {
     double pathMinRatio = 1e-3;
     double tolerance = 1e-12;  // coordinate descent, relative to the spread of cell means
     int maxSweeps = 20000;     // coordinate descent, per feature and fit
+    // Relaxed lasso (default): the penalty selects which entries of C exist, their sizes (and
+    // a_0, b) are then refitted without it, so effects are not shrunk towards 0. false: the
+    // penalised (shrunk) lasso values.
+    bool relaxed = true;
 };
 
 struct EmotionModel {
@@ -67,6 +72,10 @@ struct EmotionModel {
     Eigen::VectorXd neutralWeights;  // a_0, features
     Eigen::MatrixXd styleEffects;    // C, features x styles
     Eigen::MatrixXd actorOffsets;    // b, features x actors (0 columns without actor offsets)
+    // The lasso's own (shrunk) a_0 and C at gamma; equal to the above when relaxed is false.
+    bool relaxed = false;
+    Eigen::VectorXd penalisedNeutralWeights;
+    Eigen::MatrixXd penalisedEffects;
 
     int features() const { return static_cast<int>(neutralWeights.size()); }
     // a_0 + C e for any slider vector e (one value per non-neutral style; blends allowed).
@@ -88,9 +97,13 @@ struct EmotionSolverReport {
 
 struct EmotionPath {
     double gammaMax = 0;
-    std::vector<double> gammas;                   // descending
-    std::vector<Eigen::MatrixXd> styleEffects;    // C at each gamma (features x styles)
-    std::vector<Eigen::VectorXd> neutralWeights;  // a_0 at each gamma
+    std::vector<double> gammas;  // descending
+    // C and a_0 at each gamma, relaxed (the lasso's support at that gamma refitted without the
+    // penalty), and the lasso's own shrunk values.
+    std::vector<Eigen::MatrixXd> styleEffects;  // features x styles
+    std::vector<Eigen::VectorXd> neutralWeights;
+    std::vector<Eigen::MatrixXd> penalisedEffects;
+    std::vector<Eigen::VectorXd> penalisedNeutralWeights;
     std::vector<int> nonZeroCounts;
     // Cross-validation: mean over trials of ||a_r - prediction without r's fold||^2, and its
     // standard error over trials. Empty when gamma was set by the user.
@@ -113,19 +126,28 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
 
 // ---- readable features (the paper's Fig. 3) ---------------------------------------------------
 //
-// Amplitude of a DoF: the RMS over the cycle of its modelled, mean-removed trajectory
+// Amplitude of a DoF in a style: the RMS over the cycle of its modelled, mean-removed trajectory
 // x_d(t) = sum_j a_dj s_j(t - tau_dj), i.e. sqrt(a_d^T G_d a_d) with G_d the Gram matrix
-// G_d(j,l) = mean_t s_j(t - tau_dj) s_l(t - tau_dl) of the delayed sources. Without Gram matrices
+// G_d(j,l) = mean_t s_j(t - tau_dj) s_l(t - tau_dl) of the delayed sources, taken with THAT
+// STYLE's delays (a_d = a_0 + C e for the style). The delays matter: with near-sinusoidal
+// sources a DoF's weights partly cancel, and a shift of the delays changes the amplitude as much
+// as the weights do (the knees of the demo corpus; docs/emotion-model.md). Without Gram matrices
 // the sources are taken as unit-RMS and uncorrelated (G_d = I): amplitude = ||a_d||_2. The unit
 // is that of the trajectories (degrees for this project's joint angles).
 
 struct DofEffect {
     int dof = 0;
     double neutralAmplitude = 0, styleAmplitude = 0;
-    double changeDegrees = 0;             // styleAmplitude - neutralAmplitude
-    double changePercent = 0;             // 100 * change / neutralAmplitude (NaN when the neutral amplitude is 0)
-    int sign = 0;                         // of the change; 0 exactly when all of this DoF's C entries are 0
-    bool zero = true;                     // every C entry of this DoF for this style is exactly 0
+    double changeDegrees = 0;  // styleAmplitude - neutralAmplitude
+    double changePercent = 0;  // 100 * change / neutralAmplitude (NaN when the neutral amplitude is 0)
+    int sign = 0;              // of the change; 0 exactly when all of this DoF's C entries are 0
+    // Every C entry of this DoF for this style is exactly 0: the lasso selected no effect. The
+    // change above is then only what the style's own delays give with the neutral weights
+    // (0 when every style has the same Gram matrices); it is not reported in words.
+    bool zero = true;
+    // The same change measured on the data (RMS of the style's mean-removed rows of X over
+    // the neutral's, in percent), when the caller measured it (analyse() does); NaN otherwise.
+    double measuredChangePercent = std::numeric_limits<double>::quiet_NaN();
     Eigen::VectorXd sourceEffects;        // C entries of this DoF, per source
     Eigen::VectorXd sourceChangePercent;  // 100 * C / a_0 per source (NaN where a_0 = 0)
     std::vector<bool> sourceZero;         // C entry exactly 0
@@ -136,9 +158,18 @@ struct StyleFeatures {
     std::vector<DofEffect> dofs;
 };
 
-// dofNames: one per DoF. gram: empty, or one sources x sources matrix per DoF.
+// dofNames: one per DoF. gram: empty, or one sources x sources matrix per DoF, the same for
+// every style.
 std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std::vector<std::string>& dofNames,
                                            const std::vector<Eigen::MatrixXd>& gram = {});
+// styleGram: one set per style, neutral first then model.styles; each set empty (all of them)
+// or one matrix per DoF, sources x sources (G above) or (sources + 1) x (sources + 1), the
+// augmented form [[G, g], [g^T, q]] giving energy = a^T G a + 2 a^T g + q: the mean over a
+// style's trials r of (a + delta_r)^T G_r (a + delta_r), delta_r the trial's deviation from the
+// style's mean weights, G_r its Gram matrix with its own delays, g = mean G_r delta_r and
+// q = mean delta_r^T G_r delta_r (see styleGram in analysis.hpp).
+std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std::vector<std::string>& dofNames,
+                                           const std::vector<std::vector<Eigen::MatrixXd>>& styleGram);
 
 // One line per style, the non-zero changes by decreasing size, e.g.
 // "angry: elbow_l amplitude +35% (+4.2°), knee_r amplitude -12% (-3.1°)" or "sad: no change".

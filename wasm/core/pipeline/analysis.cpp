@@ -50,6 +50,73 @@ std::string emotionBlocker(const EmotionTrials& trials, bool actorOffsets) {
     return "";
 }
 
+// The emotion model's features with each style's own delays (styleGram), and the same changes
+// measured on the rows of X.
+void styleAmplitudes(AnalysisResult& result) {
+    const Dataset& d = result.dataset;
+    const SeparationResult& s = result.separation;
+    const EmotionTrials& e = result.emotionTrials;
+    const int n = s.sources.count(), dofs = static_cast<int>(d.dofs.size()), sampleCount = d.sampleCount(),
+              features = dofs * n;
+    // Per style (neutral first, then the model's styles) and DoF, the augmented Gram matrix of the
+    // style's samples with their own delays and their deviations from the style's mean weights.
+    const EmotionModel& model = result.emotion.model;
+    std::vector<std::string> styleOrder{e.neutral};
+    styleOrder.insert(styleOrder.end(), model.styles.begin(), model.styles.end());
+    const std::size_t K = styleOrder.size();
+    std::vector<int> styleOf;
+    std::vector<int> styleSamples(K, 0);
+    Eigen::MatrixXd styleMean = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(K), features);
+    for (int sample = 0; sample < sampleCount; ++sample) {
+        const auto k = static_cast<int>(
+            std::find(styleOrder.begin(), styleOrder.end(), e.styles[static_cast<std::size_t>(sample)]) -
+            styleOrder.begin());
+        styleOf.push_back(k);
+        ++styleSamples[static_cast<std::size_t>(k)];
+        styleMean.row(k) += e.weights.row(sample);
+    }
+    for (std::size_t k = 0; k < K; ++k) styleMean.row(static_cast<Eigen::Index>(k)) /= styleSamples[k];
+    result.styleGram.assign(
+        K, std::vector<Eigen::MatrixXd>(static_cast<std::size_t>(dofs), Eigen::MatrixXd::Zero(n + 1, n + 1)));
+    for (int sample = 0; sample < sampleCount; ++sample) {
+        const int k = styleOf[static_cast<std::size_t>(sample)];
+        for (int dof = 0; dof < dofs; ++dof) {
+            const Eigen::MatrixXd G =
+                delayedSourceGram(s.sources, result.sampleDelays.row(sample).segment(dof * n, n).transpose());
+            const Eigen::VectorXd delta =
+                (e.weights.row(sample).segment(dof * n, n) - styleMean.row(k).segment(dof * n, n)).transpose();
+            Eigen::MatrixXd& M = result.styleGram[static_cast<std::size_t>(k)][static_cast<std::size_t>(dof)];
+            M.topLeftCorner(n, n) += G;
+            M.topRightCorner(n, 1) += G * delta;
+            M(n, n) += delta.dot(G * delta);
+        }
+    }
+    for (std::size_t k = 0; k < K; ++k)
+        for (Eigen::MatrixXd& M : result.styleGram[k]) {
+            M /= styleSamples[k];
+            M.bottomLeftCorner(1, n) = M.topRightCorner(n, 1).transpose();
+        }
+    result.gram.clear();
+    for (const Eigen::MatrixXd& M : result.styleGram[0]) result.gram.push_back(M.topLeftCorner(n, n));
+    const std::vector<std::string> names = result.dofNames();
+    result.features = emotionFeatures(model, names, result.styleGram);
+    // The same change measured on the data: mean square of the style's mean-removed rows.
+    Eigen::MatrixXd rowEnergy = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(K), dofs);
+    for (int sample = 0; sample < sampleCount; ++sample)
+        for (int dof = 0; dof < dofs; ++dof) {
+            const Eigen::RowVectorXd row = d.X.row(d.row(sample, dof));
+            rowEnergy(styleOf[static_cast<std::size_t>(sample)], dof) += (row.array() - row.mean()).square().mean();
+        }
+    for (std::size_t k = 0; k < K; ++k) rowEnergy.row(static_cast<Eigen::Index>(k)) /= styleSamples[k];
+    for (std::size_t k = 1; k < K; ++k)
+        for (DofEffect& effect : result.features[k - 1].dofs)
+            if (rowEnergy(0, effect.dof) > 0)
+                effect.measuredChangePercent =
+                    100 *
+                    (std::sqrt(rowEnergy(static_cast<Eigen::Index>(k), effect.dof) / rowEnergy(0, effect.dof)) - 1);
+    result.featureDescription = describeEmotionFeatures(result.features, names);
+}
+
 }  // namespace
 
 const char* analysisStageName(AnalysisStage stage) {
@@ -177,19 +244,7 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
     result.emotionFitted = true;
     result.delays =
         delayStatistics(result.sampleDelays, s.period, e.styles, e.neutral, n, e.weights, options.delayWeightFraction);
-    result.gram.assign(static_cast<std::size_t>(dofs), Eigen::MatrixXd::Zero(n, n));
-    int neutralSamples = 0;
-    for (int sample = 0; sample < sampleCount; ++sample) {
-        if (e.styles[static_cast<std::size_t>(sample)] != e.neutral) continue;
-        ++neutralSamples;
-        for (int dof = 0; dof < dofs; ++dof)
-            result.gram[static_cast<std::size_t>(dof)] +=
-                delayedSourceGram(s.sources, result.sampleDelays.row(sample).segment(dof * n, n).transpose());
-    }
-    for (Eigen::MatrixXd& G : result.gram) G /= neutralSamples;
-    const std::vector<std::string> names = result.dofNames();
-    result.features = emotionFeatures(result.emotion.model, names, result.gram);
-    result.featureDescription = describeEmotionFeatures(result.features, names);
+    styleAmplitudes(result);
     return result;
 }
 

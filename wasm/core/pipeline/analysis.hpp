@@ -83,11 +83,18 @@ struct AnalysisResult {
     bool emotionFitted = false;
     std::string emotionReason;  // why the emotion model was not fitted (empty when it was)
     EmotionFit emotion;
-    // Per DoF: the Gram matrix G_d(j, l) = mean_t s_j(t - tau_dj) s_l(t - tau_dl) averaged over the
-    // neutral samples' own delays, which emotionFeatures uses for amplitudes in degrees. Caveat:
-    // with n >= 2 the fit's sources can be strongly correlated and a DoF's weights then partly
-    // cancel, so an amplitude change is spread over sources and amplitudes from a_0 + C e are only
-    // indicative; with n = 1 the weight is the amplitude.
+    // Per style (neutral first, then emotion.model.styles) and DoF: the augmented Gram matrix
+    // [[G, g], [g^T, q]] (sources + 1 square) of that style's samples r, G = mean_r G_r with
+    // G_r(j, l) = mean_t s_j(t - tau_rj) s_l(t - tau_rl) at the sample's own delays,
+    // g = mean_r G_r delta_r, q = mean_r delta_r^T G_r delta_r, delta_r = a_r - the style's mean
+    // weights. emotionFeatures then gives a style's amplitude as the RMS of the style's rows
+    // modelled with the emotion model's weights a_0 + C e in place of the style's mean weights,
+    // each row keeping its own delays and deviation: with the mean weights it is exactly the
+    // RMS of the separation's reconstruction of those rows. Delays and weights trade against
+    // each other from trial to trial (near-sinusoidal sources), so neither the neutral delays
+    // nor mean weights with mean delays give the data's amplitude (docs/emotion-model.md).
+    // `gram` is the neutral G (sources square).
+    std::vector<std::vector<Eigen::MatrixXd>> styleGram;
     std::vector<Eigen::MatrixXd> gram;
     std::vector<StyleFeatures> features;
     std::vector<std::string> featureDescription;  // one line per style

@@ -174,8 +174,12 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     model.neutral = emotion.neutral;
     model.styles = emotion.styles;
     model.sources = sources;
-    model.neutralWeights = emotion.neutralWeights;
-    model.styleEffects = emotion.styleEffects;
+    // The lasso's own (shrunk) a_0 and C: the features quote the relaxed refit, but a slider
+    // walk extrapolates (style x2, blends), and the unshrunk effects of styles with few trials
+    // then leave the range where the feet can stay planted (Bandai angry x2 in test_synthesis).
+    const bool penalised = emotion.penalisedEffects.size() == emotion.styleEffects.size();
+    model.neutralWeights = penalised ? emotion.penalisedNeutralWeights : emotion.neutralWeights;
+    model.styleEffects = penalised ? emotion.penalisedEffects : emotion.styleEffects;
     model.samples = data.samples;
     model.cycleSelection = cycleSelectionName(data.selection);
     model.vaf = analysis.separation.vaf;
