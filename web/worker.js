@@ -83,6 +83,7 @@ function summariseAnalysis(module, result) {
       crossValidated: e.crossValidated,
       featuresByGamma,
       delaySummary: e.delays.summary,
+      warnings: Array.from(e.warnings),
       styles: e.model.styles,
       neutral: e.model.neutral,
     };

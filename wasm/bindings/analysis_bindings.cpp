@@ -93,6 +93,7 @@ val emotionToJs(const AnalysisResult& r) {
     out.set("crossValidated", r.emotion.crossValidated);
     out.set("features", emotionFeaturesToJs(r.features, r.dofNames()));
     out.set("description", stringsToJs(r.featureDescription));
+    out.set("warnings", stringsToJs(r.emotionWarnings));
     out.set("delays", delays);
     out.set("gram", copyToTypedArray(gram));
     return out;

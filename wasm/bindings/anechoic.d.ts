@@ -154,7 +154,8 @@ export interface EmotionDofEffect {
 }
 
 export interface EmotionFeatures {
-  styles: { style: string; dofs: EmotionDofEffect[] }[];
+  /** warnings: filled by analyse (one file, or one actor), empty from emotionFeatures. */
+  styles: { style: string; dofs: EmotionDofEffect[]; warnings: string[] }[];
   /** One line per style, e.g. "angry: elbow_l amplitude +35% (+4.2°)". */
   description: string[];
 }
@@ -307,6 +308,8 @@ export interface AnalysisResult {
     crossValidated: boolean;
     features: EmotionFeatures['styles'];
     description: string[];
+    /** Where the data cannot answer: a style (neutral included) with one file, or all its files from one actor. */
+    warnings: string[];
     delays: { styles: { style: string; trials: number; mean: Float64Array; spread: Float64Array }[]; medianRatio: number; styleIndependent: boolean; summary: string };
     /** (styles + 1) x dofs x (sources + 1) x (sources + 1), neutral first: each style's augmented Gram matrices of the delayed sources at its own samples' delays (docs/emotion-model.md); pass as emotionFeatures' gram. */
     gram: Float64Array;

@@ -129,6 +129,7 @@ inline val emotionFeaturesToJs(const std::vector<StyleFeatures>& features, const
         val style = val::object();
         style.set("style", s.style);
         style.set("dofs", dofs);
+        style.set("warnings", stringsToJs(s.warnings));
         styles.call<void>("push", style);
     }
     return styles;

@@ -494,10 +494,11 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
             json.field("gamma", r->emotion.model.gamma)
                 .field("crossValidated", r->emotion.crossValidated)
                 .field("nonZeroCount", r->emotion.model.nonZeroCount())
-                .field("description", r->featureDescription);
+                .field("description", r->featureDescription)
+                .field("warnings", r->emotionWarnings);
             json.key("features").beginArray();
             for (const StyleFeatures& f : r->features) {
-                json.beginObject().field("style", f.style).key("dofs").beginArray();
+                json.beginObject().field("style", f.style).field("warnings", f.warnings).key("dofs").beginArray();
                 for (const DofEffect& e : f.dofs)
                     json.beginObject()
                         .field("dof", names[static_cast<std::size_t>(e.dof)])
@@ -567,6 +568,7 @@ void printTables(const AnalysisResult& r, const SweepResult& table) {
               << (r.emotion.crossValidated ? " (cross-validated)" : "") << ", " << r.emotion.model.nonZeroCount()
               << " non-zero effects of " << r.emotion.model.styleEffects.size() << '\n';
     for (const std::string& line : r.featureDescription) std::cout << "  " << line << '\n';
+    for (const std::string& warning : r.emotionWarnings) std::cout << "  warning: " << warning << '\n';
     std::cout << "delays: " << r.delays.summary << '\n';
 }
 

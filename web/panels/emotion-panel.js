@@ -6,7 +6,7 @@ import { plotWidth } from './analysis-panel.js';
 
 /**
  * emotion: {gammas, selectedIndex, featuresByGamma: [{styles: [{style, dofs: [...]}], description}],
- *           nonZeroCounts, delaySummary, crossValidated}
+ *           nonZeroCounts, delaySummary, crossValidated, warnings: string[]}
  */
 export function renderEmotions(container, emotion, { onGamma } = {}) {
   container.replaceChildren();
@@ -29,7 +29,11 @@ export function renderEmotions(container, emotion, { onGamma } = {}) {
   const delays = document.createElement('p');
   delays.className = 'help';
   delays.textContent = `Delays: ${emotion.delaySummary}`;
-  container.append(controls, heat, words, delays);
+  // Where the data cannot answer (one file, or one actor per style), above the features.
+  const warnings = document.createElement('ul');
+  warnings.className = 'emotion-warnings';
+  warnings.replaceChildren(...(emotion.warnings ?? []).map((w) => Object.assign(document.createElement('li'), { textContent: `Warning: ${w}` })));
+  container.append(controls, warnings, heat, words, delays);
 
   const show = (index) => {
     const features = emotion.featuresByGamma[index];
@@ -41,7 +45,7 @@ export function renderEmotions(container, emotion, { onGamma } = {}) {
     const limit = Math.max(5, ...rows.map((r) => Math.abs(r.changePercent)).filter(Number.isFinite));
     showFigure(heat, {
       title: 'Amplitude change relative to neutral (Fig. 3)',
-      help: 'Orange: the style raises that joint’s amplitude; purple: lowers it; empty: exactly zero at this γ.',
+      help: 'Orange: the style raises that joint’s amplitude; purple: lowers it; empty: not selected at this γ. γ selects the effects; their sizes are refitted without the penalty (relaxed lasso) and computed with each style’s own delays.',
       fileStem: `emotion-matrix_gamma-${gamma.toPrecision(3)}`,
       csv: () => toCsv(rows),
       render: () => Plot.plot({

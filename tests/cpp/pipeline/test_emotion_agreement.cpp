@@ -136,3 +136,36 @@ TEST(EmotionAgreement, PenalisedEffectsAreKeptBesideTheRelaxedOnes) {
             EXPECT_EQ(lassoZero, relaxedZero) << "style " << k << " dof " << dof;
         }
 }
+
+TEST(EmotionWarnings, OneFileAndOneActorStylesAreNamed) {
+    // 3 actors x 2 takes, then: sad from one file only, happy from actor a01's two takes only.
+    const anechoic::testing::ParsedTrials corpus = anechoic::testing::demoTrials(3, 2);
+    std::vector<TrialInput> inputs;
+    for (const TrialInput& t : corpus.inputs) {
+        const bool sad = t.name.find("_sad_") != std::string::npos, happy = t.name.find("_happy_") != std::string::npos;
+        if (sad && t.name != "a02_sad_1.bvh") continue;
+        if (happy && t.name.rfind("a01_", 0) != 0) continue;
+        inputs.push_back(t);
+    }
+    const AnalysisResult r = analyse(inputs, anechoic::testing::quickAnalysisOptions());
+    ASSERT_TRUE(r.emotionFitted) << r.emotionReason;
+    ASSERT_EQ(r.emotionWarnings.size(), 2u);
+    for (const StyleFeatures& f : r.features) {
+        if (f.style == "sad") {
+            ASSERT_EQ(f.warnings.size(), 1u);
+            EXPECT_EQ(f.warnings[0],
+                      "\"sad\" has one file (a02_sad_1.bvh): its effects cannot be told from "
+                      "take-to-take variation");
+        } else if (f.style == "happy") {
+            ASSERT_EQ(f.warnings.size(), 1u);
+            EXPECT_EQ(f.warnings[0],
+                      "\"happy\": all 2 files are from actor a01: its effects cannot be told from that "
+                      "actor's way of walking");
+        } else {
+            EXPECT_TRUE(f.warnings.empty()) << f.style;
+        }
+    }
+    // The full corpus needs none.
+    const AnalysisResult full = analyse(corpus.inputs, anechoic::testing::quickAnalysisOptions());
+    EXPECT_TRUE(full.emotionWarnings.empty());
+}

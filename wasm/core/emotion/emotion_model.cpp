@@ -392,7 +392,7 @@ std::vector<StyleFeatures> emotionFeatures(const EmotionModel& model, const std:
     };
     std::vector<StyleFeatures> out;
     for (int k = 0; k < static_cast<int>(model.styles.size()); ++k) {
-        StyleFeatures style{model.styles[k], {}};
+        StyleFeatures style{model.styles[k], {}, {}};
         for (int d = 0; d < D; ++d) {
             DofEffect e;
             e.dof = d;

@@ -156,6 +156,8 @@ struct DofEffect {
 struct StyleFeatures {
     std::string style;
     std::vector<DofEffect> dofs;
+    // Where the data cannot answer (filled by analyse(): one trial, or every trial from one actor).
+    std::vector<std::string> warnings;
 };
 
 // dofNames: one per DoF. gram: empty, or one sources x sources matrix per DoF, the same for

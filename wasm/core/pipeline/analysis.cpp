@@ -33,6 +33,40 @@ std::vector<double> withNaNForEmpty(const std::vector<double>& byLabel, const st
     return out;
 }
 
+// One file per style, or every file of a style from one actor: its effects cannot be told from
+// take-to-take or actor-to-actor variation. Files, not samples: cycles of one clip are not
+// independent. Actors come from the file names' labels (unknown when empty).
+void styleWarnings(AnalysisResult& result) {
+    const Dataset& d = result.dataset;
+    const EmotionTrials& e = result.emotionTrials;
+    std::vector<std::string> order{e.neutral};
+    for (const StyleFeatures& f : result.features) order.push_back(f.style);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        std::set<std::string> files, actors;
+        bool actorsKnown = true;
+        for (int sample = 0; sample < d.sampleCount(); ++sample) {
+            if (e.styles[static_cast<std::size_t>(sample)] != order[k]) continue;
+            const TrialSummary& t = d.trials[static_cast<std::size_t>(d.sampleTrial[static_cast<std::size_t>(sample)])];
+            files.insert(t.name);
+            actors.insert(t.label.actor);
+            actorsKnown = actorsKnown && !t.label.actor.empty();
+        }
+        const std::string who = k == 0 ? "the neutral style \"" + order[k] + "\"" : "\"" + order[k] + "\"";
+        std::vector<std::string> warnings;
+        if (files.size() == 1)
+            warnings.push_back(who + " has one file (" + *files.begin() + "): " +
+                               (k == 0 ? "every effect is measured against a single take"
+                                       : "its effects cannot be told from take-to-take variation"));
+        else if (actorsKnown && actors.size() == 1)
+            warnings.push_back(who + ": all " + std::to_string(files.size()) + " files are from actor " +
+                               *actors.begin() + ": " +
+                               (k == 0 ? "every effect is measured against one actor's walk"
+                                       : "its effects cannot be told from that actor's way of walking"));
+        for (const std::string& w : warnings) result.emotionWarnings.push_back(w);
+        if (k > 0) result.features[k - 1].warnings = warnings;
+    }
+}
+
 void announce(const AnalysisOptions& options, AnalysisStage stage) {
     if (options.stage) options.stage(stage);
 }
@@ -115,6 +149,7 @@ void styleAmplitudes(AnalysisResult& result) {
                     100 *
                     (std::sqrt(rowEnergy(static_cast<Eigen::Index>(k), effect.dof) / rowEnergy(0, effect.dof)) - 1);
     result.featureDescription = describeEmotionFeatures(result.features, names);
+    styleWarnings(result);
 }
 
 }  // namespace

@@ -98,6 +98,9 @@ struct AnalysisResult {
     std::vector<Eigen::MatrixXd> gram;
     std::vector<StyleFeatures> features;
     std::vector<std::string> featureDescription;  // one line per style
+    // Where the data cannot answer, one sentence each, naming the style: a style (neutral
+    // included) with one file, or whose files all come from one actor. Also in features[k].warnings.
+    std::vector<std::string> emotionWarnings;
     DelayStatistics delays;
 
     std::vector<std::string> dofNames() const;
