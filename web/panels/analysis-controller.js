@@ -105,7 +105,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.` +
         (result.model ? ' Next: move the style sliders on the right, then Save BVH under them.' : '') +
         (!result.cancelled && !result.emotion ? ` No emotion model: ${result.emotionReason}.` : '') +
-        (result.emotion?.warnings.length ? ` Emotion model warnings: ${result.emotion.warnings.join('; ')}.` : '');
+        (result.emotion?.warnings?.length ? ` Emotion model warnings: ${result.emotion.warnings.join('; ')}.` : '');
       document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
       onResult?.(result, settings, data);
     } catch (error) {
