@@ -358,7 +358,36 @@ export interface CycleReconstruction {
   notes: string[];
 }
 
+/** One made stimulus (wasm/core/stimuli/stimulus_set.hpp): its CSV and BVH text, their SHA-256, timing, and the screen coordinates (px, frames x dots x 2) to draw. */
+export interface MadeStimulus {
+  id: string; csv: string; bvh: string; csvSha256: string; bvhSha256: string;
+  frames: number; fps: number; durationSeconds: number; cycleSeconds: number;
+  walkerHeightPx: number; dotSizePx: number; dots: number;
+  /** Per dot: 0 walker, 1 lifetime, 2 noise. */
+  kinds: Int32Array;
+  screen: Float64Array;
+}
+
+/** The stimulus studio on one model (docs/stimuli.md); the same sets as `anechoic stimuli`. Caller deletes. */
+export interface StimulusStudio {
+  designCount(designJson: string): number;
+  expand(designJson: string): { id: string; parameters: string }[];
+  make(designJson: string, index: number, bvh: boolean): MadeStimulus;
+  /** manifest.json and manifest.csv of the stimuli made so far (by index). */
+  manifest(designJson: string, modelFile: string, modelSha256: string): { json: string; csv: string };
+  /** Throws for a malformed, oversized, newer or tampered manifest. */
+  manifestPromise(manifestJson: string): { appVersion: string; modelSha256: string; ids: string[]; csvSha256: string[] };
+  reset(): void;
+  delete(): void;
+}
+
 export interface AnechoicModule {
+  /** A stimulus studio from an anechoic-lab-model JSON text; throws naming model.json for a bad model. */
+  stimulusStudioFromJson(modelJson: string): StimulusStudio;
+  /** SHA-256 of the text's UTF-8 bytes, lower-case hex. */
+  sha256Hex(text: string): string;
+  /** The app version stimulus manifests record (package.json's at build time). */
+  stimulusAppVersion(): string;
   /** Never throws for bad input: errors and warnings are in diagnostics; motion is null on error. */
   parseBvh(text: string, fileName: string): { motion: Motion | null; diagnostics: Diagnostic[] };
   /** parseBvh on raw bytes (a Uint8Array of the file): one copy instead of a string conversion. */
