@@ -93,6 +93,7 @@ async function showFirstUsable(preferredName = null) {
 
 async function addFiles(dropped) {
   const { bvh, problems: refused, ignored } = sortDropped(dropped);
+  await replacing;
   // The demo walks and the user's files are never mixed without asking.
   if (bvh.length && store.demo) {
     const choice = await askHowToAdd($('add-dialog'), bvh.length);
@@ -118,10 +119,14 @@ async function replaceDemo() {
   presentation.clear();
 }
 
+// The picker opens within the click (a browser opens it only then); the demo goes meanwhile, and
+// files picked before it is gone wait for that (addFiles).
+let replacing = null;
 $('use-own').addEventListener('click', async () => {
-  await replaceDemo();
-  setStatus('The demo walks and their results are removed: open your BVH files');
   $('file-input').click();
+  replacing = replaceDemo();
+  await replacing;
+  setStatus('The demo walks and their results are removed: open your BVH files');
 });
 
 $('clear-session').addEventListener('click', async () => {
