@@ -1,5 +1,6 @@
 #include "anechoic_synthetic.hpp"
 
+#include "portable_math.hpp"
 #include "seeded_random.hpp"
 
 #include <cmath>
@@ -14,7 +15,7 @@ SyntheticMixture makeSyntheticMixture(const SyntheticMixtureOptions& o) {
             "makeSyntheticMixture: need rows >= 1, sources >= 1 and 1 <= harmonics < samples / 2");
     if (o.cycles < 1) throw std::invalid_argument("makeSyntheticMixture: cycles must be >= 1");
     SeededRandom random(o.seed);
-    const double pi = 3.14159265358979323846;
+    const double pi = portable::kPi;
     SyntheticMixture m;
     m.sources.period = o.samples;
     m.sources.coefficients = Eigen::MatrixXcd::Zero(o.sources, o.harmonics + 1);

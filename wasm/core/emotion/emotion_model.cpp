@@ -1,6 +1,7 @@
 #include "emotion_model.hpp"
 
 #include "lasso.hpp"
+#include "portable_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@ namespace anechoic {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925;
+constexpr double kTwoPi = 2 * portable::kPi;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Labels numbered by first appearance, `first` (when given) taking number 0.

@@ -1,6 +1,7 @@
 #include "anatomy.hpp"
 
 #include "diagnostics.hpp"
+#include "portable_math.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,7 +9,7 @@
 namespace anechoic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 constexpr double kRadToDeg = 180.0 / kPi;
 
 const char* const kAngleJointNames[kAngleJointCount] = {"hip_l",      "hip_r",      "knee_l",     "knee_r",  "ankle_l",

@@ -1,5 +1,7 @@
 #include "euler.hpp"
 
+#include "portable_math.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,7 +9,7 @@
 namespace anechoic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 constexpr double kDegToRad = kPi / 180.0;
 
 void checkOrder(const EulerOrder& order) {

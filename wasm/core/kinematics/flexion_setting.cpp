@@ -1,11 +1,13 @@
 #include "flexion_setting.hpp"
 
+#include "portable_math.hpp"
+
 #include <cmath>
 
 namespace anechoic {
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-double wrap180(double degrees) { return degrees - 360.0 * std::round(degrees / 360.0); }
+constexpr double kDegToRad = portable::kDegree;
+using portable::wrap180;
 }  // namespace
 
 bool eulerChannels(const Joint& joint, EulerOrder& order, std::array<int, 3>& columns) {

@@ -1,5 +1,7 @@
 #include "fourier.hpp"
 
+#include "portable_math.hpp"
+
 #include <kissfft/kissfft.hh>
 
 #include <cmath>
@@ -9,7 +11,7 @@
 namespace anechoic {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 }
 
 Spectrum realFft(const std::vector<double>& signal) {

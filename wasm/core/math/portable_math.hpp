@@ -6,6 +6,7 @@
 // only IEEE-754 +, -, *, / and sqrt, which are exactly rounded on every platform.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -13,6 +14,9 @@ namespace anechoic::portable {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
+
+// An angle in degrees wrapped to [-180, 180] (std::round is exact, so this is portable too).
+inline double wrap180(double degrees) { return degrees - 360.0 * std::round(degrees / 360.0); }
 
 // Accurate to about 1e-16 relative on the arguments the generator uses (|x| < 1e6).
 double portableSin(double x);

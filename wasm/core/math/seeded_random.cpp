@@ -1,5 +1,7 @@
 #include "seeded_random.hpp"
 
+#include "portable_math.hpp"
+
 #include <cmath>
 
 namespace anechoic {
@@ -7,7 +9,8 @@ namespace anechoic {
 double SeededRandom::normal() {
     const double u1 = 1.0 - uniform();  // in (0, 1], so the log is finite
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586476925 * u2);
+    // The portable log and cosine (std::log and std::cos differ between glibc and musl).
+    return std::sqrt(-2.0 * portable::portableLog(u1)) * portable::portableCos(2.0 * portable::kPi * u2);
 }
 
 }  // namespace anechoic

@@ -1,5 +1,6 @@
 // Seeded random numbers that are identical in the native and the wasm build: the standard
-// distributions are implementation-defined, so values come from the raw 64-bit draws.
+// distributions and std::log / std::cos are implementation-defined, so values come from the raw
+// 64-bit draws and the portable log and cosine (portable_math.hpp).
 #pragma once
 
 #include <cstdint>
