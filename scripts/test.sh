@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Every test: the style check, C++ (ctest), the wasm module under Node, the page in headless Chromium.
 # Two lanes run side by side, each stage after the one it needs: native (build -> ctest -> sanitizer run)
-# and web (wasm build -> Node tests -> front-end build). The browser tests start when both lanes are
-# done, so their frame timings are not taken on a machine busy compiling. Every stage runs even when
+# and web (wasm build -> front-end build -> Node tests, which also run the native CLI, so they wait for
+# the native build). The browser tests start when both lanes are done, so their frame timings are not
+# taken on a machine busy compiling. Every stage runs even when
 # another fails; the exit code is non-zero if any did.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 logs=build/test-logs
 mkdir -p "$logs"
-rm -f "$logs"/*.failed
+rm -f "$logs"/*.failed "$logs/native-build.done"
 
 # stage LANE NAME COMMAND...: runs the command, its output to the lane's log, and records a failure.
 stage() {
@@ -25,14 +26,16 @@ stage() {
 
 native_lane() {
   stage native "native build" bash scripts/build-native.sh
+  touch "$logs/native-build.done"
   stage native "C++ tests (ctest)" ctest --preset native -j 2
   stage native "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh
 }
 
 web_lane() {
   stage web "wasm build" bash scripts/build-wasm.sh
-  stage web "wasm module under Node" node --test tests/js/
   stage web "front-end build" npx vite build --logLevel warn
+  while [ ! -f "$logs/native-build.done" ]; do sleep 2; done
+  stage web "wasm module under Node (and the native CLI)" node --test tests/js/
 }
 
 stage main "format and lint" bash scripts/lint.sh
@@ -43,7 +46,7 @@ native_pid=$!
 web_lane > "$logs/web.log" 2>&1 &
 web_pid=$!
 wait "$web_pid"
-printf '\n######## web lane (wasm build, Node tests, front-end build)\n'
+printf '\n######## web lane (wasm build, front-end build, Node tests)\n'
 cat "$logs/web.log"
 wait "$native_pid"
 printf '\n######## native lane (build, ctest, sanitizers)\n'
