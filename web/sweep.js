@@ -31,7 +31,8 @@ export class BackgroundSweep {
     const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
     this.#client = mine;
     const holder = this.#holder(container);
-    const note = Object.assign(document.createElement('p'), { className: 'help', textContent: 'Explained variance for 1–8 sources: computing in the background…' });
+    // One line whatever the progress text says: a note that wrapped and unwrapped moved the plots below it.
+    const note = Object.assign(document.createElement('p'), { className: 'help one-line', textContent: 'Explained variance for 1–8 sources: computing in the background…' });
     holder.append(note);
     try {
       const { X } = await sessionClient.call('datasetMatrix');
