@@ -397,25 +397,9 @@ void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions
     json.endObject();
 }
 
-void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
-                   const std::string& failure, const Settings& s, const SweepResult& table) {
-    JsonWriter json(std::cout);
-    const AnalysisOptions& o = s.analysis;
-    json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
-    json.key("options")
-        .beginObject()
-        .field("sources", o.separation.sources)
-        .field("positive", o.separation.positive)
-        .field("dofs", s.dofSpec)
-        .field("samples", o.dataset.samples)
-        .field("cycles", cycleSelectionName(o.dataset.selection))
-        .field("restarts", o.separation.restarts)
-        .field("maxIterations", o.separation.maxIterations)
-        .field("seed", static_cast<long long>(o.separation.seed))
-        .field("threads", o.separation.threads)
-        .endObject();
-    json.field("analysed", r != nullptr).field("error", failure);
-    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)");
+// One entry per input file: its diagnostics and, when it became a trial, its label, VAF and gait.
+void writeFiles(JsonWriter& json, const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile,
+                const AnalysisResult* r) {
     json.key("files").beginArray();
     for (std::size_t f = 0; f < parsed.size(); ++f) {
         const Parsed& p = parsed[f];
@@ -444,6 +428,64 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
         json.endObject();
     }
     json.endArray();
+}
+
+// The emotion model: whether it was fitted (and why not), its features per style, the delay statistics.
+void writeEmotion(JsonWriter& json, const AnalysisResult& r, const std::vector<std::string>& names) {
+    json.key("emotion").beginObject().field("fitted", r.emotionFitted).field("reason", r.emotionReason);
+    if (r.emotionFitted) {
+        json.field("gamma", r.emotion.model.gamma)
+            .field("crossValidated", r.emotion.crossValidated)
+            .field("nonZeroCount", r.emotion.model.nonZeroCount())
+            .field("description", r.featureDescription)
+            .field("warnings", r.emotionWarnings);
+        json.key("features").beginArray();
+        for (const StyleFeatures& f : r.features) {
+            json.beginObject().field("style", f.style).field("warnings", f.warnings).key("dofs").beginArray();
+            for (const DofEffect& e : f.dofs)
+                json.beginObject()
+                    .field("dof", names[static_cast<std::size_t>(e.dof)])
+                    .field("neutralAmplitude", e.neutralAmplitude)
+                    .field("styleAmplitude", e.styleAmplitude)
+                    .field("changeDegrees", e.changeDegrees)
+                    .field("changePercent", e.changePercent)
+                    .field("measuredChangePercent", e.measuredChangePercent)
+                    .field("zero", e.zero)
+                    .endObject();
+            json.endArray().endObject();
+        }
+        json.endArray();
+        json.key("delays")
+            .beginObject()
+            .field("summary", r.delays.summary)
+            .field("styleIndependent", r.delays.styleIndependent)
+            .field("medianRatio", r.delays.medianRatio)
+            .field("largestBetweenSpread", r.delays.largestBetweenSpread)
+            .endObject();
+    }
+    json.endObject();
+}
+
+void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
+                   const std::string& failure, const Settings& s, const SweepResult& table) {
+    JsonWriter json(std::cout);
+    const AnalysisOptions& o = s.analysis;
+    json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
+    json.key("options")
+        .beginObject()
+        .field("sources", o.separation.sources)
+        .field("positive", o.separation.positive)
+        .field("dofs", s.dofSpec)
+        .field("samples", o.dataset.samples)
+        .field("cycles", cycleSelectionName(o.dataset.selection))
+        .field("restarts", o.separation.restarts)
+        .field("maxIterations", o.separation.maxIterations)
+        .field("seed", static_cast<long long>(o.separation.seed))
+        .field("threads", o.separation.threads)
+        .endObject();
+    json.field("analysed", r != nullptr).field("error", failure);
+    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)");
+    writeFiles(json, parsed, trialOfFile, r);
     if (r) {
         const Dataset& d = r->dataset;
         int usable = 0;
@@ -489,38 +531,7 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
                 .field("pca", r->pcaVafPerDof[k])
                 .endObject();
         json.endArray();
-        json.key("emotion").beginObject().field("fitted", r->emotionFitted).field("reason", r->emotionReason);
-        if (r->emotionFitted) {
-            json.field("gamma", r->emotion.model.gamma)
-                .field("crossValidated", r->emotion.crossValidated)
-                .field("nonZeroCount", r->emotion.model.nonZeroCount())
-                .field("description", r->featureDescription)
-                .field("warnings", r->emotionWarnings);
-            json.key("features").beginArray();
-            for (const StyleFeatures& f : r->features) {
-                json.beginObject().field("style", f.style).field("warnings", f.warnings).key("dofs").beginArray();
-                for (const DofEffect& e : f.dofs)
-                    json.beginObject()
-                        .field("dof", names[static_cast<std::size_t>(e.dof)])
-                        .field("neutralAmplitude", e.neutralAmplitude)
-                        .field("styleAmplitude", e.styleAmplitude)
-                        .field("changeDegrees", e.changeDegrees)
-                        .field("changePercent", e.changePercent)
-                        .field("measuredChangePercent", e.measuredChangePercent)
-                        .field("zero", e.zero)
-                        .endObject();
-                json.endArray().endObject();
-            }
-            json.endArray();
-            json.key("delays")
-                .beginObject()
-                .field("summary", r->delays.summary)
-                .field("styleIndependent", r->delays.styleIndependent)
-                .field("medianRatio", r->delays.medianRatio)
-                .field("largestBetweenSpread", r->delays.largestBetweenSpread)
-                .endObject();
-        }
-        json.endObject();
+        writeEmotion(json, *r, names);
         if (!r->cancelled) {
             json.key("model");
             writeModel(json, *r, o);
