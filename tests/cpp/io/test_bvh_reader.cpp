@@ -177,7 +177,7 @@ TEST(BvhGrammar, EveryKindOfWhitespaceGivesTheSameMotion) {
 TEST(BvhGrammar, LineNumbersCountCrLfCrlfAndBomAlike) {
     // The same bad value on line 28, column 3, whatever the line ends; the BOM takes no column.
     const std::string bad = replaceOnce(kBase, "0.5 1.5", "0.5 x1.5");
-    for (const std::string& eol : {"\n", "\r\n", "\r"}) {
+    for (const std::string eol : {"\n", "\r\n", "\r"}) {
         SCOPED_TRACE("eol " + std::to_string(eol.size()));
         expectError(replaceAll(bad, "\n", eol), 28, 5, "'x1.5' is not a number");
         expectError("\xEF\xBB\xBF" + replaceAll(bad, "\n", eol), 28, 5, "not a number");

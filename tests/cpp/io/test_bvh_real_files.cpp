@@ -356,8 +356,12 @@ TEST(BvhSharedBandai, EveryWalkParsesCleanlyWithTheDocumentedSkeleton) {
         const bool slides = file == "dataset-1_walk_normal_002.bvh";
         for (int f = 0; f < m.frameCount; ++f)
             for (int c = 0; c < 6; ++c)
-                if (!(slides && c == 2)) ASSERT_EQ(m.frame(f)[c], 0.0) << "frame " << f;
-        if (slides) EXPECT_DOUBLE_EQ(m.frame(1)[2], 5.25447);
+                if (!(slides && c == 2)) {
+                    ASSERT_EQ(m.frame(f)[c], 0.0) << "frame " << f;
+                }
+        if (slides) {
+            EXPECT_DOUBLE_EQ(m.frame(1)[2], 5.25447);
+        }
         // The memory rule holds on real data.
         Motion skeleton = m;
         skeleton.frames = std::vector<double>();

@@ -137,7 +137,9 @@ TEST(Anatomy, SameMotionInZXYAndXYZWithThreeOrSixChannelsAgrees) {
     const JointAngles b = anglesOf(makeMotion(kFrames, richPose, xyz));
     for (int c = 0; c < a.degrees.cols(); ++c)
         for (int f = 0; f < kFrames; ++f) {
-            if (!std::isnan(a.degrees(f, c))) ASSERT_NEAR(a.degrees(f, c), b.degrees(f, c), 1e-9) << "column " << c;
+            if (!std::isnan(a.degrees(f, c))) {
+                ASSERT_NEAR(a.degrees(f, c), b.degrees(f, c), 1e-9) << "column " << c;
+            }
         }
 }
 

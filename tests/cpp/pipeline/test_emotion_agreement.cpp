@@ -53,7 +53,9 @@ Agreement checkAgreement(const AnalysisResult& r) {
             ++a.checked;
             a.worst = std::max(a.worst, std::abs(e.changePercent - measured));
             EXPECT_NEAR(e.changePercent, measured, 3.0) << style.style << " " << names[e.dof];
-            if (std::abs(measured) > 5) EXPECT_EQ(e.sign, measured > 0 ? 1 : -1) << style.style << " " << names[e.dof];
+            if (std::abs(measured) > 5) {
+                EXPECT_EQ(e.sign, measured > 0 ? 1 : -1) << style.style << " " << names[e.dof];
+            }
         }
     return a;
 }

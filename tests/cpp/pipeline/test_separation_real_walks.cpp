@@ -47,7 +47,9 @@ TEST(SeparationRealData, BandaiWalksVafTable) {
                     r.vaf[3][c]);
     for (std::size_t c = 0; c < r.sources.size(); ++c) {
         EXPECT_NEAR(r.vaf[1][c], r.vaf[0][c], 1e-8);
-        if (c > 0) EXPECT_GE(r.vaf[0][c], r.vaf[0][c - 1]);
+        if (c > 0) {
+            EXPECT_GE(r.vaf[0][c], r.vaf[0][c - 1]);
+        }
         // The anechoic model contains the instantaneous one (tau = 0), so it is never far below PCA.
         EXPECT_GT(r.vaf[2][c], r.vaf[0][c] - 0.01);
     }

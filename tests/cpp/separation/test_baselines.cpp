@@ -51,7 +51,9 @@ TEST(BaselineSweep, AnechoicBeatsLinearMethodsOnAnechoicDataAndPcaIsMonotone) {
                     r.vaf[0][c], r.vaf[1][c], r.vaf[2][c], r.vaf[3][c]);
         EXPECT_NEAR(r.vaf[0][c], pca(m.X, r.sources[c]).vaf, 1e-12);
         EXPECT_NEAR(r.vaf[1][c], r.vaf[0][c], 1e-9);  // same subspace
-        if (c > 0) EXPECT_GE(r.vaf[0][c], r.vaf[0][c - 1]);
+        if (c > 0) {
+            EXPECT_GE(r.vaf[0][c], r.vaf[0][c - 1]);
+        }
     }
     // The true model order: three positive anechoic sources explain the data (1% noise); PCA
     // needs far more. Unconstrained weights from a blind start stall in a local minimum here

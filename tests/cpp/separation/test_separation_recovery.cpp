@@ -54,7 +54,9 @@ TEST(SeparationRecovery, PositiveWeightsAtZeroOneAndFivePercentNoise) {
         for (std::uint64_t seed : {1, 2, 3}) {
             const Row row = recover(groundTruth(true, noise, seed), true, "one cycle");
             EXPECT_TRUE(row.meets) << "noise " << noise << " seed " << seed;
-            if (noise == 0) EXPECT_GT(row.vaf, 1 - 1e-9) << "seed " << seed;
+            if (noise == 0) {
+                EXPECT_GT(row.vaf, 1 - 1e-9) << "seed " << seed;
+            }
         }
 }
 
@@ -69,7 +71,9 @@ TEST(SeparationRecovery, SignedWeightsAtZeroOneAndFivePercentNoise) {
         for (std::uint64_t seed : {1, 2, 3}) {
             const Row row = recover(groundTruth(false, noise, seed), false, "one cycle", 32);
             EXPECT_TRUE(row.meets) << "noise " << noise << " seed " << seed;
-            if (noise == 0) EXPECT_GT(row.vaf, 1 - 1e-9) << "seed " << seed;
+            if (noise == 0) {
+                EXPECT_GT(row.vaf, 1 - 1e-9) << "seed " << seed;
+            }
         }
 }
 
@@ -81,7 +85,9 @@ TEST(SeparationRecovery, EveryCycleAsItsOwnRow) {
         data.rows = 240;
         data.cycles = 4;
         const Row row = recover(data, positive, "every cycle");
-        if (positive) EXPECT_TRUE(row.meets);
+        if (positive) {
+            EXPECT_TRUE(row.meets);
+        }
         EXPECT_GE(row.vaf, 0.97);
     }
 }

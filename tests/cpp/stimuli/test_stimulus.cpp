@@ -189,9 +189,13 @@ TEST(StimulusManipulation, LimitedLifetimeDotsLiveExactlyTheirFramesOnALimb) {
                 ASSERT_EQ(st.along[cell], st.along[previous]);
             }
             if (!ends) continue;
-            if (k < st.frameCount) ASSERT_EQ(st.life[cell], st.life[previous] + 1);
+            if (k < st.frameCount) {
+                ASSERT_EQ(st.life[cell], st.life[previous] + 1);
+            }
             const int length = k - start;
-            if (start > 0 && k < st.frameCount) EXPECT_EQ(length, 6) << "dot " << d << " life from frame " << start;
+            if (start > 0 && k < st.frameCount) {
+                EXPECT_EQ(length, 6) << "dot " << d << " life from frame " << start;
+            }
             EXPECT_LE(length, 6);
             EXPECT_GE(length, 1);
             start = k;
