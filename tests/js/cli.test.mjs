@@ -47,6 +47,66 @@ test('every subcommand has --help; bad usage exits 2', { skip }, () => {
   assert.equal(run(['no-such-command']).status, 2);
 });
 
+test('one parser: every bad option or value is named in the error, exit code 2, nothing written', { skip }, () => {
+  const out = join(dir, 'never');
+  const cases = [
+    [['analyze', corpus, '--frobnicate'], /^anechoic analyze: unknown option '--frobnicate'\n/],
+    [['analyze', corpus, '--sources'], /^anechoic analyze: --sources needs a value \(N\)\n/],
+    [['analyze', corpus, '--sources', 'three'], /^anechoic analyze: --sources: 'three' is not a whole number in 1\.\.\d+\n/],
+    [['analyze', corpus, '--sources', '2.5'], /--sources: '2\.5' is not a whole number/],
+    [['analyze', corpus, '--sources', '0'], /--sources: '0' is out of range \(1\.\.\d+\)/],
+    [['analyze', corpus, '--samples', '5'], /--samples: '5' is out of range \(8\.\.10000\)/],
+    [['analyze', corpus, '--seed', '99999999999999999999999'], /--seed: '9+' is out of range/],
+    [['analyze', corpus, '--gamma', '-1'], /--gamma: '-1' is out of range \(>= 0\)/],
+    [['analyze', corpus, '--gamma', 'nan'], /--gamma: 'nan' is not a number/],
+    [['analyze', corpus, '--cycles', 'some'], /--cycles: 'some' is not one of middle, mean, every, whole/],
+    [['analyze', corpus, '--dofs', 'elbow_x'], /--dofs: unknown degree of freedom "elbow_x"/],
+    [['analyze', '--json'], /^anechoic analyze: no files given\n/],
+    [['synth', 'model.json', '--out', out, '--style', 'angry'], /--style: 'angry' is not NAME=VALUE/],
+    [['synth', 'model.json', '--out', out, '--style', 'angry=x'], /--style: 'angry=x' has no number after '='/],
+    [['synth', 'model.json', '--out', out, '--fps', '0'], /--fps: '0' is out of range \(> 0\)/],
+    [['synth', 'model.json', '--out', out, '--cycles', 'four'], /--cycles: 'four' is not a number/],
+    [['synth', '--fit', corpus, '--model-out', out, '--sources', 'x'], /--sources: 'x' is not a whole number/],
+    [['synth', 'a.json', 'b.json', '--out', out], /one model file only \(got 'a\.json' and 'b\.json'\)/],
+    [['demo', '--out', out, '--actors', '100'], /--actors: '100' is out of range \(1\.\.99\)/],
+    [['demo', '--out', out, '--fps', '30'], /--fps: '30' is not one of 60, 120/],
+    [['demo', '--out'], /--out needs a value \(DIR\)/],
+    [['cycles', '--scale', '-1', corpus], /--scale: '-1' is out of range \(> 0\)/],
+    [['cycles', '--scale'], /--scale needs a value/],
+    [['inspect', '--frobnicate', corpus], /unknown option '--frobnicate'/],
+    [['stimuli', 'design.json', '--model'], /--model needs a value/],
+    [['stimuli', 'design.json', '--model', 'm.json', '--out', out, '--videos'], /unknown option '--videos'/],
+  ];
+  for (const [args, message] of cases) {
+    const r = run(args);
+    assert.equal(r.status, 2, `${args.join(' ')}: ${r.stderr}`);
+    assert.match(r.stderr, message, args.join(' '));
+    assert.match(r.stderr, new RegExp(`\\(anechoic ${args[0]} --help lists every option\\)\\n$`));
+    assert.equal(r.stdout, '', args.join(' '));
+  }
+  assert.equal(existsSync(out), false, 'a usage error writes nothing');
+});
+
+test('--help is generated from the options the parser accepts: every listed option is known', { skip }, () => {
+  let ranges = 0;
+  for (const command of ['analyze', 'synth', 'demo', 'cycles', 'inspect', 'stimuli']) {
+    const help = run([command, '--help']).stdout;
+    const options = [...help.matchAll(/^ {2}(--[a-z-]+)/gm)].map((m) => m[1]).filter((o) => o !== '--help');
+    assert.ok(options.length >= 1, command);
+    for (const option of options) {
+      const r = run([command, option]);
+      assert.doesNotMatch(r.stderr, /unknown option/, `${command} ${option}`);
+    }
+    // A range the parser enforces is the one the help shows.
+    for (const [, option, low, high] of help.matchAll(/^ {2}(--[a-z-]+) \S+ .*\[(\d+)\.\.(\d+)\]$/gm)) {
+      const above = run([command, option, String(Number(high) + 1)]);
+      assert.match(above.stderr, new RegExp(`${option}: '${Number(high) + 1}' is out of range \\(${low}\\.\\.${high}\\)`));
+      ++ranges;
+    }
+  }
+  assert.ok(ranges >= 5, `ranges checked: ${ranges}`);
+});
+
 test('inspect --json: skeleton, roles, cycles and located diagnostics per file; folders, globs, stdin', { skip }, () => {
   const broken = join(dir, 'broken.bvh');
   const good = readFileSync(join(corpus, 'a01_neutral_1.bvh'), 'utf8');

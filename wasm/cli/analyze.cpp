@@ -7,6 +7,7 @@
 #include "inputs.hpp"
 #include "json_writer.hpp"
 #include "model_file.hpp"
+#include "options.hpp"
 #include "report_json.hpp"
 #include "synthesis.hpp"
 
@@ -28,45 +29,6 @@
 namespace anechoic::cli {
 namespace {
 
-const char* const kHelp =
-    "usage: anechoic analyze FILES... [options]\n"
-    "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
-    "Runs parse -> gait cycles -> X -> anechoic fit -> PCA with the same n -> emotion model, and prints\n"
-    "the VAF table (1 - ||X - X^||^2 / ||X - row means||^2), VAF per DoF, the emotion effects in words and\n"
-    "the delay statistics.\n"
-    "  --sources N        sources of the anechoic model (default 3)\n"
-    "  --positive         non-negative weights (the paper's preferred variant)\n"
-    "  --dofs SPEC        paper (default) | \"all flexion\" | \"all angles\" | \"hip_l.flexion, knee_r, ...\"\n"
-    "  --samples N        samples per cycle (default 100)\n"
-    "  --cycles MODE      middle (default) | mean | every | whole   (cycles of each file used)\n"
-    "  --loops            use a clip that loops (one right-foot contact, last frame runs into the first)\n"
-    "                     as one cycle; without it such a clip has no full cycle and is unusable\n"
-    "  --neutral STYLE    the neutral style (default: normal or neutral when present)\n"
-    "  --labels PATTERN   file-name pattern such as \"{actor}_{style}_{take}\" (default: dataset.hpp's rule)\n"
-    "  --restarts R       independent starts of the fit (default 3)\n"
-    "  --iterations I     iteration limit per start (default 100)\n"
-    "  --seed S           seed of the restarts (default 1); same seed, same result\n"
-    "  --threads T        threads (default: all cores); the result is identical for any T\n"
-    "  --gamma G          L1 penalty of the emotion model (default: chosen by cross-validation)\n"
-    "  --one-se           the sparser one-standard-error gamma instead of the minimum CV error\n"
-    "  --actor-offsets    per-actor offsets in the emotion model (needs actors in the file names)\n"
-    "  --no-emotion       skip the emotion model\n"
-    "  --no-sweep         VAF table of PCA (n = 1..8) and the fitted model only, without refitting every n\n"
-    "  --max-values V     refuse an X with more than V values (rows x samples); default 0 = no limit\n"
-    "                     (the browser's limit is 2000000)\n"
-    "  --out FILE         write the synthesis model (anechoic-lab-model v1, docs/synthesis.md): the file\n"
-    "                     `anechoic synth` reads and the app loads; needs the emotion model and cycles\n"
-    "  --reference I      the trial (index among the files, from 0) whose skeleton the model walks on\n"
-    "                     (default: the first usable neutral trial)\n"
-    "  --mean-skeleton    the model walks on bone offsets averaged over the trials with that skeleton\n"
-    "  --csv DIR          write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv\n"
-    "  --json             one JSON document on stdout instead of the tables (schema anechoic-analyze v1)\n"
-    "  --quiet            no progress on stderr\n"
-    "docs/cli.md documents both JSON schemas.\n"
-    "Exit codes: 0 every file analysed; 1 some input had an error or was unusable (the others are still\n"
-    "analysed and written; nothing is written when no file was usable or the data is too large);\n"
-    "2 wrong usage; 3 internal error.\n";
-
 struct Settings {
     std::vector<std::string> patterns;
     AnalysisOptions analysis;
@@ -77,109 +39,86 @@ struct Settings {
     bool sweep = true;  // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
 };
 
-struct Usage : std::invalid_argument {
-    using std::invalid_argument::invalid_argument;
-};
-
-long long wholeNumber(const std::string& option, const std::string& text, long long low, long long high) {
-    std::size_t used = 0;
-    long long v = 0;
-    try {
-        v = std::stoll(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || v < low || v > high)
-        throw Usage(option + " needs a whole number in " + std::to_string(low) + ".." + std::to_string(high) +
-                    ", not '" + text + "'");
-    return v;
-}
-double realNumber(const std::string& option, const std::string& text) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || !std::isfinite(v) || v < 0)
-        throw Usage(option + " needs a non-negative number, not '" + text + "'");
-    return v;
-}
-
-Settings parseArguments(const std::vector<std::string>& args) {
-    Settings s;
+// Every option of analyze, bound to the settings it fills (defaults are s's initial values).
+OptionParser analyzeOptions(Settings& s) {
     AnalysisOptions& a = s.analysis;
-    a.maxMatrixValues = 0;
-    a.separation.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        auto next = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw Usage(arg + " needs a value");
-            return args[++i];
-        };
-        if (arg == "--positive")
-            a.separation.positive = true;
-        else if (arg == "--json")
-            s.json = true;
-        else if (arg == "--quiet")
-            s.quiet = true;
-        else if (arg == "--one-se")
-            a.emotion.selection = GammaSelection::OneStandardError;
-        else if (arg == "--actor-offsets")
-            a.emotion.actorOffsets = true;
-        else if (arg == "--no-emotion")
-            a.fitEmotions = false;
-        else if (arg == "--no-sweep")
-            s.sweep = false;
-        else if (arg == "--loops")
-            a.dataset.gait.useLoopingClips = true;
-        else if (arg == "--sources")
-            a.separation.sources = static_cast<int>(wholeNumber(arg, next(), 1, 32));
-        else if (arg == "--samples")
-            a.dataset.samples = static_cast<int>(wholeNumber(arg, next(), 8, 10000));
-        else if (arg == "--restarts")
-            a.separation.restarts = static_cast<int>(wholeNumber(arg, next(), 1, 1000));
-        else if (arg == "--iterations")
-            a.separation.maxIterations = static_cast<int>(wholeNumber(arg, next(), 1, 100000));
-        else if (arg == "--seed")
-            a.separation.seed = static_cast<std::uint64_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
-        else if (arg == "--threads")
-            a.separation.threads = static_cast<int>(wholeNumber(arg, next(), 1, 256));
-        else if (arg == "--max-values")
-            a.maxMatrixValues = static_cast<std::size_t>(wholeNumber(arg, next(), 0, (1LL << 62)));
-        else if (arg == "--gamma")
-            a.emotion.gamma = realNumber(arg, next());
-        else if (arg == "--neutral")
-            a.dataset.neutralStyle = next();
-        else if (arg == "--labels")
-            a.dataset.labelPattern = next();
-        else if (arg == "--dofs")
-            s.dofSpec = next();
-        else if (arg == "--out")
-            s.out = next();
-        else if (arg == "--csv")
-            s.csv = next();
-        else if (arg == "--mean-skeleton")
-            s.synthesis.meanSkeleton = true;
-        else if (arg == "--reference")
-            s.synthesis.referenceTrial = static_cast<int>(wholeNumber(arg, next(), 0, 1 << 30));
-        else if (arg == "--cycles") {
-            const std::string mode = next();
-            if (!cycleSelectionFromName(mode == "whole" ? "whole clip" : mode, a.dataset.selection))
-                throw Usage("--cycles must be middle, mean, every or whole, not '" + mode + "'");
-        } else if (arg.size() > 1 && arg[0] == '-')
-            throw Usage("unknown option '" + arg + "'");
-        else
-            s.patterns.push_back(arg);
-    }
-    if (s.patterns.empty()) throw Usage("no files given");
+    OptionParser p(
+        "analyze", "usage: anechoic analyze FILES... [options]",
+        "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
+        "Runs parse -> gait cycles -> X -> anechoic fit -> PCA with the same n -> emotion model, and prints\n"
+        "the VAF table (1 - ||X - X^||^2 / ||X - row means||^2), VAF per DoF, the emotion effects in words and\n"
+        "the delay statistics.\n",
+        "docs/cli.md documents both JSON schemas.\n"
+        "Exit codes: 0 every file analysed; 1 some input had an error or was unusable (the others are still\n"
+        "analysed and written; nothing is written when no file was usable or the data is too large);\n"
+        "2 wrong usage; 3 internal error.\n");
+    p.integer("--sources", "N", a.separation.sources, 1, 32, "sources of the anechoic model (default 3)")
+        .flag("--positive", a.separation.positive, "non-negative weights (the paper's preferred variant)")
+        .text("--dofs", "SPEC", s.dofSpec,
+              "paper (default) | \"all flexion\" | \"all angles\" | \"hip_l.flexion, knee_r, ...\"")
+        .integer("--samples", "N", a.dataset.samples, 8, 10000, "samples per cycle (default 100)")
+        .choice(
+            "--cycles", "MODE", {"middle", "mean", "every", "whole"},
+            [&a](const std::string& mode) {
+                cycleSelectionFromName(mode == "whole" ? "whole clip" : mode, a.dataset.selection);
+            },
+            "the cycles of each file used (default middle)")
+        .flag("--loops", a.dataset.gait.useLoopingClips,
+              "use a clip that loops (one right-foot contact, last frame runs into the first)\n"
+              "as one cycle; without it such a clip has no full cycle and is unusable")
+        .text("--neutral", "STYLE", a.dataset.neutralStyle,
+              "the neutral style (default: normal or neutral when present)")
+        .text("--labels", "PATTERN", a.dataset.labelPattern,
+              "file-name pattern such as \"{actor}_{style}_{take}\" (default: dataset.hpp's rule)")
+        .integer("--restarts", "R", a.separation.restarts, 1, 1000, "independent starts of the fit (default 3)")
+        .integer("--iterations", "I", a.separation.maxIterations, 1, 100000, "iteration limit per start (default 100)")
+        .integer(
+            "--seed", "S", 0, OptionParser::kNoUpperBound,
+            [&a](long long v) { a.separation.seed = static_cast<std::uint64_t>(v); },
+            "seed of the restarts (default 1); same seed, same result")
+        .integer("--threads", "T", a.separation.threads, 1, 256,
+                 "threads (default: all cores); the result is identical for any T")
+        .real("--gamma", "G", a.emotion.gamma, 0, std::numeric_limits<double>::infinity(), false,
+              "L1 penalty of the emotion model (default: chosen by cross-validation)")
+        .flag(
+            "--one-se", [&a] { a.emotion.selection = GammaSelection::OneStandardError; },
+            "the sparser one-standard-error gamma instead of the minimum CV error")
+        .flag("--actor-offsets", a.emotion.actorOffsets,
+              "per-actor offsets in the emotion model (needs actors in the file names)")
+        .flag(
+            "--no-emotion", [&a] { a.fitEmotions = false; }, "skip the emotion model")
+        .flag(
+            "--no-sweep", [&s] { s.sweep = false; },
+            "VAF table of PCA (n = 1..8) and the fitted model only, without refitting every n")
+        .integer(
+            "--max-values", "V", 0, OptionParser::kNoUpperBound,
+            [&a](long long v) { a.maxMatrixValues = static_cast<std::size_t>(v); },
+            "refuse an X with more than V values (rows x samples); default 0 = no limit\n"
+            "(the browser's limit is 2000000)")
+        .text("--out", "FILE", s.out,
+              "write the synthesis model (anechoic-lab-model v1, docs/synthesis.md): the file\n"
+              "`anechoic synth` reads and the app loads; needs the emotion model and cycles")
+        .integer("--reference", "I", s.synthesis.referenceTrial, 0, std::numeric_limits<int>::max(),
+                 "the trial (index among the files, from 0) whose skeleton the model walks on\n"
+                 "(default: the first usable neutral trial)")
+        .flag("--mean-skeleton", s.synthesis.meanSkeleton,
+              "the model walks on bone offsets averaged over the trials with that skeleton")
+        .text("--csv", "DIR", s.csv, "write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv")
+        .flag("--json", s.json, "one JSON document on stdout instead of the tables (schema anechoic-analyze v1)")
+        .flag("--quiet", s.quiet, "no progress on stderr");
+    return p;
+}
+
+// False when --help was asked for (s is then only defaulted).
+bool parseArguments(const OptionParser& parser, const std::vector<std::string>& args, Settings& s) {
+    if (!parser.parse(args, s.patterns)) return false;
+    if (s.patterns.empty()) throw UsageError("no files given");
     try {
-        a.dataset.dofs = parseDegreesOfFreedom(s.dofSpec);
+        s.analysis.dataset.dofs = parseDegreesOfFreedom(s.dofSpec);
     } catch (const std::invalid_argument& error) {
-        throw Usage(std::string("--dofs: ") + error.what());
+        throw UsageError(std::string("--dofs: ") + error.what());  // the message names the value
     }
-    return s;
+    return true;
 }
 
 // A progress line on stderr: rewritten in place on a terminal, at most one line a second otherwise.
@@ -584,17 +523,17 @@ void printTables(const AnalysisResult& r, const SweepResult& table) {
 }
 
 int analyze(const std::vector<std::string>& args) {
-    for (const std::string& arg : args)
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kHelp;
+    Settings s;
+    s.analysis.maxMatrixValues = 0;
+    s.analysis.separation.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const OptionParser parser = analyzeOptions(s);
+    try {
+        if (!parseArguments(parser, args, s)) {
+            std::cout << parser.help();
             return kSuccess;
         }
-    Settings s;
-    try {
-        s = parseArguments(args);
-    } catch (const Usage& error) {
-        std::cerr << "anechoic analyze: " << error.what() << "\n" << kHelp;
-        return kUsageError;
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
     }
     ProgressLine progress(!s.quiet);
     int status = kSuccess;

@@ -6,54 +6,38 @@
 #include "gait_cycles.hpp"
 #include "inputs.hpp"
 #include "joint_roles.hpp"
+#include "options.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 
 namespace anechoic::cli {
 namespace {
-
-const char* const kHelp =
-    "usage: anechoic cycles [--scale METRES_PER_UNIT] [--loops] [--roles] FILES...\n"
-    "For each walking trial: the gait cycles found (frames, duration, speed, left-contact phase),\n"
-    "cadence, the unit scale, the range of hip and knee flexion, or why the trial is unusable.\n"
-    "The mean cycle's peak knee flexion and hip flexion range close each file's report.\n"
-    "--loops uses a clip that loops as one cycle; --roles prints which joint plays which role.\n"
-    "Exit code 1 when any file is unusable.\n";
 
 int cycles(const std::vector<std::string>& args) {
     std::vector<std::string> files;
     GaitOptions options;
     bool printRoles = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--help" || args[i] == "-h") {
-            std::cout << kHelp;
+    OptionParser parser("cycles", "usage: anechoic cycles [--scale METRES_PER_UNIT] [--loops] [--roles] FILES...",
+                        "For each walking trial: the gait cycles found (frames, duration, speed, left-contact phase),\n"
+                        "cadence, the unit scale, the range of hip and knee flexion, or why the trial is unusable.\n"
+                        "The mean cycle's peak knee flexion and hip flexion range close each file's report.\n",
+                        "Exit code 1 when any file is unusable.\n");
+    parser
+        .real("--scale", "METRES_PER_UNIT", options.unitScale, 0, std::numeric_limits<double>::infinity(), true,
+              "metres per file unit (default: inferred from the skeleton)")
+        .flag("--loops", options.useLoopingClips, "use a clip that loops as one cycle")
+        .flag("--roles", printRoles, "print which joint plays which role");
+    try {
+        if (!parser.parse(args, files)) {
+            std::cout << parser.help();
             return kSuccess;
-        } else if (args[i] == "--loops") {
-            options.useLoopingClips = true;
-        } else if (args[i] == "--roles") {
-            printRoles = true;
-        } else if (args[i] == "--scale") {
-            const std::string value = i + 1 < args.size() ? args[++i] : "";
-            char* end = nullptr;
-            options.unitScale = std::strtod(value.c_str(), &end);
-            if (value.empty() || *end != '\0' || !(options.unitScale > 0) || !std::isfinite(options.unitScale)) {
-                std::cerr << "anechoic cycles: --scale needs a positive number of metres per unit, not '" << value
-                          << "'\n"
-                          << kHelp;
-                return kUsageError;
-            }
-        } else if (args[i].size() > 1 && args[i][0] == '-') {
-            std::cerr << "anechoic cycles: unknown option '" << args[i] << "'\n" << kHelp;
-            return kUsageError;
-        } else {
-            files.push_back(args[i]);
         }
-    }
-    if (files.empty()) {
-        std::cerr << "anechoic cycles: no files given\n" << kHelp;
-        return kUsageError;
+        if (files.empty()) throw UsageError("no files given");
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
     }
     int status = kSuccess;
     for (InputFile& file : collectInputs(files)) {

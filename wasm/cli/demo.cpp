@@ -1,6 +1,7 @@
 // anechoic demo --out DIR — writes the built-in synthetic demo corpus as BVH files.
 #include "command.hpp"
 #include "demo_corpus.hpp"
+#include "options.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -10,67 +11,37 @@
 namespace anechoic::cli {
 namespace {
 
-const char* const kHelp =
-    "usage: anechoic demo --out DIR [--seed S] [--actors N] [--takes N] [--fps 60|120]\n"
-    "Writes the synthetic emotional-walking corpus: N actors x 5 styles (neutral, happy, angry,\n"
-    "sad, fearful) x N takes, named <actor>_<style>_<take>.bvh. Defaults: seed 2007, 13 actors,\n"
-    "3 takes, 60 fps (195 files). The same options always give the same bytes.\n"
-    "docs/demo-corpus.md lists the designed emotion effects (the ground truth).\n";
-
-bool parseNumber(const std::string& text, long long& value) {
-    if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos) return false;
-    value = std::stoll(text);
-    return true;
-}
-
 int demo(const std::vector<std::string>& args) {
     DemoCorpusOptions options;
     std::string out;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kHelp;
+    OptionParser parser("demo", "usage: anechoic demo --out DIR [--seed S] [--actors N] [--takes N] [--fps 60|120]",
+                        "Writes the synthetic emotional-walking corpus: N actors x 5 styles (neutral, happy, angry,\n"
+                        "sad, fearful) x N takes, named <actor>_<style>_<take>.bvh. Defaults: seed 2007, 13 actors,\n"
+                        "3 takes, 60 fps (195 files). The same options always give the same bytes.\n"
+                        "docs/demo-corpus.md lists the designed emotion effects (the ground truth).\n");
+    parser.text("--out", "DIR", out, "the folder to write (created when missing)")
+        .integer(
+            "--seed", "S", 0, OptionParser::kNoUpperBound,
+            [&options](long long v) { options.seed = static_cast<std::uint64_t>(v); },
+            "seed of the corpus (default 2007)")
+        .integer("--actors", "N", options.actors, 1, 99, "actors (default 13)")
+        .integer("--takes", "N", options.takes, 1, 9, "takes per actor and style (default 3)")
+        .choice(
+            "--fps", "F", {"60", "120"}, [&options](const std::string& v) { options.fps = std::stoi(v); },
+            "frame rate (default 60)");
+    std::vector<std::string> positionals;
+    try {
+        if (!parser.parse(args, positionals)) {
+            std::cout << parser.help();
             return kSuccess;
         }
-        if (arg != "--out" && arg != "--seed" && arg != "--actors" && arg != "--takes" && arg != "--fps") {
-            std::cerr << "anechoic demo: unknown option '" << arg << "'\n" << kHelp;
-            return kUsageError;
-        }
-        if (i + 1 >= args.size()) {
-            std::cerr << "anechoic demo: " << arg << " needs a value\n";
-            return kUsageError;
-        }
-        const std::string& value = args[++i];
-        if (arg == "--out") {
-            out = value;
-            continue;
-        }
-        long long number = 0;
-        if (!parseNumber(value, number)) {
-            std::cerr << "anechoic demo: " << arg << " needs a whole non-negative number, not '" << value << "'\n";
-            return kUsageError;
-        }
-        if (arg == "--seed")
-            options.seed = static_cast<std::uint64_t>(number);
-        else if (number > 1000) {
-            std::cerr << "anechoic demo: " << arg << " " << value << " is out of range\n";
-            return kUsageError;
-        } else if (arg == "--actors")
-            options.actors = static_cast<int>(number);
-        else if (arg == "--takes")
-            options.takes = static_cast<int>(number);
-        else
-            options.fps = static_cast<int>(number);
-    }
-    if (out.empty()) {
-        std::cerr << "anechoic demo: --out DIR is required\n" << kHelp;
-        return kUsageError;
-    }
-    try {
+        if (!positionals.empty()) throw UsageError("unexpected argument '" + positionals[0] + "'");
+        if (out.empty()) throw UsageError("--out DIR is required");
         validateDemoOptions(options);
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
     } catch (const std::invalid_argument& error) {
-        std::cerr << "anechoic " << error.what() << '\n';
-        return kUsageError;
+        return reportUsageError(parser, UsageError(error.what()));
     }
     std::error_code error;
     std::filesystem::create_directories(out, error);

@@ -5,6 +5,7 @@
 #include "command.hpp"
 #include "dataset.hpp"
 #include "inputs.hpp"
+#include "options.hpp"
 #include "report_json.hpp"
 
 #include <iostream>
@@ -12,14 +13,6 @@
 
 namespace anechoic::cli {
 namespace {
-
-const char* const kHelp =
-    "usage: anechoic inspect [--json] FILES...\n"
-    "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
-    "Per file: joints, channels, frames, frame rate, joint-role mapping, gait cycles, diagnostics.\n"
-    "Text goes to stdout and diagnostics to stderr; --json prints one JSON document on stdout instead\n"
-    "(schema \"anechoic-inspect\" version 1, docs/cli.md).\n"
-    "Exit codes: 0 every file parsed, 1 some file could not be read or had an error, 2 wrong usage.\n";
 
 struct Inspection {
     InputFile file;
@@ -136,23 +129,23 @@ void writeJson(const std::vector<Inspection>& all) {
 int inspect(const std::vector<std::string>& args) {
     std::vector<std::string> patterns;
     bool asJson = false;
-    for (const std::string& arg : args) {
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kHelp;
+    OptionParser parser(
+        "inspect", "usage: anechoic inspect [--json] FILES...",
+        "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
+        "Per file: joints, channels, frames, frame rate, joint-role mapping, gait cycles, diagnostics.\n"
+        "Text goes to stdout and diagnostics to stderr.\n",
+        "Exit codes: 0 every file parsed, 1 some file could not be read or had an error, 2 wrong usage.\n");
+    parser.flag(
+        "--json", asJson,
+        "one JSON document on stdout instead of the text\n(schema \"anechoic-inspect\" version 1, docs/cli.md)");
+    try {
+        if (!parser.parse(args, patterns)) {
+            std::cout << parser.help();
             return kSuccess;
         }
-        if (arg == "--json") {
-            asJson = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            std::cerr << "anechoic inspect: unknown option '" << arg << "'\n" << kHelp;
-            return kUsageError;
-        } else {
-            patterns.push_back(arg);
-        }
-    }
-    if (patterns.empty()) {
-        std::cerr << "anechoic inspect: no files given\n" << kHelp;
-        return kUsageError;
+        if (patterns.empty()) throw UsageError("no files given");
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
     }
     std::vector<Inspection> all;
     int status = kSuccess;

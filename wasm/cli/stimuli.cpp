@@ -5,6 +5,7 @@
 #include "command.hpp"
 #include "diagnostics.hpp"
 #include "model_file.hpp"
+#include "options.hpp"
 #include "sha256.hpp"
 #include "stimulus_set.hpp"
 
@@ -19,17 +20,6 @@
 
 namespace anechoic::cli {
 namespace {
-
-const char* const kHelp =
-    "usage: anechoic stimuli DESIGN.json --model MODEL.json --out DIR [--no-bvh]\n"
-    "       anechoic stimuli MANIFEST.json --model MODEL.json --out DIR [--no-bvh]\n"
-    "Makes every stimulus of a design (factors x levels, docs/stimuli.md): DIR/<id>.csv (dots' 3-D positions\n"
-    "and 2-D screen coordinates per frame), DIR/<id>.bvh (the walk at the stimulus's frame times), and\n"
-    "DIR/manifest.json + DIR/manifest.csv (every stimulus with all its parameters, the model's SHA-256, the app\n"
-    "version, the seeds, frame counts and fps). Given a manifest, regenerates its set and compares the SHA-256\n"
-    "of every CSV with the manifest's. No video: the page renders videos from the same CSV coordinates.\n"
-    "Exit codes: 0 done (and every hash equal), 1 unreadable or invalid input, a different model or a hash that\n"
-    "differs, 2 wrong usage.\n";
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -93,32 +83,37 @@ int run(const std::string& designPath, const std::string& modelPath, const std::
 }
 
 int stimuli(const std::vector<std::string>& args) {
-    std::string design, model, out;
-    bool bvh = true;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kHelp;
+    std::string model, out;
+    bool noBvh = false;
+    OptionParser parser(
+        "stimuli",
+        "usage: anechoic stimuli DESIGN.json --model MODEL.json --out DIR [--no-bvh]\n"
+        "       anechoic stimuli MANIFEST.json --model MODEL.json --out DIR [--no-bvh]",
+        "Makes every stimulus of a design (factors x levels, docs/stimuli.md): DIR/<id>.csv (dots' 3-D positions\n"
+        "and 2-D screen coordinates per frame), DIR/<id>.bvh (the walk at the stimulus's frame times), and\n"
+        "DIR/manifest.json + DIR/manifest.csv (every stimulus with all its parameters, the model's SHA-256, the app\n"
+        "version, the seeds, frame counts and fps). Given a manifest, regenerates its set and compares the SHA-256\n"
+        "of every CSV with the manifest's. No video: the page renders videos from the same CSV coordinates.\n",
+        "Exit codes: 0 done (and every hash equal), 1 unreadable or invalid input, a different model or a hash that\n"
+        "differs, 2 wrong usage.\n");
+    parser.text("--model", "MODEL.json", model, "the synthesis model (anechoic-lab-model, docs/synthesis.md)")
+        .text("--out", "DIR", out, "the folder to write")
+        .flag("--no-bvh", noBvh, "CSV files only, no BVH");
+    std::vector<std::string> positionals;
+    try {
+        if (!parser.parse(args, positionals)) {
+            std::cout << parser.help();
             return kSuccess;
-        } else if ((arg == "--model" || arg == "--out") && hasValue) {
-            (arg == "--model" ? model : out) = args[++i];
-        } else if (arg == "--no-bvh") {
-            bvh = false;
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-            std::cerr << "anechoic stimuli: unknown option or missing value: " << arg << "\n" << kHelp;
-            return kUsageError;
-        } else if (design.empty()) {
-            design = arg;
-        } else {
-            std::cerr << "anechoic stimuli: one design or manifest only (got '" << design << "' and '" << arg << "')\n";
-            return kUsageError;
         }
+        if (positionals.size() > 1)
+            throw UsageError("one design or manifest only (got '" + positionals[0] + "' and '" + positionals[1] + "')");
+        if (positionals.empty() || model.empty() || out.empty())
+            throw UsageError("needs DESIGN.json, --model MODEL.json and --out DIR");
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
     }
-    if (design.empty() || model.empty() || out.empty()) {
-        std::cerr << "anechoic stimuli: needs DESIGN.json, --model MODEL.json and --out DIR\n" << kHelp;
-        return kUsageError;
-    }
+    const std::string& design = positionals[0];
+    const bool bvh = !noBvh;
     try {
         return run(design, model, out, bvh);
     } catch (const InputError& error) {

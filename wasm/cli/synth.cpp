@@ -8,51 +8,20 @@
 #include "diagnostics.hpp"
 #include "inputs.hpp"
 #include "model_file.hpp"
+#include "options.hpp"
 #include "synthesis.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
 namespace anechoic::cli {
 namespace {
-
-const char* const kHelp =
-    "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
-    "                      [--lock-feet] --out WALK.bvh\n"
-    "                      [--points WALK.csv]\n"
-    "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] [--mean-skeleton]\n"
-    "Synthesis: style values are one number per non-neutral style (unlisted = 0, all 0 = neutral), any real:\n"
-    "blends (--style angry=0.5 --style sad=0.5) and exaggerations (--style angry=2) are allowed.\n"
-    "  --cycles C   gait cycles to write (default 4)      --fps F   frame rate (default 60)\n"
-    "  --out FILE   the BVH walk                          --points FILE   CSV of joint positions per frame\n"
-    "  --keep-data-stride   a cycle travels the data's mean stride (default: the stride the legs make, feet planted)\n"
-    "  --lock-feet          stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
-    "                       then leave the model's values)\n"
-    "  --mean-skeleton      the model's skeleton: bone offsets averaged over the trials (default: the reference trial's)\n"
-    "Fitting: runs the analysis (positive weights, CV gamma) on FILES (paths, folders, globs) and writes the\n"
-    "model as an anechoic-lab-model version 1 JSON document (docs/synthesis.md).\n"
-    "Exit codes: 0 done, 1 unreadable input or a model that cannot be used, 2 wrong usage.\n";
-
-struct Usage : std::invalid_argument {
-    using std::invalid_argument::invalid_argument;
-};
-
-double number(const std::string& option, const std::string& text) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || !std::isfinite(v))
-        throw Usage(option + " needs a number, not '" + text + "'");
-    return v;
-}
 
 void writeText(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -93,94 +62,111 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
     return failures > 0 ? kInputError : kSuccess;
 }
 
-int synth(const std::vector<std::string>& args) {
-    std::string modelPath, out, points, modelOut;
-    std::vector<std::string> fitFiles;
+struct Settings {
+    std::string out, points, modelOut;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = 4, fps = 60;
     bool fitting = false, keepDataStride = false, lockFeet = false;
     AnalysisOptions analysis;
-    analysis.maxMatrixValues = 0;
-    analysis.separation.positive = true;
-    analysis.separation.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     SynthesisOptions synthesis;
-    try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const std::string& arg = args[i];
-            auto next = [&]() -> const std::string& {
-                if (i + 1 >= args.size()) throw Usage(arg + " needs a value");
-                return args[++i];
-            };
-            if (arg == "--help" || arg == "-h") {
-                std::cout << kHelp;
-                return kSuccess;
-            } else if (arg == "--style") {
-                const std::string& v = next();
+};
+
+// Every option of synth, bound to the settings it fills.
+OptionParser synthOptions(Settings& s) {
+    OptionParser parser(
+        "synth",
+        "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
+        "                      [--lock-feet] --out WALK.bvh\n"
+        "                      [--points WALK.csv]\n"
+        "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] "
+        "[--mean-skeleton]",
+        "Synthesis: style values are one number per non-neutral style (unlisted = 0, all 0 = neutral), any real:\n"
+        "blends (--style angry=0.5 --style sad=0.5) and exaggerations (--style angry=2) are allowed.\n"
+        "Fitting: runs the analysis (positive weights, CV gamma) on FILES (paths, folders, globs) and writes the\n"
+        "model as an anechoic-lab-model version 1 JSON document (docs/synthesis.md).\n",
+        "Exit codes: 0 done, 1 unreadable input or a model that cannot be used, 2 wrong usage.\n");
+    const double unbounded = std::numeric_limits<double>::infinity();
+    parser
+        .custom(
+            "--style", "NAME=VALUE",
+            [&s](const std::string& v) {
                 const std::size_t eq = v.find('=');
-                if (eq == std::string::npos || eq == 0) throw Usage("--style needs NAME=VALUE, not '" + v + "'");
-                styles.emplace_back(v.substr(0, eq), number("--style " + v.substr(0, eq), v.substr(eq + 1)));
-            } else if (arg == "--cycles") {
-                cycles = number(arg, next());
-            } else if (arg == "--fps") {
-                fps = number(arg, next());
-            } else if (arg == "--out") {
-                out = next();
-            } else if (arg == "--points") {
-                points = next();
-            } else if (arg == "--fit") {
-                fitting = true;
-            } else if (arg == "--model-out") {
-                modelOut = next();
-            } else if (arg == "--sources") {
-                analysis.separation.sources = static_cast<int>(number(arg, next()));
-            } else if (arg == "--seed") {
-                analysis.separation.seed = static_cast<std::uint64_t>(number(arg, next()));
-            } else if (arg == "--reference") {
-                synthesis.referenceTrial = static_cast<int>(number(arg, next()));
-            } else if (arg == "--mean-skeleton") {
-                synthesis.meanSkeleton = true;
-            } else if (arg == "--keep-data-stride") {
-                keepDataStride = true;
-            } else if (arg == "--lock-feet") {
-                lockFeet = true;
-            } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-                throw Usage("unknown option " + arg);
-            } else if (fitting) {
-                fitFiles.push_back(arg);
-            } else if (modelPath.empty()) {
-                modelPath = arg;
-            } else {
-                throw Usage("one model file only (got '" + modelPath + "' and '" + arg + "')");
-            }
-        }
-        if (fitting) {
-            if (fitFiles.empty() || modelOut.empty()) throw Usage("--fit needs FILES and --model-out MODEL.json");
-        } else {
-            if (modelPath.empty()) throw Usage("no model file given");
-            if (out.empty() && points.empty())
-                throw Usage("nothing to write: give --out WALK.bvh and/or --points WALK.csv");
-            if (!(cycles > 0) || !(fps > 0)) throw Usage("--cycles and --fps must be positive");
-        }
-    } catch (const Usage& error) {
-        std::cerr << "anechoic synth: " << error.what() << "\n" << kHelp;
-        return kUsageError;
-    }
+                if (eq == std::string::npos || eq == 0) throw UsageError("is not NAME=VALUE");
+                const std::string value = v.substr(eq + 1);
+                char* end = nullptr;
+                const double number = std::strtod(value.c_str(), &end);
+                if (value.empty() || *end != '\0' || !std::isfinite(number))
+                    throw UsageError("has no number after '='");
+                s.styles.emplace_back(v.substr(0, eq), number);
+            },
+            "a style's value (repeatable); any real number")
+        .real("--cycles", "C", s.cycles, 0, unbounded, true, "gait cycles to write (default 4)")
+        .real("--fps", "F", s.fps, 0, unbounded, true, "frame rate (default 60)")
+        .text("--out", "FILE", s.out, "the BVH walk")
+        .text("--points", "FILE", s.points, "CSV of joint positions per frame")
+        .flag("--keep-data-stride", s.keepDataStride,
+              "a cycle travels the data's mean stride (default: the stride the legs make, feet planted)")
+        .flag("--lock-feet", s.lockFeet,
+              "stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
+              "then leave the model's values)")
+        .flag("--fit", s.fitting, "fit a model to FILES instead of synthesising")
+        .text("--model-out", "FILE", s.modelOut, "with --fit: where the model is written")
+        .integer("--sources", "N", s.analysis.separation.sources, 1, 32, "with --fit: sources (default 3)")
+        .integer(
+            "--seed", "S", 0, OptionParser::kNoUpperBound,
+            [&s](long long v) { s.analysis.separation.seed = static_cast<std::uint64_t>(v); },
+            "with --fit: seed of the restarts (default 1)")
+        .integer("--reference", "I", s.synthesis.referenceTrial, 0, std::numeric_limits<int>::max(),
+                 "with --fit: the trial (index among the files, from 0) whose skeleton the model\n"
+                 "walks on (default: the first usable neutral trial)")
+        .flag("--mean-skeleton", s.synthesis.meanSkeleton,
+              "with --fit: bone offsets averaged over the trials (default: the reference trial's)");
+    return parser;
+}
+
+int synth(const std::vector<std::string>& args) {
+    Settings s;
+    s.analysis.maxMatrixValues = 0;
+    s.analysis.separation.positive = true;
+    s.analysis.separation.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const OptionParser parser = synthOptions(s);
+    std::vector<std::string> positionals;
     try {
-        if (fitting) return fit(fitFiles, modelOut, analysis, synthesis);
+        if (!parser.parse(args, positionals)) {
+            std::cout << parser.help();
+            return kSuccess;
+        }
+        if (s.fitting) {
+            if (positionals.empty() || s.modelOut.empty())
+                throw UsageError("--fit needs FILES and --model-out MODEL.json");
+        } else {
+            if (positionals.empty()) throw UsageError("no model file given");
+            if (positionals.size() > 1)
+                throw UsageError("one model file only (got '" + positionals[0] + "' and '" + positionals[1] + "')");
+            if (s.out.empty() && s.points.empty())
+                throw UsageError("nothing to write: give --out WALK.bvh and/or --points WALK.csv");
+        }
+    } catch (const UsageError& error) {
+        return reportUsageError(parser, error);
+    }
+    const std::string modelPath = s.fitting ? std::string() : positionals[0];
+    try {
+        if (s.fitting) return fit(positionals, s.modelOut, s.analysis, s.synthesis);
         std::string text;
         if (!readInput(modelPath, text)) {
             std::cerr << modelPath << ": error: cannot read the file\n";
             return kInputError;
         }
         SynthesisModel model = synthesisModelFromJson(text, modelPath);
-        if (keepDataStride) model.ground.keepDataStride = true;
-        if (lockFeet) model.ground.lockFeet = true;
+        if (s.keepDataStride) model.ground.keepDataStride = true;
+        if (s.lockFeet) model.ground.lockFeet = true;
         const Synthesizer synthesizer(std::move(model));
-        const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), styles);
-        if (!out.empty()) writeText(out, synthesisBvh(synthesizer, e, cycles, fps));
-        if (!points.empty()) writeText(points, synthesisPointsCsv(synthesizer, e, cycles, fps));
-        std::cout << (out.empty() ? points : out) << ": " << cycles << " cycles of " << synthesizer.cycleSeconds(e)
-                  << " s at " << fps << " fps on '" << synthesizer.model().referenceTrial << "'\n";
+        const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), s.styles);
+        if (!s.out.empty()) writeText(s.out, synthesisBvh(synthesizer, e, s.cycles, s.fps));
+        if (!s.points.empty()) writeText(s.points, synthesisPointsCsv(synthesizer, e, s.cycles, s.fps));
+        std::cout << (s.out.empty() ? s.points : s.out) << ": " << s.cycles << " cycles of "
+                  << synthesizer.cycleSeconds(e) << " s at " << s.fps << " fps on '"
+                  << synthesizer.model().referenceTrial << "'\n";
         return kSuccess;
     } catch (const InputError& error) {
         std::cerr << error.diagnostic().toString() << '\n';
