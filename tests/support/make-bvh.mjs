@@ -57,3 +57,49 @@ export function brokenBvh() {
   good[line - 1] = values.join(' ');
   return { text: good.join('\n'), line, column };
 }
+
+// Rotation channel -> [its name in a Z-up file, sign]: the file axes are the Y-up ones turned
+// +90 degrees about X (world Y becomes file Z, world Z becomes file -Y), so a local rotation R
+// becomes T R T^-1: about X stays about X, about Y turns about Z, about Z turns about -Y.
+const zUpRotation = { Xrotation: ['Xrotation', 1], Yrotation: ['Zrotation', 1], Zrotation: ['Yrotation', -1] };
+const zUpPosition = { Xposition: ['Xposition', 1], Yposition: ['Zposition', 1], Zposition: ['Yposition', -1] };
+
+/**
+ * The same motion in other units and axes: every OFFSET and position channel times `scale`
+ * (0.01 turns centimetres into metres, 1 / 2.54 into inches), and with `zUp` the whole
+ * skeleton turned so that Z points up (each joint's global position is the Y-up one rotated).
+ */
+export function convertBvh(text, { scale = 1, zUp = false } = {}) {
+  const lines = text.split(/\r?\n/);
+  const channels = [];
+  let inMotion = false;
+  let framesStart = Infinity;
+  const number = (v) => String(Number(v.toPrecision(10)));
+  return lines.map((line, i) => {
+    const words = line.trim().split(/\s+/);
+    if (!inMotion) {
+      if (words[0] === 'OFFSET') {
+        const [x, y0, z0] = words.slice(1, 4).map(Number);
+        const [y, z] = zUp ? [-z0, y0] : [y0, z0];
+        return `${line.match(/^\s*/)[0]}OFFSET ${[x, y, z].map((v) => number(v * scale)).join(' ')}`;
+      }
+      if (words[0] === 'CHANNELS') {
+        const names = words.slice(2);
+        channels.push(...names);
+        if (!zUp) return line;
+        const renamed = names.map((n) => (zUpRotation[n] ?? zUpPosition[n])[0]);
+        return `${line.match(/^\s*/)[0]}CHANNELS ${names.length} ${renamed.join(' ')}`;
+      }
+      if (words[0] === 'MOTION') inMotion = true;
+      return line;
+    }
+    if (words[0] === 'Frame' && words[1] === 'Time:') framesStart = i + 1;
+    if (i < framesStart || !line.trim()) return line;
+    return words.map((v, c) => {
+      const name = channels[c];
+      const isPosition = name.endsWith('position');
+      const sign = zUp ? (isPosition ? zUpPosition : zUpRotation)[name][1] : 1;
+      return number(Number(v) * sign * (isPosition ? scale : 1));
+    }).join(' ');
+  }).join('\n');
+}

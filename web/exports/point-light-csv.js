@@ -9,7 +9,8 @@ import { defaultPointJoints } from '../viewer/point-lights.js';
 export function pointLightCsv(stage, { width, height, motion = null }) {
   const actor = stage.actors[0];
   if (!actor) throw new Error('nothing to export: load or synthesise a walk first');
-  const { positions, frameCount, frameTime } = motion ?? actor.motion;
+  // The shown motion is in the stage's Y-up coordinates; another one is brought into them.
+  const { positions, frameCount, frameTime } = motion ? actor.inWorld(motion) : actor.motion;
   const names = actor.skeleton.jointNames;
   const joints = actor.figure.selected ?? defaultPointJoints(actor.skeleton.parents, positions, frameCount);
   const camera = stage.viewer.camera;

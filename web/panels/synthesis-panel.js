@@ -19,6 +19,7 @@ export class SynthesisPanel extends EventTarget {
   #presentation;
   #setStatus;
   #showErrors;
+  #figureOf = null; // the model whose walker the stage shows
 
   /** getClient() -> the session worker's client; presentation: presentation.js; setStatus(text); showErrors([{severity, text}]). */
   constructor(root, sharing, { getClient, presentation, setStatus, showErrors }) {
@@ -86,7 +87,10 @@ export class SynthesisPanel extends EventTarget {
 
   #resynthesise = coalesce(async (styleValues) => {
     const { motion } = await this.#getClient().call('synthCycle', { styleValues, framesPerCycle });
-    const showing = this.#presentation.kind === 'synthesis';
+    // Only the same model's walker is re-posed: a new model (another skeleton, other units) gets
+    // a new figure sized for it (re-posing the old one drew a crumpled blob at the old scale).
+    const showing = this.#presentation.kind === 'synthesis' && this.#figureOf === this.model;
+    this.#figureOf = this.model;
     if (showing) this.#presentation.stage.updateMotion(0, motion);
     const named = describeStyles(this.sliders.named);
     this.#presentation.show({

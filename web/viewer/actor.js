@@ -3,11 +3,13 @@
 import * as THREE from 'three';
 import { Mannequin } from './mannequin.js';
 import { PointLights } from './point-lights.js';
+import { bodyFrame, toYUp } from './body-frame.js';
 
 export class Actor {
   /**
    * skeleton: {jointNames, parents}; motion: {positions, frameCount, frameTime, cyclic}.
-   * The root track is the first joint whose position moves (a dummy root does not).
+   * The root track is the first joint whose position moves (a dummy root does not). The motion
+   * is kept in the stage's Y-up coordinates (this.up: the file's up axis, inferred).
    */
   constructor(skeleton, motion, { mode = 'mannequin', color, points = {} } = {}) {
     this.skeleton = skeleton;
@@ -22,8 +24,9 @@ export class Actor {
 
   /** keepFigure: same skeleton, new poses (a re-synthesised cycle) — the meshes stay. */
   setMotion(motion, { keepFigure = false } = {}) {
-    this.motion = motion;
-    const { positions, frameCount } = motion;
+    if (!keepFigure || !this.up) this.up = bodyFrame(this.skeleton, motion).up;
+    this.motion = this.inWorld(motion);
+    const { positions, frameCount } = this.motion;
     const joints = this.skeleton.parents.length;
     this.rootJoint = 0;
     for (let j = 0; j < joints; ++j) {
@@ -37,6 +40,11 @@ export class Actor {
     const scale = motion.cyclic ? frameCount / Math.max(1, frameCount - 1) : 0;
     this.travelPerLoop = new THREE.Vector3(positions[end] - positions[start], 0, positions[end + 2] - positions[start + 2]).multiplyScalar(scale);
     if (!keepFigure || !this.figure) this.rebuildFigure();
+  }
+
+  /** Another motion of this skeleton (file axes) in the stage's Y-up coordinates. */
+  inWorld(motion) {
+    return { ...motion, positions: toYUp(motion.positions, this.up) };
   }
 
   rebuildFigure() {

@@ -45,13 +45,23 @@ export function boneRadius(parentName, childName) {
   return 0.03;
 }
 
-/** Height of the figure in frame 0 (for scaling shapes and the camera). */
-export function bodyHeight(positions, jointCount) {
-  let min = Infinity;
-  let max = -Infinity;
-  for (let j = 0; j < jointCount; ++j) {
-    min = Math.min(min, positions[j * 3 + 1]);
-    max = Math.max(max, positions[j * 3 + 1]);
+/**
+ * Height of the figure (Y-up positions): the median over frames of the joints' vertical extent,
+ * for scaling shapes and the camera (a first frame in another pose does not set it).
+ */
+export function bodyHeight(positions, jointCount, frameCount = 1) {
+  const step = Math.max(1, Math.floor(frameCount / 50));
+  const extents = [];
+  for (let f = 0; f < frameCount; f += step) {
+    let min = Infinity;
+    let max = -Infinity;
+    for (let j = 0; j < jointCount; ++j) {
+      const y = positions[(f * jointCount + j) * 3 + 1];
+      min = Math.min(min, y);
+      max = Math.max(max, y);
+    }
+    extents.push(max - min);
   }
-  return Math.max(max - min, 1e-6);
+  extents.sort((a, b) => a - b);
+  return Math.max(extents[Math.floor(extents.length / 2)], 1e-6);
 }

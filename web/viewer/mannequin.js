@@ -16,7 +16,7 @@ export class Mannequin {
     this.group = new THREE.Group();
     this.material = new THREE.MeshStandardMaterial({ color, roughness: 0.65, metalness: 0.05 });
     this.jointMaterial = new THREE.MeshStandardMaterial({ color: 0x8f7f70, roughness: 0.7 });
-    const height = bodyHeight(positions, this.jointCount);
+    const height = bodyHeight(positions, this.jointCount, frameCount);
     this.bones = [];
     this.geometries = [];
     const bones = rigidBones(parents, positions, frameCount);

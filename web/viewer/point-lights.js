@@ -13,7 +13,7 @@ export class PointLights {
   constructor({ parents }, { positions, frameCount }, { joints = null, dotSize = 1, lines = false } = {}) {
     this.parents = parents;
     this.jointCount = parents.length;
-    this.height = bodyHeight(positions, this.jointCount);
+    this.height = bodyHeight(positions, this.jointCount, frameCount);
     this.group = new THREE.Group();
     const rigid = rigidBones(parents, positions, frameCount);
     // Default dots: every joint that carries a rigid bone (dummy roots have none).

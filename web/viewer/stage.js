@@ -61,20 +61,21 @@ export class Stage {
       return;
     }
     const joints = first.skeleton.parents.length;
-    this.height = bodyHeight(first.motion.positions, joints);
-    this.middleY = Array.from({ length: joints }, (_, j) => first.motion.positions[j * 3 + 1])
+    const { positions, frameCount } = this.actors[0].motion; // Y-up, whatever the file's axes
+    this.height = bodyHeight(positions, joints, frameCount);
+    this.middleY = Array.from({ length: joints }, (_, j) => positions[j * 3 + 1])
       .reduce((a, b) => [Math.min(a[0], b), Math.max(a[1], b)], [Infinity, -Infinity]).reduce((a, b) => (a + b) / 2);
     this.lastCenter = null;
     this.readout.frame = null;
-    const travel = this.actors[0].rootAt(first.motion.frameCount - 1).sub(this.actors[0].rootAt(0));
+    const travel = this.actors[0].rootAt(frameCount - 1).sub(this.actors[0].rootAt(0));
     if (travel.length() > 0.05 * this.height) this.forward.copy(travel.normalize());
     for (const actor of this.actors) this.viewer.scene.add(actor.group);
     const keep = this.playback;
-    this.playback = new Playback(first.motion.frameCount, first.motion.frameTime);
+    this.playback = new Playback(frameCount, first.motion.frameTime);
     this.playback.speed = this.speed;
     if (keep) this.playback.playing = keep.playing;
     let ground = Infinity;
-    for (let i = 1; i < first.motion.positions.length; i += 3) ground = Math.min(ground, first.motion.positions[i]);
+    for (let i = 1; i < positions.length; i += 3) ground = Math.min(ground, positions[i]);
     this.viewer.setGround(this.height, ground);
     this.setView(this.view);
   }
