@@ -10,8 +10,6 @@ const MAX_FUNCTION_LINES = 120;
 // Known outliers still to be split, as a function's name or a file's path (one place: delete a
 // line when its owner lands the split). An exception no longer needed is reported (not a failure).
 const EXCEPTIONS = new Set([
-  'wasm/core/synthesis/synthesis.cpp',
-  'buildSynthesisModel',
   'synthesisModelFromJson',
 ]);
 

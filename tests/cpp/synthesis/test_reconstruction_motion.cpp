@@ -3,6 +3,7 @@
 // modelled rotation channels change; bad requests are refused with the reason.
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
+#include "portable_math.hpp"
 #include "reconstruction_motion.hpp"
 
 #include "trial_sets.hpp"
@@ -16,7 +17,8 @@ using namespace anechoic;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
+using portable::wrap180;
 
 const anechoic::testing::ParsedTrials& trials() {
     static const anechoic::testing::ParsedTrials t = anechoic::testing::demoTrials(1, 1);
@@ -40,8 +42,6 @@ Eigen::MatrixXd flexions(const Motion& motion, const Motion& source, const Datas
     }
     return out;
 }
-
-double wrap180(double degrees) { return degrees - 360.0 * std::round(degrees / 360.0); }
 
 }  // namespace
 

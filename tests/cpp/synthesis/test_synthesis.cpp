@@ -8,6 +8,7 @@
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "joint_roles.hpp"
+#include "portable_math.hpp"
 #include "synthesis.hpp"
 
 #include "trial_sets.hpp"
@@ -220,7 +221,7 @@ TEST(Synthesis, ModelHoldsEveryStyleAndAppliesEveryFlexion) {
     EXPECT_EQ(m.styleCount(), 4);
     ASSERT_EQ(m.dofs.size(), 10u);
     for (const SynthesisDof& d : m.dofs) EXPECT_TRUE(d.applied) << d.dof.name();
-    for (int count : m.cyclesAveraged) EXPECT_GE(count, 6);
+    for (const StyleTables& tables : m.perStyle) EXPECT_GE(tables.cyclesAveraged, 6);
     EXPECT_EQ(m.referenceTrial, corpus().inputs[0].name);
 }
 
@@ -392,12 +393,11 @@ TEST(Synthesis, RotationsBlendAsRotations) {
     const Synthesizer& s = synthesizer();
     const SynthesisModel& m = s.model();
     const BlendedStyle full = s.blend(oneHot(1)), half = s.blend(oneHot(1) * 0.5), neutral = s.blend(oneHot(-1));
-    EXPECT_LT((full.channelCoefficients - m.channelCycles[2].transpose()).norm(), 1e-9);
+    EXPECT_LT((full.channelCoefficients - m.perStyle[2].channelCycles.transpose()).norm(), 1e-9);
     const auto value = [&](const BlendedStyle& blended, int column, double phase) {
         double sum = 0;
         for (int k = 1; k <= m.harmonics; ++k)
-            sum += (blended.channelCoefficients(k, column) * std::polar(1.0, 2.0 * 3.14159265358979323846 * k * phase))
-                       .real();
+            sum += (blended.channelCoefficients(k, column) * std::polar(1.0, 2.0 * portable::kPi * k * phase)).real();
         return blended.channelCoefficients(0, column).real() + 2.0 * sum;
     };
     double worst = 0;
@@ -417,8 +417,8 @@ TEST(Synthesis, RotationsBlendAsRotations) {
         }
     }
     // The refit to the model's harmonics smooths the product of two cycles a little.
-    EXPECT_LT(worst * 180 / 3.14159265358979323846, 0.5);
-    std::cout << "[ synthesis ] half a style vs slerp: within " << worst * 180 / 3.14159265358979323846 << " deg\n";
+    EXPECT_LT(worst * 180 / portable::kPi, 0.5);
+    std::cout << "[ synthesis ] half a style vs slerp: within " << worst * 180 / portable::kPi << " deg\n";
 }
 
 TEST(Synthesis, RefusesBadInput) {

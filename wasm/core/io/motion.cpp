@@ -1,5 +1,7 @@
 #include "motion.hpp"
 
+#include "portable_math.hpp"
+
 #include <stdexcept>
 
 namespace anechoic {
@@ -32,12 +34,11 @@ std::size_t Motion::memoryBytes() const {
 }
 
 Eigen::Quaterniond localRotation(const Joint& joint, const double* frameValues) {
-    constexpr double degToRad = 3.14159265358979323846 / 180.0;
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
         const ChannelType type = joint.channels[c];
         if (!isRotation(type)) continue;
-        const double angle = frameValues[joint.firstChannel + c] * degToRad;
+        const double angle = frameValues[joint.firstChannel + c] * portable::kDegree;
         rotation = rotation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(channelAxis(type))));
     }
     return rotation;

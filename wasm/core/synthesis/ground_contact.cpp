@@ -4,6 +4,7 @@
 
 #include "detail/foot_lock.hpp"
 #include "fourier.hpp"
+#include "portable_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ namespace anechoic {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 // Poses per cycle sampled for the ground contact (its table; the poses' harmonics need several
 // samples per period for the interpolation), the clearance (fraction of the leg length) below
 // which a foot may carry weight, and the ground speed (fraction of the data's walking speed)

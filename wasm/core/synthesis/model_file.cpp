@@ -162,13 +162,13 @@ std::string synthesisModelToJson(const SynthesisModel& m) {
     json perStyle = json::array();
     for (int s = 0; s <= m.styleCount(); ++s)
         perStyle.push_back({{"style", s == 0 ? m.neutral : m.styles[s - 1]},
-                            {"delays", vectorJson(m.styleDelays[s])},
-                            {"dofMeans", vectorJson(m.styleDofMeans[s])},
-                            {"cycleSeconds", m.cycleSeconds[s]},
-                            {"cyclesAveraged", m.cyclesAveraged[s]},
-                            {"channelDisplacement", vectorJson(m.channelDisplacement[s])},
-                            {"channelCycles", complexJson(m.channelCycles[s])},
-                            {"flexionCalibration", complexJson(m.flexionCalibration[s])}});
+                            {"delays", vectorJson(m.perStyle[s].delays)},
+                            {"dofMeans", vectorJson(m.perStyle[s].dofMeans)},
+                            {"cycleSeconds", m.perStyle[s].cycleSeconds},
+                            {"cyclesAveraged", m.perStyle[s].cyclesAveraged},
+                            {"channelDisplacement", vectorJson(m.perStyle[s].channelDisplacement)},
+                            {"channelCycles", complexJson(m.perStyle[s].channelCycles)},
+                            {"flexionCalibration", complexJson(m.perStyle[s].flexionCalibration)}});
     doc["perStyle"] = perStyle;
     doc["preprocessing"] = {
         {"samples", m.samples}, {"cycleSelection", m.cycleSelection}, {"harmonics", m.harmonics}, {"vaf", m.vaf}};
@@ -331,16 +331,18 @@ SynthesisModel synthesisModelFromJson(const std::string& source, const std::stri
             const std::string style = text(field(p, "style", where), where + ".style");
             if (style != (s == 0 ? m.neutral : m.styles[s - 1]))
                 throw FieldError(where + ".style '" + style + "' is not in the order of styles");
-            m.styleDelays.push_back(vectorFrom(field(p, "delays", where), where + ".delays", features));
-            m.styleDofMeans.push_back(vectorFrom(field(p, "dofMeans", where), where + ".dofMeans", dofCount));
-            m.cycleSeconds.push_back(number(field(p, "cycleSeconds", where), where + ".cycleSeconds"));
-            m.cyclesAveraged.push_back(integer(field(p, "cyclesAveraged", where), where + ".cyclesAveraged"));
-            m.channelDisplacement.push_back(
-                vectorFrom(field(p, "channelDisplacement", where), where + ".channelDisplacement", m.channelCount()));
-            m.channelCycles.push_back(complexFrom(field(p, "channelCycles", where), where + ".channelCycles",
-                                                  m.channelCount(), m.harmonics + 1));
-            m.flexionCalibration.push_back(complexFrom(field(p, "flexionCalibration", where),
-                                                       where + ".flexionCalibration", dofCount, m.harmonics + 1));
+            StyleTables t;
+            t.delays = vectorFrom(field(p, "delays", where), where + ".delays", features);
+            t.dofMeans = vectorFrom(field(p, "dofMeans", where), where + ".dofMeans", dofCount);
+            t.cycleSeconds = number(field(p, "cycleSeconds", where), where + ".cycleSeconds");
+            t.cyclesAveraged = integer(field(p, "cyclesAveraged", where), where + ".cyclesAveraged");
+            t.channelDisplacement =
+                vectorFrom(field(p, "channelDisplacement", where), where + ".channelDisplacement", m.channelCount());
+            t.channelCycles = complexFrom(field(p, "channelCycles", where), where + ".channelCycles", m.channelCount(),
+                                          m.harmonics + 1);
+            t.flexionCalibration = complexFrom(field(p, "flexionCalibration", where), where + ".flexionCalibration",
+                                               dofCount, m.harmonics + 1);
+            m.perStyle.push_back(t);
         }
         if (doc.contains("notes")) m.notes = stringsFrom(doc["notes"], "notes");
         // The synthesizer's own consistency checks (joint indices, channel layout) run here too.

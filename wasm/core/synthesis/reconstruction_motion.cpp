@@ -4,6 +4,7 @@
 #include "diagnostics.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
+#include "portable_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@
 namespace anechoic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 
 // The trigonometric interpolant of one period of N samples (exact at the samples; the Nyquist
 // bin of an even N enters once, as a cosine, so the interpolant stays real).

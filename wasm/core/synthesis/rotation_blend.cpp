@@ -4,6 +4,7 @@
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
+#include "portable_math.hpp"
 
 #include <cmath>
 #include <complex>
@@ -12,7 +13,7 @@ namespace anechoic::detail {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
+using portable::kPi;
 
 // Rotation vector (axis x angle, angle in [0, pi]) of a unit quaternion, and back.
 Eigen::Vector3d logMap(Eigen::Quaterniond q) {
@@ -40,7 +41,7 @@ double rowValue(const Eigen::MatrixXcd& coefficients, int row, const std::vector
 void blendRotationChannels(const SynthesisModel& m, const Eigen::VectorXd& e, Eigen::MatrixXcd& coefficients) {
     const int H = m.harmonics;
     const int S = 4 * (H + 1);  // samples per cycle: well above 2H, so the refit is exact for one-hot styles
-    std::vector<int> styles;    // the styles in the blend (index into channelCycles)
+    std::vector<int> styles;    // the styles in the blend (index into perStyle)
     for (int k = 0; k < m.styleCount(); ++k)
         if (e[k] != 0) styles.push_back(k + 1);
     if (styles.empty()) return;  // neutral: its own cycles
@@ -64,11 +65,11 @@ void blendRotationChannels(const SynthesisModel& m, const Eigen::VectorXd& e, Ei
                 return Eigen::Vector3d(rowValue(c, columns[0], powers), rowValue(c, columns[1], powers),
                                        rowValue(c, columns[2], powers));
             };
-            const Eigen::Quaterniond neutral = eulerToQuaternion(order, angles(m.channelCycles[0]));
+            const Eigen::Quaterniond neutral = eulerToQuaternion(order, angles(m.perStyle[0].channelCycles));
             Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
             for (int s : styles)
-                tangent +=
-                    e[s - 1] * logMap(neutral.conjugate() * eulerToQuaternion(order, angles(m.channelCycles[s])));
+                tangent += e[s - 1] *
+                           logMap(neutral.conjugate() * eulerToQuaternion(order, angles(m.perStyle[s].channelCycles)));
             // Written back nearest the Euler blend's angles: the same branch, continuous in the phase.
             const Eigen::Vector3d out = quaternionToEuler(neutral * expMap(tangent), order, angles(coefficients));
             for (int a = 0; a < 3; ++a) samples[3 * j + a][i] = out[a];

@@ -79,6 +79,24 @@ struct LegChain {
     bool valid() const { return ankle >= 0; }
 };
 
+// What the model holds for one style (neutral or a slider's); every table blends linearly in e.
+struct StyleTables {
+    Eigen::VectorXd delays;    // features (dof * sources + source), in samples of sources.period
+    Eigen::VectorXd dofMeans;  // dofs
+    // channelCount x (harmonics + 1) complex Fourier coefficients c_k of the style's mean cycle of
+    // every channel: value = Re c_0 + 2 Re sum_k c_k e^{2 pi i k φ}.
+    Eigen::MatrixXcd channelCycles;
+    Eigen::VectorXd channelDisplacement;  // per channel, per cycle (0 except the carrier's positions)
+    double cycleSeconds = 0;              // mean cycle duration (s)
+    int cyclesAveraged = 0;               // gait cycles in the means
+    // dofs x (harmonics + 1) Fourier coefficients of (flexion of the style's base pose in the
+    // reference trial's segment frames) - (the style's mean measured flexion cycle). The dataset
+    // measures each trial in its own frames (the pelvis' up is that trial's mean posture), so the
+    // same angle differs between the two by a style-dependent offset; adding it to the model's
+    // value makes the synthesised walk, measured like the data, show the model's flexion.
+    Eigen::MatrixXcd flexionCalibration;
+};
+
 struct SynthesisModel {
     // Reference skeleton: joints, offsets, channel layout, end sites of one trial (no frames).
     Motion skeleton;
@@ -95,22 +113,8 @@ struct SynthesisModel {
     SourceSignals sources;
     Eigen::VectorXd neutralWeights;  // a_0, features = dofs * sources (feature = dof * sources + source)
     Eigen::MatrixXd styleEffects;    // C, features x styles
-    // Per style (neutral first, then `styles`): mean delays (features, samples of sources.period),
-    // DoF means (dofs), channel mean cycles (channelCount x (harmonics + 1) complex Fourier
-    // coefficients c_k, value = Re c_0 + 2 Re sum_k c_k e^{2 pi i k φ}), per-cycle displacement of
-    // each channel (0 except root positions), cycle duration (s) and the number of cycles averaged.
-    std::vector<Eigen::VectorXd> styleDelays;
-    std::vector<Eigen::VectorXd> styleDofMeans;
-    std::vector<Eigen::MatrixXcd> channelCycles;
-    std::vector<Eigen::VectorXd> channelDisplacement;
-    std::vector<double> cycleSeconds;
-    std::vector<int> cyclesAveraged;
-    // Per style: dofs x (harmonics + 1) Fourier coefficients of (flexion of the style's base pose
-    // in the reference trial's segment frames) - (the style's mean measured flexion cycle). The
-    // dataset measures each trial in its own frames (the pelvis' up is that trial's mean posture),
-    // so the same angle differs between the two by a style-dependent offset; adding it to the
-    // model's value makes the synthesised walk, measured like the data, show the model's flexion.
-    std::vector<Eigen::MatrixXcd> flexionCalibration;
+    // One entry per style: neutral first, then `styles` (the order of e).
+    std::vector<StyleTables> perStyle;
     int harmonics = 0;
     // Preprocessing the model was fitted with (for the model file and the report).
     int samples = 0;
