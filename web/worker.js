@@ -76,6 +76,10 @@ function summariseAnalysis(module, result) {
     const featuresByGamma = Array.from(e.path.gammas, (gamma, i) => module.emotionFeatures(
       { ...e.model, gamma, neutralWeights: e.path.neutralWeights[i], styleEffects: e.path.styleEffects[i] },
       { dofNames: dataset.dofs, gram: e.gram }));
+    // The change measured on the data's rows does not depend on γ: analyse() gives it once.
+    const measured = new Map(e.features.flatMap((s) => s.dofs.map((d) => [`${s.style}\n${d.dof}`, d.measuredChangePercent])));
+    for (const f of featuresByGamma)
+      for (const s of f.styles) for (const d of s.dofs) d.measuredChangePercent = measured.get(`${s.style}\n${d.dof}`) ?? NaN;
     out.emotion = {
       gammas: Array.from(e.path.gammas),
       selectedIndex: e.path.selectedIndex,

@@ -2,6 +2,8 @@
 import * as Plot from '@observablehq/plot';
 import { showFigure, toCsv, palette } from '../plots/figure.js';
 import { parts } from './dom.js';
+import { showDelays } from '../plots/delays-plot.js';
+import { showVaf } from '../plots/vaf-plot.js';
 
 /** The settings form inside `root` (the Analyse tab) as a settings object. */
 export function readSettings(root) {
@@ -110,14 +112,14 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
     }),
   });
 
-  // Delays of the first source, per DoF, across trials (the paper's Fig. 2), as a fraction of the cycle.
+  // Delays of every source per DoF across trials (the paper's Fig. 2), as a fraction of the cycle.
   if (synchronous) {
     const note = block();
     note.id = 'delays-note';
     note.className = 'help';
     note.textContent = `No delays plot (Fig. 2): ${methodName} is a synchronous model, every source reaches every joint at the same time, so it has no delays.`;
   } else {
-    showDelays(block(), result, anechoic, dofs, stem);
+    showDelays(block(), result, anechoic, dofs, stem, plotWidth());
   }
 
   // Mean weights per DoF and source.
@@ -147,38 +149,6 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
   });
 }
 
-function showDelays(holder, result, sep, dofs, stem) {
-  const delayRows = [];
-  const period = sep.sources.period;
-  for (let r = 0; r < sep.delays.rows; ++r) {
-    delayRows.push({ dof: dofs[result.rowDof[r]], trial: result.rowTrial[r], delay: sep.delays.data[r * sep.delays.cols] / period, weight: sep.weights.data[r * sep.weights.cols] });
-  }
-  showFigure(holder, {
-    title: 'Delays of source 1 per joint (Fig. 2)',
-    help: 'One dot per trial; delays in fractions of the gait cycle. Similar profiles across trials mean shared timing.',
-    fileStem: `delays-source1_${stem}`,
-    csv: () => toCsv(delayRows),
-    render: () => Plot.plot({
-      width: plotWidth(), height: 210, marginBottom: 75, marginLeft: 70, style: { background: 'transparent' },
-      x: { label: null, tickRotate: -40 }, y: { label: 'delay (cycles)', grid: true },
-      marks: [Plot.dot(delayRows, { x: 'dof', y: 'delay', fill: palette[0], r: 2, fillOpacity: 0.6 })],
-    }),
-  });
-}
-
 export function renderSweep(container, rows, settings) {
-  const stem = `vaf-vs-sources_${settings.dofs.replace(/\s+/g, '-')}`;
-  showFigure(container, {
-    title: 'Explained variance vs number of sources (Fig. 1)',
-    help: 'Variance accounted for by each method with 1–8 sources, on the same data matrix.',
-    fileStem: stem,
-    csv: () => toCsv(rows),
-    render: () => Plot.plot({
-      width: plotWidth(), height: 220, marginLeft: 45, style: { background: 'transparent' },
-      x: { label: 'sources', ticks: 8 }, y: { label: 'VAF (%)', grid: true },
-      color: { range: palette, legend: true },
-      marks: [Plot.line(rows, { x: 'sources', y: (d) => 100 * d.vaf, stroke: 'method', strokeWidth: 2 }),
-        Plot.dot(rows, { x: 'sources', y: (d) => 100 * d.vaf, fill: 'method', r: 3 })],
-    }),
-  });
+  showVaf(container, rows, { stem: `vaf-vs-sources_${settings.dofs.replace(/\s+/g, '-')}`, width: plotWidth() });
 }

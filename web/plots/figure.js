@@ -1,5 +1,6 @@
 // A plot in a panel, with its exports: PNG and SVG of the picture, CSV of the data behind it.
 import { download } from '../exports/download.js';
+import { figureSvg, serializeSvg, svgToPng } from './figure-export.js';
 
 /**
  * Renders `render()` (an Observable Plot SVG or figure) into `container` with a caption and
@@ -29,41 +30,14 @@ export function showFigure(container, { title, help, render, csv, fileStem }) {
     b.addEventListener('click', action);
     actions.append(b);
   };
-  const svg = () => (picture.tagName.toLowerCase() === 'svg' ? picture : picture.querySelector('svg:last-of-type'));
-  button('PNG', async () => download(await svgToPng(svg()), `${fileStem}.png`));
-  button('SVG', () => download(serialize(svg()), `${fileStem}.svg`, 'image/svg+xml'));
+  // The whole figure as shown (title, legends, plot), not the first <svg> inside it (a legend swatch).
+  const exported = () => figureSvg(picture, title);
+  button('PNG', async () => download(await svgToPng(exported()), `${fileStem}.png`));
+  button('SVG', () => download(serializeSvg(exported()), `${fileStem}.svg`, 'image/svg+xml'));
   button('CSV', () => download(csv(), `${fileStem}.csv`, 'text/csv'));
   figure.append(actions);
   container.replaceChildren(figure);
   return figure;
-}
-
-function serialize(svg) {
-  const copy = svg.cloneNode(true);
-  copy.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
-  // Plot styles text with currentColor; pin it so the file reads the same anywhere.
-  copy.setAttribute('style', `${copy.getAttribute('style') ?? ''};color:#e8e8e8;background:#1d2026`);
-  return new XMLSerializer().serializeToString(copy);
-}
-
-async function svgToPng(svg, scale = 2) {
-  const { width, height } = svg.getBoundingClientRect();
-  const url = URL.createObjectURL(new Blob([serialize(svg)], { type: 'image/svg+xml' }));
-  try {
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = Math.ceil(width * scale);
-    canvas.height = Math.ceil(height * scale);
-    const context = canvas.getContext('2d');
-    context.fillStyle = '#1d2026';
-    context.fillRect(0, 0, canvas.width, canvas.height);
-    context.drawImage(image, 0, 0, canvas.width, canvas.height);
-    return await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
-  } finally {
-    URL.revokeObjectURL(url);
-  }
 }
 
 /** CSV text from rows of plain objects (header from the first row's keys). */
