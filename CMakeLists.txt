@@ -68,7 +68,7 @@ anechoic_stage(math Threads::Threads)
 anechoic_stage(io anechoic_math)  # math: only portable_math.hpp's constants
 anechoic_stage(kinematics anechoic_io anechoic_math)
 anechoic_stage(gait anechoic_kinematics)
-anechoic_stage(separation anechoic_math)
+anechoic_stage(separation anechoic_io anechoic_math)  # io: json_read.hpp only
 anechoic_stage(emotion anechoic_math)
 anechoic_stage(pipeline anechoic_gait anechoic_separation anechoic_emotion)
 anechoic_stage(synthesis anechoic_pipeline)

@@ -7,11 +7,9 @@ import { readFileSync } from 'node:fs';
 
 const MAX_FILE_LINES = 700;
 const MAX_FUNCTION_LINES = 120;
-// Known outliers still to be split, as a function's name or a file's path (one place: delete a
-// line when its owner lands the split). An exception no longer needed is reported (not a failure).
-const EXCEPTIONS = new Set([
-  'synthesisModelFromJson',
-]);
+// Known outliers still to be split, as a function's name or a file's path: none left (issue #14).
+// An exception no longer needed is reported (not a failure).
+const EXCEPTIONS = new Set([]);
 
 const topArg = process.argv.indexOf('--top');
 const top = topArg >= 0 ? Number(process.argv[topArg + 1]) : 10;

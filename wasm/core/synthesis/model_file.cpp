@@ -1,196 +1,243 @@
 #include "model_file.hpp"
 
 #include "diagnostics.hpp"
+#include "motion_json.hpp"
+#include "separation_json.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <algorithm>
 #include <stdexcept>
 
 namespace anechoic {
+
+using json_read::FieldError;
+using json_read::indexPath;
+using nlohmann::json;
+
 namespace {
 
-using nlohmann::json;
-using cd = std::complex<double>;
+// The largest harmonic count a model may hold (its tables are channels x (harmonics + 1)).
+constexpr int kMaxHarmonics = 100000;
 
-json vectorJson(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
-json matrixJson(const Eigen::MatrixXd& m) {  // row-major rows
-    json rows = json::array();
-    for (Eigen::Index r = 0; r < m.rows(); ++r) rows.push_back(vectorJson(m.row(r).transpose()));
-    return rows;
-}
-// Rows of [re, im, re, im, ...].
-json complexJson(const Eigen::MatrixXcd& m) {
-    json rows = json::array();
-    for (Eigen::Index r = 0; r < m.rows(); ++r) {
-        std::vector<double> row;
-        for (Eigen::Index c = 0; c < m.cols(); ++c) row.insert(row.end(), {m(r, c).real(), m(r, c).imag()});
-        rows.push_back(row);
-    }
-    return rows;
-}
-json mat3Json(const Eigen::Matrix3d& m) { return matrixJson(m); }
+const json& at(const json& object, const char* name) { return json_read::field(object, name, ""); }
 
-// Thrown while reading; turned into an InputError naming the file.
-struct FieldError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-const json& field(const json& object, const char* name, const std::string& where) {
-    if (!object.is_object()) throw FieldError(where + " is not an object");
-    const auto it = object.find(name);
-    if (it == object.end()) throw FieldError(where + " has no field '" + name + "'");
-    return *it;
-}
-double number(const json& v, const std::string& where) {
-    if (!v.is_number()) throw FieldError(where + " is not a number");
-    return v.get<double>();
-}
-int integer(const json& v, const std::string& where) {
-    if (!v.is_number_integer()) throw FieldError(where + " is not an integer");
-    return v.get<int>();
-}
-std::string text(const json& v, const std::string& where) {
-    if (!v.is_string()) throw FieldError(where + " is not a string");
-    return v.get<std::string>();
-}
-Eigen::VectorXd vectorFrom(const json& v, const std::string& where, Eigen::Index size = -1) {
-    if (!v.is_array()) throw FieldError(where + " is not an array");
-    if (size >= 0 && static_cast<Eigen::Index>(v.size()) != size)
-        throw FieldError(where + " has " + std::to_string(v.size()) + " values, expected " + std::to_string(size));
-    Eigen::VectorXd out(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) out[i] = number(v[i], where + "[" + std::to_string(i) + "]");
-    return out;
-}
-Eigen::MatrixXd matrixFrom(const json& v, const std::string& where, Eigen::Index rows, Eigen::Index cols) {
-    if (!v.is_array() || static_cast<Eigen::Index>(v.size()) != rows)
-        throw FieldError(where + " must be an array of " + std::to_string(rows) + " rows");
-    Eigen::MatrixXd out(rows, cols);
-    for (Eigen::Index r = 0; r < rows; ++r)
-        out.row(r) = vectorFrom(v[r], where + "[" + std::to_string(r) + "]", cols).transpose();
-    return out;
-}
-Eigen::MatrixXcd complexFrom(const json& v, const std::string& where, Eigen::Index rows, Eigen::Index cols) {
-    const Eigen::MatrixXd pairs = matrixFrom(v, where, rows, 2 * cols);
-    Eigen::MatrixXcd out(rows, cols);
-    for (Eigen::Index r = 0; r < rows; ++r)
-        for (Eigen::Index c = 0; c < cols; ++c) out(r, c) = cd(pairs(r, 2 * c), pairs(r, 2 * c + 1));
-    return out;
-}
-std::vector<std::string> stringsFrom(const json& v, const std::string& where) {
-    if (!v.is_array()) throw FieldError(where + " is not an array");
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(text(v[i], where + "[" + std::to_string(i) + "]"));
-    return out;
+void expectLength(const std::string& where, Eigen::Index length, Eigen::Index want, const char* what) {
+    if (length != want)
+        throw FieldError(
+            where, "has " + std::to_string(length) + " values, expected " + std::to_string(want) + " (" + what + ")");
 }
 
-bool channelFromName(const std::string& name, ChannelType& type) {
-    for (int t = 0; t < 6; ++t)
-        if (name == channelName(static_cast<ChannelType>(t))) {
-            type = static_cast<ChannelType>(t);
-            return true;
-        }
-    return false;
-}
-
-// 1-based line and column of a byte offset.
-void lineAndColumn(const std::string& text, std::size_t offset, int& line, int& column) {
-    line = 1;
-    column = 1;
-    for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
+void expectShape(const std::string& where, const Eigen::MatrixXcd& m, Eigen::Index rows, Eigen::Index cols,
+                 const char* what) {
+    if (m.rows() != rows || m.cols() != cols)
+        throw FieldError(where, "is " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) +
+                                    " complex values, expected " + std::to_string(rows) + " x " + std::to_string(cols) +
+                                    " (" + what + ")");
 }
 
 }  // namespace
 
+// ---- the parts of a model, each with its own to_json / from_json (found by nlohmann through ADL) ----
+
+void to_json(json& j, const FootPoint& p) {
+    j = {{"joint", p.joint}, {"endSite", p.endSite}, {"plantedHeight", p.plantedHeight}};
+}
+
+void from_json(const json& j, FootPoint& p) {
+    p.joint = json_read::integer(at(j, "joint"), "joint", 0);
+    p.endSite = json_read::integer(at(j, "endSite"), "endSite", -1);
+    p.plantedHeight = json_read::number(at(j, "plantedHeight"), "plantedHeight");
+}
+
+void to_json(json& j, const GroundContact& g) {
+    j = {{"available", g.available},
+         {"verticalAxis", g.verticalAxis},
+         {"legLength", g.legLength},
+         {"keepDataStride", g.keepDataStride},
+         {"feet", g.feet}};
+}
+
+void from_json(const json& j, GroundContact& g) {
+    g.available = json_read::flag(at(j, "available"), "available");
+    g.verticalAxis = json_read::integer(at(j, "verticalAxis"), "verticalAxis");
+    g.legLength = json_read::number(at(j, "legLength"), "legLength");
+    // Optional: files written before it keep the legs' stride.
+    if (json_read::hasField(j, "keepDataStride"))
+        g.keepDataStride = json_read::flag(j["keepDataStride"], "keepDataStride");
+    const json& feet = at(j, "feet");
+    if (!feet.is_array() || feet.size() != 2) throw FieldError("feet", "must hold two feet (left, right)");
+    for (std::size_t side = 0; side < 2; ++side) {
+        g.feet[side] = json_read::readArray<FootPoint>(feet[side], indexPath("feet", side));
+    }
+}
+
+void to_json(json& j, const SynthesisDof& d) {
+    j = {{"name", d.dof.name()},
+         {"applied", d.applied},
+         {"available", d.frames.available},
+         {"parentJoint", d.frames.parentJoint},
+         {"childJoint", d.frames.childJoint},
+         {"parentLocal", json_read::matrixJson(d.frames.parentLocal)},
+         {"childLocal", json_read::matrixJson(d.frames.childLocal)},
+         {"side", d.frames.side}};
+}
+
+void from_json(const json& j, SynthesisDof& d) {
+    const std::string name = json_read::text(at(j, "name"), "name");
+    try {
+        const std::vector<DegreeOfFreedom> parsed = parseDegreesOfFreedom(name);
+        if (parsed.size() != 1) throw std::invalid_argument("not one DoF");
+        d.dof = parsed[0];
+    } catch (const std::invalid_argument&) {
+        throw FieldError("name", "is an unknown degree of freedom '" + name + "'");
+    }
+    d.applied = json_read::flag(at(j, "applied"), "applied");
+    d.frames.available = json_read::flag(at(j, "available"), "available");
+    d.frames.parentJoint = json_read::integer(at(j, "parentJoint"), "parentJoint", -1);
+    d.frames.childJoint = json_read::integer(at(j, "childJoint"), "childJoint", -1);
+    d.frames.parentLocal = json_read::matrix(at(j, "parentLocal"), "parentLocal", 3, 3);
+    d.frames.childLocal = json_read::matrix(at(j, "childLocal"), "childLocal", 3, 3);
+    d.frames.side = json_read::number(at(j, "side"), "side");
+}
+
+void to_json(json& j, const StyleTables& t) {
+    j = {{"delays", json_read::vectorJson(t.delays)},
+         {"dofMeans", json_read::vectorJson(t.dofMeans)},
+         {"cycleSeconds", t.cycleSeconds},
+         {"cyclesAveraged", t.cyclesAveraged},
+         {"channelDisplacement", json_read::vectorJson(t.channelDisplacement)},
+         {"channelCycles", json_read::complexRowsJson(t.channelCycles)},
+         {"flexionCalibration", json_read::complexRowsJson(t.flexionCalibration)}};
+}
+
+void from_json(const json& j, StyleTables& t) {
+    t.delays = json_read::vector(at(j, "delays"), "delays");
+    t.dofMeans = json_read::vector(at(j, "dofMeans"), "dofMeans");
+    t.cycleSeconds = json_read::number(at(j, "cycleSeconds"), "cycleSeconds");
+    t.cyclesAveraged = json_read::integer(at(j, "cyclesAveraged"), "cyclesAveraged", 0);
+    t.channelDisplacement = json_read::vector(at(j, "channelDisplacement"), "channelDisplacement");
+    const json& cycles = at(j, "channelCycles");
+    t.channelCycles = json_read::complexRows(cycles, "channelCycles", cycles.is_array() ? cycles.size() : 0, -1);
+    const json& calibration = at(j, "flexionCalibration");
+    t.flexionCalibration =
+        json_read::complexRows(calibration, "flexionCalibration", calibration.is_array() ? calibration.size() : 0, -1);
+}
+
+namespace {
+
+// Every table of style `where` against the model's DoFs, sources, channels and harmonics.
+void checkStyleTables(const StyleTables& t, const SynthesisModel& m, const std::string& where) {
+    const Eigen::Index dofs = static_cast<Eigen::Index>(m.dofs.size()), features = dofs * m.sources.count();
+    const Eigen::Index columns = m.harmonics + 1;
+    expectLength(where + ".delays", t.delays.size(), features, "DoFs x sources");
+    expectLength(where + ".dofMeans", t.dofMeans.size(), dofs, "one per DoF");
+    expectLength(where + ".channelDisplacement", t.channelDisplacement.size(), m.channelCount(), "one per channel");
+    expectShape(where + ".channelCycles", t.channelCycles, m.channelCount(), columns, "channels x harmonics + 1");
+    expectShape(where + ".flexionCalibration", t.flexionCalibration, dofs, columns, "DoFs x harmonics + 1");
+    if (!(t.cycleSeconds > 0)) throw FieldError(where + ".cycleSeconds", "must be positive");
+}
+
+void readSkeleton(const json& skeleton, SynthesisModel& m) {
+    m.skeleton = skeletonFromJson(at(skeleton, "joints"), at(skeleton, "endSites"));
+    m.referenceTrial = json_read::text(at(skeleton, "referenceTrial"), "referenceTrial");
+    m.skeleton.frameTime = json_read::number(at(skeleton, "frameTime"), "frameTime");
+    m.positionsReplaceOffsets = json_read::flag(at(skeleton, "positionsReplaceOffsets"), "positionsReplaceOffsets");
+    // Optional (files written before ground contact): the root carries the body.
+    const int joints = static_cast<int>(m.skeleton.joints.size());
+    if (json_read::hasField(skeleton, "translationJoint"))
+        m.translationJoint = json_read::integer(skeleton["translationJoint"], "translationJoint", 0, joints - 1);
+    // 0: the reference trial's skeleton, else the number of trials averaged.
+    if (json_read::hasField(skeleton, "skeletonTrials"))
+        m.skeletonTrials = json_read::integer(skeleton["skeletonTrials"], "skeletonTrials", 0);
+}
+
+}  // namespace
+
+void to_json(json& j, const SynthesisModel& m) {
+    j = json::object();
+    j["skeleton"] = {{"referenceTrial", m.referenceTrial},
+                     {"frameTime", m.skeleton.frameTime},
+                     {"positionsReplaceOffsets", m.positionsReplaceOffsets},
+                     {"translationJoint", m.translationJoint},
+                     {"skeletonTrials", m.skeletonTrials},
+                     {"joints", m.skeleton.joints},
+                     {"endSites", m.skeleton.endSites}};
+    j["ground"] = m.ground;
+    j["neutral"] = m.neutral;
+    j["styles"] = m.styles;
+    j["dofs"] = m.dofs;
+    j["sources"] = m.sources;
+    j["emotion"] = {{"neutralWeights", json_read::vectorJson(m.neutralWeights)},
+                    {"styleEffects", json_read::matrixJson(m.styleEffects)}};
+    json perStyle = json::array();
+    for (int s = 0; s <= m.styleCount(); ++s) {
+        json style = m.perStyle[s];
+        style["style"] = s == 0 ? m.neutral : m.styles[s - 1];
+        perStyle.push_back(style);
+    }
+    j["perStyle"] = perStyle;
+    j["preprocessing"] = {
+        {"samples", m.samples}, {"cycleSelection", m.cycleSelection}, {"harmonics", m.harmonics}, {"vaf", m.vaf}};
+    j["notes"] = m.notes;
+}
+
+void from_json(const json& j, SynthesisModel& m) {
+    m = SynthesisModel();
+    const json& skeleton = at(j, "skeleton");
+    try {
+        readSkeleton(skeleton, m);
+    } catch (const FieldError& error) {
+        throw error.within("skeleton");
+    }
+    // Optional (files written before ground contact): no ground contact, constant speed.
+    if (json_read::hasField(j, "ground")) m.ground = json_read::read<GroundContact>(j["ground"], "ground");
+    m.neutral = json_read::text(at(j, "neutral"), "neutral");
+    m.styles = json_read::strings(at(j, "styles"), "styles");
+    m.dofs = json_read::readArray<SynthesisDof>(at(j, "dofs"), "dofs");
+    m.sources = json_read::read<SourceSignals>(at(j, "sources"), "sources");
+    const Eigen::Index features = static_cast<Eigen::Index>(m.dofs.size()) * m.sources.count();
+    const json& emotion = at(j, "emotion");
+    m.neutralWeights =
+        json_read::vector(json_read::field(emotion, "neutralWeights", "emotion"), "emotion.neutralWeights", features);
+    m.styleEffects = json_read::matrix(json_read::field(emotion, "styleEffects", "emotion"), "emotion.styleEffects",
+                                       features, m.styleCount());
+    const json& preprocessing = at(j, "preprocessing");
+    const auto setting = [&](const char* name) -> const json& {
+        return json_read::field(preprocessing, name, "preprocessing");
+    };
+    m.samples = json_read::integer(setting("samples"), "preprocessing.samples");
+    m.cycleSelection = json_read::text(setting("cycleSelection"), "preprocessing.cycleSelection");
+    m.harmonics = json_read::integer(setting("harmonics"), "preprocessing.harmonics", 1, kMaxHarmonics);
+    m.vaf = json_read::number(setting("vaf"), "preprocessing.vaf");
+    const json& perStyle = at(j, "perStyle");
+    if (!perStyle.is_array() || static_cast<int>(perStyle.size()) != m.styleCount() + 1)
+        throw FieldError("perStyle",
+                         "must hold one entry per style, neutral first (" + std::to_string(m.styleCount() + 1) + ")");
+    for (std::size_t s = 0; s < perStyle.size(); ++s) {
+        const std::string where = indexPath("perStyle", s);
+        const std::string style = json_read::text(json_read::field(perStyle[s], "style", where), where + ".style");
+        if (style != (s == 0 ? m.neutral : m.styles[s - 1]))
+            throw FieldError(where + ".style", "'" + style + "' is not in the order of styles");
+        m.perStyle.push_back(json_read::read<StyleTables>(perStyle[s], where));
+        checkStyleTables(m.perStyle.back(), m, where);
+    }
+    if (json_read::hasField(j, "notes")) m.notes = json_read::strings(j["notes"], "notes");
+}
+
 std::string synthesisModelToJson(const SynthesisModel& m) {
-    json doc;
+    json doc = m;
     doc["format"] = kModelFormat;
     doc["version"] = kModelVersion;
-    json joints = json::array();
-    for (const Joint& j : m.skeleton.joints) {
-        std::vector<std::string> channels;
-        for (ChannelType c : j.channels) channels.push_back(channelName(c));
-        joints.push_back(
-            {{"name", j.name}, {"parent", j.parent}, {"offset", vectorJson(j.offset)}, {"channels", channels}});
-    }
-    json sites = json::array();
-    for (const EndSite& s : m.skeleton.endSites)
-        sites.push_back({{"parent", s.parent}, {"offset", vectorJson(s.offset)}});
-    doc["skeleton"] = {{"referenceTrial", m.referenceTrial},
-                       {"frameTime", m.skeleton.frameTime},
-                       {"positionsReplaceOffsets", m.positionsReplaceOffsets},
-                       {"translationJoint", m.translationJoint},
-                       {"skeletonTrials", m.skeletonTrials},
-                       {"joints", joints},
-                       {"endSites", sites}};
-    json feet = json::array();
-    for (const std::vector<FootPoint>& foot : m.ground.feet) {
-        json points = json::array();
-        for (const FootPoint& p : foot)
-            points.push_back({{"joint", p.joint}, {"endSite", p.endSite}, {"plantedHeight", p.plantedHeight}});
-        feet.push_back(points);
-    }
-    doc["ground"] = {{"available", m.ground.available},
-                     {"verticalAxis", m.ground.verticalAxis},
-                     {"legLength", m.ground.legLength},
-                     {"keepDataStride", m.ground.keepDataStride},
-                     {"feet", feet}};
-    doc["neutral"] = m.neutral;
-    doc["styles"] = m.styles;
-    json dofs = json::array();
-    for (const SynthesisDof& d : m.dofs)
-        dofs.push_back({{"name", d.dof.name()},
-                        {"applied", d.applied},
-                        {"available", d.frames.available},
-                        {"parentJoint", d.frames.parentJoint},
-                        {"childJoint", d.frames.childJoint},
-                        {"parentLocal", mat3Json(d.frames.parentLocal)},
-                        {"childLocal", mat3Json(d.frames.childLocal)},
-                        {"side", d.frames.side}});
-    doc["dofs"] = dofs;
-    doc["sources"] = {{"period", m.sources.period},
-                      {"bandLimit", m.sources.bandLimit()},
-                      {"coefficients", complexJson(m.sources.coefficients)}};
-    doc["emotion"] = {{"neutralWeights", vectorJson(m.neutralWeights)}, {"styleEffects", matrixJson(m.styleEffects)}};
-    json perStyle = json::array();
-    for (int s = 0; s <= m.styleCount(); ++s)
-        perStyle.push_back({{"style", s == 0 ? m.neutral : m.styles[s - 1]},
-                            {"delays", vectorJson(m.perStyle[s].delays)},
-                            {"dofMeans", vectorJson(m.perStyle[s].dofMeans)},
-                            {"cycleSeconds", m.perStyle[s].cycleSeconds},
-                            {"cyclesAveraged", m.perStyle[s].cyclesAveraged},
-                            {"channelDisplacement", vectorJson(m.perStyle[s].channelDisplacement)},
-                            {"channelCycles", complexJson(m.perStyle[s].channelCycles)},
-                            {"flexionCalibration", complexJson(m.perStyle[s].flexionCalibration)}});
-    doc["perStyle"] = perStyle;
-    doc["preprocessing"] = {
-        {"samples", m.samples}, {"cycleSelection", m.cycleSelection}, {"harmonics", m.harmonics}, {"vaf", m.vaf}};
-    doc["notes"] = m.notes;
     return doc.dump(1);
 }
 
 SynthesisModel synthesisModelFromJson(const std::string& source, const std::string& fileName) {
-    json doc;
-    try {
-        doc = json::parse(source);
-    } catch (const json::parse_error& error) {
-        int line = 0, column = 0;
-        lineAndColumn(source, error.byte > 0 ? error.byte - 1 : 0, line, column);
-        throw InputError({Severity::Error, fileName, line, column, std::string("not valid JSON: ") + error.what()});
-    }
+    const json doc = json_read::parseDocument(source, fileName);
     const auto fail = [&](const std::string& message) {
         return InputError({Severity::Error, fileName, 0, 0, message});
     };
-    if (!doc.is_object() || !doc.contains("format") || doc["format"] != kModelFormat)
+    const json* format = doc.is_object() && doc.contains("format") ? &doc["format"] : nullptr;
+    if (!format || *format != kModelFormat)
         throw fail(std::string("not an Anechoic Lab model: the document's \"format\" must be \"") + kModelFormat +
-                   "\"" + (doc.is_object() && doc.contains("format") ? " (it is " + doc["format"].dump() + ")" : ""));
+                   "\"" + (format ? " (it is " + format->dump() + ")" : ""));
     if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<long long>() < 1)
         throw fail("model file: \"version\" must be a positive integer");
     const long long version = doc["version"].get<long long>();
@@ -199,152 +246,7 @@ SynthesisModel synthesisModelFromJson(const std::string& source, const std::stri
                    " is newer than this version of Anechoic Lab reads (" + std::to_string(kModelVersion) +
                    "); update Anechoic Lab to load it");
     try {
-        SynthesisModel m;
-        const json& skeleton = field(doc, "skeleton", "the document");
-        m.referenceTrial = text(field(skeleton, "referenceTrial", "skeleton"), "skeleton.referenceTrial");
-        m.skeleton.frameTime = number(field(skeleton, "frameTime", "skeleton"), "skeleton.frameTime");
-        const json& replace = field(skeleton, "positionsReplaceOffsets", "skeleton");
-        if (!replace.is_boolean()) throw FieldError("skeleton.positionsReplaceOffsets is not true or false");
-        m.positionsReplaceOffsets = replace.get<bool>();
-        const json& joints = field(skeleton, "joints", "skeleton");
-        if (!joints.is_array() || joints.empty()) throw FieldError("skeleton.joints must be a non-empty array");
-        int channel = 0;
-        for (std::size_t i = 0; i < joints.size(); ++i) {
-            const std::string where = "skeleton.joints[" + std::to_string(i) + "]";
-            Joint j;
-            j.name = text(field(joints[i], "name", where), where + ".name");
-            j.parent = integer(field(joints[i], "parent", where), where + ".parent");
-            if (j.parent < -1 || j.parent >= static_cast<int>(i))
-                throw FieldError(where + ".parent must be -1 or an earlier joint");
-            j.offset = vectorFrom(field(joints[i], "offset", where), where + ".offset", 3);
-            for (const std::string& name : stringsFrom(field(joints[i], "channels", where), where + ".channels")) {
-                ChannelType type;
-                if (!channelFromName(name, type)) throw FieldError(where + ".channels: unknown channel '" + name + "'");
-                j.channels.push_back(type);
-            }
-            j.firstChannel = channel;
-            channel += static_cast<int>(j.channels.size());
-            m.skeleton.joints.push_back(j);
-        }
-        m.skeleton.channelCount = channel;
-        const json& sites = field(skeleton, "endSites", "skeleton");
-        if (!sites.is_array()) throw FieldError("skeleton.endSites is not an array");
-        for (std::size_t i = 0; i < sites.size(); ++i) {
-            const std::string where = "skeleton.endSites[" + std::to_string(i) + "]";
-            EndSite s;
-            s.parent = integer(field(sites[i], "parent", where), where + ".parent");
-            if (s.parent < 0 || s.parent >= static_cast<int>(joints.size()))
-                throw FieldError(where + ".parent is not a joint");
-            s.offset = vectorFrom(field(sites[i], "offset", where), where + ".offset", 3);
-            m.skeleton.endSites.push_back(s);
-        }
-        // Optional (files written before ground contact): the root carries the body, no ground contact.
-        if (skeleton.contains("translationJoint"))
-            m.translationJoint = integer(skeleton["translationJoint"], "skeleton.translationJoint");
-        if (skeleton.contains("skeletonTrials"))
-            m.skeletonTrials = integer(skeleton["skeletonTrials"], "skeleton.skeletonTrials");
-        if (m.skeletonTrials < 0)
-            throw FieldError("skeleton.skeletonTrials must be 0 (the reference trial's) or a trial count");
-        if (doc.contains("ground")) {
-            const json& ground = doc["ground"];
-            const json& available = field(ground, "available", "ground");
-            if (!available.is_boolean()) throw FieldError("ground.available is not true or false");
-            m.ground.available = available.get<bool>();
-            m.ground.verticalAxis = integer(field(ground, "verticalAxis", "ground"), "ground.verticalAxis");
-            m.ground.legLength = number(field(ground, "legLength", "ground"), "ground.legLength");
-            if (ground.contains("keepDataStride")) {
-                if (!ground["keepDataStride"].is_boolean())
-                    throw FieldError("ground.keepDataStride is not true or false");
-                m.ground.keepDataStride = ground["keepDataStride"].get<bool>();
-            }
-            const json& feet = field(ground, "feet", "ground");
-            if (!feet.is_array() || feet.size() != 2) throw FieldError("ground.feet must hold two feet (left, right)");
-            for (std::size_t side = 0; side < 2; ++side) {
-                if (!feet[side].is_array())
-                    throw FieldError("ground.feet[" + std::to_string(side) + "] is not an array");
-                for (std::size_t i = 0; i < feet[side].size(); ++i) {
-                    const std::string where = "ground.feet[" + std::to_string(side) + "][" + std::to_string(i) + "]";
-                    FootPoint p;
-                    p.joint = integer(field(feet[side][i], "joint", where), where + ".joint");
-                    p.endSite = integer(field(feet[side][i], "endSite", where), where + ".endSite");
-                    p.plantedHeight = number(field(feet[side][i], "plantedHeight", where), where + ".plantedHeight");
-                    m.ground.feet[side].push_back(p);
-                }
-            }
-        }
-        m.neutral = text(field(doc, "neutral", "the document"), "neutral");
-        m.styles = stringsFrom(field(doc, "styles", "the document"), "styles");
-        const json& dofs = field(doc, "dofs", "the document");
-        if (!dofs.is_array()) throw FieldError("dofs is not an array");
-        for (std::size_t i = 0; i < dofs.size(); ++i) {
-            const std::string where = "dofs[" + std::to_string(i) + "]";
-            SynthesisDof d;
-            const std::string name = text(field(dofs[i], "name", where), where + ".name");
-            try {
-                const std::vector<DegreeOfFreedom> parsed = parseDegreesOfFreedom(name);
-                if (parsed.size() != 1) throw std::invalid_argument("not one DoF");
-                d.dof = parsed[0];
-            } catch (const std::invalid_argument&) {
-                throw FieldError(where + ".name: unknown degree of freedom '" + name + "'");
-            }
-            const json& applied = field(dofs[i], "applied", where);
-            const json& available = field(dofs[i], "available", where);
-            if (!applied.is_boolean() || !available.is_boolean())
-                throw FieldError(where + ": applied and available must be true or false");
-            d.applied = applied.get<bool>();
-            d.frames.available = available.get<bool>();
-            d.frames.parentJoint = integer(field(dofs[i], "parentJoint", where), where + ".parentJoint");
-            d.frames.childJoint = integer(field(dofs[i], "childJoint", where), where + ".childJoint");
-            d.frames.parentLocal = matrixFrom(field(dofs[i], "parentLocal", where), where + ".parentLocal", 3, 3);
-            d.frames.childLocal = matrixFrom(field(dofs[i], "childLocal", where), where + ".childLocal", 3, 3);
-            d.frames.side = number(field(dofs[i], "side", where), where + ".side");
-            m.dofs.push_back(d);
-        }
-        const json& sources = field(doc, "sources", "the document");
-        m.sources.period = integer(field(sources, "period", "sources"), "sources.period");
-        const int bandLimit = integer(field(sources, "bandLimit", "sources"), "sources.bandLimit");
-        const json& coefficients = field(sources, "coefficients", "sources");
-        if (m.sources.period < 2 || bandLimit < 0 || 2 * bandLimit >= m.sources.period + 1 ||
-            !coefficients.is_array() || coefficients.empty())
-            throw FieldError("sources: period, bandLimit or coefficients out of range");
-        m.sources.coefficients = complexFrom(coefficients, "sources.coefficients", coefficients.size(), bandLimit + 1);
-        const Eigen::Index features = static_cast<Eigen::Index>(m.dofs.size()) * m.sources.count();
-        const json& emotion = field(doc, "emotion", "the document");
-        m.neutralWeights = vectorFrom(field(emotion, "neutralWeights", "emotion"), "emotion.neutralWeights", features);
-        m.styleEffects =
-            matrixFrom(field(emotion, "styleEffects", "emotion"), "emotion.styleEffects", features, m.styleCount());
-        const json& preprocessing = field(doc, "preprocessing", "the document");
-        m.samples = integer(field(preprocessing, "samples", "preprocessing"), "preprocessing.samples");
-        m.cycleSelection =
-            text(field(preprocessing, "cycleSelection", "preprocessing"), "preprocessing.cycleSelection");
-        m.harmonics = integer(field(preprocessing, "harmonics", "preprocessing"), "preprocessing.harmonics");
-        m.vaf = number(field(preprocessing, "vaf", "preprocessing"), "preprocessing.vaf");
-        if (m.harmonics < 1 || m.harmonics > 100000) throw FieldError("preprocessing.harmonics out of range");
-        const json& perStyle = field(doc, "perStyle", "the document");
-        if (!perStyle.is_array() || static_cast<int>(perStyle.size()) != m.styleCount() + 1)
-            throw FieldError("perStyle must hold one entry per style, neutral first (" +
-                             std::to_string(m.styleCount() + 1) + ")");
-        const Eigen::Index dofCount = static_cast<Eigen::Index>(m.dofs.size());
-        for (std::size_t s = 0; s < perStyle.size(); ++s) {
-            const std::string where = "perStyle[" + std::to_string(s) + "]";
-            const json& p = perStyle[s];
-            const std::string style = text(field(p, "style", where), where + ".style");
-            if (style != (s == 0 ? m.neutral : m.styles[s - 1]))
-                throw FieldError(where + ".style '" + style + "' is not in the order of styles");
-            StyleTables t;
-            t.delays = vectorFrom(field(p, "delays", where), where + ".delays", features);
-            t.dofMeans = vectorFrom(field(p, "dofMeans", where), where + ".dofMeans", dofCount);
-            t.cycleSeconds = number(field(p, "cycleSeconds", where), where + ".cycleSeconds");
-            t.cyclesAveraged = integer(field(p, "cyclesAveraged", where), where + ".cyclesAveraged");
-            t.channelDisplacement =
-                vectorFrom(field(p, "channelDisplacement", where), where + ".channelDisplacement", m.channelCount());
-            t.channelCycles = complexFrom(field(p, "channelCycles", where), where + ".channelCycles", m.channelCount(),
-                                          m.harmonics + 1);
-            t.flexionCalibration = complexFrom(field(p, "flexionCalibration", where), where + ".flexionCalibration",
-                                               dofCount, m.harmonics + 1);
-            m.perStyle.push_back(t);
-        }
-        if (doc.contains("notes")) m.notes = stringsFrom(doc["notes"], "notes");
+        SynthesisModel m = doc.get<SynthesisModel>();
         // The synthesizer's own consistency checks (joint indices, channel layout) run here too.
         Synthesizer check(m);
         return m;
@@ -352,7 +254,7 @@ SynthesisModel synthesisModelFromJson(const std::string& source, const std::stri
         throw fail(std::string("model file: ") + error.what());
     } catch (const std::invalid_argument& error) {
         throw fail(error.what());
-    } catch (const json::exception& error) {
+    } catch (const json::exception& error) {  // not expected: every read above is checked
         throw fail(std::string("model file: ") + error.what());
     }
 }

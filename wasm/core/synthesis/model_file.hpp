@@ -10,6 +10,8 @@
 
 #include "synthesis.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 namespace anechoic {
@@ -23,5 +25,21 @@ std::string synthesisModelToJson(const SynthesisModel& model);
 // or wrong one); a document of another format, or of a newer version than kModelVersion, is
 // refused with a message that says so.
 SynthesisModel synthesisModelFromJson(const std::string& text, const std::string& fileName = "model.json");
+
+// The JSON of the model's parts (nlohmann, found by ADL), as the document above holds them. The
+// readers throw json_read::FieldError (io/json_read.hpp) with paths inside the value; the
+// SynthesisModel reader also checks every style's table sizes against the model, but not the
+// Synthesizer's own checks (joint indices, channel layout), which synthesisModelFromJson adds.
+// A StyleTables object carries no "style" name: the model writes it beside the tables.
+void to_json(nlohmann::json& j, const FootPoint& point);
+void from_json(const nlohmann::json& j, FootPoint& point);
+void to_json(nlohmann::json& j, const GroundContact& ground);
+void from_json(const nlohmann::json& j, GroundContact& ground);
+void to_json(nlohmann::json& j, const SynthesisDof& dof);
+void from_json(const nlohmann::json& j, SynthesisDof& dof);
+void to_json(nlohmann::json& j, const StyleTables& tables);
+void from_json(const nlohmann::json& j, StyleTables& tables);
+void to_json(nlohmann::json& j, const SynthesisModel& model);  // without "format" and "version"
+void from_json(const nlohmann::json& j, SynthesisModel& model);
 
 }  // namespace anechoic
