@@ -209,6 +209,9 @@ export interface TrialLabel {
   take: string;
 }
 
+/** One file's label, or why it has none (parseLabels, labelsFromFile). */
+export type LabelOrError = TrialLabel | { error: string };
+
 export interface DatasetOptions extends Omit<GaitOptions, 'roles'> {
   dofs?: string;  // "paper" | "all flexion" | "all angles" | "hip_l.flexion, knee_r.abduction, ..."
   samples?: number;
@@ -438,6 +441,10 @@ export interface AnechoicModule {
   viewerPositions(motion: Motion, options: Pick<GaitOptions, 'positionChannels'>): { positions: Float64Array; positionsReplaceOffsets: boolean };
   /** The default file-name rule, or `pattern` when given and matching. */
   labelFromFileName(fileName: string, pattern: string): TrialLabel & { matched: boolean };
+  /** Labels by a rule the user chooses (the CLI's --labels RULE, docs/cli.md): '' (the default guess), 'style_actor_take', 'actor_style_take', 'folder' (the style is the file's folder; names may be paths with '/'), a template '{actor}-{style}-T{take}', or a regular expression with (?<style>), (?<actor>), (?<take>) groups. A file the rule does not match gets `error` naming it; a bad rule throws. */
+  parseLabels(names: string[], rule: string): LabelOrError[];
+  /** Labels from a label file's text (CSV with a header naming file and style, optionally actor and take; or JSON); a row's file names a path or a file name. Throws naming the file and line for a bad file or a row that names none of `names`; a name no row names gets `error`. */
+  labelsFromFile(names: string[], text: string, fileName: string): LabelOrError[];
   /** The index-th trial as a Motion handle (caller deletes it), no text: the fast path. */
   generateDemoMotion(options: DemoCorpusOptions, index: number): Motion;
   /** BVH texts of every trial (195 by default, about 37 MB of text). */

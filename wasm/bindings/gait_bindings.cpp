@@ -13,12 +13,16 @@
 //            roles: [per trial {role: jointName} or null], labels: [per trial {actor, style, take} or null]}.
 //   viewerPositions(motion, options)    -> {positions: frames x (joints + end sites) x 3, positionsReplaceOffsets}
 //   labelFromFileName(name, pattern)    -> {actor, style, take, matched}
+//   parseLabels(names, rule)            -> per name {actor, style, take} or {error}; a bad rule throws
+//   labelsFromFile(names, text, fileName) -> the same from a CSV/JSON label file; a bad file, or a
+//                                          row naming none of the names, throws (labels.hpp)
 #include "anatomy.hpp"
 #include "convert.hpp"
 #include "dataset.hpp"
 #include "dataset_to_js.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
+#include "labels.hpp"
 #include "options_from_js.hpp"
 #include "trial_input.hpp"
 
@@ -134,6 +138,33 @@ val labelOfFile(const std::string& fileName, const std::string& pattern) {
     });
 }
 
+val fileLabelsToJs(const std::vector<FileLabel>& labels) {
+    val out = val::array();
+    for (const FileLabel& f : labels) {
+        val entry = val::object();
+        if (f.ok()) {
+            entry.set("actor", f.label.actor);
+            entry.set("style", f.label.style);
+            entry.set("take", f.label.take);
+        } else {
+            entry.set("error", f.error);
+        }
+        out.call<void>("push", entry);
+    }
+    return out;
+}
+
+val parseLabels(const val& names, const std::string& rule) {
+    return guarded([&] { return fileLabelsToJs(labelFiles(emscripten::vecFromJSArray<std::string>(names), rule)); });
+}
+
+val labelsFromFile(const val& names, const std::string& text, const std::string& fileName) {
+    return guarded([&] {
+        return fileLabelsToJs(
+            labelFilesFromTable(emscripten::vecFromJSArray<std::string>(names), readLabelTable(text, fileName)));
+    });
+}
+
 // {positions: frames x (joints + end sites) x 3, positionsReplaceOffsets}: what the viewer draws,
 // with the position-channel convention chosen as for the joint angles.
 val viewerPositions(const Motion& motion, const val& options) {
@@ -184,6 +215,8 @@ EMSCRIPTEN_BINDINGS(gait) {
     emscripten::function("buildDataset", &buildDatasetJs);
     emscripten::function("viewerPositions", &viewerPositions);
     emscripten::function("labelFromFileName", &labelOfFile);
+    emscripten::function("parseLabels", &parseLabels);
+    emscripten::function("labelsFromFile", &labelsFromFile);
 }
 
 }  // namespace anechoic::bindings

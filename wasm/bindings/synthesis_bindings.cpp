@@ -107,7 +107,7 @@ SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const 
         for (int i = 0; i < count; ++i)
             inputs.push_back(TrialInput{names[i].as<std::string>(),
                                         motions[i].as<Motion*>(emscripten::allow_raw_pointers()), std::nullopt,
-                                        std::nullopt});
+                                        std::nullopt, ""});
         SynthesisModel model = buildSynthesisModel(analyse(inputs, a), inputs, s);
         if (has(o, "keepDataStride")) model.ground.keepDataStride = o["keepDataStride"].as<bool>();
         return new SynthesizerHandle(std::move(model));

@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "inputs.hpp"
 #include "json_writer.hpp"
+#include "labels_option.hpp"
 #include "model_file.hpp"
 #include "options.hpp"
 #include "report_json.hpp"
@@ -34,6 +35,7 @@ struct Settings {
     AnalysisOptions analysis;
     std::string dofSpec = "paper";
     std::string out, csv;
+    LabelSource labels;
     SynthesisOptions synthesis;
     bool json = false, quiet = false;
     bool sweep = true;  // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
@@ -68,8 +70,22 @@ OptionParser analyzeOptions(Settings& s) {
               "as one cycle; without it such a clip has no full cycle and is unusable")
         .text("--neutral", "STYLE", a.dataset.neutralStyle,
               "the neutral style (default: normal or neutral when present)")
-        .text("--labels", "PATTERN", a.dataset.labelPattern,
-              "file-name pattern such as \"{actor}_{style}_{take}\" (default: dataset.hpp's rule)")
+        .custom(
+            "--labels", "RULE|FILE",
+            [&s](const std::string& value) {
+                try {
+                    s.labels = labelSource(value);
+                } catch (const std::invalid_argument& error) {
+                    throw UsageError(error.what());
+                }
+                s.analysis.dataset.labelPattern = s.labels.rule;
+            },
+            "how files are labelled (docs/cli.md): style_actor_take, actor_style_take, folder\n"
+            "(the style is the file's folder), a template such as \"{actor}-{style}-T{take}\",\n"
+            "a regular expression with (?<style>...), (?<actor>...), (?<take>...) groups, or a\n"
+            "label file (.csv with a header file,style[,actor,take], or .json); default: the\n"
+            "name's <actor>_<style>_<take> (Bandai: dataset-1_walk_<style>_<take>). A file the\n"
+            "rule does not match, or that the label file does not name, is unusable")
         .integer("--restarts", "R", a.separation.restarts, 1, 1000, "independent starts of the fit (default 3)")
         .integer("--iterations", "I", a.separation.maxIterations, 1, 100000, "iteration limit per start (default 100)")
         .integer(
@@ -552,14 +568,30 @@ int analyze(const std::vector<std::string>& args) {
         }
         parsed.push_back(std::move(p));
     }
+    std::vector<FileLabel> labels;
+    if (s.labels.fromFile()) {
+        std::vector<std::string> names;
+        for (const Parsed& p : parsed) names.push_back(p.file.name);
+        try {
+            labels = labelInputs(s.labels, names);
+        } catch (const std::invalid_argument& error) {
+            std::cerr << "anechoic analyze: " << error.what() << '\n';
+            return kInputError;
+        }
+    }
     std::vector<TrialInput> inputs;
     std::vector<int> trialOfFile;
-    for (const Parsed& p : parsed) {
+    for (std::size_t f = 0; f < parsed.size(); ++f) {
+        const Parsed& p = parsed[f];
         trialOfFile.push_back(p.result.ok() ? static_cast<int>(inputs.size()) : -1);
         if (!p.result.ok()) continue;
         TrialInput input;
         input.name = p.file.name;
         input.motion = &*p.result.motion;
+        if (!labels.empty()) {
+            input.label = labels[f].label;
+            input.labelError = labels[f].error;
+        }
         inputs.push_back(input);
     }
 

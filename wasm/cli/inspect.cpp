@@ -5,26 +5,30 @@
 #include "command.hpp"
 #include "dataset.hpp"
 #include "inputs.hpp"
+#include "labels_option.hpp"
 #include "options.hpp"
 #include "report_json.hpp"
 
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 namespace anechoic::cli {
 namespace {
 
 struct Inspection {
     InputFile file;
+    FileLabel label;
     BvhParseResult parsed;
     JointRoles roles;
     std::optional<GaitAnalysis> gait;
     std::string gaitError;  // when the gait analysis itself failed (missing roles are in gait.reason)
 };
 
-Inspection inspectFile(InputFile file) {
+Inspection inspectFile(InputFile file, FileLabel label) {
     Inspection out;
     out.file = std::move(file);
+    out.label = std::move(label);
     if (!out.file.error.empty()) return out;
     out.parsed = parseBvh(out.file.text, out.file.name);
     if (!out.parsed.ok()) return out;
@@ -44,8 +48,12 @@ void printText(const Inspection& in) {
     std::cout << in.file.name << ": " << m.joints.size() << " joints, " << m.endSites.size() << " end sites, "
               << m.channelCount << " channels, " << m.frameCount << " frames at " << m.fps() << " fps ("
               << m.frameCount * m.frameTime << " s)\n";
-    const TrialLabel label = labelFromFileName(in.file.name);
-    std::cout << "  label: actor '" << label.actor << "', style '" << label.style << "', take '" << label.take << "'\n";
+    const TrialLabel& label = in.label.label;
+    if (in.label.ok())
+        std::cout << "  label: actor '" << label.actor << "', style '" << label.style << "', take '" << label.take
+                  << "'\n";
+    else
+        std::cout << "  label: none: " << in.label.error << '\n';
     std::cout << "  roles:";
     for (int r = 0; r < kBodyRoleCount; ++r)
         std::cout << ' ' << roleName(roleAt(r)) << '='
@@ -96,13 +104,13 @@ void writeJson(const std::vector<Inspection>& all) {
         json.endArray().field("endSites", m.endSites.size()).field("channels", m.channelCount).endObject();
         json.field("frames", m.frameCount).field("frameTime", m.frameTime).field("fps", m.fps());
         json.field("duration", m.frameCount * m.frameTime);
-        const TrialLabel label = labelFromFileName(in.file.name);
-        json.key("label")
-            .beginObject()
-            .field("actor", label.actor)
-            .field("style", label.style)
-            .field("take", label.take)
-            .endObject();
+        const TrialLabel& label = in.label.label;
+        json.key("label").beginObject();
+        if (in.label.ok())
+            json.field("actor", label.actor).field("style", label.style).field("take", label.take);
+        else
+            json.field("error", in.label.error);
+        json.endObject();
         json.key("roles");
         writeRoles(json, m, in.roles);
         json.key("gait");
@@ -129,15 +137,27 @@ void writeJson(const std::vector<Inspection>& all) {
 int inspect(const std::vector<std::string>& args) {
     std::vector<std::string> patterns;
     bool asJson = false;
+    LabelSource labelsFrom;
     OptionParser parser(
-        "inspect", "usage: anechoic inspect [--json] FILES...",
+        "inspect", "usage: anechoic inspect [--json] [--labels RULE|FILE] FILES...",
         "FILES may be paths, folders (every .bvh inside, recursively), glob patterns, or - (standard input).\n"
-        "Per file: joints, channels, frames, frame rate, joint-role mapping, gait cycles, diagnostics.\n"
+        "Per file: joints, channels, frames, frame rate, label, joint-role mapping, gait cycles, diagnostics.\n"
         "Text goes to stdout and diagnostics to stderr.\n",
-        "Exit codes: 0 every file parsed, 1 some file could not be read or had an error, 2 wrong usage.\n");
-    parser.flag(
-        "--json", asJson,
-        "one JSON document on stdout instead of the text\n(schema \"anechoic-inspect\" version 1, docs/cli.md)");
+        "Exit codes: 0 every file parsed and labelled, 1 some file could not be read, had an error or\n"
+        "no label, 2 wrong usage.\n");
+    parser
+        .flag("--json", asJson,
+              "one JSON document on stdout instead of the text\n(schema \"anechoic-inspect\" version 1, docs/cli.md)")
+        .custom(
+            "--labels", "RULE|FILE",
+            [&labelsFrom](const std::string& value) {
+                try {
+                    labelsFrom = labelSource(value);
+                } catch (const std::invalid_argument& error) {
+                    throw UsageError(error.what());
+                }
+            },
+            "how files are labelled, as for analyze (docs/cli.md); default: the file-name guess");
     try {
         if (!parser.parse(args, patterns)) {
             std::cout << parser.help();
@@ -149,10 +169,20 @@ int inspect(const std::vector<std::string>& args) {
     }
     std::vector<Inspection> all;
     int status = kSuccess;
-    for (InputFile& file : collectInputs(patterns)) {
-        all.push_back(inspectFile(std::move(file)));
+    std::vector<InputFile> files = collectInputs(patterns);
+    std::vector<std::string> names;
+    for (const InputFile& file : files) names.push_back(file.name);
+    std::vector<FileLabel> labels;
+    try {
+        labels = labelInputs(labelsFrom, names);
+    } catch (const std::invalid_argument& error) {
+        std::cerr << "anechoic inspect: " << error.what() << '\n';
+        return kInputError;
+    }
+    for (std::size_t f = 0; f < files.size(); ++f) {
+        all.push_back(inspectFile(std::move(files[f]), labels[f]));
         const Inspection& in = all.back();
-        if (!in.file.error.empty() || !in.parsed.ok()) status = kInputError;
+        if (!in.file.error.empty() || !in.parsed.ok() || !in.label.ok()) status = kInputError;
         if (asJson) continue;
         if (!in.file.error.empty()) std::cerr << in.file.name << ": error: " << in.file.error << '\n';
         for (const Diagnostic& d : in.parsed.diagnostics) std::cerr << d.toString() << '\n';

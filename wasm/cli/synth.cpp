@@ -47,7 +47,7 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
             continue;
         }
         motions.push_back(std::make_unique<Motion>(std::move(*parsed.motion)));
-        inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, std::nullopt});
+        inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, std::nullopt, ""});
     }
     const AnalysisResult analysis = analyse(inputs, options);
     const SynthesisModel model = buildSynthesisModel(analysis, inputs, synthesis);

@@ -1,6 +1,7 @@
 #include "dataset.hpp"
 
 #include "diagnostics.hpp"
+#include "labels.hpp"
 #include "time_normalise.hpp"
 
 #include <algorithm>
@@ -26,80 +27,6 @@ std::vector<std::string> split(const std::string& s, char separator) {
             start = i + 1;
         }
     return out;
-}
-
-bool allDigits(const std::string& s) {
-    return !s.empty() &&
-           std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
-}
-
-std::string baseName(const std::string& path) {
-    std::string name = path.substr(path.find_last_of("/\\") == std::string::npos ? 0 : path.find_last_of("/\\") + 1);
-    const std::size_t dot = name.find_last_of('.');
-    if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
-    return name;
-}
-
-// Matches `name` against a pattern of literal text, "{field}" captures and "*" wildcards.
-bool matchPattern(const std::string& pattern, std::size_t p, const std::string& name, std::size_t n,
-                  TrialLabel& label) {
-    if (p == pattern.size()) return n == name.size();
-    if (pattern[p] == '*' || pattern[p] == '{') {
-        std::string field;
-        std::size_t next = p + 1;
-        if (pattern[p] == '{') {
-            const std::size_t close = pattern.find('}', p);
-            if (close == std::string::npos)
-                throw std::invalid_argument("label pattern \"" + pattern + "\": '{' without '}'");
-            field = pattern.substr(p + 1, close - p - 1);
-            next = close + 1;
-        }
-        for (std::size_t end = n + (field.empty() ? 0 : 1); end <= name.size(); ++end) {
-            TrialLabel attempt = label;
-            const std::string value = name.substr(n, end - n);
-            if (field == "actor")
-                attempt.actor = value;
-            else if (field == "style" || field == "emotion")
-                attempt.style = value;
-            else if (field == "take")
-                attempt.take = value;
-            else if (!field.empty() && field != "*")
-                throw std::invalid_argument("label pattern \"" + pattern + "\": unknown field {" + field +
-                                            "} (use {actor}, {style}, {take} or *)");
-            if (matchPattern(pattern, next, name, end, attempt)) {
-                label = attempt;
-                return true;
-            }
-        }
-        return false;
-    }
-    return n < name.size() && pattern[p] == name[n] && matchPattern(pattern, p + 1, name, n + 1, label);
-}
-
-TrialLabel defaultLabel(const std::string& name) {
-    const std::vector<std::string> tokens = split(name, '_');
-    TrialLabel label;
-    const std::size_t n = tokens.size();
-    const bool bandai = n >= 4 && tokens[0].rfind("dataset-", 0) == 0;  // dataset-<n>_<content>_<style>_<take>
-    if (bandai) {
-        label.style = tokens[n - 2];
-        label.take = tokens[n - 1];
-    } else if (n >= 3) {
-        label.take = tokens[n - 1];
-        label.style = tokens[n - 2];
-        for (std::size_t i = 0; i + 2 < n; ++i) label.actor += (i ? "_" : "") + tokens[i];
-    } else if (n == 2) {
-        if (allDigits(tokens[1])) {
-            label.style = tokens[0];
-            label.take = tokens[1];
-        } else {
-            label.actor = tokens[0];
-            label.style = tokens[1];
-        }
-    } else {
-        label.style = name;
-    }
-    return label;
 }
 
 // The roles an angle needs (both sides where its segment frames use the body's left).
@@ -200,16 +127,6 @@ bool cycleSelectionFromName(const std::string& name, CycleSelection& selection) 
     return false;
 }
 
-TrialLabel labelFromFileName(const std::string& fileName, const std::string& pattern, bool* matched) {
-    const std::string name = baseName(fileName);
-    if (matched) *matched = true;
-    if (pattern.empty()) return defaultLabel(name);
-    TrialLabel label;
-    if (matchPattern(pattern, 0, name, 0, label)) return label;
-    if (matched) *matched = false;
-    return defaultLabel(name);
-}
-
 std::vector<Eigen::MatrixXd> normalisedSamples(const Motion& motion, const JointRoles& roles,
                                                const DatasetOptions& options, TrialSummary& summary,
                                                std::vector<int>* cycleOfSample) {
@@ -295,8 +212,7 @@ Dataset buildDataset(const std::vector<TrialInput>& inputs, const DatasetOptions
         throw std::invalid_argument("samples per trajectory must be at least 2, got " +
                                     std::to_string(options.samples));
     if (options.dofs.empty()) throw std::invalid_argument("no degrees of freedom selected");
-    if (!options.labelPattern.empty())
-        labelFromFileName("", options.labelPattern);  // reject a malformed pattern up front
+    const LabelRule labelRule = parseLabelRule(options.labelPattern);  // a malformed rule throws here
     Dataset data;
     data.dofs = options.dofs;
     data.samples = options.samples;
@@ -306,11 +222,12 @@ Dataset buildDataset(const std::vector<TrialInput>& inputs, const DatasetOptions
         const TrialInput& input = inputs[t];
         TrialSummary summary;
         summary.name = input.name;
-        bool matched = true;
-        summary.label = input.label ? *input.label : labelFromFileName(input.name, options.labelPattern, &matched);
-        if (!matched) summary.notes.push_back("the file name does not match the label pattern: default labels used");
-        if (!input.motion) {
-            summary.reason = "no motion";
+        FileLabel label = !input.labelError.empty() ? FileLabel{{}, input.labelError}
+                          : input.label             ? FileLabel{*input.label, ""}
+                                                    : applyLabelRule(labelRule, input.name);
+        summary.label = label.label;
+        if (!input.motion || !label.ok()) {
+            summary.reason = input.motion ? label.error : "no motion";
             data.trials.push_back(summary);
             continue;
         }

@@ -49,9 +49,10 @@ struct TrialLabel {
     std::string actor, style, take;
 };
 // Default rule on the file's base name: "dataset-1_walk_angry_001" -> style angry, take 001;
-// "<actor>_<style>_<take>" -> all three; "<style>_<take>"; "<style>". A pattern such as
-// "{actor}-{style}-{take}" or "walk_{style}_*" (with * matching anything) overrides it; a name
-// the pattern does not match falls back to the default rule and `matched` is false.
+// "<actor>_<style>_<take>" -> all three; "<style>_<take>"; "<style>". A rule of labels.hpp
+// (style_actor_take, actor_style_take, folder, a template such as "{actor}-{style}-{take}",
+// a regular expression with named groups) overrides it; a name the rule does not match falls
+// back to the default rule and `matched` is false (buildDataset instead marks such a file unusable).
 TrialLabel labelFromFileName(const std::string& fileName, const std::string& pattern = "", bool* matched = nullptr);
 
 struct TrialInput {
@@ -59,6 +60,7 @@ struct TrialInput {
     const Motion* motion = nullptr;   // owned by the caller, must outlive buildDataset
     std::optional<JointRoles> roles;  // edited roles; found automatically when absent
     std::optional<TrialLabel> label;  // edited label; from the file name when absent
+    std::string labelError;           // why the file has no label (a label file without its row): unusable
 };
 
 struct DatasetOptions {
@@ -67,7 +69,8 @@ struct DatasetOptions {
     CycleSelection selection = CycleSelection::Middle;
     GaitOptions gait;
     PositionChannels positionChannels = PositionChannels::Auto;
-    std::string labelPattern;  // empty = the default rule
+    std::string labelPattern;  // a rule of labels.hpp; empty = the default rule. A file it does not
+                               // match is unusable, its reason saying why
     std::string neutralStyle;  // empty = "normal" or "neutral" when a trial has that style
 };
 
