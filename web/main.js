@@ -19,6 +19,7 @@ import { Provenance, settingsInWords } from './panels/provenance.js';
 import { askHowToAdd } from './panels/add-files-dialog.js';
 import { BackgroundSweep } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
+import { wirePageChrome } from './page-chrome.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -39,6 +40,7 @@ function showErrors(lines) {
   }));
 }
 
+wirePageChrome();
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
 const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus });

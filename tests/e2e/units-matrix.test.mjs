@@ -11,7 +11,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
-import { startApp, stopApp, openApp, clearApp, dropFiles, changedFraction, artifactsDir } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, changedFraction, averagedCells, artifactsDir } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
 import { convertBvh } from '../support/make-bvh.mjs';
 
@@ -74,25 +74,6 @@ function figureBox(png, level = 120) {
   return { top: top / png.height, bottom: (bottom + 1) / png.height, left: left / png.width, right: (right + 1) / png.width };
 }
 
-/**
- * The image averaged over a grid of cells (the view's adaptive resolution can render the same
- * frame at 50-100% of the canvas size): comparable whatever the size each was drawn at.
- */
-function cells(png, columns = 160) {
-  const rows = Math.round((columns * png.height) / png.width);
-  const out = { width: columns, height: rows, data: new Float64Array(columns * rows * 4) };
-  for (let r = 0; r < rows; ++r)
-    for (let c = 0; c < columns; ++c) {
-      const [y0, y1] = [Math.floor((r * png.height) / rows), Math.floor(((r + 1) * png.height) / rows)];
-      const [x0, x1] = [Math.floor((c * png.width) / columns), Math.floor(((c + 1) * png.width) / columns)];
-      const o = (r * columns + c) * 4;
-      for (let y = y0; y < y1; ++y)
-        for (let x = x0; x < x1; ++x)
-          for (let k = 0; k < 3; ++k) out.data[o + k] += png.data[(y * png.width + x) * 4 + k] / ((y1 - y0) * (x1 - x0));
-    }
-  return out;
-}
-
 function assertFramed(png, what) {
   const box = figureBox(png);
   const height = box.bottom - box.top;
@@ -121,7 +102,7 @@ test('a walk and its model in cm, m, inches, Z-up and CMU units: same size, same
       const png = await renderedFrame(page, `units-file-${label}-${mode}`);
       const height = assertFramed(png, `${label} file, ${mode}`);
       reference[mode] ??= png;
-      const changed = changedFraction(cells(reference[mode]), cells(png));
+      const changed = changedFraction(averagedCells(reference[mode]), averagedCells(png));
       report.push(`${label} file ${mode}: figure ${(100 * height).toFixed(1)}% high, ${(100 * changed).toFixed(2)}% of pixels differ from cm`);
       assert.ok(changed < 0.01, `${label} file, ${mode}: ${(100 * changed).toFixed(2)}% of the pixels differ from the centimetre walk`);
     }
@@ -138,7 +119,7 @@ test('a walk and its model in cm, m, inches, Z-up and CMU units: same size, same
       const png = await renderedFrame(page, `units-synth-${label}-${mode}`);
       const height = assertFramed(png, `${label} model, ${mode}`);
       synthReference[mode] ??= png;
-      const changed = changedFraction(cells(synthReference[mode]), cells(png));
+      const changed = changedFraction(averagedCells(synthReference[mode]), averagedCells(png));
       report.push(`${label} model ${mode}: figure ${(100 * height).toFixed(1)}% high, ${(100 * changed).toFixed(2)}% of pixels differ from cm`);
       assert.ok(changed < 0.01, `${label} model, ${mode}: ${(100 * changed).toFixed(2)}% of the pixels differ from the centimetre model`);
     }

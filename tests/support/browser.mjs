@@ -120,3 +120,23 @@ export function changedFraction(a, b, threshold = 24) {
   }
   return changed / (a.width * a.height);
 }
+
+/**
+ * The image averaged over a grid of cells (the view's adaptive resolution can render the same
+ * frame at 50-100% of the canvas size): comparable whatever the size each was drawn at.
+ */
+export function averagedCells(png, columns = 160) {
+  const rows = Math.round((columns * png.height) / png.width);
+  const out = { width: columns, height: rows, data: new Float64Array(columns * rows * 4) };
+  for (let r = 0; r < rows; ++r)
+    for (let c = 0; c < columns; ++c) {
+      const [y0, y1] = [Math.floor((r * png.height) / rows), Math.floor(((r + 1) * png.height) / rows)];
+      const [x0, x1] = [Math.floor((c * png.width) / columns), Math.floor(((c + 1) * png.width) / columns)];
+      const o = (r * columns + c) * 4;
+      for (let y = y0; y < y1; ++y)
+        for (let x = x0; x < x1; ++x)
+          for (let k = 0; k < 3; ++k) out.data[o + k] += png.data[(y * png.width + x) * 4 + k] / ((y1 - y0) * (x1 - x0));
+    }
+  return out;
+}
+

@@ -1,4 +1,5 @@
-// Keyboard-accessible tabs (WAI-ARIA pattern): click or arrow keys switch the visible panel.
+// Keyboard-accessible tabs (WAI-ARIA pattern): click, arrow keys, Home or End switch the visible panel
+// (one Tab stop for the tab list: the selected tab).
 // onSelect(tabId) after each switch (the session keeps the open tab).
 export function wireTabs(tablist, { onSelect = () => {} } = {}) {
   const tabs = Array.from(tablist.querySelectorAll('[role=tab]'));
@@ -26,6 +27,8 @@ export function wireTabs(tablist, { onSelect = () => {} } = {}) {
     if (i < 0) return;
     if (event.key === 'ArrowRight') select(tabs[(i + 1) % tabs.length], true);
     else if (event.key === 'ArrowLeft') select(tabs[(i + tabs.length - 1) % tabs.length], true);
+    else if (event.key === 'Home') select(tabs[0], true);
+    else if (event.key === 'End') select(tabs[tabs.length - 1], true);
     else return;
     event.preventDefault();
   });

@@ -32,7 +32,7 @@ export class Viewer {
     this.scaleBadge = document.createElement('div');
     this.scaleBadge.className = 'render-scale';
     this.scaleBadge.title = 'Resolution of the 3-D view: it is lowered automatically while frames take longer than 1/60 s.';
-    Object.assign(this.scaleBadge.style, { position: 'absolute', right: '0.6rem', top: '0.5rem', fontSize: '0.7rem',
+    Object.assign(this.scaleBadge.style, { position: 'absolute', right: '0.6rem', top: '0.5rem', fontSize: 'var(--small)',
       color: 'var(--muted)', pointerEvents: 'none' });
     canvas.after(this.scaleBadge);
     this.#showScale();
