@@ -45,6 +45,90 @@ int middleCycle(const GaitAnalysis& gait, int frameCount) {
     return *std::min_element(kept.begin(), kept.end(), [&](int a, int b) { return distance(a) < distance(b); });
 }
 
+void checkReconstructions(const std::vector<Eigen::MatrixXd>& reconstructions, int dofCount, int samples) {
+    for (std::size_t i = 0; i < reconstructions.size(); ++i)
+        if (reconstructions[i].rows() != dofCount || reconstructions[i].cols() != samples ||
+            !reconstructions[i].allFinite())
+            throw std::invalid_argument("reconstruction " + std::to_string(i) + ": expected " +
+                                        std::to_string(dofCount) + " x " + std::to_string(samples) +
+                                        " finite values, got " + std::to_string(reconstructions[i].rows()) + " x " +
+                                        std::to_string(reconstructions[i].cols()));
+}
+
+// Frame i of the cycle in the clip (a looping clip's frames run past its end).
+struct CycleFrames {
+    const GaitCycle& cycle;
+    int loop = 0;
+    int frameCount = 0;
+    int frames() const { return cycle.endFrame - cycle.startFrame; }
+    int source(int i) const {
+        int frame = cycle.startFrame + i;
+        if (loop > 0) frame %= loop;
+        return std::min(frame, frameCount - 1);
+    }
+};
+
+// The DoFs the walk sets (out.applied; a note for each other one), parents first so a DoF set
+// earlier is never moved by a later one.
+std::vector<int> flexionsToSet(const Motion& motion, const DatasetOptions& options, const AnatomicalFrames& frames,
+                               CycleReconstruction& out) {
+    const int dofCount = static_cast<int>(options.dofs.size());
+    std::vector<int> setOrder;
+    out.applied.assign(dofCount, false);
+    for (int d = 0; d < dofCount; ++d) {
+        const DegreeOfFreedom& dof = options.dofs[d];
+        const AngleJointFrames& f = frames.joints[static_cast<int>(dof.joint)];
+        EulerOrder order;
+        std::array<int, 3> columns;
+        if (dof.component != AngleComponent::Flexion)
+            out.notes.push_back(dof.name() + ": only flexions are set on the walk; it keeps its measured value");
+        else if (!f.available || !isStrictAncestor(motion.joints, f.parentJoint, f.childJoint))
+            out.notes.push_back(
+                dof.name() + ": its segments are not carried by a joint and its ancestor; it keeps its measured value");
+        else if (!eulerChannels(motion.joints[f.childJoint], order, columns))
+            out.notes.push_back(dof.name() + ": joint '" + motion.joints[f.childJoint].name +
+                                "' has not three distinct rotation channels; it keeps its measured value");
+        else {
+            out.applied[d] = true;
+            setOrder.push_back(d);
+        }
+    }
+    std::stable_sort(setOrder.begin(), setOrder.end(), [&](int a, int b) {
+        return frames.joints[static_cast<int>(options.dofs[a].joint)].childJoint <
+               frames.joints[static_cast<int>(options.dofs[b].joint)].childJoint;
+    });
+    return setOrder;
+}
+
+// The original cycle with each DoF of setOrder set to its measured flexion + (X^ - X)(phase).
+Motion reconstructedWalk(const CycleReconstruction& out, const Eigen::MatrixXd& reconstruction,
+                         const DatasetOptions& options, const CycleFrames& cut, const AnatomicalFrames& frames,
+                         const JointAngles& angles, const std::vector<int>& setOrder) {
+    std::vector<PeriodicInterpolant> difference;
+    for (int d = 0; d < static_cast<int>(options.dofs.size()); ++d) {
+        std::vector<double> row(options.samples);
+        for (int k = 0; k < options.samples; ++k) row[k] = reconstruction(d, k) - out.measured(d, k);
+        difference.emplace_back(row);
+    }
+    std::vector<Eigen::Quaterniond> locals, rotations;
+    Motion walk = out.original;
+    const int m = cut.frames();
+    for (int i = 0; i < m; ++i) {
+        double* channels = walk.frame(i);
+        jointRotations(walk.joints, channels, locals, rotations);
+        // The samples start at a right-foot contact; frame i of a left-foot cycle is alignPhase later.
+        double phase = static_cast<double>(i) / m - cut.cycle.alignPhase;
+        if (phase < 0) phase += 1;
+        for (int d : setOrder) {
+            const DegreeOfFreedom& dof = options.dofs[d];
+            const double target = angles.at(cut.source(i), dof.joint, AngleComponent::Flexion) + difference[d](phase);
+            setFlexion(walk.joints, dof.joint, frames.joints[static_cast<int>(dof.joint)], target, channels, locals,
+                       rotations);
+        }
+    }
+    return walk;
+}
+
 }  // namespace
 
 CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptions& options, int sampleOfTrial,
@@ -69,14 +153,7 @@ CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptio
     if (sampleOfTrial < 0 || sampleOfTrial >= sampleCount)
         throw std::invalid_argument("reconstruction: sample " + std::to_string(sampleOfTrial) + " of trial '" +
                                     trial.name + "' is outside 0.." + std::to_string(sampleCount - 1));
-    const int dofCount = static_cast<int>(options.dofs.size());
-    for (std::size_t i = 0; i < reconstructions.size(); ++i)
-        if (reconstructions[i].rows() != dofCount || reconstructions[i].cols() != options.samples ||
-            !reconstructions[i].allFinite())
-            throw std::invalid_argument("reconstruction " + std::to_string(i) + ": expected " +
-                                        std::to_string(dofCount) + " x " + std::to_string(options.samples) +
-                                        " finite values, got " + std::to_string(reconstructions[i].rows()) + " x " +
-                                        std::to_string(reconstructions[i].cols()));
+    checkReconstructions(reconstructions, static_cast<int>(options.dofs.size()), options.samples);
 
     CycleReconstruction out;
     out.measured = samples[sampleOfTrial];
@@ -91,13 +168,8 @@ CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptio
     out.startFrame = cycle.startFrame;
     out.endFrame = cycle.endFrame;
     out.positionsReplaceOffsets = summary.positionsReplaceOffsets;
-    const int m = cycle.endFrame - cycle.startFrame;
-    const int loop = summary.gait.loopPeriod;
-    const auto sourceFrame = [&](int i) {
-        int frame = cycle.startFrame + i;
-        if (loop > 0) frame %= loop;
-        return std::min(frame, motion.frameCount - 1);
-    };
+    const CycleFrames cut{cycle, summary.gait.loopPeriod, motion.frameCount};
+    const int m = cut.frames();
 
     out.original.joints = motion.joints;
     out.original.endSites = motion.endSites;
@@ -105,64 +177,16 @@ CycleReconstruction reconstructCycle(const TrialInput& trial, const DatasetOptio
     out.original.frameTime = motion.frameTime;
     out.original.frameCount = m;
     out.original.frames.resize(static_cast<std::size_t>(m) * motion.channelCount);
-    for (int i = 0; i < m; ++i) std::copy_n(motion.frame(sourceFrame(i)), motion.channelCount, out.original.frame(i));
+    for (int i = 0; i < m; ++i) std::copy_n(motion.frame(cut.source(i)), motion.channelCount, out.original.frame(i));
 
     // The flexions as the dataset measured them, in the trial's own segment frames.
     const SkeletonTrack track = sampleSkeleton(
         motion, summary.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
-    const AnatomicalFrames frames = anatomicalFrames(motion, track, roles, trial.name);
+    const AnatomicalFrames segments = anatomicalFrames(motion, track, roles, trial.name);
     const JointAngles angles = computeJointAngles(motion, track, roles, trial.name);
-    std::vector<int> setOrder;
-    out.applied.assign(dofCount, false);
-    for (int d = 0; d < dofCount; ++d) {
-        const DegreeOfFreedom& dof = options.dofs[d];
-        const AngleJointFrames& f = frames.joints[static_cast<int>(dof.joint)];
-        EulerOrder order;
-        std::array<int, 3> columns;
-        if (dof.component != AngleComponent::Flexion)
-            out.notes.push_back(dof.name() + ": only flexions are set on the walk; it keeps its measured value");
-        else if (!f.available || !isStrictAncestor(motion.joints, f.parentJoint, f.childJoint))
-            out.notes.push_back(
-                dof.name() + ": its segments are not carried by a joint and its ancestor; it keeps its measured value");
-        else if (!eulerChannels(motion.joints[f.childJoint], order, columns))
-            out.notes.push_back(dof.name() + ": joint '" + motion.joints[f.childJoint].name +
-                                "' has not three distinct rotation channels; it keeps its measured value");
-        else {
-            out.applied[d] = true;
-            setOrder.push_back(d);
-        }
-    }
-    // Parents first, so a DoF set earlier is never moved by a later one.
-    std::stable_sort(setOrder.begin(), setOrder.end(), [&](int a, int b) {
-        return frames.joints[static_cast<int>(options.dofs[a].joint)].childJoint <
-               frames.joints[static_cast<int>(options.dofs[b].joint)].childJoint;
-    });
-
-    std::vector<Eigen::Quaterniond> locals, rotations;
-    for (const Eigen::MatrixXd& reconstruction : reconstructions) {
-        std::vector<PeriodicInterpolant> difference;
-        for (int d = 0; d < dofCount; ++d) {
-            std::vector<double> row(options.samples);
-            for (int k = 0; k < options.samples; ++k) row[k] = reconstruction(d, k) - out.measured(d, k);
-            difference.emplace_back(row);
-        }
-        Motion walk = out.original;
-        for (int i = 0; i < m; ++i) {
-            double* channels = walk.frame(i);
-            jointRotations(walk.joints, channels, locals, rotations);
-            // The samples start at a right-foot contact; frame i of a left-foot cycle is alignPhase later.
-            double phase = static_cast<double>(i) / m - cycle.alignPhase;
-            if (phase < 0) phase += 1;
-            for (int d : setOrder) {
-                const DegreeOfFreedom& dof = options.dofs[d];
-                const double target =
-                    angles.at(sourceFrame(i), dof.joint, AngleComponent::Flexion) + difference[d](phase);
-                setFlexion(walk.joints, dof.joint, frames.joints[static_cast<int>(dof.joint)], target, channels, locals,
-                           rotations);
-            }
-        }
-        out.reconstructions.push_back(std::move(walk));
-    }
+    const std::vector<int> setOrder = flexionsToSet(motion, options, segments, out);
+    for (const Eigen::MatrixXd& reconstruction : reconstructions)
+        out.reconstructions.push_back(reconstructedWalk(out, reconstruction, options, cut, segments, angles, setOrder));
     return out;
 }
 
