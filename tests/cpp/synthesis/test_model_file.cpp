@@ -276,3 +276,20 @@ TEST(ModelFile, OutOfRangeIndicesAndMismatchedSizesSayWhatAndWhere) {
     huge.replace(huge.find("\"legLength\":") + 12, 1, "1e400,\"x\":");
     EXPECT_PRED2(contains, messageOf(huge), "m.json: error: not valid JSON");
 }
+
+TEST(ModelFile, AFileWithoutEveryOptionalFieldLoads) {
+    // A version-1 file as the first writers made it: no ground contact, carrier, skeleton trial
+    // count, stride option or notes. It loads as a root-carried, constant-speed model.
+    json doc = json::parse(synthesisModelToJson(fittedModel()));
+    doc.erase("ground");
+    doc.erase("notes");
+    doc["skeleton"].erase("translationJoint");
+    doc["skeleton"].erase("skeletonTrials");
+    const SynthesisModel loaded = synthesisModelFromJson(doc.dump(), "old.json");
+    EXPECT_FALSE(loaded.ground.available);
+    EXPECT_EQ(loaded.translationJoint, 0);
+    EXPECT_EQ(loaded.skeletonTrials, 0);
+    EXPECT_TRUE(loaded.notes.empty());
+    EXPECT_EQ(loaded.perStyle.size(), fittedModel().perStyle.size());
+    EXPECT_TRUE(loaded.perStyle[1].channelCycles == fittedModel().perStyle[1].channelCycles);
+}
