@@ -30,7 +30,12 @@ export function acceptFiles({ zone, inputs, onFiles }) {
 
 // A dropped folder: every file in it and its subfolders.
 async function readEntry(entry) {
-  if (entry.isFile) return [await new Promise((resolve, reject) => entry.file(resolve, reject))];
+  if (entry.isFile) {
+    const file = await new Promise((resolve, reject) => entry.file(resolve, reject));
+    // A dropped folder's files have no webkitRelativePath: keep the path (the "folder per style" labels read it).
+    file.relativePath = entry.fullPath.replace(/^\//, '');
+    return [file];
+  }
   const reader = entry.createReader();
   const children = [];
   for (;;) {
@@ -52,7 +57,7 @@ export function sortDropped(files) {
   const isBvh = (f) => /\.bvh$/i.test(f.name);
   const tooLarge = files.filter((f) => isBvh(f) && f.size > maxFileBytes);
   const bvh = files.filter((f) => isBvh(f) && f.size <= maxFileBytes)
-    .map((f) => ({ name: f.webkitRelativePath || f.name, text: () => f.text() }));
+    .map((f) => ({ name: f.webkitRelativePath || f.relativePath || f.name, text: () => f.text() }));
   return {
     bvh,
     problems: tooLarge.map((f) => ({ severity: 'error',

@@ -16,6 +16,9 @@ export class FileStore {
     // camera: viewer.cameraState(), styleValues: {style: value}, tab: id}
     this.view = {};
     this.gaitOptions = { useLoopingClips: false }; // as the analysis settings say
+    // How files get their labels (actor, style, take): {rule} for the worker's parseLabels ('' the
+    // default guess) or {table: {fileName, text}}, a label file; later files follow it too.
+    this.labelRule = { rule: '' };
     this.nextId = 1;
     this.loading = null; // a promise while the demo corpus is being generated
     this.onChange = onChange;
@@ -30,14 +33,14 @@ export class FileStore {
     return this.files.find((f) => f.id === id);
   }
 
-  /** The files an analysis would use now. */
+  /** The files an analysis would use now: ticked, and labelled (a file the label rule does not match is left out, as in the CLI). */
   get inUse() {
-    return this.usable.filter((f) => f.included);
+    return this.usable.filter((f) => f.included && !f.labelError);
   }
 
-  /** What the data in use are, as text equal for equal data: names, styles and role edits of the files in use. */
+  /** What the data in use are, as text equal for equal data: names, labels and role edits of the files in use. */
   dataKey(files = this.inUse) {
-    return JSON.stringify(files.map(({ name, style, roleEdits, demo }) => [name, style, roleEdits ?? null, Boolean(demo)]));
+    return JSON.stringify(files.map(({ name, actor, style, take, roleEdits, demo }) => [name, actor ?? '', style, take ?? '', roleEdits ?? null, Boolean(demo)]));
   }
 
   /** The data in use in words: "195 demo walks", "3 of your files", "195 demo walks + 3 of your files". */
@@ -84,14 +87,15 @@ export class FileStore {
     for (const [i, source] of sources.entries()) {
       this.onStatus(`Parsing ${source.name} (${i + 1} of ${sources.length})…`);
       const id = this.nextId++;
-      const file = { id, name: source.name, text: '', included: source.included ?? true, style: source.style ?? '',
-        summary: null, diagnostics: [], demo: false };
+      const file = { id, name: source.name, text: '', included: source.included ?? true, actor: source.actor ?? '', style: source.style ?? '',
+        take: source.take ?? '', labelError: source.labelError ?? '', summary: null, diagnostics: [], demo: false };
       try {
         file.text = await source.text();
         const result = await this.client.call('addFile', { id, name: file.name, text: file.text });
         file.summary = result.summary;
         file.diagnostics = result.diagnostics;
-        file.style = source.style ?? result.style;
+        // Labels kept with the session, else the default guess (the rule, if any, follows below).
+        Object.assign(file, { actor: source.actor ?? result.actor, style: source.style ?? result.style, take: source.take ?? result.take });
         file.roles = result.roles;
         file.jointNames = result.jointNames;
         file.roleEdits = source.roleEdits ?? null;
@@ -102,8 +106,19 @@ export class FileStore {
       problems.push(...file.diagnostics.filter((d) => d.severity === 'error'));
       this.onChange();
     }
+    const added = this.files.slice(-sources.length);
+    // New files follow the rule in use; files restored with their labels keep them.
+    const unlabelled = added.filter((f, i) => sources[i].style === undefined);
+    if ((this.labelRule.rule || this.labelRule.table) && unlabelled.length) {
+      try {
+        await this.#label(unlabelled);
+      } catch (error) {
+        problems.push({ severity: 'error', text: `Labels: ${error.message}` });
+      }
+      this.onChange();
+    }
     this.persist();
-    this.scanGait(this.files.slice(-sources.length));
+    this.scanGait(added);
     return problems;
   }
 
@@ -159,6 +174,7 @@ export class FileStore {
     this.shown = null;
     this.results = null;
     this.view = {};
+    this.labelRule = { rule: '' };
     this.onChange();
   }
 
@@ -168,10 +184,47 @@ export class FileStore {
     this.persist();
   }
 
-  setStyle(id, style) {
-    this.byId(id).style = style.trim();
+  /** One label field (actor, style or take) of one file, as edited in the list. */
+  setLabel(id, field, value) {
+    if (!['actor', 'style', 'take'].includes(field)) throw new Error(`setLabel: no label field "${field}"`);
+    const file = this.byId(id);
+    file[field] = value.trim();
+    if (file.style) file.labelError = ''; // a typed-in style labels a file the rule did not match
     this.onChange();
     this.persist();
+  }
+
+  /**
+   * Labels every file by `rule` (the CLI's --labels rules, parsed in the worker) or by a label file
+   * `table` ({fileName, text}). A bad rule or label file throws and changes nothing; a file the rule
+   * does not match gets no label and says why (labelError): it is left out of the analysis, as the
+   * CLI leaves it out, until its label is typed in. Edits made in the list are replaced.
+   */
+  async applyLabels({ rule = '', table = null }) {
+    const previous = this.labelRule;
+    this.labelRule = table ? { table } : { rule };
+    try {
+      await this.#label(this.files);
+    } catch (error) {
+      this.labelRule = previous;
+      throw error;
+    }
+    this.onChange();
+    this.persist();
+    const unmatched = this.files.filter((f) => f.labelError);
+    return { labelled: this.files.length - unmatched.length, unmatched };
+  }
+
+  // Every name goes to the worker (a label file's rows must each name a loaded file); `files` take theirs.
+  async #label(files) {
+    const names = this.files.map((f) => f.name);
+    const { labels } = await this.client.call('labelFiles', { names, ...this.labelRule });
+    const byName = new Map(names.map((name, i) => [name, labels[i]]));
+    for (const file of files) {
+      const label = byName.get(file.name);
+      if (label.error) Object.assign(file, { actor: '', style: '', take: '', labelError: label.error });
+      else Object.assign(file, { actor: label.actor, style: label.style, take: label.take, labelError: '' });
+    }
   }
 
   /** Edited joint roles {role: jointName}, used by the analysis instead of the automatic ones. */
@@ -205,8 +258,10 @@ export class FileStore {
   persist() {
     saveSession({
       demo: this.demo,
-      demoFlags: this.files.filter((f) => f.demo).map(({ name, included, style }) => ({ name, included, style })),
-      files: this.files.filter((f) => !f.demo).map(({ name, text, included, style, roleEdits }) => ({ name, text, included, style, roleEdits })),
+      demoFlags: this.files.filter((f) => f.demo).map(({ name, included, actor, style, take, labelError }) => ({ name, included, actor, style, take, labelError })),
+      files: this.files.filter((f) => !f.demo).map(({ name, text, included, actor, style, take, labelError, roleEdits }) =>
+        ({ name, text, included, actor, style, take, labelError, roleEdits })),
+      labelRule: this.labelRule,
       shown: this.shown,
       results: this.results,
       view: this.view,
@@ -230,9 +285,15 @@ export class FileStore {
     if (session.demo) {
       await this.loadDemo(session.demo);
       const flags = new Map(session.demoFlags.map((f) => [f.name, f]));
-      for (const f of this.files) Object.assign(f, { included: flags.get(f.name)?.included ?? true, style: flags.get(f.name)?.style ?? f.style });
+      for (const f of this.files) {
+        const saved = flags.get(f.name) ?? {};
+        Object.assign(f, { included: saved.included ?? true, actor: saved.actor ?? f.actor, style: saved.style ?? f.style, take: saved.take ?? f.take, labelError: saved.labelError ?? '' });
+      }
     }
-    await this.addFiles(session.files.map(({ name, text, included, style, roleEdits }) => ({ name, included, style, roleEdits, text: async () => text })));
+    // Sessions saved before actor and take were kept have style only: the default guess gives the rest.
+    await this.addFiles(session.files.map(({ name, text, included, actor, style, take, labelError, roleEdits }) =>
+      ({ name, included, actor, style, take, labelError, roleEdits, text: async () => text })));
+    this.labelRule = session.labelRule ?? { rule: '' };
     this.shown = session.shown;
     this.results = session.results ?? null;
     this.onChange();

@@ -7,6 +7,7 @@ import { Stage } from './viewer/stage.js';
 import { Presentation } from './presentation.js';
 import { acceptFiles, sortDropped } from './file-drop.js';
 import { FileList } from './panels/file-list.js';
+import { wireLabelControls } from './panels/label-controls.js';
 import { FileStore } from './file-store.js';
 import { wireAvatarControls } from './panels/avatar-controls.js';
 import { wireExportPanel } from './panels/export-panel.js';
@@ -61,9 +62,10 @@ const fileList = new FileList({
   summary: $('file-summary'),
   onSelect: (id) => showFile(id),
   onToggle: (id, included) => store.setIncluded(id, included),
-  onStyle: (id, style) => store.setStyle(id, style),
+  onLabel: (id, field, value) => store.setLabel(id, field, value),
   onMapRoles: (id) => roleEditor.open(store.byId(id)),
 });
+const labelControls = wireLabelControls($('files-panel'), { store });
 const roleEditor = new RoleEditor($('role-dialog'), (id, edits) => store.setRoleEdits(id, edits));
 presentation.addEventListener('shown', ({ detail }) => {
   const selected = detail.kind === 'file' ? detail.fileId : null;
@@ -133,6 +135,7 @@ $('use-own').addEventListener('click', async () => {
 
 $('clear-session').addEventListener('click', async () => {
   await store.clear();
+  labelControls.sync();
   await forgetResults();
   presentation.clear();
   $('errors').replaceChildren();
@@ -251,6 +254,7 @@ async function start() {
     setStatus(`Could not restore the last session: ${error.message}`);
   }
   if (restored) {
+    labelControls.sync();
     const { view } = store;
     if (view.pointJoints !== undefined) avatar.setPointJoints(view.pointJoints);
     await showFirstUsable(store.shown);

@@ -126,15 +126,22 @@ const handlers = {
     return { ready: true };
   },
 
-  // {id, name, text} -> {id, style, diagnostics, summary | null, roles, jointNames}; the motion stays in the worker.
+  // {id, name, text} -> {id, actor, style, take, diagnostics, summary | null, roles, jointNames}; the motion stays in the worker.
   async addFile({ id, name, text }) {
     const module = await wasm();
     const { motion, diagnostics } = module.parseBvh(text, name);
-    const { style } = module.labelFromFileName(name, '');
+    const { actor, style, take } = module.labelFromFileName(name, '');
     dropMotion(id);
-    if (!motion) return { id, style, diagnostics, summary: null };
+    if (!motion) return { id, actor, style, take, diagnostics, summary: null };
     motions.set(id, motion);
-    return { id, style, diagnostics, summary: summaryOf(motion), roles: module.jointRoles(motion), jointNames: motion.jointNames() };
+    return { id, actor, style, take, diagnostics, summary: summaryOf(motion), roles: module.jointRoles(motion), jointNames: motion.jointNames() };
+  },
+
+  // Labels of `names` by a rule (parseLabels: the CLI's --labels rules) or a label file ({fileName, text}):
+  // per name {actor, style, take} or {error}; a bad rule or label file throws.
+  async labelFiles({ names, rule = '', table = null }) {
+    const module = await wasm();
+    return { labels: table ? module.labelsFromFile(names, table.text, table.fileName) : module.parseLabels(names, rule) };
   },
 
   // The built-in synthetic corpus, generated here straight into Motion handles (its BVH text
@@ -151,13 +158,14 @@ const handlers = {
       dropMotion(id);
       const motion = module.generateDemoMotion(options, i);
       motions.set(id, motion);
-      files.push({ id, name: trial.name, style: trial.style, diagnostics: [], summary: summaryOf(motion) });
+      const { actor, take } = module.labelFromFileName(trial.name, ''); // as the analysis always read them
+      files.push({ id, name: trial.name, actor, style: trial.style, take, diagnostics: [], summary: summaryOf(motion) });
       if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
     }
     return { files, total: layout.length, milliseconds: performance.now() - started };
   },
 
-  // The whole analysis on the files in use. `labels` carry edited styles, `roles` edited joint
+  // The whole analysis on the files in use. `labels` carry the files' labels, `roles` edited joint
   // roles; `cancel` is a SharedArrayBuffer whose first Int32 the page sets to 1 to stop the fit
   // at its next iteration.
   async analyse({ files, settings, cancel }, progress) {
@@ -165,7 +173,11 @@ const handlers = {
     const flag = cancel ? new Int32Array(cancel) : null;
     const motionsInUse = files.map((f) => motionOf(f.id));
     const names = files.map((f) => f.name);
-    const labels = files.map((f) => ({ ...module.labelFromFileName(f.name, ''), style: f.style }));
+    // Results saved before actor and take were kept: the default guess, as then.
+    const labels = files.map((f) => {
+      const guess = module.labelFromFileName(f.name, '');
+      return { actor: f.actor || guess.actor, style: f.style, take: f.take || guess.take };
+    });
     const roles = files.map((f) => f.roleEdits ?? null);
     const started = performance.now();
     const result = module.analyse(motionsInUse, names, { ...settings, labels, roles, synthesis: true }, (p) => {

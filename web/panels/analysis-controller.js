@@ -75,7 +75,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     }
     const inUse = store.inUse;
     const data = { dataKey: store.dataKey(inUse), data: store.describeData(inUse) }; // what these results are of
-    const files = inUse.map(({ id, name, style, roleEdits }) => ({ id, name, style, roleEdits }));
+    const files = inUse.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits }));
     if (!files.length) {
       status.textContent = 'No file is in use: tick some in the Files tab.';
       return;

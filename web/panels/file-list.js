@@ -1,7 +1,8 @@
 import { needsRoles } from './role-editor.js';
 
-// The Files panel: one row per file with what the parser found, a "use" checkbox, and the
-// file's diagnostics under it. Everything user-supplied is set as text, never as HTML.
+// The Files panel: one row per file with what the parser found, a "use" checkbox, its label
+// (actor, style, take: editable in place), and the file's diagnostics under it. Everything
+// user-supplied is set as text, never as HTML.
 
 // A file name as text nodes with a line-break opportunity after each _ - /, so that a long
 // name wraps between its parts ("a01_angry_" / "1.bvh") rather than in the middle of a word.
@@ -9,14 +10,16 @@ function breakableName(name) {
   return name.split(/(?<=[_\-/])/).flatMap((part, i) => (i ? [document.createElement('wbr'), document.createTextNode(part)] : [document.createTextNode(part)]));
 }
 
+const cycleColumn = 9; // use, file, actor, style, take, joints, frames, fps, secs, cycles
+
 export class FileList {
-  constructor({ table, summary, onSelect, onToggle, onStyle, onMapRoles }) {
+  constructor({ table, summary, onSelect, onToggle, onLabel, onMapRoles }) {
     this.onMapRoles = onMapRoles;
     this.body = table.querySelector('tbody');
     this.summary = summary;
     this.onSelect = onSelect;
     this.onToggle = onToggle;
-    this.onStyle = onStyle;
+    this.onLabel = onLabel;
     this.selectedId = null;
     this.styles = document.createElement('datalist');
     this.styles.id = 'known-styles';
@@ -42,22 +45,26 @@ export class FileList {
       name.append(...breakableName(file.name));
       name.disabled = !file.summary;
       name.addEventListener('click', () => this.onSelect(file.id));
-      const style = document.createElement('input');
-      style.type = 'text';
-      style.value = file.style ?? '';
-      style.size = 8;
-      style.setAttribute('list', 'known-styles');
-      style.setAttribute('aria-label', `style label of ${file.name}`);
-      style.addEventListener('change', () => this.onStyle(file.id, style.value));
+      const labelField = (field) => {
+        const input = document.createElement('input');
+        input.type = 'text';
+        input.className = `label-${field}`;
+        input.value = file[field] ?? '';
+        if (field === 'style') input.setAttribute('list', 'known-styles');
+        input.setAttribute('aria-label', `${field} label of ${file.name}`);
+        if (file.labelError) input.setAttribute('aria-invalid', 'true');
+        input.addEventListener('change', () => this.onLabel(file.id, field, input.value));
+        return input;
+      };
       const s = file.summary;
       const g = file.gait;
       const cycles = !s ? '—' : !g ? '…' : g.usable ? String(g.kept) : 'none';
-      const cells = [use, name, style, s?.jointCount ?? '—', s?.frameCount ?? '—',
+      const cells = [use, name, labelField('actor'), labelField('style'), labelField('take'), s?.jointCount ?? '—', s?.frameCount ?? '—',
         s ? (1 / s.frameTime).toFixed(1) : '—', s ? (s.frameCount * s.frameTime).toFixed(1) : '—', cycles];
       cells.forEach((content, i) => {
         const cell = document.createElement('td');
         if (i === 1) cell.className = 'name';
-        if (i === 7) {
+        if (i === cycleColumn) {
           cell.className = g && !g.usable ? 'cycles unusable' : 'cycles';
           cell.title = !g ? 'looking for gait cycles…' : g.usable ? `${g.kept} of ${g.found} gait cycles kept` : g.reason;
         }
@@ -81,11 +88,12 @@ export class FileList {
       rows.push(row);
       const notes = [...file.diagnostics];
       if (g && !g.usable) notes.push({ severity: 'warning', text: `${file.name}: no usable gait cycle: ${g.reason}` });
+      if (file.labelError) notes.push({ severity: 'warning', text: `${file.name}: no label, not used in the analysis until one is typed in: ${file.labelError}` });
       if (notes.length) {
         const detail = document.createElement('tr');
         detail.className = 'diagnostics';
         const cell = document.createElement('td');
-        cell.colSpan = 8;
+        cell.colSpan = cells.length;
         for (const d of notes) {
           const line = document.createElement('div');
           line.className = `diagnostic ${d.severity}`;
@@ -100,11 +108,12 @@ export class FileList {
     const known = [...new Set(files.map((f) => f.style).filter(Boolean))].sort();
     this.styles.replaceChildren(...known.map((k) => Object.assign(document.createElement('option'), { value: k })));
     const usable = files.filter((f) => f.summary).length;
-    const included = files.filter((f) => f.summary && f.included).length;
+    const included = files.filter((f) => f.summary && f.included && !f.labelError).length;
+    const unlabelled = files.filter((f) => f.labelError).length;
     const broken = files.length - usable;
     this.summary.textContent = files.length
       ? `${files.length} file${files.length === 1 ? '' : 's'}: ${usable} loaded (${included} in use)` +
-        (broken ? `, ${broken} with errors` : '') +
+        (broken ? `, ${broken} with errors` : '') + (unlabelled ? `, ${unlabelled} without a label` : '') +
         (mixed ? `; ${files.filter((f) => f.demo).length} demo walks and ${files.filter((f) => !f.demo).length} of your files` : '')
       : 'No files yet.';
   }
