@@ -72,6 +72,14 @@ test('style_actor_take names (neutral_01_000.bvh): the default guess is wrong, t
   await page.click('#tab-emotions');
   const words = await page.locator('.feature-words li').allTextContents();
   assert.deepEqual(words.map((w) => w.split(':')[0]).sort(), ['angry', 'fearful', 'happy', 'sad'], words.join('\n'));
+
+  // A reload keeps the labels, the edit and the rule.
+  const before = await shownLabels(page);
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
+  await page.click('#tab-files');
+  assert.deepEqual(await shownLabels(page), before);
+  assert.equal(await page.inputValue('#label-kind'), 'style_actor_take');
   assert.deepEqual(errors, []);
   await page.close();
 });
