@@ -384,6 +384,35 @@ export interface StimulusStudio {
   delete(): void;
 }
 
+/** Options of validateAcrossActors; the fit options as for separate(). */
+export interface ValidationOptions extends SeparationOptions {
+  /** The word for a group in messages: 'actor' (default), 'take' or 'file' (the groups themselves are the argument). */
+  groupBy?: 'actor' | 'take' | 'file';
+  minSources?: number;
+  maxSources?: number;
+  /** n of the style classification (the analysis's n). */
+  classifySources?: number;
+  positive?: boolean;
+  /** The chosen n is the smallest within this of the best held-out VAF (0.005 = half a percentage point). */
+  tolerance?: number;
+  fastIcaSeed?: number;
+}
+
+/** Leave-one-group-out validation: per method, VAF per n in-sample (fit on all rows) and held out (sources learned without the group, only its weights and delays fitted). */
+export interface ValidationResult {
+  by: string;
+  done: boolean;
+  /** Why not done (fewer than 2 groups, a sample without a group, too few rows for maxSources). */
+  reason: string;
+  cancelled: boolean;
+  groups: string[];
+  curves?: { method: 'pca' | 'fastica' | 'anechoic' | 'anechoic-positive'; n: Int32Array; inSampleVaf: Float64Array; heldOutVaf: Float64Array }[];
+  /** The smallest n whose anechoic held-out VAF is within `tolerance` of the best, and the rule in words. */
+  chosen?: { method: string; n: number; rule: string };
+  /** Each held-out sample's style from its held-out anechoic weights (nearest style mean, diagonal LDA); confusion[true][predicted] in `styles` order (neutral first); chance = the largest style's share. */
+  classification?: { sources: number; classifier: string; styles: string[]; confusion: number[][]; samples: number; accuracy: number; chance: number };
+}
+
 export interface AnechoicModule {
   /** A stimulus studio from an anechoic-lab-model JSON text; throws naming model.json for a bad model. */
   stimulusStudioFromJson(modelJson: string): StimulusStudio;
@@ -423,6 +452,8 @@ export interface AnechoicModule {
   /** The anechoic fit. progress (or null) is called every iteration; returning false cancels (best so far is returned). */
   separate(X: Matrix, options: SeparationOptions, progress: ((p: FitProgress) => boolean | void) | null): SeparationResult;
   baselineSweep(X: Matrix, options: SweepOptions, progress: ((p: SweepProgress) => boolean | void) | null): SweepResult;
+  /** Leave-one-actor-out validation (docs/emotion-model.md): X's rows sample-major (dataset.X of analyse or buildDataset), one group (actor) and style per sample. The same numbers as `anechoic analyze --validate`. progress({cell, cells}); false cancels. */
+  validateAcrossActors(X: Matrix, dofs: number, groups: string[], styles: string[], neutralStyle: string, options: ValidationOptions, progress: ((p: { cell: number; cells: number }) => boolean | void) | null): ValidationResult;
   crossValidateSources(X: Matrix, trialOfRow: ArrayLike<number>, options: CrossValidationOptions, progress: ((p: CrossValidationProgress) => boolean | void) | null): CrossValidationResult;
   /** VAF of each group of rows (labels[i] = group of row i). */
   vafByLabel(X: Matrix, Xhat: Matrix, labels: Int32Array | number[]): Float64Array;

@@ -11,6 +11,7 @@
 #include "options.hpp"
 #include "report_json.hpp"
 #include "synthesis.hpp"
+#include "validation_report.hpp"
 
 #include <unistd.h>
 
@@ -38,7 +39,16 @@ struct Settings {
     LabelSource labels;
     SynthesisOptions synthesis;
     bool json = false, quiet = false;
-    bool sweep = true;  // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
+    bool sweep = true;      // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
+    bool validate = false;  // leave-one-actor-out validation (pipeline/validation.hpp)
+    int validateMax = 8;
+    std::string validateBy = "actor";
+};
+
+// The validation's result and how long it took.
+struct ValidationRun {
+    ActorValidation result;
+    double seconds = 0;
 };
 
 // Every option of analyze, bound to the settings it fills (defaults are s's initial values).
@@ -120,6 +130,16 @@ OptionParser analyzeOptions(Settings& s) {
         .flag("--mean-skeleton", s.synthesis.meanSkeleton,
               "the model walks on bone offsets averaged over the trials with that skeleton")
         .text("--csv", "DIR", s.csv, "write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv")
+        .flag("--validate", s.validate,
+              "leave-one-actor-out validation (docs/emotion-model.md): held-out VAF per n for the\n"
+              "anechoic model, PCA and FastICA, the smallest n within 0.5 points of the best, and\n"
+              "the style classified from the held-out weights (confusion matrix, accuracy, chance);\n"
+              "refits every method once per actor and n: slow (minutes on the demo corpus)")
+        .integer("--validate-max", "N", s.validateMax, 1, 32, "largest n of the validation (default 8)")
+        .choice(
+            "--validate-by", "GROUP", {"actor", "take", "file"}, [&s](const std::string& by) { s.validateBy = by; },
+            "what a fold of --validate holds out: actor (default), take (new recordings of the\n"
+            "same actors, e.g. Bandai's single actor) or file")
         .flag("--json", s.json, "one JSON document on stdout instead of the tables (schema anechoic-analyze v1)")
         .flag("--quiet", s.quiet, "no progress on stderr");
     return p;
@@ -422,7 +442,8 @@ void writeEmotion(JsonWriter& json, const AnalysisResult& r, const std::vector<s
 }
 
 void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
-                   const std::string& failure, const Settings& s, const SweepResult& table) {
+                   const std::string& failure, const Settings& s, const SweepResult& table,
+                   const ValidationRun* validation = nullptr) {
     JsonWriter json(std::cout);
     const AnalysisOptions& o = s.analysis;
     json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
@@ -487,6 +508,10 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
                 .endObject();
         json.endArray();
         writeEmotion(json, *r, names);
+        if (validation) {
+            json.key("validation");
+            writeValidation(json, validation->result, validation->seconds);
+        }
         if (!r->cancelled) {
             json.key("model");
             writeModel(json, *r, o);
@@ -494,6 +519,30 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
     }
     json.endObject();
     std::cout << '\n';
+}
+
+// Leave-one-actor-out for n = 1..--validate-max (and the fitted n), with the analysis's fit options.
+std::unique_ptr<ValidationRun> validate(const AnalysisResult& r, const Settings& s, ProgressLine& progress) {
+    ActorValidationOptions o;
+    o.groupBy = s.validateBy;
+    o.maxSources = s.validateMax;
+    o.classifySources = r.separation.sources.count();
+    o.positive = s.analysis.separation.positive;
+    o.separation = s.analysis.separation;
+    o.separation.progress = nullptr;
+    const auto started = std::chrono::steady_clock::now();
+    o.progress = [&](const GroupValidationProgress& p) {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        progress.show("analyze: leave-one-" + s.validateBy + "-out, " + std::to_string(p.cell) + " of " +
+                          std::to_string(p.cells) + " fits done, " + fixed(seconds, 0) + " s",
+                      p.cell == p.cells);
+        return true;
+    };
+    auto run = std::make_unique<ValidationRun>();
+    run->result = validateAcrossActors(r.dataset, o);
+    run->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    progress.finish();
+    return run;
 }
 
 void printTables(const AnalysisResult& r, const SweepResult& table) {
@@ -633,10 +682,14 @@ int analyze(const std::vector<std::string>& args) {
         std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << " on "
                   << s.analysis.separation.threads << " thread(s)\n";
     const SweepResult table = vafTable(*result, s, progress);
-    if (s.json)
-        writeDocument(parsed, trialOfFile, result.get(), "", s, table);
-    else
+    std::unique_ptr<ValidationRun> validation;
+    if (s.validate && !result->cancelled) validation = validate(*result, s, progress);
+    if (s.json) {
+        writeDocument(parsed, trialOfFile, result.get(), "", s, table, validation.get());
+    } else {
         printTables(*result, table);
+        if (validation) printValidation(validation->result, validation->seconds);
+    }
 
     if (!s.out.empty()) {
         std::string modelText;

@@ -1,0 +1,96 @@
+// Leave-one-actor-out validation through the wasm binding (validateAcrossActors) and the native
+// CLI (analyze --validate --json): the same numbers from the same files, and a JS Error that
+// says why when the data cannot be validated.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { loadWasm } from '../support/wasm.mjs';
+
+const wasm = await loadWasm();
+const nativeCli = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
+const fit = { restarts: 1, maxIterations: 10, seed: 1 };
+
+// 3 actors x 5 styles x 1 take, as the page has them after analyse: X and per-sample labels.
+function demoDataset() {
+  // Sorted by name, the order in which the CLI reads a folder.
+  const files = wasm.generateDemoCorpus({ actors: 3, takes: 1 }).sort((a, b) => (a.name < b.name ? -1 : 1));
+  const motions = files.map(({ name, text }) => wasm.readBvh(text, name));
+  try {
+    const d = wasm.buildDataset(
+      motions,
+      files.map((f) => f.name),
+      { dofs: 'paper' },
+    );
+    const labels = Array.from(d.sampleTrial, (t) => d.trials[t].label);
+    return { files, d, actors: labels.map((l) => l.actor), styles: labels.map((l) => l.style) };
+  } finally {
+    for (const m of motions) m.delete();
+  }
+}
+
+test('validateAcrossActors: held-out curves, chosen n and confusion matrix; the native CLI gives the same numbers', () => {
+  const { files, d, actors, styles } = demoDataset();
+  const options = { ...fit, minSources: 1, maxSources: 2, classifySources: 2, positive: true };
+  let reports = 0;
+  const v = wasm.validateAcrossActors(d.X, d.dofs.length, actors, styles, d.neutralStyle, options, () => {
+    ++reports;
+  });
+  assert.equal(v.done, true, v.reason);
+  assert.equal(v.by, 'actor');
+  assert.deepEqual(v.groups, ['a01', 'a02', 'a03']);
+  assert.deepEqual(
+    v.curves.map((c) => c.method),
+    ['pca', 'fastica', 'anechoic-positive'],
+  );
+  assert.deepEqual(Array.from(v.curves[2].n), [1, 2]);
+  // (2 n x (3 folds + the in-sample fit)) for FastICA and the anechoic model, 4 PCA cells.
+  assert.equal(reports, 2 * 2 * 4 + 4);
+  for (const c of v.curves) for (const x of [...c.inSampleVaf, ...c.heldOutVaf]) assert.ok(x > 0.3 && x <= 1, `${c.method} ${x}`);
+  assert.ok(v.curves[2].heldOutVaf[1] > v.curves[0].heldOutVaf[1], 'the anechoic model beats PCA on new actors at n = 2');
+  assert.match(v.chosen.rule, /^n = [12]: the smallest n whose held-out VAF/);
+  const c = v.classification;
+  assert.deepEqual(c.styles, ['neutral', 'angry', 'fearful', 'happy', 'sad']);
+  assert.equal(c.samples, 15);
+  assert.equal(
+    c.confusion.flat().reduce((a, b) => a + b, 0),
+    15,
+  );
+  assert.equal(c.chance, 0.2);
+
+  if (!existsSync(nativeCli)) return;
+  const folder = mkdtempSync(join(tmpdir(), 'validate-'));
+  try {
+    for (const { name, text } of files) writeFileSync(join(folder, name), text);
+    const args = ['analyze', folder, '--validate', '--validate-max', '2', '--sources', '2', '--positive', '--no-sweep', '--no-emotion'];
+    const out = execFileSync(nativeCli, [...args, '--restarts', '1', '--iterations', '10', '--seed', '1', '--threads', '2', '--json', '--quiet'], {
+      encoding: 'utf8',
+      maxBuffer: 1 << 28,
+    });
+    const native = JSON.parse(out).validation;
+    assert.equal(native.done, true, native.reason);
+    assert.deepEqual(native.groups, v.groups);
+    for (let m = 0; m < 3; ++m)
+      for (const key of ['inSampleVaf', 'heldOutVaf'])
+        for (let k = 0; k < 2; ++k)
+          assert.ok(Math.abs(native.curves[m][key][k] - v.curves[m][key][k]) < 1e-9, `${native.curves[m].method} ${key} n = ${k + 1}: native ${native.curves[m][key][k]}, wasm ${v.curves[m][key][k]}`);
+    assert.equal(native.chosen.n, v.chosen.n);
+    assert.deepEqual(native.classification.confusion, c.confusion);
+    assert.equal(native.classification.accuracy, c.accuracy);
+  } finally {
+    rmSync(folder, { recursive: true, force: true });
+  }
+});
+
+test('validateAcrossActors says why it cannot run, and throws for bad arguments', () => {
+  const { d, actors, styles } = demoDataset();
+  const one = wasm.validateAcrossActors(d.X, d.dofs.length, actors.map(() => 'x'), styles, d.neutralStyle, fit, null);
+  assert.equal(one.done, false);
+  assert.equal(one.reason, 'leave-one-actor-out needs at least 2 actors; the files name 1 ("x")');
+  const byTake = wasm.validateAcrossActors(d.X, d.dofs.length, actors.map(() => ''), styles, d.neutralStyle, { ...fit, groupBy: 'take' }, null);
+  assert.match(byTake.reason, /15 of 15 samples come from files whose label names no take/);
+  assert.throws(() => wasm.validateAcrossActors(d.X, 7, actors, styles, d.neutralStyle, fit, null), /validateAcrossActors: X has 150 rows, 7 DoFs/);
+});
