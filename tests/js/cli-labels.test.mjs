@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -89,6 +89,18 @@ test('--labels folder and a CSV label file; a row naming no file stops with its 
   const stray = run(['analyze', renamed, '--labels', csv, ...quick]);
   assert.equal(stray.status, 1);
   assert.match(stray.stderr, /labels\.csv line 3: "nobody\.bvh" is none of the 10 files given/);
+});
+
+test('synth --fit --labels: the model has the styles the rule reads', { skip }, () => {
+  const model = join(dir, 'model.json');
+  const guessed = run(['synth', '--fit', renamed, '--model-out', model, '--sources', '2']);
+  assert.equal(guessed.status, 1, 'the default guess reads actors as styles: no neutral walk');
+  assert.match(guessed.stderr, /no neutral walk/);
+  const r = run(['synth', '--fit', renamed, '--labels', 'style_actor_take', '--model-out', model, '--sources', '2']);
+  assert.equal(r.status, 0, r.stderr);
+  const m = JSON.parse(readFileSync(model, 'utf8'));
+  assert.equal(m.neutral, 'neutral');
+  assert.deepEqual(m.styles, ['angry', 'fearful', 'happy', 'sad']);
 });
 
 test('wasm parseLabels and labelsFromFile give the CLI rules', () => {

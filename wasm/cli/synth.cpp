@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "diagnostics.hpp"
 #include "inputs.hpp"
+#include "labels_option.hpp"
 #include "model_file.hpp"
 #include "options.hpp"
 #include "synthesis.hpp"
@@ -30,11 +31,16 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 int fit(const std::vector<std::string>& files, const std::string& modelOut, const AnalysisOptions& options,
-        const SynthesisOptions& synthesis) {
+        const SynthesisOptions& synthesis, const LabelSource& labelsFrom) {
     std::vector<std::unique_ptr<Motion>> motions;
     std::vector<TrialInput> inputs;
     int failures = 0;
-    for (InputFile& file : collectInputs(files)) {
+    std::vector<InputFile> collected = collectInputs(files);
+    std::vector<std::string> names;
+    for (const InputFile& file : collected) names.push_back(file.name);
+    const std::vector<FileLabel> labels = labelInputs(labelsFrom, names);  // a bad label file throws
+    for (std::size_t f = 0; f < collected.size(); ++f) {
+        InputFile& file = collected[f];
         if (!file.error.empty()) {
             std::cerr << file.name << ": error: " << file.error << '\n';
             ++failures;
@@ -47,7 +53,7 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
             continue;
         }
         motions.push_back(std::make_unique<Motion>(std::move(*parsed.motion)));
-        inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, std::nullopt, ""});
+        inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, labels[f].label, labels[f].error});
     }
     const AnalysisResult analysis = analyse(inputs, options);
     const SynthesisModel model = buildSynthesisModel(analysis, inputs, synthesis);
@@ -69,6 +75,7 @@ struct Settings {
     bool fitting = false, keepDataStride = false, lockFeet = false;
     AnalysisOptions analysis;
     SynthesisOptions synthesis;
+    LabelSource labels;
 };
 
 // Every option of synth, bound to the settings it fills.
@@ -112,6 +119,16 @@ OptionParser synthOptions(Settings& s) {
         .flag("--fit", s.fitting, "fit a model to FILES instead of synthesising")
         .text("--model-out", "FILE", s.modelOut, "with --fit: where the model is written")
         .integer("--sources", "N", s.analysis.separation.sources, 1, 32, "with --fit: sources (default 3)")
+        .custom(
+            "--labels", "RULE|FILE",
+            [&s](const std::string& value) {
+                try {
+                    s.labels = labelSource(value);
+                } catch (const std::invalid_argument& error) {
+                    throw UsageError(error.what());
+                }
+            },
+            "with --fit: how files are labelled, as for analyze (docs/cli.md)")
         .integer(
             "--seed", "S", 0, OptionParser::kNoUpperBound,
             [&s](long long v) { s.analysis.separation.seed = static_cast<std::uint64_t>(v); },
@@ -151,7 +168,7 @@ int synth(const std::vector<std::string>& args) {
     }
     const std::string modelPath = s.fitting ? std::string() : positionals[0];
     try {
-        if (s.fitting) return fit(positionals, s.modelOut, s.analysis, s.synthesis);
+        if (s.fitting) return fit(positionals, s.modelOut, s.analysis, s.synthesis, s.labels);
         std::string text;
         if (!readInput(modelPath, text)) {
             std::cerr << modelPath << ": error: cannot read the file\n";
