@@ -193,7 +193,13 @@ const analysis = wireAnalysis($('analysis-panel'), {
     const results = { settings, summary: result, modelText: null, sweep: null, ...data };
     if (!result.cancelled) {
       // Fig. 1 is kept with these results once it is done (a reload shows it without recomputing).
-      sweep.run(analysis.results, client, settings).then((rows) => {
+      sweep.run(analysis.results, client, settings, {
+        onValidation: (validation) => {
+          if (store.results?.summary !== result) return; // a newer analysis replaced these results
+          analysis.showValidation(validation);
+          store.setResults({ ...store.results, validation });
+        },
+      }).then((rows) => {
         if (rows && store.results === results) store.setResults({ ...results, sweep: rows });
       });
     }
@@ -263,7 +269,8 @@ async function start() {
       analysis.writeSettings(r.settings);
       store.setGaitOptions({ useLoopingClips: $('set-loops').checked });
       analysis.showResults(r.summary, r.settings);
-      if (r.sweep) sweep.show(analysis.results, r.sweep, r.settings);
+      if (r.sweep) sweep.show(analysis.results, r.sweep, r.settings, r.validation ?? null);
+      if (r.validation) analysis.showValidation(r.validation);
       if (r.modelText) {
         const { model } = await client.call('loadModel', { text: r.modelText });
         await synthesis.useModel(model, model.styles.map((style) => view.styleValues?.[style] ?? 0));

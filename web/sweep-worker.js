@@ -25,4 +25,16 @@ serve(sweepMethods, {
     }));
     return { rows };
   },
+
+  // Leave-one-actor-out (validateAcrossActors): held-out VAF per n and method, the n it supports,
+  // and the styles classified on new actors. {done: false, reason} when the data cannot answer.
+  async validate({ X, dofs, actors, styles, neutral, options }, progress) {
+    const module = await moduleReady;
+    let last = 0;
+    const validation = module.validateAcrossActors(X, dofs, actors, styles, neutral, options, (p) => {
+      if (p.cell !== last) progress(p);
+      last = p.cell;
+    });
+    return { validation };
+  },
 });

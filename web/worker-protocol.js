@@ -11,7 +11,7 @@ export const sessionMethods = Object.freeze([
 ]);
 
 /** The background sweep worker (sweep-worker.js). */
-export const sweepMethods = Object.freeze(['init', 'sweep']);
+export const sweepMethods = Object.freeze(['init', 'sweep', 'validate']);
 
 /** Throws unless `handlers` has exactly the methods of `methods` (names the missing and the extra ones). */
 export function checkHandlers(methods, handlers) {

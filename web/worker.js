@@ -289,9 +289,16 @@ const handlers = {
   // X of the last analysis (rows x samples, row-major), for the background sweep.
   async datasetMatrix() {
     if (!lastAnalysis) throw new Error('no analysis yet');
-    const { X } = lastAnalysis.result.dataset;
+    const { dataset } = lastAnalysis.result;
+    const { X } = dataset;
     const data = X.data.slice();
-    return { X: { rows: X.rows, cols: X.cols, data }, transfer: [data.buffer] };
+    // Per sample (dofs rows each) its actor and style: what leave-one-actor-out validation needs.
+    const trialOf = Array.from(dataset.sampleTrial);
+    return {
+      X: { rows: X.rows, cols: X.cols, data }, dofs: dataset.dofs.length, neutral: dataset.neutralStyle,
+      actors: trialOf.map((t) => dataset.trials[t].label.actor), styles: trialOf.map((t) => dataset.trials[t].label.style),
+      transfer: [data.buffer],
+    };
   },
 
   async modelJson() {

@@ -1,7 +1,8 @@
 // Runs the analysis from the Analyse tab: settings -> worker, progress bar, cancel, results
 // into the Analyse and Emotions tabs.
-import { readSettings, writeSettings, settingsProblem, renderAnalysis } from './analysis-panel.js';
+import { readSettings, writeSettings, settingsProblem, renderAnalysis, plotWidth } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
+import { showConfusion } from '../plots/confusion-plot.js';
 import { parts } from './dom.js';
 import { createAnalysisProgress } from './analysis-progress.js';
 
@@ -42,6 +43,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
   function showResults(result, settings) {
     shown = { result, settings };
     renderAnalysis($('analysis-results'), result, settings);
+    $('validation-results').replaceChildren(); // the new results' validation follows Fig. 1 (showValidation)
     if (result.emotion) {
       $('emotions-empty').hidden = true;
       renderEmotions($('emotion-results'), result.emotion);
@@ -137,9 +139,21 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     $('emotions-empty').hidden = false;
     $('emotions-empty').textContent = 'Run the analysis first (tab 2, or “Analyse the walks” on the right).';
     $('emotion-results').replaceChildren();
+    $('validation-results').replaceChildren();
+  }
+
+  /** The style confusion on new actors (leave-one-actor-out) in the Emotions tab, or why there is none. */
+  function showValidation(validation) {
+    const holder = $('validation-results');
+    if (!validation.done) {
+      holder.replaceChildren(Object.assign(document.createElement('p'), { className: 'help', textContent: `No style classification on new actors: ${validation.reason}` }));
+      return;
+    }
+    showConfusion(holder, validation.classification, { width: plotWidth(), groups: validation.groups.length });
   }
 
   return {
+    showValidation,
     showResults,
     clearResults,
     writeSettings: (settings) => writeSettings(root, settings),

@@ -149,6 +149,16 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
   });
 }
 
-export function renderSweep(container, rows, settings) {
-  showVaf(container, rows, { stem: `vaf-vs-sources_${settings.dofs.replace(/\s+/g, '-')}`, width: plotWidth() });
+const validationMethods = { pca: 'PCA', fastica: 'FastICA', anechoic: 'anechoic', 'anechoic-positive': 'anechoic, positive' };
+
+/** Fig. 1: rows of the sweep; validation (optional, validateAcrossActors) adds the held-out curves and the chosen n. */
+export function renderSweep(container, rows, settings, validation = null) {
+  const done = validation?.done ? validation : null;
+  const heldOut = (done?.curves ?? []).flatMap((c) => Array.from(c.n, (n, i) => ({ method: validationMethods[c.method] ?? c.method, sources: n, vaf: c.heldOutVaf[i] })))
+    .filter((r) => Number.isFinite(r.vaf));
+  const chosen = done?.chosen?.n > 0 ? { sources: done.chosen.n, reason: done.chosen.rule } : null;
+  showVaf(container, rows, { stem: `vaf-vs-sources_${settings.dofs.replace(/\s+/g, '-')}`, width: plotWidth(), heldOut, chosen });
+  if (validation && !validation.done) {
+    container.append(Object.assign(document.createElement('p'), { className: 'help', id: 'validation-note', textContent: `No held-out curves: ${validation.reason}` }));
+  }
 }
