@@ -37,7 +37,11 @@ test('serve refuses handlers that differ from the method list, naming the differ
 
 test('serve answers a listed method with its result and an unknown one with an error', async () => {
   const scope = new FakeWorker();
-  serve(sweepMethods, { init: async () => ({ ready: true }), sweep: async (args, progress) => { progress({ cell: 1 }); return { rows: [args.n] }; } }, scope);
+  serve(sweepMethods, {
+    init: async () => ({ ready: true }),
+    sweep: async (args, progress) => { progress({ cell: 1 }); return { rows: [args.n] }; },
+    validate: async () => ({ validation: { done: false } }),
+  }, scope);
   const reply = async (data) => {
     scope.posted.length = 0;
     scope.dispatchEvent(Object.assign(new Event('message'), { data }));
