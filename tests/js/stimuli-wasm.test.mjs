@@ -77,7 +77,7 @@ test('the wasm reader refuses newer, malformed and tampered manifests with the r
   manifest.stimuli[0].parameters.fps = 25;
   assert.throws(() => studio.manifestPromise(JSON.stringify(manifest)), /stimuli\[0\]\.parameters differ/);
   assert.throws(() => studio.designCount('{"format": "anechoic-lab-stimulus-design", "version": 1, "base": {"fps": "60"}}'),
-    /base\.fps: must be a number/);
+    /base\.fps is not a number/);
   assert.throws(() => wasm.stimulusStudioFromJson('{}'), /model\.json/);
   assert.match(wasm.stimulusAppVersion(), /^\d+\.\d+\.\d+$/);
 });

@@ -56,11 +56,13 @@ struct TrialLabel {
 TrialLabel labelFromFileName(const std::string& fileName, const std::string& pattern = "", bool* matched = nullptr);
 
 struct TrialInput {
-    std::string name;                 // file name: labels come from it
-    const Motion* motion = nullptr;   // owned by the caller, must outlive buildDataset
-    std::optional<JointRoles> roles;  // edited roles; found automatically when absent
-    std::optional<TrialLabel> label;  // edited label; from the file name when absent
-    std::string labelError;           // why the file has no label (a label file without its row): unusable
+    std::string name;                // file name: labels come from it
+    const Motion* motion = nullptr;  // owned by the caller, must outlive buildDataset
+    // Default member initializers, so that {name, &motion} leaves the rest empty without a
+    // -Wmissing-field-initializers warning.
+    std::optional<JointRoles> roles = std::nullopt;  // edited roles; found automatically when absent
+    std::optional<TrialLabel> label = std::nullopt;  // edited label; from the file name when absent
+    std::string labelError = {};  // why the file has no label (a label file without its row): unusable
 };
 
 struct DatasetOptions {

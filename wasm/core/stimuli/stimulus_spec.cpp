@@ -1,6 +1,7 @@
 #include "stimulus_spec.hpp"
 
 #include "diagnostics.hpp"
+#include "json_read.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -16,26 +17,29 @@ using nlohmann::json;
     throw std::invalid_argument(where + ": " + what);
 }
 
+// The scalar readers are the core's (json_read); their FieldError ("base.fps is not a number")
+// becomes this module's std::invalid_argument.
+template <class Read>
+auto checked(Read read) {
+    try {
+        return read();
+    } catch (const json_read::FieldError& error) {
+        throw std::invalid_argument(error.what());
+    }
+}
 double number(const json& v, const std::string& where) {
-    if (!v.is_number()) fail(where, "must be a number");
-    const double x = v.get<double>();
+    const double x = checked([&] { return json_read::number(v, where); });
     if (!std::isfinite(x)) fail(where, "must be finite");
     return x;
 }
 bool flag(const json& v, const std::string& where) {
-    if (!v.is_boolean()) fail(where, "must be true or false");
-    return v.get<bool>();
+    return checked([&] { return json_read::flag(v, where); });
 }
 int integer(const json& v, const std::string& where, long long low, long long high) {
-    if (!v.is_number_integer()) fail(where, "must be an integer");
-    const long long x =
-        v.is_number_unsigned() && v.get<std::uint64_t>() > 0x7fffffffffffffffull ? high + 1 : v.get<long long>();
-    if (x < low || x > high) fail(where, "must be in " + std::to_string(low) + ".." + std::to_string(high));
-    return static_cast<int>(x);
+    return checked([&] { return json_read::integer(v, where, low, high); });
 }
 std::string text(const json& v, const std::string& where) {
-    if (!v.is_string()) fail(where, "must be a string");
-    return v.get<std::string>();
+    return checked([&] { return json_read::text(v, where); });
 }
 template <typename E>
 E choice(const json& v, const std::string& where, std::initializer_list<std::pair<const char*, E>> options) {
