@@ -21,6 +21,7 @@ import { askHowToAdd } from './panels/add-files-dialog.js';
 import { BackgroundSweep } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
 import { wirePageChrome } from './page-chrome.js';
+import { Tour } from './panels/tour.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -143,6 +144,7 @@ $('clear-session').addEventListener('click', async () => {
 });
 
 const tabs = wireTabs(document.querySelector('.tabs'), { onSelect: (tab) => store.setView({ tab }) });
+const tour = new Tour({ selectTab: (id) => tabs.select(id), startButton: $('tour-start') });
 const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), { getClient, presentation, setStatus, showErrors });
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
 const sweep = new BackgroundSweep({ wasmBase });
@@ -290,7 +292,8 @@ async function start() {
   document.body.dataset.session = restored ? 'restored' : 'new';
 }
 
-start().catch((error) => {
+// The tour starts by itself on a first visit only (not over a restored session or a shared stimulus).
+start().then(() => document.body.dataset.session === 'new' && tour.offer(), (error) => {
   setStatus(`The WebAssembly core failed to start: ${error.message}`);
   document.body.dataset.wasm = 'failed';
 });

@@ -48,7 +48,40 @@ export async function startServer() {
   return { url, stop: () => child.kill() };
 }
 
+// The guided tour starts by itself on a first visit, over the page. Every page the tests open
+// counts as a returning visitor (the tour was dismissed), except in firstVisitContext().
+const tourDismissed = () => {
+  try {
+    localStorage.setItem('anechoic-lab.tour', 'dismissed');
+  } catch {
+    // about:blank and other pages without storage
+  }
+};
+
 export async function launchBrowser() {
+  const browser = await launchChromium();
+  const newContext = browser.newContext.bind(browser);
+  browser.newContext = async (options) => {
+    const context = await newContext(options);
+    await context.addInitScript(tourDismissed);
+    return context;
+  };
+  browser.newPage = async (options) => {
+    const context = await browser.newContext(options);
+    const page = await context.newPage();
+    page.on('close', () => context.close().catch(() => {}));
+    return page;
+  };
+  browser.firstVisitContext = newContext;
+  return browser;
+}
+
+/** A context whose pages are a first visit: the tour starts by itself. */
+export function firstVisitContext(browser, options) {
+  return browser.firstVisitContext(options);
+}
+
+function launchChromium() {
   return chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     headless: true,
