@@ -71,7 +71,7 @@ async function assertReachable(page, size) {
     await control.scrollIntoViewIfNeeded();
     // A trial click: visible, enabled, and the topmost element where a person would click.
     await control.click({ trial: true, timeout: 5000 }).catch((error) => {
-      throw new Error(`${size}: ${selector} cannot be clicked: ${error.message.split('\n')[0]}`);
+      throw new Error(`${size}: ${selector} cannot be clicked: ${error.message.split("\n").slice(0, 12).join(" | ")}`);
     });
   }
 }
