@@ -245,7 +245,9 @@ async function openShareLink() {
 }
 
 async function start() {
-  await client.call('init', { wasmBase });
+  const { limits } = await client.call('init', { wasmBase });
+  analysis.setLimits(limits);
+  sweep.setLimits(limits);
   document.body.dataset.wasm = 'ready';
   try {
     if (await openShareLink()) {

@@ -1,5 +1,5 @@
 // A second worker for the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with
-// and without positivity, n = 1..8), so the sliders stay live in the main worker meanwhile.
+// and without positivity, n = 1..sweepSources of the core's limits()), so the sliders stay live in the main worker meanwhile.
 import { serve, loadModule, sweepMethods } from './worker-protocol.js';
 
 let moduleReady = null;

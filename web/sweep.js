@@ -1,18 +1,24 @@
 // Fig. 1 in the background after each analysis: the explained variance of PCA, FastICA and the
-// anechoic fit for 1-8 sources, in its own worker so that the sliders stay live in the session
+// anechoic fit for 1..sweepSources sources (the core's limits()), in its own worker so that the sliders stay live in the session
 // worker meanwhile. A new run stops the previous one (its worker is terminated).
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
 
-const options = { maxSources: 8, restarts: 1, maxIterations: 30, seed: 1 };
+const options = { restarts: 1, maxIterations: 30, seed: 1 };
 
 export class BackgroundSweep {
   #wasmBase;
   #client = null;
+  #sources = null; // the core's limits().sweepSources, set once the module is there
 
   constructor({ wasmBase }) {
     this.#wasmBase = wasmBase;
+  }
+
+  /** The core's option ranges (the module's limits()): the sweep refits n = 1..sweepSources. */
+  setLimits({ sweepSources }) {
+    this.#sources = sweepSources;
   }
 
   /** Draws Fig. 1 from `rows` and `validation` (a finished run's, e.g. from the saved session) at the top of `container`. */
@@ -34,13 +40,14 @@ export class BackgroundSweep {
     this.#client = mine;
     const holder = this.#holder(container);
     // One line whatever the progress text says: a note that wrapped and unwrapped moved the plots below it.
-    const note = Object.assign(document.createElement('p'), { className: 'help one-line', textContent: 'Explained variance for 1–8 sources: computing in the background…' });
+    const what = `Explained variance for 1–${this.#sources} sources`;
+    const note = Object.assign(document.createElement('p'), { className: 'help one-line', textContent: `${what}: computing in the background…` });
     holder.append(note);
     try {
       const { X } = await sessionClient.call('datasetMatrix');
       await mine.call('init', { wasmBase: this.#wasmBase });
-      const { rows } = await mine.call('sweep', { X, options }, {
-        onProgress: (p) => { note.textContent = `Explained variance for 1–8 sources: ${p.method}, ${p.sources} source(s) (${p.cell} of ${p.cells})…`; },
+      const { rows } = await mine.call('sweep', { X, options: { ...options, maxSources: this.#sources } }, {
+        onProgress: (p) => { note.textContent = `${what}: ${p.method}, ${p.sources} source(s) (${p.cell} of ${p.cells})…`; },
         transfer: [X.data.buffer],
       });
       renderSweep(holder, rows, settings);

@@ -122,8 +122,8 @@ function summaryOf(motion) {
 const handlers = {
   async init({ wasmBase }) {
     moduleReady = loadModule(wasmBase);
-    await moduleReady;
-    return { ready: true };
+    // The core's option ranges: the page's inputs and checks take theirs from here.
+    return { limits: (await moduleReady).limits() };
   },
 
   // {id, name, text} -> {id, actor, style, take, diagnostics, summary | null, roles, jointNames}; the motion stays in the worker.

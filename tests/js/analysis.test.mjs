@@ -66,6 +66,16 @@ test('analyse with one source finds the demo corpus\'s designed arm-swing effect
   }
 });
 
+test('limits(): the core\'s option ranges, the ones analyse enforces', () => {
+  const limits = wasm.limits();
+  assert.deepEqual(limits, { sources: { min: 1, max: 16 }, sweepSources: 8, samples: { min: 8, max: 10000 } });
+  assert.throws(() => wasm.analyse(motions, names, { ...quick, sources: limits.sources.max + 1 }, null),
+    /sources = 17 must be between 1 and 16/);
+  assert.throws(() => wasm.analyse(motions, names, { ...quick, samples: limits.samples.min - 1 }, null),
+    /samples per cycle must be 8\.\.10000, got 7/);
+  assert.equal(wasm.analyse(motions, names, { ...quick, samples: limits.samples.min }, null).dataset.X.cols, 8);
+});
+
 test('analyse: cancel from the progress callback, the browser size limit, bad options', () => {
   let calls = 0;
   const cancelled = wasm.analyse(motions, names, quick, (p) => (p.iteration === undefined ? undefined : ++calls < 2));

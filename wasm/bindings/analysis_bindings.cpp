@@ -1,6 +1,7 @@
 // Embind: the whole analysis (wasm/core/pipeline/analysis.hpp) in one call, for the app's worker.
 // Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
+//   limits() -> {sources: {min, max}, sweepSources, samples: {min, max}}
 //   progress({stage}) at the start of each stage (and 'synthesis model' when options.synthesis),
 //   and {stage: 'separation', restart, iteration, cost, vaf} after every iteration of the fit;
 //   returning false from the latter cancels (the result then has cancelled = true and the best
@@ -163,10 +164,28 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
     });
 }
 
+val range(int min, int max) {
+    val r = val::object();
+    r.set("min", min);
+    r.set("max", max);
+    return r;
+}
+
+// The core's option ranges (separationLimits, datasetLimits): the page's inputs take theirs from here.
+val limitsJs() {
+    const SeparationLimits fit = separationLimits();
+    val out = val::object();
+    out.set("sources", range(fit.minSources, fit.maxSources));
+    out.set("sweepSources", fit.sweepSources);
+    out.set("samples", range(datasetLimits().minSamples, datasetLimits().maxSamples));
+    return out;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(analysis) {
     emscripten::function("analyse", &analyseJs);
+    emscripten::function("limits", &limitsJs);
     emscripten::constant("browserMatrixValueLimit", static_cast<double>(kBrowserMatrixValueLimit));
 }
 

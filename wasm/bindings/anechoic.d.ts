@@ -484,6 +484,8 @@ export interface AnechoicModule {
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
+  /** The option ranges the core accepts (the CLI and the page use the same): sources per fit, the VAF table's 1..sweepSources, samples per cycle. */
+  limits(): { sources: { min: number; max: number }; sweepSources: number; samples: { min: number; max: number } };
   /** X^ of PCA with `components` components (row means added back). */
   pcaReconstruction(X: Matrix, components: number): Matrix;
   /** Sample `sampleOfTrial` of one trial, cut with the analysis' dataset settings, as walks: original and one per X^ (DoFs x samples). */

@@ -64,11 +64,14 @@ OptionParser analyzeOptions(Settings& s) {
         "Exit codes: 0 every file analysed; 1 some input had an error or was unusable (the others are still\n"
         "analysed and written; nothing is written when no file was usable or the data is too large);\n"
         "2 wrong usage; 3 internal error.\n");
-    p.integer("--sources", "N", a.separation.sources, 1, 32, "sources of the anechoic model (default 3)")
+    const SeparationLimits fit = separationLimits();
+    p.integer("--sources", "N", a.separation.sources, fit.minSources, fit.maxSources,
+              "sources of the anechoic model (default 3)")
         .flag("--positive", a.separation.positive, "non-negative weights (the paper's preferred variant)")
         .text("--dofs", "SPEC", s.dofSpec,
               "paper (default) | \"all flexion\" | \"all angles\" | \"hip_l.flexion, knee_r, ...\"")
-        .integer("--samples", "N", a.dataset.samples, 8, 10000, "samples per cycle (default 100)")
+        .integer("--samples", "N", a.dataset.samples, datasetLimits().minSamples, datasetLimits().maxSamples,
+                 "samples per cycle (default 100)")
         .choice(
             "--cycles", "MODE", {"middle", "mean", "every", "whole"},
             [&a](const std::string& mode) {
@@ -115,12 +118,14 @@ OptionParser analyzeOptions(Settings& s) {
             "--no-emotion", [&a] { a.fitEmotions = false; }, "skip the emotion model")
         .flag(
             "--no-sweep", [&s] { s.sweep = false; },
-            "VAF table of PCA (n = 1..8) and the fitted model only, without refitting every n")
+            "VAF table of PCA (n = 1.." + std::to_string(fit.sweepSources) +
+                ") and the fitted model only, without refitting every n")
         .integer(
             "--max-values", "V", 0, OptionParser::kNoUpperBound,
             [&a](long long v) { a.maxMatrixValues = static_cast<std::size_t>(v); },
             "refuse an X with more than V values (rows x samples); default 0 = no limit\n"
-            "(the browser's limit is 2000000)")
+            "(the browser's limit is " +
+                std::to_string(kBrowserMatrixValueLimit) + ")")
         .text("--out", "FILE", s.out,
               "write the synthesis model (anechoic-lab-model v1, docs/synthesis.md): the file\n"
               "`anechoic synth` reads and the app loads; needs the emotion model and cycles")
@@ -200,7 +205,7 @@ std::vector<double> pcaVafSweep(const PcaResult& p, int upTo) {
     }
     return out;
 }
-constexpr int kSweep = 8;
+constexpr int kSweep = separationLimits().sweepSources;
 
 // The VAF table of every method and n. With --no-sweep: PCA from the one SVD and the fitted
 // model at its own n (the other cells NaN); otherwise every method refitted for every n.

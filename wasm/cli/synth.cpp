@@ -118,7 +118,8 @@ OptionParser synthOptions(Settings& s) {
               "then leave the model's values)")
         .flag("--fit", s.fitting, "fit a model to FILES instead of synthesising")
         .text("--model-out", "FILE", s.modelOut, "with --fit: where the model is written")
-        .integer("--sources", "N", s.analysis.separation.sources, 1, 32, "with --fit: sources (default 3)")
+        .integer("--sources", "N", s.analysis.separation.sources, separationLimits().minSources,
+                 separationLimits().maxSources, "with --fit: sources (default 3)")
         .custom(
             "--labels", "RULE|FILE",
             [&s](const std::string& value) {

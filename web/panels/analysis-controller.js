@@ -1,6 +1,6 @@
 // Runs the analysis from the Analyse tab: settings -> worker, progress bar, cancel, results
 // into the Analyse and Emotions tabs.
-import { readSettings, writeSettings, settingsProblem, renderAnalysis, plotWidth } from './analysis-panel.js';
+import { readSettings, writeSettings, applyLimits, settingsProblem, renderAnalysis, plotWidth } from './analysis-panel.js';
 import { renderEmotions } from './emotion-panel.js';
 import { showConfusion } from '../plots/confusion-plot.js';
 import { parts } from './dom.js';
@@ -17,6 +17,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
   const status = $('analysis-status');
   let cancelFlag = null;
   let running = false;
+  let limits = null; // the core's option ranges, from the worker's init (setLimits)
 
   const setRunEnabled = (on) => {
     for (const button of [run, ...otherRunButtons]) button.disabled = !on;
@@ -59,7 +60,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     event.preventDefault();
     if (running) return;
     const settings = readSettings(root);
-    const problem = settingsProblem(settings);
+    const problem = limits ? settingsProblem(settings, limits) : 'The WebAssembly core is still starting.';
     if (problem) {
       status.textContent = problem;
       return;
@@ -157,6 +158,11 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     showResults,
     clearResults,
     writeSettings: (settings) => writeSettings(root, settings),
+    /** The core's option ranges (limits() of the module): the inputs' min and max, and the checks before a run. */
+    setLimits: (next) => {
+      limits = next;
+      applyLimits(root, next);
+    },
     /** Starts the analysis with the form's settings, as the Analyse button does. */
     run: () => form.requestSubmit(),
     /** The results pane, where the background sweep puts Fig. 1. */

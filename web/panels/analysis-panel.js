@@ -31,10 +31,20 @@ export function writeSettings(root, settings) {
   $('set-loops').checked = Boolean(settings.useLoopingClips);
 }
 
-/** Checks settings before any work: a message naming the bad field, or null. */
-export function settingsProblem(s) {
-  if (!(s.samples >= 20 && s.samples <= 400)) return 'Samples per cycle must be between 20 and 400.';
-  if (!(s.sources >= 1 && s.sources <= 8)) return 'Sources must be between 1 and 8.';
+/** The core's ranges (the module's limits(), the same the CLI enforces) as the inputs' min and max. */
+export function applyLimits(root, limits) {
+  const $ = parts(root);
+  for (const [id, range] of [['set-samples', limits.samples], ['set-sources', limits.sources]]) {
+    $(id).min = String(range.min);
+    $(id).max = String(range.max);
+  }
+}
+
+/** Checks settings against the core's `limits` before any work: a message naming the bad field, or null. */
+export function settingsProblem(s, limits) {
+  const outside = (value, { min, max }) => !(Number.isInteger(value) && value >= min && value <= max);
+  if (outside(s.samples, limits.samples)) return `Samples per cycle must be between ${limits.samples.min} and ${limits.samples.max}.`;
+  if (outside(s.sources, limits.sources)) return `Sources must be between ${limits.sources.min} and ${limits.sources.max}.`;
   return null;
 }
 

@@ -30,7 +30,7 @@ export function showVaf(container, rows, { stem, width, heldOut = [], chosen = n
       dot(of('FastICA'), 5.5),
     ];
   };
-  const help = 'Variance accounted for by each method with 1–8 sources, on the same data matrix. PCA and FastICA give the same VAF by construction: ' +
+  const help = `Variance accounted for by each method with 1–${Math.max(...rows.map((r) => r.sources))} sources, on the same data matrix. ` + 'PCA and FastICA give the same VAF by construction: ' +
     'FastICA only rotates the subspace that PCA’s components span, and the least-squares fit within one subspace is the same. ' +
     'FastICA is drawn dashed with hollow squares so that PCA’s line and dots show beneath it.' +
     (heldOut.length ? ' Dotted lines, filled markers: held out — the sources learned without one actor, only weights and delays fitted to that actor’s trials, every actor in turn.' : '') +

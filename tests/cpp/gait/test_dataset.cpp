@@ -99,6 +99,29 @@ TEST(TimeNormalise, WholeClipSplineIsExactOnLinesAndHitsEveryFrame) {
     EXPECT_THROW(normaliseClip(x, 1, 10), std::invalid_argument);
 }
 
+// The published samples range is what buildDataset accepts: both ends work, one beyond is refused.
+TEST(Dataset, SamplesLimitIsWhatBuildDatasetAccepts) {
+    const Motion walk = synthetic::makeWalk(6.0);
+    const DatasetLimits limits = datasetLimits();
+    DatasetOptions options;
+    for (int samples : {limits.minSamples, limits.maxSamples}) {
+        options.samples = samples;
+        const Dataset d = buildDataset({{"bob_normal_01.bvh", &walk, std::nullopt, std::nullopt}}, options);
+        EXPECT_EQ(d.X.cols(), samples);
+    }
+    for (int samples : {limits.minSamples - 1, limits.maxSamples + 1}) {
+        options.samples = samples;
+        try {
+            buildDataset({{"bob_normal_01.bvh", &walk, std::nullopt, std::nullopt}}, options);
+            ADD_FAILURE() << samples << " samples accepted";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("samples per cycle must be 8..10000, got " + std::to_string(samples)),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(Dataset, RowLayoutLabelsAndMeans) {
     const Motion walk = synthetic::makeWalk(6.0);
     const Motion still = synthetic::makeMotion(60, [](int) { return synthetic::ModelPose(); });

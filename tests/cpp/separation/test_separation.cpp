@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace anechoic;
@@ -255,6 +256,31 @@ TEST(SeparationInvariants, BadInputIsNamed) {
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("X(2, 7)"), std::string::npos) << e.what();
     }
+}
+
+// The published limit is what separate() accepts: its largest source count fits, one more is refused.
+TEST(SeparationInvariants, SourceLimitIsWhatSeparateAccepts) {
+    const SeparationLimits limits = separationLimits();
+    EXPECT_EQ(limits.maxSources, kMaxSmallSolve / 2);
+    const Eigen::MatrixXd X = Eigen::MatrixXd::Random(limits.maxSources + 4, 40);
+    SeparationOptions o;
+    o.restarts = 1;
+    o.maxIterations = 2;
+    o.sources = limits.maxSources;
+    const SeparationResult r = separate(X, o);
+    EXPECT_EQ(r.sources.count(), limits.maxSources);
+    EXPECT_TRUE(std::isfinite(r.vaf));
+    o.sources = limits.maxSources + 1;
+    try {
+        separate(X, o);
+        ADD_FAILURE() << "sources above the limit accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("must be between 1 and " + std::to_string(limits.maxSources)),
+                  std::string::npos)
+            << e.what();
+    }
+    o.sources = limits.minSources - 1;
+    EXPECT_THROW(separate(X, o), std::invalid_argument);
 }
 
 TEST(SeparationInvariants, VafPerRowAndPerLabel) {

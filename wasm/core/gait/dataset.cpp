@@ -208,8 +208,9 @@ std::vector<Eigen::MatrixXd> normalisedSamples(const Motion& motion, const Joint
 }
 
 Dataset buildDataset(const std::vector<TrialInput>& inputs, const DatasetOptions& options) {
-    if (options.samples < 2)
-        throw std::invalid_argument("samples per trajectory must be at least 2, got " +
+    if (options.samples < datasetLimits().minSamples || options.samples > datasetLimits().maxSamples)
+        throw std::invalid_argument("samples per cycle must be " + std::to_string(datasetLimits().minSamples) + ".." +
+                                    std::to_string(datasetLimits().maxSamples) + ", got " +
                                     std::to_string(options.samples));
     if (options.dofs.empty()) throw std::invalid_argument("no degrees of freedom selected");
     const LabelRule labelRule = parseLabelRule(options.labelPattern);  // a malformed rule throws here

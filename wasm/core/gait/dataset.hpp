@@ -65,6 +65,14 @@ struct TrialInput {
     std::string labelError = {};  // why the file has no label (a label file without its row): unusable
 };
 
+// Samples per cycle, the one range every front end reads (CLI, page). 8 keeps 3 harmonics below
+// Nyquist for the fit; 10,000 bounds the work per row. buildDataset refuses other values.
+struct DatasetLimits {
+    int minSamples = 8;
+    int maxSamples = 10000;
+};
+constexpr DatasetLimits datasetLimits() { return {}; }
+
 struct DatasetOptions {
     std::vector<DegreeOfFreedom> dofs = parseDegreesOfFreedom("paper");
     int samples = 100;

@@ -34,7 +34,7 @@ using SweepProgressCallback = std::function<bool(const SweepProgress&)>;
 
 struct SweepOptions {
     int minSources = 1;
-    int maxSources = 8;
+    int maxSources = separationLimits().sweepSources;
     std::vector<BaselineMethod> methods{BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic,
                                         BaselineMethod::AnechoicPositive};
     SeparationOptions separation;  // for the anechoic fits (sources and positive are set per cell)

@@ -65,6 +65,17 @@ struct FitProgress {
 // Called after every iteration; returning false cancels the fit (the best model so far is returned).
 using ProgressCallback = std::function<bool(const FitProgress&)>;
 
+// The fit's accepted ranges, the one copy every front end reads (the CLI's parser, the page's
+// inputs through the limits() binding). 16 sources: the per-row Gauss-Newton step solves for a
+// delay and a weight per source in fixed buffers of kMaxSmallSolve = 32 unknowns
+// (math/small_solve.hpp); separate() refuses more (and more sources than rows).
+struct SeparationLimits {
+    int minSources = 1;
+    int maxSources = 16;
+    int sweepSources = 8;  // the VAF table (the paper's Fig. 1) refits n = 1..sweepSources
+};
+constexpr SeparationLimits separationLimits() { return {}; }
+
 struct SeparationOptions {
     int sources = 3;
     bool positive = false;  // non-negative weights (NNLS), the paper's preferred variant

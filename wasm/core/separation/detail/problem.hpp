@@ -19,6 +19,7 @@ namespace anechoic::detail {
 using cd = std::complex<double>;
 using portable::kPi;
 constexpr int kMaxSources = kMaxSmallSolve / 2;  // the Gauss-Newton system has 2 unknowns per source
+static_assert(separationLimits().maxSources == kMaxSources, "the public limit is the buffers' size");
 
 // Complex products written out: std::complex's operator* adds NaN/infinity recovery branches
 // that cost more than the arithmetic in these short loops (same bits for finite values).
