@@ -180,6 +180,24 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   assert.equal(doc.model.schema, 'anechoic-model');
 
   assert.equal(doc.model.sources.count, 3);
+  assert.equal(doc.model.version, 2);
+  // The sources in the core's one JSON form (rows of re, im pairs), the documented formula giving
+  // the sampled signals: s_j(t) = (1/P) (Re S_j(0) + 2 sum_k Re(S_j(k) e^{2 pi i k t / P})).
+  const { period, bandLimit, coefficients, samples } = doc.model.sources;
+  assert.equal(coefficients.length, 3);
+  let largest = 0;
+  coefficients.forEach((row, j) => {
+    assert.equal(row.length, 2 * (bandLimit + 1));
+    for (let t = 0; t < period; t += 7) {
+      let sum = row[0];
+      for (let k = 1; k <= bandLimit; ++k) {
+        const angle = (2 * Math.PI * k * t) / period;
+        sum += 2 * (row[2 * k] * Math.cos(angle) - row[2 * k + 1] * Math.sin(angle));
+      }
+      largest = Math.max(largest, Math.abs(sum / period - samples[j][t]));
+    }
+  });
+  assert.ok(largest < 1e-9, `sources from their coefficients differ from the samples by ${largest}`);
   assert.equal(doc.model.emotion.styleEffects.length, 30);
   assert.deepEqual(doc.model.emotion.styles, ['angry', 'fearful', 'happy', 'sad']);
 
@@ -256,4 +274,16 @@ test('analyze: unusable and broken files are reported, the rest analysed; too la
   const largeJson = JSON.parse(run(['analyze', corpus, '--max-values', '9999', '--json', ...quick]).stdout);
   assert.equal(largeJson.analysed, false);
   assert.match(largeJson.error, /the limit is 9,999 values/);
+});
+
+test('--json is valid UTF-8 whatever the file names: bytes that are not UTF-8 become U+FFFD', { skip }, () => {
+  // A process argument cannot carry such bytes, so the tool finds the file in a folder.
+  const folder = join(dir, 'odd');
+  mkdirSync(folder);
+  copyFileSync(join(corpus, readdirSync(corpus)[0]), Buffer.concat([Buffer.from(`${folder}/odd-`), Buffer.from([0xff, 0xfe]), Buffer.from('.bvh')]));
+  const r = spawnSync(binary, ['inspect', '--json', folder], { maxBuffer: 1 << 26 });
+  assert.equal(r.status, 0, String(r.stderr));
+  const text = new TextDecoder('utf-8', { fatal: true }).decode(r.stdout); // throws on invalid UTF-8
+  assert.match(JSON.parse(text).files[0].file, /odd-\uFFFD\uFFFD\.bvh$/);
+  rmSync(folder, { recursive: true });
 });

@@ -5,11 +5,11 @@
 #include "bvh.hpp"
 #include "command.hpp"
 #include "inputs.hpp"
-#include "json_writer.hpp"
 #include "labels_option.hpp"
 #include "model_file.hpp"
 #include "options.hpp"
 #include "report_json.hpp"
+#include "separation_json.hpp"
 #include "synthesis.hpp"
 #include "validation_report.hpp"
 
@@ -311,31 +311,23 @@ void writeCsv(const std::string& dir, const AnalysisResult& r) {
         emotion);
 }
 
-void writeSources(JsonWriter& json, const SourceSignals& s) {
-    Eigen::MatrixXd re = s.coefficients.real(), im = s.coefficients.imag();
-    json.beginObject()
-        .field("count", s.count())
-        .field("period", s.period)
-        .field("bandLimit", s.bandLimit())
-        .field("coefficientsRe", re)
-        .field("coefficientsIm", im)
-        .field("samples", s.sample(s.period))
-        .endObject();
+// The core's one JSON form of the sources (separation_json.hpp: period, bandLimit, coefficients as
+// rows of re, im pairs), with the count and the sampled signals beside it.
+Json sourcesJson(const SourceSignals& s) {
+    const nlohmann::json core = s;
+    Json out = {{"count", s.count()}};
+    for (const char* key : {"period", "bandLimit", "coefficients"}) out[key] = Json(core.at(key));
+    out["samples"] = matrixJson(s.sample(s.period));
+    return out;
 }
 
-// The "model" member of --json: the fitted primitives and emotion model as plain numbers.
-void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions& o) {
-    json.beginObject().field("schema", "anechoic-model").field("version", 1);
-    json.field("dofs", r.dofNames()).field("samples", r.dataset.samples).field("positive", o.separation.positive);
-    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2").field("vaf", r.separation.vaf);
-    json.key("sources");
-    writeSources(json, r.separation.sources);
-    // Per style, per DoF: the mean of the rows' temporal means (posture) in degrees.
-    json.key("styleMeans").beginArray();
+// Per style, per DoF: the mean of the rows' temporal means (posture) in degrees.
+Json styleMeansJson(const AnalysisResult& r) {
     std::vector<std::string> seen;
     for (const std::string& style : r.emotionTrials.styles)
         if (std::find(seen.begin(), seen.end(), style) == seen.end()) seen.push_back(style);
     const int dofs = static_cast<int>(r.dataset.dofs.size());
+    Json out = Json::array();
     for (const std::string& style : seen) {
         std::vector<double> mean(static_cast<std::size_t>(dofs), 0.0);
         int count = 0;
@@ -346,184 +338,167 @@ void writeModel(JsonWriter& json, const AnalysisResult& r, const AnalysisOptions
                 mean[static_cast<std::size_t>(dof)] += r.dataset.rowMeans[r.dataset.row(sample, dof)];
         }
         for (double& v : mean) v /= count;
-        json.beginObject().field("style", style).field("samples", count).field("rowMeans", mean).endObject();
+        out.push_back({{"style", style}, {"samples", count}, {"rowMeans", mean}});
     }
-    json.endArray();
-    json.key("emotion");
+    return out;
+}
+
+// The "model" member of --json: the fitted primitives and emotion model as plain numbers.
+Json modelJson(const AnalysisResult& r, const AnalysisOptions& o) {
+    Json emotion;
     if (!r.emotionFitted) {
-        json.beginObject().field("fitted", false).field("reason", r.emotionReason).endObject();
+        emotion = {{"fitted", false}, {"reason", r.emotionReason}};
     } else {
         const EmotionModel& m = r.emotion.model;
-        json.beginObject()
-            .field("fitted", true)
-            .field("neutral", m.neutral)
-            .field("styles", m.styles)
-            .field("gamma", m.gamma)
-            .field("neutralWeights", m.neutralWeights)
-            .field("styleEffects", m.styleEffects)
-            .field("actors", m.actors)
-            .field("actorOffsets", m.actorOffsets)
-            .field("nonZeroCount", m.nonZeroCount());
-        json.key("delays").beginArray();
+        Json delays = Json::array();
         for (const StyleDelays& s : r.delays.styles)
-            json.beginObject()
-                .field("style", s.style)
-                .field("trials", s.trials)
-                .field("mean", s.mean)
-                .field("spread", s.spread)
-                .endObject();
-        json.endArray().endObject();
+            delays.push_back({{"style", s.style},
+                              {"trials", s.trials},
+                              {"mean", vectorJson(s.mean)},
+                              {"spread", vectorJson(s.spread)}});
+        emotion = {{"fitted", true},
+                   {"neutral", m.neutral},
+                   {"styles", m.styles},
+                   {"gamma", m.gamma},
+                   {"neutralWeights", vectorJson(m.neutralWeights)},
+                   {"styleEffects", matrixJson(m.styleEffects)},
+                   {"actors", m.actors},
+                   {"actorOffsets", matrixJson(m.actorOffsets)},
+                   {"nonZeroCount", m.nonZeroCount()},
+                   {"delays", delays}};
     }
-    json.endObject();
+    return {{"schema", "anechoic-model"},
+            {"version", 2},
+            {"dofs", r.dofNames()},
+            {"samples", r.dataset.samples},
+            {"positive", o.separation.positive},
+            {"vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2"},
+            {"vaf", r.separation.vaf},
+            {"sources", sourcesJson(r.separation.sources)},
+            {"styleMeans", styleMeansJson(r)},
+            {"emotion", emotion}};
 }
 
 // One entry per input file: its diagnostics and, when it became a trial, its label, VAF and gait.
-void writeFiles(JsonWriter& json, const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile,
-                const AnalysisResult* r) {
-    json.key("files").beginArray();
+Json filesJson(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r) {
+    Json files = Json::array();
     for (std::size_t f = 0; f < parsed.size(); ++f) {
         const Parsed& p = parsed[f];
-        json.beginObject().field("file", p.file.name).field("ok", p.result.ok());
-        json.key("diagnostics").beginArray();
-        if (!p.file.error.empty()) writeDiagnostic(json, Diagnostic{Severity::Error, p.file.name, 0, 0, p.file.error});
-        for (const Diagnostic& d : p.result.diagnostics) writeDiagnostic(json, d);
-        json.endArray();
+        Json diagnostics = Json::array();
+        if (!p.file.error.empty())
+            diagnostics.push_back(diagnosticJson(Diagnostic{Severity::Error, p.file.name, 0, 0, p.file.error}));
+        for (const Diagnostic& d : p.result.diagnostics) diagnostics.push_back(diagnosticJson(d));
+        Json file = {{"file", p.file.name}, {"ok", p.result.ok()}, {"diagnostics", diagnostics}};
         const int t = trialOfFile[f];
         if (r && t >= 0) {
             const TrialSummary& trial = r->dataset.trials[static_cast<std::size_t>(t)];
-            json.field("usable", trial.usable).field("reason", trial.reason).field("notes", trial.notes);
-            json.key("label")
-                .beginObject()
-                .field("actor", trial.label.actor)
-                .field("style", trial.label.style)
-                .field("take", trial.label.take)
-                .endObject();
-            json.field("firstSample", trial.firstSample).field("sampleCount", trial.sampleCount);
-            if (!r->cancelled)
-                json.field("vaf", r->vafPerTrial[static_cast<std::size_t>(t)])
-                    .field("pcaVaf", r->pcaVafPerTrial[static_cast<std::size_t>(t)]);
-            json.key("gait");
-            writeGait(json, trial.gait);
+            file["usable"] = trial.usable;
+            file["reason"] = trial.reason;
+            file["notes"] = trial.notes;
+            file["label"] = {{"actor", trial.label.actor}, {"style", trial.label.style}, {"take", trial.label.take}};
+            file["firstSample"] = trial.firstSample;
+            file["sampleCount"] = trial.sampleCount;
+            if (!r->cancelled) {
+                file["vaf"] = r->vafPerTrial[static_cast<std::size_t>(t)];
+                file["pcaVaf"] = r->pcaVafPerTrial[static_cast<std::size_t>(t)];
+            }
+            file["gait"] = gaitJson(trial.gait);
         }
-        json.endObject();
+        files.push_back(std::move(file));
     }
-    json.endArray();
+    return files;
 }
 
 // The emotion model: whether it was fitted (and why not), its features per style, the delay statistics.
-void writeEmotion(JsonWriter& json, const AnalysisResult& r, const std::vector<std::string>& names) {
-    json.key("emotion").beginObject().field("fitted", r.emotionFitted).field("reason", r.emotionReason);
-    if (r.emotionFitted) {
-        json.field("gamma", r.emotion.model.gamma)
-            .field("crossValidated", r.emotion.crossValidated)
-            .field("nonZeroCount", r.emotion.model.nonZeroCount())
-            .field("description", r.featureDescription)
-            .field("warnings", r.emotionWarnings);
-        json.key("features").beginArray();
-        for (const StyleFeatures& f : r.features) {
-            json.beginObject().field("style", f.style).field("warnings", f.warnings).key("dofs").beginArray();
-            for (const DofEffect& e : f.dofs)
-                json.beginObject()
-                    .field("dof", names[static_cast<std::size_t>(e.dof)])
-                    .field("neutralAmplitude", e.neutralAmplitude)
-                    .field("styleAmplitude", e.styleAmplitude)
-                    .field("changeDegrees", e.changeDegrees)
-                    .field("changePercent", e.changePercent)
-                    .field("measuredChangePercent", e.measuredChangePercent)
-                    .field("zero", e.zero)
-                    .endObject();
-            json.endArray().endObject();
-        }
-        json.endArray();
-        json.key("delays")
-            .beginObject()
-            .field("summary", r.delays.summary)
-            .field("styleIndependent", r.delays.styleIndependent)
-            .field("medianRatio", r.delays.medianRatio)
-            .field("largestBetweenSpread", r.delays.largestBetweenSpread)
-            .endObject();
+Json emotionJson(const AnalysisResult& r, const std::vector<std::string>& names) {
+    Json out = {{"fitted", r.emotionFitted}, {"reason", r.emotionReason}};
+    if (!r.emotionFitted) return out;
+    Json features = Json::array();
+    for (const StyleFeatures& f : r.features) {
+        Json dofs = Json::array();
+        for (const DofEffect& e : f.dofs)
+            dofs.push_back({{"dof", names[static_cast<std::size_t>(e.dof)]},
+                            {"neutralAmplitude", e.neutralAmplitude},
+                            {"styleAmplitude", e.styleAmplitude},
+                            {"changeDegrees", e.changeDegrees},
+                            {"changePercent", e.changePercent},
+                            {"measuredChangePercent", e.measuredChangePercent},
+                            {"zero", e.zero}});
+        features.push_back({{"style", f.style}, {"warnings", f.warnings}, {"dofs", dofs}});
     }
-    json.endObject();
+    out["gamma"] = r.emotion.model.gamma;
+    out["crossValidated"] = r.emotion.crossValidated;
+    out["nonZeroCount"] = r.emotion.model.nonZeroCount();
+    out["description"] = r.featureDescription;
+    out["warnings"] = r.emotionWarnings;
+    out["features"] = features;
+    out["delays"] = {{"summary", r.delays.summary},
+                     {"styleIndependent", r.delays.styleIndependent},
+                     {"medianRatio", r.delays.medianRatio},
+                     {"largestBetweenSpread", r.delays.largestBetweenSpread}};
+    return out;
+}
+
+// The dataset, the fit, the VAF table and per DoF, the emotion model and the model: after an analysis.
+void addResults(Json& doc, const AnalysisResult& r, const AnalysisOptions& o, const SweepResult& table,
+                const ValidationRun* validation) {
+    const Dataset& d = r.dataset;
+    int usable = 0;
+    for (const TrialSummary& t : d.trials) usable += t.usable;
+    doc["dataset"] = {{"rows", static_cast<long long>(d.X.rows())},
+                      {"cols", static_cast<long long>(d.X.cols())},
+                      {"samples", d.sampleCount()},
+                      {"usableFiles", usable},
+                      {"dofs", r.dofNames()},
+                      {"neutralStyle", d.neutralStyle},
+                      {"cycles", cycleSelectionName(d.selection)}};
+    const SeparationResult& sep = r.separation;
+    doc["separation"] = {{"vaf", sep.vaf},
+                         {"cost", sep.cost},
+                         {"stopReason", stopReasonName(sep.stopReason)},
+                         {"iterations", static_cast<long long>(sep.history.size()) - 1},
+                         {"restartUsed", sep.restartUsed},
+                         {"restartCosts", sep.restartCosts},
+                         {"bandLimit", sep.bandLimit},
+                         {"period", sep.period}};
+    Json vaf = Json::array();
+    for (std::size_t m = 0; m < table.methods.size(); ++m)
+        for (std::size_t k = 0; k < table.sources.size(); ++k)
+            if (std::isfinite(table.vaf[m][k]))
+                vaf.push_back({{"method", baselineMethodName(table.methods[m])},
+                               {"n", table.sources[k]},
+                               {"vaf", table.vaf[m][k]}});
+    doc["vaf"] = vaf;
+    Json perDof = Json::array();
+    const std::vector<std::string> names = r.dofNames();
+    for (std::size_t k = 0; k < names.size() && !r.cancelled; ++k)
+        perDof.push_back({{"dof", names[k]}, {"anechoic", r.vafPerDof[k]}, {"pca", r.pcaVafPerDof[k]}});
+    doc["vafPerDof"] = perDof;
+    doc["emotion"] = emotionJson(r, names);
+    if (validation) doc["validation"] = validationJson(validation->result, validation->seconds);
+    if (!r.cancelled) doc["model"] = modelJson(r, o);
 }
 
 void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
                    const std::string& failure, const Settings& s, const SweepResult& table,
                    const ValidationRun* validation = nullptr) {
-    JsonWriter json(std::cout);
     const AnalysisOptions& o = s.analysis;
-    json.beginObject().field("schema", "anechoic-analyze").field("version", 1);
-    json.key("options")
-        .beginObject()
-        .field("sources", o.separation.sources)
-        .field("positive", o.separation.positive)
-        .field("dofs", s.dofSpec)
-        .field("samples", o.dataset.samples)
-        .field("cycles", cycleSelectionName(o.dataset.selection))
-        .field("restarts", o.separation.restarts)
-        .field("maxIterations", o.separation.maxIterations)
-        .field("seed", static_cast<long long>(o.separation.seed))
-        .field("threads", o.separation.threads)
-        .endObject();
-    json.field("analysed", r != nullptr).field("error", failure);
-    json.field("vafDefinition", "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)");
-    writeFiles(json, parsed, trialOfFile, r);
-    if (r) {
-        const Dataset& d = r->dataset;
-        int usable = 0;
-        for (const TrialSummary& t : d.trials) usable += t.usable;
-        json.key("dataset")
-            .beginObject()
-            .field("rows", static_cast<long long>(d.X.rows()))
-            .field("cols", static_cast<long long>(d.X.cols()))
-            .field("samples", d.sampleCount())
-            .field("usableFiles", usable)
-            .field("dofs", r->dofNames())
-            .field("neutralStyle", d.neutralStyle)
-            .field("cycles", cycleSelectionName(d.selection))
-            .endObject();
-        const SeparationResult& sep = r->separation;
-        json.key("separation")
-            .beginObject()
-            .field("vaf", sep.vaf)
-            .field("cost", sep.cost)
-            .field("stopReason", stopReasonName(sep.stopReason))
-            .field("iterations", static_cast<long long>(sep.history.size()) - 1)
-            .field("restartUsed", sep.restartUsed)
-            .field("restartCosts", sep.restartCosts)
-            .field("bandLimit", sep.bandLimit)
-            .field("period", sep.period)
-            .endObject();
-        json.key("vaf").beginArray();
-        for (std::size_t m = 0; m < table.methods.size(); ++m)
-            for (std::size_t k = 0; k < table.sources.size(); ++k)
-                if (std::isfinite(table.vaf[m][k]))
-                    json.beginObject()
-                        .field("method", baselineMethodName(table.methods[m]))
-                        .field("n", table.sources[k])
-                        .field("vaf", table.vaf[m][k])
-                        .endObject();
-        json.endArray();
-        json.key("vafPerDof").beginArray();
-        const std::vector<std::string> names = r->dofNames();
-        for (std::size_t k = 0; k < names.size() && !r->cancelled; ++k)
-            json.beginObject()
-                .field("dof", names[k])
-                .field("anechoic", r->vafPerDof[k])
-                .field("pca", r->pcaVafPerDof[k])
-                .endObject();
-        json.endArray();
-        writeEmotion(json, *r, names);
-        if (validation) {
-            json.key("validation");
-            writeValidation(json, validation->result, validation->seconds);
-        }
-        if (!r->cancelled) {
-            json.key("model");
-            writeModel(json, *r, o);
-        }
-    }
-    json.endObject();
-    std::cout << '\n';
+    Json doc = {{"schema", "anechoic-analyze"}, {"version", 1}};
+    doc["options"] = {{"sources", o.separation.sources},
+                      {"positive", o.separation.positive},
+                      {"dofs", s.dofSpec},
+                      {"samples", o.dataset.samples},
+                      {"cycles", cycleSelectionName(o.dataset.selection)},
+                      {"restarts", o.separation.restarts},
+                      {"maxIterations", o.separation.maxIterations},
+                      {"seed", o.separation.seed},
+                      {"threads", o.separation.threads}};
+    doc["analysed"] = r != nullptr;
+    doc["error"] = failure;
+    doc["vafDefinition"] = "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)";
+    doc["files"] = filesJson(parsed, trialOfFile, r);
+    if (r) addResults(doc, *r, o, table, validation);
+    printDocument(doc);
 }
 
 // Leave-one-actor-out for n = 1..--validate-max (and the fitted n), with the analysis's fit options.

@@ -78,60 +78,47 @@ void printText(const Inspection& in) {
     for (const std::string& note : g.notes) std::cout << "  note: " << note << '\n';
 }
 
-void writeJson(const std::vector<Inspection>& all) {
-    JsonWriter json(std::cout);
-    int errors = 0, unusable = 0;
-    json.beginObject().field("schema", "anechoic-inspect").field("version", 1).key("files").beginArray();
-    for (const Inspection& in : all) {
-        json.beginObject().field("file", in.file.name).field("ok", in.parsed.ok());
-        json.key("diagnostics").beginArray();
-        if (!in.file.error.empty())
-            writeDiagnostic(json, Diagnostic{Severity::Error, in.file.name, 0, 0, in.file.error});
-        for (const Diagnostic& d : in.parsed.diagnostics) writeDiagnostic(json, d);
-        json.endArray();
-        if (!in.parsed.ok()) {
-            ++errors;
-            json.endObject();
-            continue;
-        }
-        const Motion& m = *in.parsed.motion;
-        json.key("skeleton").beginObject().key("joints").beginArray();
-        for (const Joint& j : m.joints) {
-            std::vector<std::string> channels;
-            for (ChannelType c : j.channels) channels.push_back(channelName(c));
-            json.beginObject().field("name", j.name).field("parent", j.parent).field("channels", channels).endObject();
-        }
-        json.endArray().field("endSites", m.endSites.size()).field("channels", m.channelCount).endObject();
-        json.field("frames", m.frameCount).field("frameTime", m.frameTime).field("fps", m.fps());
-        json.field("duration", m.frameCount * m.frameTime);
-        const TrialLabel& label = in.label.label;
-        json.key("label").beginObject();
-        if (in.label.ok())
-            json.field("actor", label.actor).field("style", label.style).field("take", label.take);
-        else
-            json.field("error", in.label.error);
-        json.endObject();
-        json.key("roles");
-        writeRoles(json, m, in.roles);
-        json.key("gait");
-        if (in.gait) {
-            writeGait(json, *in.gait);
-            unusable += !in.gait->usable;
-        } else {
-            json.beginObject().field("usable", false).field("reason", in.gaitError).endObject();
-            ++unusable;
-        }
-        json.endObject();
+Json inspectionJson(const Inspection& in) {
+    Json diagnostics = Json::array();
+    if (!in.file.error.empty())
+        diagnostics.push_back(diagnosticJson(Diagnostic{Severity::Error, in.file.name, 0, 0, in.file.error}));
+    for (const Diagnostic& d : in.parsed.diagnostics) diagnostics.push_back(diagnosticJson(d));
+    Json out = {{"file", in.file.name}, {"ok", in.parsed.ok()}, {"diagnostics", diagnostics}};
+    if (!in.parsed.ok()) return out;
+    const Motion& m = *in.parsed.motion;
+    Json joints = Json::array();
+    for (const Joint& j : m.joints) {
+        std::vector<std::string> channels;
+        for (ChannelType c : j.channels) channels.push_back(channelName(c));
+        joints.push_back({{"name", j.name}, {"parent", j.parent}, {"channels", channels}});
     }
-    json.endArray();
-    json.key("summary")
-        .beginObject()
-        .field("files", all.size())
-        .field("errors", errors)
-        .field("unusableForGait", unusable)
-        .endObject();
-    json.endObject();
-    std::cout << '\n';
+    out["skeleton"] = {{"joints", joints}, {"endSites", m.endSites.size()}, {"channels", m.channelCount}};
+    out["frames"] = m.frameCount;
+    out["frameTime"] = m.frameTime;
+    out["fps"] = m.fps();
+    out["duration"] = m.frameCount * m.frameTime;
+    const TrialLabel& label = in.label.label;
+    out["label"] = in.label.ok() ? Json{{"actor", label.actor}, {"style", label.style}, {"take", label.take}}
+                                 : Json{{"error", in.label.error}};
+    out["roles"] = rolesJson(m, in.roles);
+    out["gait"] = in.gait ? gaitJson(*in.gait) : Json{{"usable", false}, {"reason", in.gaitError}};
+    return out;
+}
+
+void writeJson(const std::vector<Inspection>& all) {
+    int errors = 0, unusable = 0;
+    Json files = Json::array();
+    for (const Inspection& in : all) {
+        files.push_back(inspectionJson(in));
+        if (!in.parsed.ok())
+            ++errors;
+        else
+            unusable += !in.gait || !in.gait->usable;
+    }
+    printDocument({{"schema", "anechoic-inspect"},
+                   {"version", 1},
+                   {"files", files},
+                   {"summary", {{"files", all.size()}, {"errors", errors}, {"unusableForGait", unusable}}}});
 }
 
 int inspect(const std::vector<std::string>& args) {

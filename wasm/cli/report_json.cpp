@@ -1,56 +1,60 @@
 #include "report_json.hpp"
 
+#include <iostream>
+
 namespace anechoic::cli {
 
-void writeDiagnostic(JsonWriter& json, const Diagnostic& d) {
-    json.beginObject()
-        .field("severity", d.severity == Severity::Error ? "error" : "warning")
-        .field("file", d.file)
-        .field("line", d.line)
-        .field("column", d.column)
-        .field("message", d.message)
-        .field("text", d.toString())
-        .endObject();
+Json diagnosticJson(const Diagnostic& d) {
+    return {{"severity", d.severity == Severity::Error ? "error" : "warning"},
+            {"file", d.file},
+            {"line", d.line},
+            {"column", d.column},
+            {"message", d.message},
+            {"text", d.toString()}};
 }
 
-void writeRoles(JsonWriter& json, const Motion& motion, const JointRoles& roles) {
-    json.beginObject();
-    for (int r = 0; r < kBodyRoleCount; ++r) {
-        json.key(roleName(roleAt(r)));
-        if (roles.joint[r] >= 0)
-            json.value(motion.joints[static_cast<std::size_t>(roles.joint[r])].name);
-        else
-            json.null();
-    }
-    json.endObject();
+Json rolesJson(const Motion& motion, const JointRoles& roles) {
+    Json out = Json::object();
+    for (int r = 0; r < kBodyRoleCount; ++r)
+        out[roleName(roleAt(r))] =
+            roles.joint[r] >= 0 ? Json(motion.joints[static_cast<std::size_t>(roles.joint[r])].name) : Json(nullptr);
+    return out;
 }
 
-void writeGait(JsonWriter& json, const GaitAnalysis& gait) {
-    json.beginObject()
-        .field("usable", gait.usable)
-        .field("reason", gait.reason)
-        .field("method", cycleMethodName(gait.method));
-    json.key("cycles").beginArray();
+Json gaitJson(const GaitAnalysis& gait) {
+    Json cycles = Json::array();
     for (const GaitCycle& c : gait.cycles)
-        json.beginObject()
-            .field("startFrame", c.startFrame)
-            .field("endFrame", c.endFrame)
-            .field("duration", c.duration)
-            .field("speed", c.speed)
-            .field("startFoot", footName(c.startFoot))
-            .field("otherContactPhase", c.otherContactPhase)
-            .field("kept", c.kept)
-            .field("rejection", c.rejection)
-            .endObject();
-    json.endArray()
-        .field("keptCycles", gait.keptCycles)
-        .field("cycleDuration", gait.cycleDuration)
-        .field("cadence", gait.cadence)
-        .field("speed", gait.speed)
-        .field("unitScale", gait.unitScale)
-        .field("unitScaleInferred", gait.unitScaleInferred)
-        .field("notes", gait.notes)
-        .endObject();
+        cycles.push_back({{"startFrame", c.startFrame},
+                          {"endFrame", c.endFrame},
+                          {"duration", c.duration},
+                          {"speed", c.speed},
+                          {"startFoot", footName(c.startFoot)},
+                          {"otherContactPhase", c.otherContactPhase},
+                          {"kept", c.kept},
+                          {"rejection", c.rejection}});
+    return {{"usable", gait.usable},
+            {"reason", gait.reason},
+            {"method", cycleMethodName(gait.method)},
+            {"cycles", cycles},
+            {"keptCycles", gait.keptCycles},
+            {"cycleDuration", gait.cycleDuration},
+            {"cadence", gait.cadence},
+            {"speed", gait.speed},
+            {"unitScale", gait.unitScale},
+            {"unitScaleInferred", gait.unitScaleInferred},
+            {"notes", gait.notes}};
+}
+
+Json vectorJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Json matrixJson(const Eigen::MatrixXd& m) {
+    Json rows = Json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vectorJson(m.row(i).transpose()));
+    return rows;
+}
+
+void printDocument(const Json& document) {
+    std::cout << document.dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace anechoic::cli

@@ -5,42 +5,31 @@
 
 namespace anechoic::cli {
 
-void writeValidation(JsonWriter& json, const ActorValidation& v, double seconds) {
-    json.beginObject().field("by", v.groupBy).field("done", v.done).field("reason", v.reason);
-    if (!v.done) {
-        json.endObject();
-        return;
-    }
-    json.field("groups", v.actors).field("seconds", seconds);
-    json.key("curves").beginArray();
-    for (std::size_t m = 0; m < v.curves.methods.size(); ++m) {
-        std::vector<double> n(v.curves.sources.begin(), v.curves.sources.end());
-        json.beginObject()
-            .field("method", baselineMethodName(v.curves.methods[m]))
-            .field("n", n)
-            .field("inSampleVaf", v.curves.inSampleVaf[m])
-            .field("heldOutVaf", v.curves.heldOutVaf[m])
-            .endObject();
-    }
-    json.endArray();
-    json.key("chosen")
-        .beginObject()
-        .field("method", baselineMethodName(v.curves.methods.back()))
-        .field("n", v.chosenSources)
-        .field("rule", v.chosenRule)
-        .endObject();
+Json validationJson(const ActorValidation& v, double seconds) {
+    Json json = {{"by", v.groupBy}, {"done", v.done}, {"reason", v.reason}};
+    if (!v.done) return json;
+    json["groups"] = v.actors;
+    json["seconds"] = seconds;
+    Json curves = Json::array();
+    for (std::size_t m = 0; m < v.curves.methods.size(); ++m)
+        curves.push_back({{"method", baselineMethodName(v.curves.methods[m])},
+                          {"n", v.curves.sources},
+                          {"inSampleVaf", v.curves.inSampleVaf[m]},
+                          {"heldOutVaf", v.curves.heldOutVaf[m]}});
+    json["curves"] = curves;
+    json["chosen"] = {
+        {"method", baselineMethodName(v.curves.methods.back())}, {"n", v.chosenSources}, {"rule", v.chosenRule}};
     const StyleConfusion& c = v.confusion;
-    json.key("classification")
-        .beginObject()
-        .field("sources", c.sources)
-        .field("classifier", c.classifier)
-        .field("styles", c.styles)
-        .field("confusion", Eigen::MatrixXd(c.counts.cast<double>()))
-        .field("samples", c.samples)
-        .field("accuracy", c.accuracy)
-        .field("chance", c.chance)
-        .endObject();
-    json.endObject();
+    Json counts = Json::array();  // whole numbers, not matrixJson's doubles
+    for (Eigen::Index i = 0; i < c.counts.rows(); ++i) {
+        Json row = Json::array();
+        for (Eigen::Index j = 0; j < c.counts.cols(); ++j) row.push_back(c.counts(i, j));
+        counts.push_back(row);
+    }
+    json["classification"] = {{"sources", c.sources}, {"classifier", c.classifier}, {"styles", c.styles},
+                              {"confusion", counts},  {"samples", c.samples},       {"accuracy", c.accuracy},
+                              {"chance", c.chance}};
+    return json;
 }
 
 void printValidation(const ActorValidation& v, double seconds) {

@@ -2,12 +2,12 @@
 // the "validation" member of the --json document (docs/cli.md).
 #pragma once
 
-#include "json_writer.hpp"
+#include "report_json.hpp"
 #include "validation.hpp"
 
 namespace anechoic::cli {
 
-void writeValidation(JsonWriter& json, const ActorValidation& v, double seconds);
+Json validationJson(const ActorValidation& v, double seconds);
 void printValidation(const ActorValidation& v, double seconds);
 
 }  // namespace anechoic::cli
