@@ -106,7 +106,9 @@ export class FileStore {
       problems.push(...file.diagnostics.filter((d) => d.severity === 'error'));
       this.onChange();
     }
-    const added = this.files.slice(-sources.length);
+    // slice(-0) would be every file: restoring a demo-only session adds none (and threw here, so the
+    // page gave up the restore and generated the demo a second time: 390 walks).
+    const added = sources.length ? this.files.slice(-sources.length) : [];
     // New files follow the rule in use; files restored with their labels keep them.
     const unlabelled = added.filter((f, i) => sources[i].style === undefined);
     if ((this.labelRule.rule || this.labelRule.table) && unlabelled.length) {

@@ -32,14 +32,18 @@ test('a dropped BVH is drawn and plays; a broken one shows its error and the ani
   assert.match(message, /'oops' is not a number/);
   assert.equal(await page.evaluate(() => document.body.dataset.loaded), 'walker.bvh');
 
-  // Still playing: the frame counter moves and the picture changes.
+  // Still playing: the frame counter moves and the picture changes. Both are sampled for up to
+  // 4 s (the 60-frame clip loops every 2 s): a fresh-clone CI run once caught two identical
+  // pictures 0.7 s apart while the counter moved (a stale capture of the WebGL canvas under load).
   const frameBefore = Number(await page.inputValue('#scrubber'));
+  await page.waitForFunction((f) => Number(document.getElementById('scrubber').value) !== f, frameBefore, { polling: 50, timeout: 4000 });
   const before = await screenshot(page, '#viewport', 'foundation-3-after-error-a');
-  await page.waitForTimeout(700);
-  const frameAfter = Number(await page.inputValue('#scrubber'));
-  const later = await screenshot(page, '#viewport', 'foundation-4-after-error-b');
-  assert.notEqual(frameAfter, frameBefore);
-  assert.ok(changedFraction(before, later) > 0.0005, 'the animation stopped after the broken file');
+  let changed = 0;
+  for (let attempt = 0; attempt < 8 && changed <= 0.0005; ++attempt) {
+    await page.waitForTimeout(500);
+    changed = changedFraction(before, await screenshot(page, '#viewport', 'foundation-4-after-error-b'));
+  }
+  assert.ok(changed > 0.0005, `the animation stopped after the broken file (${(changed * 100).toFixed(3)}% of the view changed in 4 s)`);
 
   // Pause holds the frame; the scrubber moves it.
   await page.click('#play');
