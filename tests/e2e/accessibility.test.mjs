@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { startApp, stopApp, openApp } from '../support/browser.mjs';
-import { loadWasm } from '../support/wasm.mjs';
+import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 
 const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
@@ -16,13 +16,7 @@ let modelText;
 before(async () => {
   app = await startApp();
   const wasm = await loadWasm();
-  const demo = { actors: 2, takes: 1 };
-  const layout = wasm.demoCorpusLayout(demo);
-  const motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
-  const synthesizer = wasm.buildSynthesizer(motions, layout.map((t) => t.name), { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 });
-  modelText = synthesizer.toJson();
-  synthesizer.delete();
-  for (const m of motions) m.delete();
+  modelText = smallDemoModelJson(wasm);
 });
 after(() => stopApp(app));
 

@@ -9,20 +9,14 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { startApp, stopApp, openApp, artifactsDir, changedFraction, averagedCells } from '../support/browser.mjs';
-import { loadWasm } from '../support/wasm.mjs';
+import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 
 let app;
 let modelText;
 before(async () => {
   app = await startApp();
   const wasm = await loadWasm();
-  const demo = { actors: 2, takes: 1 };
-  const layout = wasm.demoCorpusLayout(demo);
-  const motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
-  const synthesizer = wasm.buildSynthesizer(motions, layout.map((t) => t.name), { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 });
-  modelText = synthesizer.toJson();
-  synthesizer.delete();
-  for (const m of motions) m.delete();
+  modelText = smallDemoModelJson(wasm);
 });
 after(() => stopApp(app));
 

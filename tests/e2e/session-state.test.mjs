@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
 import { walkingFigureBvh } from '../support/make-bvh.mjs';
-import { loadWasm } from '../support/wasm.mjs';
+import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 
 let server;
 let browser;
@@ -19,13 +19,7 @@ let modelText; // a small 5-style model (2 actors, 1 take) built in Node
 before(async () => {
   ({ server, browser } = await startApp());
   wasm = await loadWasm();
-  const demo = { actors: 2, takes: 1 };
-  const layout = wasm.demoCorpusLayout(demo);
-  const motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
-  const synthesizer = wasm.buildSynthesizer(motions, layout.map((t) => t.name), { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 });
-  modelText = synthesizer.toJson();
-  synthesizer.delete();
-  for (const m of motions) m.delete();
+  modelText = smallDemoModelJson(wasm);
 });
 after(() => stopApp({ server, browser }));
 

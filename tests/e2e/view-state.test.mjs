@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startApp, stopApp, screenshot } from '../support/browser.mjs';
-import { loadWasm } from '../support/wasm.mjs';
+import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 import { makeShareLink, readShareLink } from '../../web/exports/share-link.js';
 
 let server;
@@ -13,13 +13,7 @@ let model;
 before(async () => {
   ({ server, browser } = await startApp());
   const wasm = await loadWasm();
-  const demo = { actors: 2, takes: 1 };
-  const layout = wasm.demoCorpusLayout(demo);
-  const motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
-  const synthesizer = wasm.buildSynthesizer(motions, layout.map((t) => t.name), { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 });
-  model = synthesizer.toJson();
-  synthesizer.delete();
-  for (const m of motions) m.delete();
+  model = smallDemoModelJson(wasm);
 });
 after(() => stopApp({ server, browser }));
 

@@ -11,3 +11,18 @@ export async function loadWasm() {
 }
 
 export const sharedData = fileURLToPath(new URL('../../../shared/data/', import.meta.url));
+
+/**
+ * The model file (JSON) of a small demo corpus (2 actors, 1 take, 5 styles) fitted with 3 positive
+ * sources in a few seconds: for tests that need sliders without running an analysis in the page.
+ */
+export function smallDemoModelJson(wasm) {
+  const demo = { actors: 2, takes: 1 };
+  const layout = wasm.demoCorpusLayout(demo);
+  const motions = layout.map((_, i) => wasm.generateDemoMotion(demo, i));
+  const synthesizer = wasm.buildSynthesizer(motions, layout.map((t) => t.name), { sources: 3, positive: true, restarts: 1, maxIterations: 15, seed: 5 });
+  const json = synthesizer.toJson();
+  synthesizer.delete();
+  for (const m of motions) m.delete();
+  return json;
+}

@@ -86,11 +86,7 @@ OptionParser analyzeOptions(Settings& s) {
         .custom(
             "--labels", "RULE|FILE",
             [&s](const std::string& value) {
-                try {
-                    s.labels = labelSource(value);
-                } catch (const std::invalid_argument& error) {
-                    throw UsageError(error.what());
-                }
+                s.labels = labelSourceArgument(value);
                 s.analysis.dataset.labelPattern = s.labels.rule;
             },
             "how files are labelled (docs/cli.md): style_actor_take, actor_style_take, folder\n"
@@ -567,6 +563,107 @@ void printTables(const AnalysisResult& r, const SweepResult& table) {
     std::cout << "delays: " << r.delays.summary << '\n';
 }
 
+// Every file read and parsed, its problems printed (unless --json); `status` becomes kInputError
+// when one could not be read or parsed.
+std::vector<Parsed> readInputs(const Settings& s, ProgressLine& progress, int& status) {
+    std::vector<Parsed> parsed;
+    for (InputFile& file : collectInputs(s.patterns)) {
+        progress.show("analyze: reading " + file.name);
+        Parsed p{std::move(file), {}};
+        if (p.file.error.empty()) p.result = parseBvh(p.file.text, p.file.name);
+        p.file.text.clear();
+        p.file.text.shrink_to_fit();
+        if (!p.file.error.empty() || !p.result.ok()) status = kInputError;
+        if (!s.json) {
+            if (!p.file.error.empty()) std::cerr << p.file.name << ": error: " << p.file.error << '\n';
+            for (const Diagnostic& d : p.result.diagnostics) std::cerr << d.toString() << '\n';
+        }
+        parsed.push_back(std::move(p));
+    }
+    return parsed;
+}
+
+// The parsed files as the analysis's trials, with the label file's labels; trialOfFile[f] is file
+// f's trial (-1: not parsed). Throws std::invalid_argument when a label file's row names no file.
+std::vector<TrialInput> trialInputs(const std::vector<Parsed>& parsed, const LabelSource& labelsFrom,
+                                    std::vector<int>& trialOfFile) {
+    std::vector<FileLabel> labels;
+    if (labelsFrom.fromFile()) {
+        std::vector<std::string> names;
+        for (const Parsed& p : parsed) names.push_back(p.file.name);
+        labels = labelInputs(labelsFrom, names);
+    }
+    std::vector<TrialInput> inputs;
+    for (std::size_t f = 0; f < parsed.size(); ++f) {
+        const Parsed& p = parsed[f];
+        trialOfFile.push_back(p.result.ok() ? static_cast<int>(inputs.size()) : -1);
+        if (!p.result.ok()) continue;
+        TrialInput input{p.file.name, &*p.result.motion};
+        if (!labels.empty()) {
+            input.label = labels[f].label;
+            input.labelError = labels[f].error;
+        }
+        inputs.push_back(input);
+    }
+    return inputs;
+}
+
+// The analysis with progress lines; null with `failure` saying why when it could not run.
+std::unique_ptr<AnalysisResult> runAnalysis(const std::vector<TrialInput>& inputs, Settings& s, ProgressLine& progress,
+                                            std::string& failure) {
+    s.analysis.stage = [&](AnalysisStage stage) {
+        progress.show(std::string("analyze: ") + analysisStageName(stage), true);
+    };
+    s.analysis.separation.progress = [&](const FitProgress& p) {
+        progress.show("analyze: separation, start " + std::to_string(p.restart + 1) + " of " +
+                      std::to_string(s.analysis.separation.restarts) + ", iteration " + std::to_string(p.iteration) +
+                      ", VAF " + fixed(p.vaf, 5));
+        return true;
+    };
+    std::unique_ptr<AnalysisResult> result;
+    if (inputs.empty()) {
+        failure = "no file could be read and parsed";
+    } else {
+        try {
+            result = std::make_unique<AnalysisResult>(analyse(inputs, s.analysis));
+        } catch (const AnalysisTooLarge& error) {
+            failure = error.what();
+        } catch (const std::invalid_argument& error) {
+            failure = error.what();
+        }
+    }
+    progress.finish();
+    return result;
+}
+
+// --out (the synthesis model) and --csv; kInputError with a message when one cannot be written.
+int writeOutputFiles(const AnalysisResult& result, const std::vector<TrialInput>& inputs, const Settings& s) {
+    if (!s.out.empty()) {
+        std::string modelText;
+        try {
+            modelText = synthesisModelToJson(buildSynthesisModel(result, inputs, s.synthesis));
+        } catch (const std::invalid_argument& error) {
+            std::cerr << s.out << ": error: no synthesis model to write: " << error.what() << '\n';
+            return kInputError;
+        }
+        std::ofstream out(s.out, std::ios::binary);
+        out << modelText;
+        if (!out) {
+            std::cerr << s.out << ": error: cannot write the model file\n";
+            return kInputError;
+        }
+    }
+    if (!s.csv.empty()) {
+        try {
+            writeCsv(s.csv, result);
+        } catch (const std::exception& error) {
+            std::cerr << s.csv << ": error: " << error.what() << '\n';
+            return kInputError;
+        }
+    }
+    return kSuccess;
+}
+
 int analyze(const std::vector<std::string>& args) {
     Settings s;
     s.analysis.maxMatrixValues = 0;
@@ -582,72 +679,19 @@ int analyze(const std::vector<std::string>& args) {
     }
     ProgressLine progress(!s.quiet);
     int status = kSuccess;
-
-    std::vector<Parsed> parsed;
-    for (InputFile& file : collectInputs(s.patterns)) {
-        progress.show("analyze: reading " + file.name);
-        Parsed p{std::move(file), {}};
-        if (p.file.error.empty()) p.result = parseBvh(p.file.text, p.file.name);
-        p.file.text.clear();
-        p.file.text.shrink_to_fit();
-        if (!p.file.error.empty() || !p.result.ok()) status = kInputError;
-        if (!s.json) {
-            if (!p.file.error.empty()) std::cerr << p.file.name << ": error: " << p.file.error << '\n';
-            for (const Diagnostic& d : p.result.diagnostics) std::cerr << d.toString() << '\n';
-        }
-        parsed.push_back(std::move(p));
-    }
-    std::vector<FileLabel> labels;
-    if (s.labels.fromFile()) {
-        std::vector<std::string> names;
-        for (const Parsed& p : parsed) names.push_back(p.file.name);
-        try {
-            labels = labelInputs(s.labels, names);
-        } catch (const std::invalid_argument& error) {
-            std::cerr << "anechoic analyze: " << error.what() << '\n';
-            return kInputError;
-        }
-    }
-    std::vector<TrialInput> inputs;
+    const std::vector<Parsed> parsed = readInputs(s, progress, status);
     std::vector<int> trialOfFile;
-    for (std::size_t f = 0; f < parsed.size(); ++f) {
-        const Parsed& p = parsed[f];
-        trialOfFile.push_back(p.result.ok() ? static_cast<int>(inputs.size()) : -1);
-        if (!p.result.ok()) continue;
-        TrialInput input;
-        input.name = p.file.name;
-        input.motion = &*p.result.motion;
-        if (!labels.empty()) {
-            input.label = labels[f].label;
-            input.labelError = labels[f].error;
-        }
-        inputs.push_back(input);
+    std::vector<TrialInput> inputs;
+    try {
+        inputs = trialInputs(parsed, s.labels, trialOfFile);
+    } catch (const std::invalid_argument& error) {
+        std::cerr << "anechoic analyze: " << error.what() << '\n';
+        return kInputError;
     }
 
     const auto started = std::chrono::steady_clock::now();
-    s.analysis.stage = [&](AnalysisStage stage) {
-        progress.show(std::string("analyze: ") + analysisStageName(stage), true);
-    };
-    s.analysis.separation.progress = [&](const FitProgress& p) {
-        progress.show("analyze: separation, start " + std::to_string(p.restart + 1) + " of " +
-                      std::to_string(s.analysis.separation.restarts) + ", iteration " + std::to_string(p.iteration) +
-                      ", VAF " + fixed(p.vaf, 5));
-        return true;
-    };
-    std::unique_ptr<AnalysisResult> result;
     std::string failure;
-    if (inputs.empty()) {
-        failure = "no file could be read and parsed";
-    } else {
-        try {
-            result = std::make_unique<AnalysisResult>(analyse(inputs, s.analysis));
-        } catch (const AnalysisTooLarge& error) {
-            failure = error.what();
-        } catch (const std::invalid_argument& error) {
-            failure = error.what();
-        }
-    }
-    progress.finish();
+    const std::unique_ptr<AnalysisResult> result = runAnalysis(inputs, s, progress, failure);
     if (!result) {
         if (s.json) writeDocument(parsed, trialOfFile, nullptr, failure, s, SweepResult{});
         std::cerr << "anechoic analyze: " << failure << '\n';
@@ -670,30 +714,7 @@ int analyze(const std::vector<std::string>& args) {
         printTables(*result, table);
         if (validation) printValidation(validation->result, validation->seconds);
     }
-
-    if (!s.out.empty()) {
-        std::string modelText;
-        try {
-            modelText = synthesisModelToJson(buildSynthesisModel(*result, inputs, s.synthesis));
-        } catch (const std::invalid_argument& error) {
-            std::cerr << s.out << ": error: no synthesis model to write: " << error.what() << '\n';
-            return kInputError;
-        }
-        std::ofstream out(s.out, std::ios::binary);
-        out << modelText;
-        if (!out) {
-            std::cerr << s.out << ": error: cannot write the model file\n";
-            return kInputError;
-        }
-    }
-    if (!s.csv.empty()) {
-        try {
-            writeCsv(s.csv, *result);
-        } catch (const std::exception& error) {
-            std::cerr << s.csv << ": error: " << error.what() << '\n';
-            return kInputError;
-        }
-    }
+    if (writeOutputFiles(*result, inputs, s) != kSuccess) return kInputError;
     if (!s.quiet)
         std::cerr << "analyze: done in "
                   << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) << " s"

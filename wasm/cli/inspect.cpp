@@ -137,13 +137,7 @@ int inspect(const std::vector<std::string>& args) {
               "one JSON document on stdout instead of the text\n(schema \"anechoic-inspect\" version 1, docs/cli.md)")
         .custom(
             "--labels", "RULE|FILE",
-            [&labelsFrom](const std::string& value) {
-                try {
-                    labelsFrom = labelSource(value);
-                } catch (const std::invalid_argument& error) {
-                    throw UsageError(error.what());
-                }
-            },
+            [&labelsFrom](const std::string& value) { labelsFrom = labelSourceArgument(value); },
             "how files are labelled, as for analyze (docs/cli.md); default: the file-name guess");
     try {
         if (!parser.parse(args, patterns)) {

@@ -1,6 +1,7 @@
 #include "labels_option.hpp"
 
 #include "command.hpp"
+#include "options.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -28,6 +29,14 @@ LabelSource labelSource(const std::string& value) {
         parseLabelRule(value);
     }
     return source;
+}
+
+LabelSource labelSourceArgument(const std::string& value) {
+    try {
+        return labelSource(value);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
 }
 
 std::vector<FileLabel> labelInputs(const LabelSource& source, const std::vector<std::string>& names) {

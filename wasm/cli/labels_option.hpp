@@ -19,6 +19,8 @@ struct LabelSource {
 // Reads the label file or checks the rule; throws std::invalid_argument naming what is wrong
 // (the rule's fault, or the label file's name and line).
 LabelSource labelSource(const std::string& value);
+// The same for a --labels argument: the problem is a UsageError (exit code 2, with the usage line).
+LabelSource labelSourceArgument(const std::string& value);
 
 // The label of each file. Throws std::invalid_argument when a label file's row names none of them.
 std::vector<FileLabel> labelInputs(const LabelSource& source, const std::vector<std::string>& names);

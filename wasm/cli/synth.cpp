@@ -121,14 +121,7 @@ OptionParser synthOptions(Settings& s) {
         .integer("--sources", "N", s.analysis.separation.sources, separationLimits().minSources,
                  separationLimits().maxSources, "with --fit: sources (default 3)")
         .custom(
-            "--labels", "RULE|FILE",
-            [&s](const std::string& value) {
-                try {
-                    s.labels = labelSource(value);
-                } catch (const std::invalid_argument& error) {
-                    throw UsageError(error.what());
-                }
-            },
+            "--labels", "RULE|FILE", [&s](const std::string& value) { s.labels = labelSourceArgument(value); },
             "with --fit: how files are labelled, as for analyze (docs/cli.md)")
         .integer(
             "--seed", "S", 0, OptionParser::kNoUpperBound,

@@ -1,5 +1,6 @@
 #include "dataset.hpp"
 
+#include "detail/text.hpp"
 #include "diagnostics.hpp"
 #include "labels.hpp"
 #include "time_normalise.hpp"
@@ -12,23 +13,9 @@
 namespace anechoic {
 namespace {
 
-std::string trim(const std::string& s) {
-    const std::size_t a = s.find_first_not_of(" \t\r\n");
-    if (a == std::string::npos) return "";
-    return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
-}
-
-std::vector<std::string> split(const std::string& s, char separator) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= s.size(); ++i)
-        if (i == s.size() || s[i] == separator) {
-            out.push_back(s.substr(start, i - start));
-            start = i + 1;
-        }
-    return out;
-}
-
+using detail::lower;
+using detail::split;
+using detail::trim;
 // The roles an angle needs (both sides where its segment frames use the body's left).
 std::vector<BodyRole> rolesForAngle(AngleJoint joint) {
     const int side = static_cast<int>(joint) % 2;
@@ -57,11 +44,6 @@ std::vector<BodyRole> rolesForAngle(AngleJoint joint) {
             break;
     }
     return {BodyRole::Pelvis, BodyRole::Chest, BodyRole::ShoulderL, BodyRole::ShoulderR};
-}
-
-std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
 }
 
 }  // namespace

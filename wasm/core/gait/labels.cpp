@@ -1,5 +1,7 @@
 #include "labels.hpp"
 
+#include "detail/text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -10,17 +12,9 @@
 namespace anechoic {
 namespace {
 
-std::vector<std::string> split(const std::string& s, char separator) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= s.size(); ++i)
-        if (i == s.size() || s[i] == separator) {
-            out.push_back(s.substr(start, i - start));
-            start = i + 1;
-        }
-    return out;
-}
-
+using detail::lower;
+using detail::split;
+using detail::trim;
 std::string join(const std::vector<std::string>& parts, std::size_t from, std::size_t to) {
     std::string out;
     for (std::size_t i = from; i < to; ++i) out += (i > from ? "_" : "") + parts[i];
@@ -287,17 +281,6 @@ std::vector<CsvRecord> csvRecords(const std::string& text, char separator, const
     return out;
 }
 
-std::string trimmed(const std::string& s) {
-    const std::size_t a = s.find_first_not_of(" \t\r\n");
-    if (a == std::string::npos) return "";
-    return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
-}
-
-std::string lowered(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 bool isFileColumn(const std::string& name) { return name == "file" || name == "name" || name == "path"; }
 
 void checkRow(const LabelTable::Row& row) {
@@ -320,7 +303,7 @@ LabelTable readCsvTable(const std::string& text, const std::string& source) {
     int file = -1, style = -1, actor = -1, take = -1;
     const CsvRecord& head = records.front();
     for (std::size_t c = 0; c < head.fields.size(); ++c) {
-        const std::string name = lowered(trimmed(head.fields[c]));
+        const std::string name = lower(trim(head.fields[c]));
         int* slot = isFileColumn(name)                     ? &file
                     : name == "style" || name == "emotion" ? &style
                     : name == "actor"                      ? &actor
@@ -344,7 +327,7 @@ LabelTable readCsvTable(const std::string& text, const std::string& source) {
         if (rec.fields.size() != head.fields.size())
             throw std::invalid_argument(row.where + ": " + std::to_string(rec.fields.size()) +
                                         " fields, the header has " + std::to_string(head.fields.size()));
-        const auto at = [&](int c) { return c < 0 ? std::string() : trimmed(rec.fields[static_cast<std::size_t>(c)]); };
+        const auto at = [&](int c) { return c < 0 ? std::string() : trim(rec.fields[static_cast<std::size_t>(c)]); };
         row.file = at(file);
         row.label = {at(actor), at(style), at(take)};
         checkRow(row);
@@ -354,7 +337,7 @@ LabelTable readCsvTable(const std::string& text, const std::string& source) {
 }
 
 std::string jsonText(const nlohmann::json& v, const std::string& where, const char* key) {
-    if (v.is_string()) return trimmed(v.get<std::string>());
+    if (v.is_string()) return trim(v.get<std::string>());
     if (v.is_number_integer()) return std::to_string(v.get<long long>());
     if (v.is_null()) return "";
     throw std::invalid_argument(where + ": \"" + key + "\" must be a string");
@@ -364,10 +347,10 @@ LabelTable::Row jsonRow(const nlohmann::json& entry, const std::string& where, c
     LabelTable::Row row;
     row.where = where;
     if (entry.is_string() && fileKey) {
-        row.label.style = trimmed(entry.get<std::string>());
+        row.label.style = trim(entry.get<std::string>());
     } else if (entry.is_object()) {
         for (auto it = entry.begin(); it != entry.end(); ++it) {
-            const std::string key = lowered(it.key());
+            const std::string key = lower(it.key());
             if (isFileColumn(key) && !fileKey)
                 row.file = jsonText(it.value(), where, "file");
             else if (key == "style" || key == "emotion")
