@@ -3,6 +3,7 @@
 // calibration. Each step fills its part of the model.
 #include "synthesis.hpp"
 
+#include "detail/heading.hpp"
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
@@ -18,6 +19,8 @@ namespace {
 
 // The foot points' planted height: this percentile of their heights over the reference trial.
 constexpr double kPlantedPercentile = 0.05;
+// A cycle whose carrier travels less than this (leg lengths) takes its heading from the hip line.
+constexpr double kMinHeadingTravel = 0.25;
 
 double wrapHalfPeriod(double samples, double period) { return samples - period * std::round(samples / period); }
 
@@ -43,8 +46,7 @@ bool sameSkeletonLayout(const Motion& a, const Motion& b) {
 }
 
 // Hip -> knee -> ankle, both sides, mean over frames: the body size that root translations scale with.
-double legLength(const Motion& motion, const JointRoles& roles, bool positionsReplaceOffsets) {
-    const SkeletonTrack track = sampleSkeleton(motion, positionChannels(positionsReplaceOffsets));
+double legLength(const SkeletonTrack& track, const JointRoles& roles) {
     double sum = 0;
     for (int f = 0; f < track.frameCount; ++f)
         for (int side = 0; side < 2; ++side) {
@@ -291,6 +293,20 @@ struct Body {
     std::vector<bool> offsetChannels;
 };
 
+// Position channels that replace OFFSET below the carrier: they hold the skeleton's bone offsets
+// in every style (bone lengths belong to the body, not to the style; averaging them per style
+// over actors of different sizes would change the bones between styles).
+std::vector<bool> offsetChannels(const SynthesisModel& model) {
+    const Motion& skeleton = model.skeleton;
+    std::vector<bool> out(skeleton.channelCount, false);
+    if (!model.positionsReplaceOffsets) return out;
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
+        if (static_cast<int>(j) != model.translationJoint && skeleton.joints[j].parent >= 0)
+            for (std::size_t c = 0; c < skeleton.joints[j].channels.size(); ++c)
+                if (!isRotation(skeleton.joints[j].channels[c])) out[skeleton.joints[j].firstChannel + c] = true;
+    return out;
+}
+
 // Step 4 (SynthesisOptions::meanSkeleton): offsets averaged over the trials of the reference's
 // layout; translations and foot heights follow the mean body's leg length (legs measured the same
 // way on each trial).
@@ -307,7 +323,8 @@ Body meanSkeleton(SynthesisModel& model, const BuildInputs& in, double reference
         const Motion& motion = *in.trials[t].motion;
         for (std::size_t j = 0; j < motion.joints.size(); ++j) jointSum[j] += motion.joints[j].offset;
         for (std::size_t e = 0; e < motion.endSites.size(); ++e) siteSum[e] += motion.endSites[e].offset;
-        legSum += legLength(motion, data.trials[t].roles, data.trials[t].positionsReplaceOffsets);
+        legSum += legLength(sampleSkeleton(motion, positionChannels(data.trials[t].positionsReplaceOffsets)),
+                            data.trials[t].roles);
         ++count;
     }
     for (std::size_t j = 0; j < reference.joints.size(); ++j) model.skeleton.joints[j].offset = jointSum[j] / count;
@@ -318,12 +335,7 @@ Body meanSkeleton(SynthesisModel& model, const BuildInputs& in, double reference
     for (auto& foot : model.ground.feet)
         for (FootPoint& point : foot) point.plantedHeight *= scale;
     model.ground.legLength = body.legLength;
-    if (model.positionsReplaceOffsets)
-        for (std::size_t j = 0; j < reference.joints.size(); ++j)
-            if (static_cast<int>(j) != model.translationJoint && reference.joints[j].parent >= 0)
-                for (std::size_t c = 0; c < reference.joints[j].channels.size(); ++c)
-                    if (!isRotation(reference.joints[j].channels[c]))
-                        body.offsetChannels[reference.joints[j].firstChannel + c] = true;
+    body.offsetChannels = offsetChannels(model);
     return body;
 }
 
@@ -357,22 +369,53 @@ struct CycleSums {
     int count = 0;
 };
 
-// One channel of one gait cycle, unwrapped and time-normalised to `samples` values; the carrier's
-// positions scaled by `scale`, their end - start added to `displacement`, and the horizontal ones
-// started at 0.
-std::vector<double> channelCycle(const Motion& motion, const GaitAnalysis& gait, const GaitCycle& cycle, int c,
-                                 const ChannelKinds& kinds, double scale, int samples, double& displacement) {
+// The frames of one gait cycle (rows start..end, frame i = i % loopPeriod in a looping clip) with
+// the carrier turned so that the cycle heads along `heading` (detail/heading.hpp): channel-major
+// copy, frames x channels.
+struct TrialFrames {
+    const Motion& motion;
+    const TrialSummary& summary;
+    SkeletonTrack track;
+    detail::CarrierTurn turn;
+    double leg = 0;
+};
+
+Eigen::MatrixXd turnedCycle(const TrialFrames& trial, const GaitCycle& cycle, double heading,
+                            const Eigen::Vector3d& hint) {
+    const Motion& motion = trial.motion;
+    const GaitAnalysis& gait = trial.summary.gait;
     const int m = cycle.endFrame - cycle.startFrame;
-    std::vector<double> sequence(m + 1);
+    Eigen::MatrixXd rows(motion.channelCount, m + 1);
     for (int i = 0; i <= m; ++i) {
         int frame = cycle.startFrame + i;
         if (gait.loopPeriod > 0) frame %= gait.loopPeriod;
         frame = std::min(frame, motion.frameCount - 1);
-        sequence[i] = motion.frame(frame)[c];
+        std::copy(motion.frame(frame), motion.frame(frame) + motion.channelCount, rows.col(i).data());
+    }
+    const double own = detail::cycleHeading(trial.turn, trial.track, trial.summary.roles, cycle.startFrame,
+                                            cycle.endFrame, gait.loopPeriod, kMinHeadingTravel * trial.leg);
+    Eigen::Vector3d previous = hint;
+    for (int i = 0; i <= m; ++i) {
+        detail::turnFrame(trial.turn, heading - own, rows.col(i).data(), previous);
+        previous = detail::carrierAngles(trial.turn, rows.col(i).data());
+    }
+    return rows;
+}
+
+// One channel of one (turned) gait cycle, unwrapped and time-normalised to `samples` values; the
+// carrier's positions and position channels that add to OFFSET scaled by `scale` (to the model's
+// body), the carrier's end - start added to `displacement`, and its horizontal ones started at 0.
+std::vector<double> channelCycle(const Eigen::MatrixXd& rows, const GaitCycle& cycle, int c, const ChannelKinds& kinds,
+                                 double scale, int samples, double& displacement) {
+    const int m = cycle.endFrame - cycle.startFrame;
+    std::vector<double> sequence(m + 1);
+    for (int i = 0; i <= m; ++i) {
+        sequence[i] = rows(c, i);
         if (i > 0 && kinds.rotation[c]) sequence[i] -= 360.0 * std::round((sequence[i] - sequence[i - 1]) / 360.0);
     }
-    if (kinds.carrierAxis[c] >= 0) {
+    if (!kinds.rotation[c])
         for (double& v : sequence) v *= scale;
+    if (kinds.carrierAxis[c] >= 0) {
         displacement += sequence[m] - sequence[0];
         if (kinds.carrierAxis[c] != kinds.vertical) {
             const double start = sequence[0];
@@ -385,8 +428,73 @@ std::vector<double> channelCycle(const Motion& motion, const GaitAnalysis& gait,
     return y;
 }
 
+// The heading every cycle is turned to (the circular mean of the reference trial's cycle
+// headings) and the reference carrier's angles at its first kept cycle (the Euler branch).
+struct CommonHeading {
+    double radians = 0;
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+};
+
+CommonHeading referenceHeading(const TrialFrames& reference) {
+    const GaitAnalysis& gait = reference.summary.gait;
+    double c = 0, s = 0;
+    CommonHeading out;
+    bool first = true;
+    for (int ci : gait.keptCycleIndices()) {
+        const GaitCycle& cycle = gait.cycles[ci];
+        const double h =
+            detail::cycleHeading(reference.turn, reference.track, reference.summary.roles, cycle.startFrame,
+                                 cycle.endFrame, gait.loopPeriod, kMinHeadingTravel * reference.leg);
+        c += std::cos(h);
+        s += std::sin(h);
+        if (first) out.angles = detail::carrierAngles(reference.turn, reference.motion.frame(cycle.startFrame));
+        first = false;
+    }
+    out.radians = std::atan2(s, c);
+    return out;
+}
+
+TrialFrames trialFrames(const Motion& motion, const TrialSummary& summary, int carrier, int vertical) {
+    TrialFrames trial{
+        motion, summary, sampleSkeleton(motion, positionChannels(summary.positionsReplaceOffsets)), {}, 0};
+    trial.turn = detail::carrierTurnOf(motion, trial.track, carrier, vertical);
+    trial.leg = legLength(trial.track, summary.roles);
+    return trial;
+}
+
+// Adds one trial's kept cycles, heading-free and scaled to the model's body, to its style's sums.
+void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeading& heading, const ChannelKinds& kinds,
+                    const Body& body, int samples, std::vector<double>& branch, std::vector<bool>& branchSet) {
+    const int N = samples, channels = trial.motion.channelCount;
+    // Root translations (height, stride, sway) scale with body size: bring them to the model's body.
+    const double scale = trial.leg > 0 ? body.legLength / trial.leg : 1.0;
+    for (int ci : trial.summary.gait.keptCycleIndices()) {
+        const GaitCycle& cycle = trial.summary.gait.cycles[ci];
+        if (cycle.endFrame - cycle.startFrame < 2) continue;
+        const Eigen::MatrixXd rows = turnedCycle(trial, cycle, heading.radians, heading.angles);
+        for (int c = 0; c < channels; ++c) {
+            std::vector<double> y = channelCycle(rows, cycle, c, kinds, scale, N, sums.displacement[c]);
+            if (kinds.rotation[c]) {
+                double mean = 0;
+                for (double v : y) mean += v / N;
+                if (!branchSet[c]) {
+                    branch[c] = mean;
+                    branchSet[c] = true;
+                }
+                const double shift = 360.0 * std::round((mean - branch[c]) / 360.0);
+                for (double& v : y) v -= shift;
+            }
+            for (int k = 0; k < N; ++k) sums.cycles(c, k) += y[k];
+        }
+        sums.seconds += cycle.duration;
+        ++sums.count;
+    }
+}
+
 // Step 5: the mean cycle of every channel per style, over the kept gait cycles of the trials with
-// the reference's layout (the reference first: its rotation means fix each channel's branch).
+// the reference's layout (the reference first: its rotation means fix each channel's branch),
+// each cycle turned to the reference's heading and scaled to the model's body (issue #15, item 6:
+// walks in opposite directions and on different bodies average to a walk).
 void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const ChannelKinds& kinds, const Body& body) {
     const Dataset& data = in.data();
     const int N = data.samples, channels = in.reference().channelCount;
@@ -397,41 +505,20 @@ void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const Chann
     std::vector<int> order{in.ref};
     for (int t = 0; t < static_cast<int>(in.trials.size()); ++t)
         if (t != in.ref) order.push_back(t);
+    const CommonHeading heading =
+        referenceHeading(trialFrames(in.reference(), in.referenceSummary(), model.translationJoint, kinds.vertical));
     int skippedLayout = 0;
     for (int t : order) {
         const TrialSummary& summary = data.trials[t];
         if (!summary.usable || !in.trials[t].motion) continue;
-        const Motion& motion = *in.trials[t].motion;
         const int s = in.styleOf(summary.label.style);
         if (s < 0) continue;
-        if (!sameLayout(motion, in.reference())) {
+        if (!sameLayout(*in.trials[t].motion, in.reference())) {
             ++skippedLayout;
             continue;
         }
-        // Root translations (height, stride, sway) scale with body size: bring them to the model's body.
-        const double leg = legLength(motion, summary.roles, summary.positionsReplaceOffsets);
-        const double scale = leg > 0 ? body.legLength / leg : 1.0;
-        for (int ci : summary.gait.keptCycleIndices()) {
-            const GaitCycle& cycle = summary.gait.cycles[ci];
-            if (cycle.endFrame - cycle.startFrame < 2) continue;
-            for (int c = 0; c < channels; ++c) {
-                std::vector<double> y =
-                    channelCycle(motion, summary.gait, cycle, c, kinds, scale, N, sums[s].displacement[c]);
-                if (kinds.rotation[c]) {
-                    double mean = 0;
-                    for (double v : y) mean += v / N;
-                    if (!branchSet[c]) {
-                        branch[c] = mean;
-                        branchSet[c] = true;
-                    }
-                    const double shift = 360.0 * std::round((mean - branch[c]) / 360.0);
-                    for (double& v : y) v -= shift;
-                }
-                for (int k = 0; k < N; ++k) sums[s].cycles(c, k) += y[k];
-            }
-            sums[s].seconds += cycle.duration;
-            ++sums[s].count;
-        }
+        addTrialCycles(sums[s], trialFrames(*in.trials[t].motion, summary, model.translationJoint, kinds.vertical),
+                       heading, kinds, body, N, branch, branchSet);
     }
     if (skippedLayout > 0)
         model.notes.push_back(std::to_string(skippedLayout) + " trial(s) with another skeleton layout than '" +
@@ -449,7 +536,7 @@ void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const Chann
             for (int k = 0; k < N; ++k) row[k] = sum.cycles(c, k) / sum.count;
             seriesOf(row, model.harmonics, tables.channelCycles, c);
         }
-        // Position channels that replace offsets hold the mean skeleton's offsets, in every style.
+        // Position channels that replace offsets hold the model skeleton's offsets, in every style.
         for (const Joint& joint : model.skeleton.joints)
             for (std::size_t c = 0; c < joint.channels.size(); ++c)
                 if (body.offsetChannels[joint.firstChannel + c]) {
@@ -526,10 +613,10 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     model.harmonics = std::min(options.harmonics, analysis.dataset.samples / 2 - 1);
     int vertical = 0;
     frames.body.up.cwiseAbs().maxCoeff(&vertical);
-    const double referenceLeg = legLength(reference, summary.roles, summary.positionsReplaceOffsets);
+    const double referenceLeg = legLength(track, summary.roles);
     model.ground = groundContactOf(reference, track, summary.roles, vertical, referenceLeg);
-    const Body body = options.meanSkeleton ? meanSkeleton(model, in, referenceLeg)
-                                           : Body{referenceLeg, std::vector<bool>(reference.channelCount, false)};
+    const Body body =
+        options.meanSkeleton ? meanSkeleton(model, in, referenceLeg) : Body{referenceLeg, offsetChannels(model)};
     meanChannelCycles(model, in, channelKinds(reference, model.translationJoint, vertical), body);
     flexionCalibration(model, in);
     return model;
