@@ -9,6 +9,7 @@ import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSy
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { measureWalk } from '../support/walk-measure.mjs';
 
 const binary = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
 const skip = existsSync(binary) ? false : `native CLI not built at ${binary} (bash scripts/build-native.sh)`;
@@ -224,6 +225,37 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   const emotion = readFileSync(join(csv, 'emotion.csv'), 'utf8').trim().split('\n');
   assert.equal(emotion[0], 'dof,source,neutral,angry,fearful,happy,sad');
   assert.equal(emotion.length, 31);
+});
+
+// The model written by the analyze --json test above (2 actors x 5 styles, a quick fit).
+test('synth --report and --json: the plausibility report, its slip and balance as walk-measure.mjs (three.js) measures the BVH', { skip }, () => {
+  const model = join(dir, 'model.json');
+  assert.ok(existsSync(model), 'the analyze --json test writes the model');
+  const walk = join(dir, 'report.bvh');
+  for (const styles of [[], ['angry=1'], ['angry=0.5', 'sad=0.5'], ['sad=2']]) {
+    const args = ['synth', model, '--cycles', '6', '--fps', '60', '--out', walk, ...styles.flatMap((s) => ['--style', s])];
+    const r = run([...args, '--json']);
+    assert.equal(r.status, 0, r.stderr);
+    const doc = JSON.parse(r.stdout);
+    assert.equal(doc.schema, 'anechoic-synth');
+    assert.equal(doc.version, 1);
+    const p = doc.plausibility;
+    assert.match(p.grade, /^(green|amber|red)$/);
+    assert.deepEqual(p.checks.map((c) => c.name),
+      ['slip', 'penetration', 'clearance', 'stance symmetry', 'step symmetry', 'stride', 'speed', 'range']);
+    // three.js keeps keyframes as float32: agreement to 0.01 cm/s (measured: within 0.0011).
+    const m = measureWalk(readFileSync(walk, 'utf8'));
+    const label = styles.join(' + ') || 'neutral';
+    assert.ok(Math.abs(m.slipMedian - p.slip.median) < 0.01, `${label}: ${m.slipMedian} vs ${p.slip.median}`);
+    assert.ok(Math.abs(m.slip90 - p.slip.p90) < 0.01, `${label}: ${m.slip90} vs ${p.slip.p90}`);
+    assert.ok(Math.abs(m.balance - p.balance) < 1e-9, `${label}: ${m.balance} vs ${p.balance}`);
+    assert.ok(Math.abs(m.penetration - p.penetration) < 0.001, `${label}: ${m.penetration} vs ${p.penetration}`);
+    assert.equal(doc.frames, m.frames);
+    const text = run([...args, '--report']);
+    assert.equal(text.status, 0, text.stderr);
+    assert.match(text.stdout, new RegExp(`\nplausibility: ${p.grade}: `));
+    assert.match(text.stdout, /\n {2}(green|amber|red)\tslip: stance feet slip \d+\.\d cm\/s median/);
+  }
 });
 
 test('analyze: the text report, and --threads gives the same numbers as one thread', { skip }, () => {

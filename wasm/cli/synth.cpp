@@ -10,6 +10,8 @@
 #include "labels_option.hpp"
 #include "model_file.hpp"
 #include "options.hpp"
+#include "plausibility.hpp"
+#include "report_json.hpp"
 #include "synthesis.hpp"
 
 #include <cmath>
@@ -72,7 +74,7 @@ struct Settings {
     std::string out, points, modelOut;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = 4, fps = 60;
-    bool fitting = false, keepDataStride = false, lockFeet = false;
+    bool fitting = false, keepDataStride = false, lockFeet = false, report = false, json = false;
     AnalysisOptions analysis;
     SynthesisOptions synthesis;
     LabelSource labels;
@@ -83,7 +85,7 @@ OptionParser synthOptions(Settings& s) {
     OptionParser parser(
         "synth",
         "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
-        "                      [--lock-feet] --out WALK.bvh\n"
+        "                      [--lock-feet] [--report] [--json] --out WALK.bvh\n"
         "                      [--points WALK.csv]\n"
         "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] "
         "[--mean-skeleton]",
@@ -116,6 +118,11 @@ OptionParser synthOptions(Settings& s) {
         .flag("--lock-feet", s.lockFeet,
               "stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
               "then leave the model's values)")
+        .flag("--report", s.report,
+              "print the walk's plausibility report: foot slip, penetration, swing clearance, step\n"
+              "symmetry, stride and speed against the data, joints outside the styles' range\n"
+              "(green / amber / red with the reason; docs/synthesis.md)")
+        .flag("--json", s.json, "one JSON document on stdout instead of the text lines, with the report")
         .flag("--fit", s.fitting, "fit a model to FILES instead of synthesising")
         .text("--model-out", "FILE", s.modelOut, "with --fit: where the model is written")
         .integer("--sources", "N", s.analysis.separation.sources, separationLimits().minSources,
@@ -133,6 +140,36 @@ OptionParser synthOptions(Settings& s) {
         .flag("--mean-skeleton", s.synthesis.meanSkeleton,
               "with --fit: bone offsets averaged over the trials (default: the reference trial's)");
     return parser;
+}
+
+void printReport(const PlausibilityReport& report) {
+    std::cout << "plausibility: " << gradeName(report.grade) << ": " << report.summary << '\n';
+    for (const PlausibilityCheck& c : report.checks)
+        std::cout << "  " << gradeName(c.grade) << "\t" << c.name << ": " << c.reason << '\n';
+    for (const RangeExcursion& x : report.outsideRange)
+        std::cout << "  outside the styles' range: " << x.joint << ' ' << x.channel << ' ' << x.value << " deg (range "
+                  << x.low << ".." << x.high << ")\n";
+}
+
+// {schema, version, out, points, cycles, fps, frames, cycleSeconds, referenceTrial, styles {name: value},
+// plausibility {...}}: docs/cli.md.
+Json synthJson(const Settings& s, const Synthesizer& synthesizer, const Eigen::VectorXd& e, const Motion& walk,
+               const PlausibilityReport& report) {
+    Json styles = Json::object();
+    for (int k = 0; k < e.size(); ++k) styles[synthesizer.model().styles[k]] = e[k];
+    Json out;
+    out["schema"] = "anechoic-synth";
+    out["version"] = 1;
+    out["out"] = s.out.empty() ? Json() : Json(s.out);
+    out["points"] = s.points.empty() ? Json() : Json(s.points);
+    out["cycles"] = s.cycles;
+    out["fps"] = s.fps;
+    out["frames"] = walk.frameCount;
+    out["cycleSeconds"] = synthesizer.cycleSeconds(e);
+    out["referenceTrial"] = synthesizer.model().referenceTrial;
+    out["styles"] = styles;
+    out["plausibility"] = Json::parse(plausibilityJson(report));
+    return out;
 }
 
 int synth(const std::vector<std::string>& args) {
@@ -173,11 +210,19 @@ int synth(const std::vector<std::string>& args) {
         if (s.lockFeet) model.ground.lockFeet = true;
         const Synthesizer synthesizer(std::move(model));
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), s.styles);
-        if (!s.out.empty()) writeText(s.out, synthesisBvh(synthesizer, e, s.cycles, s.fps));
+        const Motion walk = synthesizer.motion(e, s.cycles, s.fps);
+        if (!s.out.empty()) writeText(s.out, writeBvh(walk));
         if (!s.points.empty()) writeText(s.points, synthesisPointsCsv(synthesizer, e, s.cycles, s.fps));
+        const bool reported = s.report || s.json;
+        const PlausibilityReport report = reported ? plausibilityReport(synthesizer, e, walk) : PlausibilityReport{};
+        if (s.json) {
+            printDocument(synthJson(s, synthesizer, e, walk, report));
+            return kSuccess;
+        }
         std::cout << (s.out.empty() ? s.points : s.out) << ": " << s.cycles << " cycles of "
                   << synthesizer.cycleSeconds(e) << " s at " << s.fps << " fps on '"
                   << synthesizer.model().referenceTrial << "'\n";
+        if (s.report) printReport(report);
         return kSuccess;
     } catch (const InputError& error) {
         std::cerr << error.diagnostic().toString() << '\n';

@@ -8,6 +8,7 @@
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "joint_roles.hpp"
+#include "plausibility.hpp"
 #include "portable_math.hpp"
 #include "synthesis.hpp"
 
@@ -446,6 +447,33 @@ TEST(Synthesis, StanceFootStaysPlanted) {
     const double metresPerUnit =
         datasetOf(readBvh(synthesisBvh(s, oneHot(-1), 4, 120), name), name).trials[0].gait.unitScale;
     expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+}
+
+// The viewer's cycle and its plausibility report (plausibility.hpp): the same points as
+// pointPositions, and the report of that cycle walked three times is the report of a three-cycle
+// walk at the same frame rate (frame k of both is at phase k / framesPerCycle).
+TEST(Synthesis, ReportedCycleIsTheViewersCycleAndItsWalksReport) {
+    const Synthesizer& s = synthesizer();
+    const int framesPerCycle = 90;
+    for (const Eigen::VectorXd& e : {oneHot(-1), oneHot(0), Eigen::VectorXd(0.5 * oneHot(0) + 0.5 * oneHot(3))}) {
+        const ReportedCycle cycle = reportedCycle(s, e, framesPerCycle);
+        const std::vector<double> points = s.pointPositions(e, framesPerCycle);
+        ASSERT_EQ(cycle.points.size(), points.size());
+        double worst = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) worst = std::max(worst, std::abs(cycle.points[i] - points[i]));
+        EXPECT_LT(worst, 1e-9);
+        const Motion walk = s.motion(e, 3, framesPerCycle / s.cycleSeconds(e));
+        const PlausibilityReport full = plausibilityReport(s, e, walk);
+        const PlausibilityReport& r = cycle.report;
+        EXPECT_NEAR(r.contact.slipMedian, full.contact.slipMedian, 1e-6);
+        EXPECT_NEAR(r.contact.slip90, full.contact.slip90, 0.01 * full.contact.slip90 + 1e-6);
+        EXPECT_NEAR(r.contact.balance, full.contact.balance, 0.02);
+        EXPECT_NEAR(r.speed, full.speed, 1e-3 * full.speed);
+        EXPECT_NEAR(r.stride, full.stride, 0.02 * full.stride);
+        ASSERT_EQ(r.checks.size(), 8u);
+        for (const PlausibilityCheck& c : r.checks) EXPECT_FALSE(c.reason.empty()) << c.name;
+        std::cout << "[ synthesis ] report: " << gradeName(r.grade) << ": " << r.summary << "\n";
+    }
 }
 
 TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
