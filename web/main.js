@@ -22,6 +22,7 @@ import { BackgroundSweep } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
 import { wirePageChrome } from './page-chrome.js';
 import { Tour } from './panels/tour.js';
+import { StudioPanel } from './studio/studio-panel.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -143,7 +144,10 @@ $('clear-session').addEventListener('click', async () => {
   setStatus('Session cleared: drop BVH files or a folder');
 });
 
-const tabs = wireTabs(document.querySelector('.tabs'), { onSelect: (tab) => store.setView({ tab }) });
+const tabs = wireTabs(document.querySelector('.tabs'), { onSelect: (tab) => {
+  store.setView({ tab });
+  if (tab === 'tab-stimuli') studio.activate();
+} });
 const tour = new Tour({ selectTab: (id) => tabs.select(id), startButton: $('tour-start') });
 const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), { getClient, presentation, setStatus, showErrors });
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
@@ -183,7 +187,11 @@ function refreshDerived() {
         : { text: from && `Model ${from[0].toLowerCase()}${from.slice(1)}`, stale };
   provenance.show(model ?? { text: null }, [3]);
 }
-synthesis.addEventListener('model', refreshDerived);
+const studio = new StudioPanel($('stimuli-panel'), { wasmBase, getSessionClient: getClient, styleValues: () => synthesis.sliders.named });
+synthesis.addEventListener('model', () => {
+  refreshDerived();
+  studio.modelChanged();
+});
 synthesis.addEventListener('values', () => store.setView({ styleValues: synthesis.sliders.named }));
 
 const analysis = wireAnalysis($('analysis-panel'), {

@@ -10,6 +10,9 @@ export const sessionMethods = Object.freeze([
   'gaitSummary', 'datasetMatrix', 'modelJson', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer', 'labelFiles',
 ]);
 
+/** The stimulus studio's worker (studio/stimulus-worker.js): one StimulusStudio per model. */
+export const stimulusMethods = Object.freeze(['init', 'setModel', 'count', 'expand', 'make', 'reset', 'manifest', 'manifestPromise']);
+
 /** The background sweep worker (sweep-worker.js). */
 export const sweepMethods = Object.freeze(['init', 'sweep', 'validate']);
 

@@ -74,7 +74,7 @@ test('workflow tabs: arrow keys, Home and End move the selection and the focus (
     panels: [...document.querySelectorAll('[role=tabpanel]')].filter((p) => !p.hidden).map((p) => p.id),
   }));
   for (const [key, tab, panel] of [['ArrowRight', 'tab-analysis', 'analysis-panel'], ['ArrowRight', 'tab-emotions', 'emotions-panel'],
-    ['End', 'tab-compare', 'compare-panel'], ['ArrowRight', 'tab-files', 'files-panel'], ['ArrowLeft', 'tab-compare', 'compare-panel'],
+    ['End', 'tab-stimuli', 'stimuli-panel'], ['ArrowRight', 'tab-files', 'files-panel'], ['ArrowLeft', 'tab-stimuli', 'stimuli-panel'],
     ['Home', 'tab-files', 'files-panel']]) {
     await page.keyboard.press(key);
     assert.deepEqual(await selected(), { tab, focus: tab, panels: [panel] }, key);
@@ -104,7 +104,7 @@ test('axe-core: no serious or critical violation on any tab, with and without a 
       await page.setInputFiles('#model-input', { name: 'model.json', mimeType: 'application/json', buffer: Buffer.from(modelText) });
       await page.waitForFunction(() => document.getElementById('status').textContent === 'Loaded the model model.json');
     }
-    for (const tab of ['tab-files', 'tab-analysis', 'tab-emotions', 'tab-compare']) {
+    for (const tab of ['tab-files', 'tab-analysis', 'tab-emotions', 'tab-compare', 'tab-stimuli']) {
       await page.click(`#${tab}`);
       const violations = await audit(page);
       for (const v of violations) seen.push(`${stage}, ${tab}: ${v.impact} ${v.id} (${v.nodes} nodes, e.g. ${v.target})`);
@@ -115,7 +115,7 @@ test('axe-core: no serious or critical violation on any tab, with and without a 
   // The phone layout (one column) and the larger-text mode, too.
   await page.setViewportSize({ width: 390, height: 844 });
   await page.click('#presenter-mode');
-  for (const tab of ['tab-files', 'tab-analysis', 'tab-emotions', 'tab-compare']) {
+  for (const tab of ['tab-files', 'tab-analysis', 'tab-emotions', 'tab-compare', 'tab-stimuli']) {
     await page.click(`#${tab}`);
     const violations = await audit(page);
     for (const v of violations) seen.push(`390x844 larger text, ${tab}: ${v.impact} ${v.id} (${v.nodes} nodes, e.g. ${v.target})`);

@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
 import { WasmClient } from '../../web/wasm-client.js';
-import { sessionMethods, sweepMethods, checkHandlers, serve } from '../../web/worker-protocol.js';
+import { sessionMethods, sweepMethods, stimulusMethods, checkHandlers, serve } from '../../web/worker-protocol.js';
 
 class FakeWorker extends EventTarget {
   posted = [];
@@ -61,9 +61,12 @@ test('each worker module serves its own list, and every method the page calls is
   const handlerBlock = source('worker.js').split('const handlers = {')[1];
   const names = [...handlerBlock.matchAll(/^ {2}async (\w+)\(/gm)].map((m) => m[1]);
   assert.deepEqual([...names].sort(), [...sessionMethods].sort());
+  const studioBlock = source('studio/stimulus-worker.js').split('const handlers = {')[1];
+  assert.match(source('studio/stimulus-worker.js'), /serve\(stimulusMethods, handlers\)/);
+  assert.deepEqual([...studioBlock.matchAll(/^ {2}async (\w+)\(/gm)].map((m) => m[1]).sort(), [...stimulusMethods].sort());
   // Every .call('name' in the page's modules names a method of one of the lists.
   const files = readdirSync(new URL('../../web/', import.meta.url), { recursive: true }).filter((f) => f.endsWith('.js'));
   const called = files.flatMap((f) => [...source(f).matchAll(/\.call\('(\w+)'/g)].map((m) => m[1]));
   assert.ok(called.length > 20, `${called.length} calls found`);
-  for (const method of called) assert.ok(sessionMethods.includes(method) || sweepMethods.includes(method), method);
+  for (const method of called) assert.ok([sessionMethods, sweepMethods, stimulusMethods].some((list) => list.includes(method)), method);
 });
