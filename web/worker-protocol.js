@@ -11,7 +11,7 @@ export const sessionMethods = Object.freeze([
 ]);
 
 /** The stimulus studio's worker (studio/stimulus-worker.js): one StimulusStudio per model. */
-export const stimulusMethods = Object.freeze(['init', 'setModel', 'count', 'expand', 'make', 'reset', 'manifest', 'manifestPromise']);
+export const stimulusMethods = Object.freeze(['init', 'setModel', 'count', 'expand', 'make', 'reset', 'manifest', 'openManifest']);
 
 /** The background sweep worker (sweep-worker.js). */
 export const sweepMethods = Object.freeze(['init', 'sweep', 'validate']);

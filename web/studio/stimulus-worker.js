@@ -60,10 +60,26 @@ const handlers = {
     return studioOrThrow().manifest(design, modelFile, modelSha256);
   },
 
-  // What a manifest promises (checked against its own design by the core): app version, model hash, CSV hashes.
-  async manifestPromise({ text }) {
-    const promise = studioOrThrow().manifestPromise(text);
-    return { ...promise, ids: [...promise.ids], csvSha256: [...promise.csvSha256] };
+  // A manifest and its model file from someone else (untrusted): the core checks the manifest against
+  // its own design, then the model's SHA-256 against the manifest's. Only when both pass does this
+  // model replace the one in use; otherwise the error names why and nothing changes.
+  async openManifest({ manifestText, modelText }) {
+    const module = await wasm();
+    const next = module.stimulusStudioFromJson(modelText);
+    try {
+      const promise = next.manifestPromise(manifestText);
+      const sha256 = module.sha256Hex(modelText);
+      if (sha256 !== promise.modelSha256) {
+        throw new Error(`the model file is not the one this manifest was made with (its SHA-256 is ${sha256}, the manifest's ${promise.modelSha256})`);
+      }
+      studio?.delete();
+      studio = next;
+      modelSha256 = sha256;
+      return { appVersion: promise.appVersion, modelSha256: sha256, ids: [...promise.ids], csvSha256: [...promise.csvSha256] };
+    } catch (error) {
+      next.delete();
+      throw error;
+    }
   },
 };
 
