@@ -68,3 +68,26 @@ test('version 1 and 2 links still open; a damaged link says so', () => {
   assert.throws(() => readShareLink(link.slice(base.length, -200)), /damaged/);
   assert.equal(readShareLink('#other'), null);
 });
+
+// Found by tests/fuzz/fuzz_share_link.mjs: a packed row claiming 2^30 values made the decoder
+// allocate them (the tab ran out of memory); a version-1 link of broken JSON threw a bare SyntaxError.
+test('crafted links are refused as damaged without allocating what they claim', async () => {
+  const { IntReader, maxTableValues } = await import('../../web/exports/varint.js');
+  const varint = (v) => {
+    const out = [];
+    for (let z = 2 * v; ; z = Math.floor(z / 128)) {
+      if (z < 128) return [...out, z];
+      out.push((z % 128) | 128);
+    }
+  };
+  const started = performance.now();
+  assert.throws(() => new IntReader(Uint8Array.from([...varint(2 ** 30), 0])).series(1), /damaged table/);
+  assert.throws(() => new IntReader(Uint8Array.from([...varint(maxTableValues + 1), 0])).series(1), /damaged table/);
+  assert.throws(() => new IntReader(Uint8Array.from([...varint(1e9), 1, 2])).values(1), /damaged table/);
+  assert.ok(performance.now() - started < 1000);
+  assert.deepEqual(new IntReader(Uint8Array.from([...varint(3), ...varint(2), ...varint(1), ...varint(2)])).series(1), [1, 2, 0]);
+  const v1 = (text) => `#share=${Buffer.from(deflateSync(strToU8(text))).toString('base64url')}`;
+  assert.throws(() => readShareLink(v1('{"v": 1, "model": ')), /^Error: the share link is damaged/);
+  assert.throws(() => readShareLink(v1('{"v": 1, "styles": {}}')), /the share link is damaged \(it holds no model\)/);
+  assert.equal(readShareLink(v1('{"v": 1, "model": "{}"}')).model, '{}');
+});

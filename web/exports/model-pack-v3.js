@@ -306,7 +306,7 @@ export function unpackModelV3(bytes) {
       frame[key] = rotation ? fromQuaternion(values) : [values.slice(0, 3), values.slice(3, 6), values.slice(6, 9)];
     }
   model.dofs = model.dofs.map((d, i) => ({ ...d, ...frames[i] }));
-  const coefficients = Array.from({ length: reader.read() }, () => reader.series(packSteps.source));
+  const coefficients = Array.from({ length: reader.count() }, () => reader.series(packSteps.source));
   model.sources = { ...model.sources, coefficients };
   const neutralWeights = reader.values(packSteps.weight);
   const styleEffects = neutralWeights.map(() => reader.values(packSteps.weight));

@@ -32,7 +32,7 @@ function writeRows(writer, table, step, minus = null, tail = 0) {
 }
 
 function readRows(reader, step, plus = null) {
-  return Array.from({ length: reader.read() }, (_, r) => {
+  return Array.from({ length: reader.count() }, (_, r) => {
     const row = reader.series(step);
     return plus ? row.map((v, i) => v + plus[r][i]) : row;
   });

@@ -46,8 +46,14 @@ export function readShareLink(hash = location.hash) {
   }
   // Version 1: the whole state as deflated JSON text (it starts with '{').
   if (bytes[0] === '{'.charCodeAt(0)) {
-    const state = JSON.parse(strFromU8(bytes));
-    if (state.v !== 1) throw new Error(`the share link is of version ${state.v}; ${readable}`);
+    let state;
+    try {
+      state = JSON.parse(strFromU8(bytes));
+    } catch {
+      throw new Error('the share link is damaged (it may have been cut short when copied)');
+    }
+    if (state?.v !== 1) throw new Error(`the share link is of version ${state?.v}; ${readable}`);
+    if (typeof state.model !== 'string') throw new Error('the share link is damaged (it holds no model)');
     return state;
   }
   if (bytes[0] !== 2 && bytes[0] !== version) throw new Error(`the share link is of version ${bytes[0]}; ${readable}`);

@@ -45,8 +45,15 @@ export function quantiseSeries(row, step, tail = step) {
   return ints;
 }
 
+// A link is untrusted: every count is at most the bytes left (each counted item takes at least one
+// byte), and the zero-filled rows of a reader add up to at most maxTableValues, so a crafted link
+// is refused as damaged instead of allocating gigabytes or looping for hours (found by
+// tests/fuzz/fuzz_share_link.mjs: a row width of 2^30 ran the tab out of memory).
+export const maxTableValues = 8_000_000;
+const damaged = () => new Error('the packed model has a damaged table');
+
 export class IntReader {
-  constructor(bytes, offset = 0) { this.bytes = bytes; this.offset = offset; }
+  constructor(bytes, offset = 0) { this.bytes = bytes; this.offset = offset; this.allocated = 0; }
   read() {
     let z = 0;
     let scale = 1;
@@ -59,24 +66,36 @@ export class IntReader {
     }
     return z % 2 === 0 ? z / 2 : -(z + 1) / 2;
   }
+  /** A count of items still to read: 0 .. the bytes left. */
+  count() {
+    const n = this.read();
+    if (n < 0 || n > this.bytes.length - this.offset) throw damaged();
+    return n;
+  }
+  #row(width) {
+    if (!Number.isSafeInteger(width) || width < 0) throw damaged();
+    this.allocated += width;
+    if (this.allocated > maxTableValues) throw damaged();
+    return new Array(width).fill(0);
+  }
   values(step) {
-    return Array.from({ length: this.read() }, () => this.read() * step);
+    return Array.from({ length: this.count() }, () => this.read() * step);
   }
   series(step) {
     const width = this.read();
     const length = this.read();
-    if (length > width) throw new Error('the packed model has a damaged table');
-    const row = new Array(width).fill(0);
+    if (length < 0 || length > width) throw damaged();
+    const row = this.#row(width);
     for (let i = 0; i < length; ++i) row[i] = this.read() * step;
     return row;
   }
   seriesTable(steps) {
     const count = this.read();
-    if (count !== steps.length) throw new Error('the packed model has a damaged table');
+    if (count !== steps.length) throw damaged();
     const shape = steps.map(() => [this.read(), this.read()]);
     const rows = shape.map(([width, length]) => {
-      if (length > width) throw new Error('the packed model has a damaged table');
-      return new Array(width).fill(0);
+      if (length < 0 || length > width) throw damaged();
+      return this.#row(width);
     });
     const longest = Math.max(0, ...shape.map(([, length]) => length));
     for (let i = 0; i < longest; ++i) rows.forEach((row, r) => { if (i < shape[r][1]) row[i] = this.read() * steps[r]; });
