@@ -98,6 +98,29 @@ test('a PNG sequence has one image per frame, named in order', async () => {
   assert.equal(new DataView(first.buffer, first.byteOffset).getUint32(16), 320, 'image width');
 });
 
+test('the mannequin with its animation as GLB: one keyframe per frame, at k / fps', async () => {
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.click('#stim-glb')]);
+  assert.equal(download.suggestedFilename(), 'mannequin_15frames_30fps.glb');
+  const glb = readFileSync(await download.path());
+  assert.equal(glb.toString('latin1', 0, 4), 'glTF');
+  const jsonLength = glb.readUInt32LE(12);
+  const gltf = JSON.parse(glb.toString('utf8', 20, 20 + jsonLength));
+  assert.equal(gltf.animations.length, 1);
+  const [animation] = gltf.animations;
+  assert.equal(animation.name, 'mannequin_15frames_30fps');
+  const times = new Set(animation.samplers.map((s) => s.input));
+  for (const input of times) {
+    const accessor = gltf.accessors[input];
+    assert.equal(accessor.count, 15, 'keyframes');
+    assert.equal(accessor.min[0], 0);
+    assert.ok(Math.abs(accessor.max[0] - 14 / 30) < 1e-6, `last keyframe at ${accessor.max[0]} s`);
+  }
+  const channels = animation.channels.map((c) => c.target.path);
+  assert.ok(channels.includes('rotation') && channels.includes('translation'));
+  const meshes = gltf.nodes.filter((n) => n.mesh !== undefined).length;
+  assert.ok(meshes >= 20, `${meshes} mesh nodes (body segments and joints)`);
+});
+
 test('Cancel stops a render part way: nothing is saved and the page says so', async () => {
   await setForm({ duration: 20, fps: 30 });
   await page.selectOption('#stim-format', 'webm');

@@ -42,6 +42,7 @@ export class StudioPanel {
     this.preview = new Preview($('stim-preview'), $('stim-timing'));
     $('stim-preview-button').addEventListener('click', () => this.#togglePreview());
     $('stim-render').addEventListener('click', () => this.#renderOne());
+    $('stim-glb').addEventListener('click', () => this.#saveGlb());
     $('stim-cancel').addEventListener('click', () => this.#abort?.abort());
     for (const id of ['stim-width', 'stim-height', 'stim-fps']) $(id).addEventListener('change', () => this.#showSupport());
     this.table = new DesignTable($('stim-factors'), { onChange: () => this.#showCount() });
@@ -283,7 +284,7 @@ export class StudioPanel {
   // Runs `job(signal, progress)` with the progress bar and the Cancel button; one job at a time.
   async #withProgress(job) {
     const bar = this.$('stim-progress');
-    const buttons = ['stim-render', 'stim-make-set', 'stim-estimate'].map((id) => this.$(id));
+    const buttons = ['stim-render', 'stim-make-set', 'stim-estimate', 'stim-glb'].map((id) => this.$(id));
     this.#abort = new AbortController();
     bar.hidden = false;
     bar.value = 0;
@@ -296,6 +297,21 @@ export class StudioPanel {
       bar.hidden = true;
       this.$('stim-cancel').disabled = true;
       for (const b of buttons) b.disabled = false;
+    }
+  }
+
+  // The stimulus's BVH (the core's, at the stimulus's frame times) as an animated mannequin.
+  async #saveGlb() {
+    try {
+      await this.#ensureModel();
+      const stimulus = await this.#make(this.singleDesign(), 0, true);
+      const { mannequinGlb } = await import('./gltf-export.js');
+      const stem = `mannequin_${stimulus.frames}frames_${stimulus.fps}fps`;
+      const bytes = await mannequinGlb(stimulus.bvh, stem);
+      download(new Blob([bytes], { type: 'model/gltf-binary' }), `${stem}.glb`);
+      this.#say(`Saved ${stem}.glb: ${stimulus.frames} frames at ${stimulus.fps} fps, in the model's units.`);
+    } catch (error) {
+      this.#say(error.message, 'error');
     }
   }
 
