@@ -44,7 +44,7 @@ endif()
 # ---- core: plain C++17, no Emscripten ---------------------------------------
 # One static library per stage of the pipeline (wasm/core/<stage>/). A stage's headers are on
 # the include path only of the stages that link it, so the layering is enforced by the build:
-#   io -> kinematics -> gait -> pipeline -> synthesis -> stimuli;  math -> separation, emotion -> pipeline;
+#   portable -> io, math;  io -> kinematics -> gait -> pipeline -> synthesis -> stimuli;  math -> separation, emotion -> pipeline;
 #   demo (generated data) sits beside the pipeline and nothing of the product links it.
 set(ANECHOIC_CORE_DIR ${CMAKE_SOURCE_DIR}/wasm/core)
 # The app version the stimulus manifests record: package.json's, for the CLI and the page alike.
@@ -64,8 +64,11 @@ function(anechoic_stage stage)
   endif()
 endfunction()
 find_package(Threads REQUIRED)
-anechoic_stage(math Threads::Threads)
-anechoic_stage(io anechoic_math)  # math: only portable_math.hpp's constants
+# portable: the arithmetic with the same bits in every build (trig, quaternions, random draws). Its
+# own stage so that io needs no math: the sanitizer run builds io alone, without Eigen's SVD.
+anechoic_stage(portable)
+anechoic_stage(math anechoic_portable Threads::Threads)
+anechoic_stage(io anechoic_portable)
 anechoic_stage(kinematics anechoic_io anechoic_math)
 anechoic_stage(gait anechoic_kinematics)
 anechoic_stage(separation anechoic_io anechoic_math)  # io: json_read.hpp only

@@ -2,9 +2,10 @@
 # Every test: the style check, C++ (ctest), the wasm module under Node, the page in headless Chromium.
 # Two lanes run side by side, each stage after the one it needs: native (build -> ctest -> sanitizer run)
 # and web (wasm build -> front-end build -> Node tests, which also run the native CLI, so they wait for
-# the native build). The browser tests start when both lanes are done, so their frame timings are not
-# taken on a machine busy compiling. Every stage runs even when
-# another fails; the exit code is non-zero if any did.
+# the native build). The browser tests start as soon as the web lane is done (they need the wasm, dist/
+# and the CLI, not the sanitizer run), two files at a time, the longest first; the tests that time
+# frames measure the page's own behaviour under load (render scale, readout rate), not the machine.
+# Every stage runs even when another fails; the exit code is non-zero if any did.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 logs=build/test-logs
@@ -48,11 +49,19 @@ web_pid=$!
 wait "$web_pid"
 printf '\n######## web lane (wasm build, front-end build, Node tests)\n'
 cat "$logs/web.log"
+
+# The longest files first, so that two at a time finish together; every other file after them.
+first=(workflow accessibility first-use validation figures session-state layout compare tour units-matrix)
+e2e_files=()
+for name in "${first[@]}"; do [ -f "tests/e2e/$name.test.mjs" ] && e2e_files+=("tests/e2e/$name.test.mjs"); done
+for file in tests/e2e/*.test.mjs; do
+  case " ${e2e_files[*]} " in *" $file "*) ;; *) e2e_files+=("$file") ;; esac
+done
+stage main "browser end-to-end (headless Chromium)" node --test --test-concurrency=2 "${e2e_files[@]}"
+
 wait "$native_pid"
 printf '\n######## native lane (build, ctest, sanitizers)\n'
 cat "$logs/native.log"
-
-stage main "browser end-to-end (headless Chromium)" node --test --test-concurrency=1 tests/e2e/
 
 failed=$(cat "$logs"/*.failed 2>/dev/null | paste -sd ',' -)
 if [ -n "$failed" ]; then

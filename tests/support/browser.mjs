@@ -24,7 +24,17 @@ function freePort() {
 
 export async function startServer() {
   if (!existsSync(join(root, 'dist/index.html'))) throw new Error('dist/ is missing: run `vite build` first');
-  const port = await freePort();
+  // Test files run two at a time: another file's server may take the free port first; then try another.
+  for (let attempt = 1; ; attempt++) {
+    try {
+      return await startServerOnPort(await freePort());
+    } catch (error) {
+      if (attempt === 3 || !/already in use|EADDRINUSE/i.test(error.message)) throw error;
+    }
+  }
+}
+
+async function startServerOnPort(port) {
   const child = spawn(join(root, 'node_modules/.bin/vite'), ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
     cwd: root,
     stdio: ['ignore', 'pipe', 'pipe'],

@@ -5,6 +5,7 @@
 #include "dataset.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
+#include "portable_math.hpp"
 #include "synthetic_walker.hpp"
 
 #include <gtest/gtest.h>
@@ -229,8 +230,8 @@ double kneePeak3d(const Motion& motion, const GaitAnalysis& gait, bool left) {
             const int frame = gait.loopPeriod > 0 ? f % gait.loopPeriod : f;
             const Eigen::Vector3d thigh = track.position(frame, knee) - track.position(frame, hip);
             const Eigen::Vector3d shank = track.position(frame, ankle) - track.position(frame, knee);
-            peak = std::max(peak,
-                            std::acos(std::clamp(thigh.normalized().dot(shank.normalized()), -1.0, 1.0)) * 180 / M_PI);
+            peak = std::max(
+                peak, std::acos(std::clamp(thigh.normalized().dot(shank.normalized()), -1.0, 1.0)) / portable::kDegree);
         }
         sum += peak;
         ++cycles;

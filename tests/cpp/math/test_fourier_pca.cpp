@@ -1,6 +1,7 @@
 // Fourier and PCA: KissFFT's fractional delay equals the analytic shift; PCA is the SVD optimum.
 #include "fourier.hpp"
 #include "pca.hpp"
+#include "portable_math.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ TEST(Fourier, KissFftFractionalDelayMatchesAnalyticShift) {
     const double delay = 3.25;
     std::vector<double> signal(n), expected(n);
     for (int t = 0; t < n; ++t) {
-        const double w = 2 * M_PI / n;
+        const double w = 2 * portable::kPi / n;
         signal[t] = std::sin(w * t) + 0.5 * std::cos(3 * w * t);
         expected[t] = std::sin(w * (t - delay)) + 0.5 * std::cos(3 * w * (t - delay));
     }

@@ -2,6 +2,7 @@
 // (positions are integers on the 1e-4 file-unit grid, so "equal" means equal), the timing, the dot
 // sets, the screen scale in px and degrees, and SHA-256 against the FIPS 180-4 examples.
 #include "analysis.hpp"
+#include "portable_math.hpp"
 #include "sha256.hpp"
 #include "stimulus.hpp"
 #include "synthesis.hpp"
@@ -263,7 +264,7 @@ TEST(StimulusDisplay, WalkerHeightInPixelsAndDegreesAndTheCamera) {
     s.walkerHeightUnit = SizeUnit::Degrees;
     s.walkerHeight = 10;  // 10 deg at 57 cm, 37.8 px/cm: 2 * 57 * tan(5 deg) * 37.8 = 377.0 px
     const Stimulus deg = computeStimulus(synthesizer(), s);
-    EXPECT_NEAR(deg.walkerHeightPx, 2 * 57 * std::tan(5 * M_PI / 180) * 37.8, 1e-9);
+    EXPECT_NEAR(deg.walkerHeightPx, 2 * 57 * std::tan(5 * portable::kDegree) * 37.8, 1e-9);
     EXPECT_NEAR(screenHeight(deg), deg.walkerHeightPx, 1e-3);
     // Frontal (azimuth 0) vs side view (90): the side view shows the forward axis across the screen.
     s = baseSpec();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "anechoic_synthetic.hpp"
+#include "portable_math.hpp"
 #include "separation.hpp"
 
 #include <algorithm>
@@ -29,7 +30,7 @@ inline std::pair<double, double> matchShift(const SourceSignals& truth, int jt, 
         for (int k = 1; k <= est.bandLimit(); ++k) ee += std::norm(est.coefficients(je, k));
         for (int k = 1; k <= K; ++k)
             dot += (std::conj(est.coefficients(je, k)) * truth.coefficients(jt, k) *
-                    std::polar(1.0, -2 * M_PI * k * c / P))
+                    std::polar(1.0, -2 * portable::kPi * k * c / P))
                        .real();
         return dot / std::sqrt(et * ee);
     };

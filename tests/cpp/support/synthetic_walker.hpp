@@ -6,6 +6,7 @@
 #pragma once
 
 #include "motion.hpp"
+#include "portable_math.hpp"
 
 #include <Eigen/Geometry>
 
@@ -22,7 +23,7 @@ using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = anechoic::portable::kDegree;
 
 // Joint indices of the model.
 enum Index {
@@ -213,7 +214,7 @@ inline ModelPose walkerPose(double t, const Walk& w) {
             footX = w.treadmill ? strikeX - stride * phase : strikeX;
         } else {
             const double u = (phase - 0.6) / 0.4;
-            const double lift = 0.5 - 0.5 * std::cos(2 * 3.14159265358979323846 * u);
+            const double lift = 0.5 - 0.5 * std::cos(2 * anechoic::portable::kPi * u);
             const double smooth = u * u * (3 - 2 * u);
             const double fromX =
                 w.treadmill ? 0.3 * stride - 0.6 * stride
@@ -233,7 +234,7 @@ inline ModelPose walkerPose(double t, const Walk& w) {
         pose.local[side == 0 ? KneeL : KneeR] = knee(kneeFlexion);
         pose.local[side == 0 ? AnkL : AnkR] = ankle(-(hipFlexion - kneeFlexion));
         const double swing =
-            20 * std::sin(2 * 3.14159265358979323846 * ((t - w.strikeOffset) / w.period + (side == 0 ? 0.0 : 0.5)));
+            20 * std::sin(2 * anechoic::portable::kPi * ((t - w.strikeOffset) / w.period + (side == 0 ? 0.0 : 0.5)));
         pose.local[side == 0 ? ShL : ShR] = limb(s, swing, 5, 0);
         pose.local[side == 0 ? ElbL : ElbR] = elbow(20 + 0.5 * swing);
     }
