@@ -2,6 +2,7 @@ import { createHash } from 'node:crypto';
 import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, relative, sep } from 'node:path';
 import { defineConfig } from 'vite';
+import { demoAnalysisJson } from './scripts/demo-analysis.mjs';
 
 // Nothing may be requested from another origin: the page, its worker and the wasm are all ours.
 // 'wasm-unsafe-eval' lets the worker compile the module (no other eval); blob: covers downloads
@@ -67,11 +68,29 @@ const precacheManifest = {
   },
 };
 
+// dist/demo-analysis.json: the demo corpus's default analysis, computed with the built wasm under
+// Node (scripts/demo-analysis.mjs; once per wasm build, then read from build/demo-analysis/), so a
+// first visit has working sliders at once. Without a wasm build the page simply has none.
+const shippedDemoAnalysis = {
+  name: 'shipped-demo-analysis',
+  apply: 'build',
+  async generateBundle() {
+    const started = performance.now();
+    const { text, reason, cached } = await demoAnalysisJson({ log: (line) => this.info(line) });
+    if (!text) {
+      this.warn(`no demo-analysis.json: ${reason}`);
+      return;
+    }
+    this.emitFile({ type: 'asset', fileName: 'demo-analysis.json', source: text });
+    if (!cached) this.info(`demo-analysis.json computed in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+  },
+};
+
 export default defineConfig({
   root: 'web',
   publicDir: '../public',
   base: './',
-  plugins: [staticDeployHead, precacheManifest],
+  plugins: [staticDeployHead, shippedDemoAnalysis, precacheManifest],
   // three.js alone is about 550 kB minified.
   build: { outDir: '../dist', emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 900 },
   worker: { format: 'es' },

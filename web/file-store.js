@@ -1,8 +1,11 @@
 // The loaded files: the demo corpus or the user's own, with labels and "use" flags, kept in
 // the worker (parsed motions) and in IndexedDB (so a reload restores them).
 import { loadSession, saveSession, clearSession } from './session-store.js';
+import { demoOptions } from './demo-options.js';
 
-export const demoOptions = { seed: 2007, actors: 13, takes: 3, fps: 60 };
+export { demoOptions };
+
+const demoBatch = 39; // demo walks generated per worker request after the first
 
 export class FileStore {
   constructor(client, { onChange, onStatus }) {
@@ -21,6 +24,7 @@ export class FileStore {
     this.labelRule = { rule: '' };
     this.nextId = 1;
     this.loading = null; // a promise while the demo corpus is being generated
+    this.demoPlan = null; // meanwhile, every demo file it will hold ({name, actor, style, take, demo, included, roleEdits})
     this.onChange = onChange;
     this.onStatus = onStatus;
   }
@@ -70,15 +74,21 @@ export class FileStore {
     this.demo = options;
     const first = await this.client.call('loadDemo', { options, firstId, from: 0, to: 1 });
     this.nextId = firstId + first.total; // reserved at once: files dropped meanwhile get other ids
+    this.demoPlan = first.plan.map((f) => ({ ...f, demo: true, included: true, roleEdits: null }));
     add(first.files);
     await onFirst?.(this.files[this.files.length - 1]);
-    const rest = await this.client.call('loadDemo', { options, firstId, from: 1 }, {
-      onProgress: ({ done, total }) => this.onStatus(`Generating the demo corpus: ${done} of ${total} walks…`),
-    });
-    add(rest.files);
+    // The rest in batches, so that other requests (the precomputed model's sliders) wait one batch at most.
+    let milliseconds = first.milliseconds;
+    for (let from = 1; from < first.total; from += demoBatch) {
+      const batch = await this.client.call('loadDemo', { options, firstId, from, to: from + demoBatch });
+      milliseconds += batch.milliseconds;
+      add(batch.files);
+      this.onStatus(`Generating the demo corpus: ${Math.min(first.total, from + demoBatch)} of ${first.total} walks…`);
+    }
+    this.demoPlan = null;
     this.persist();
     this.scanGait(this.files.filter((f) => f.demo));
-    return { count: first.total, milliseconds: first.milliseconds + rest.milliseconds };
+    return { count: first.total, milliseconds };
   }
 
   /** Files dropped or picked: [{name, text(): Promise<string>, included?, style?}]. Returns error diagnostics. */

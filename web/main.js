@@ -23,6 +23,7 @@ import { readShareLink } from './exports/share-link.js';
 import { wirePageChrome } from './page-chrome.js';
 import { Tour } from './panels/tour.js';
 import { StudioPanel } from './studio/studio-panel.js';
+import { AnalysisOrigin } from './analysis-origin.js';
 
 const $ = (id) => document.getElementById(id);
 const wasmBase = new URL('wasm/', document.baseURI).href;
@@ -47,6 +48,8 @@ wirePageChrome();
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
 const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus });
+// Cached and shipped analyses; the shipped demo analysis is fetched from the start, beside the wasm.
+const origin = new AnalysisOrigin(store, document.baseURI);
 // How the walk is shown, the camera, the slider values and the open tab are kept with the session.
 const saveView = () => store.setView({ stage: stage.viewState(), camera: viewer.cameraState() });
 const avatar = wireAvatarControls(stage, {
@@ -164,6 +167,26 @@ async function forgetResults() {
   refreshDerived();
 }
 
+// Fig. 1 for `results` (the object the store keeps), kept with them and in the cache once done.
+// matrixFiles: the files X is built from when the worker has no fit of them (results from the cache).
+function startSweep(results, matrixFiles) {
+  const { summary, settings } = results;
+  sweep.run(analysis.results, client, settings, {
+    matrix: matrixFiles && { files: matrixFiles, settings },
+    onValidation: (validation) => {
+      if (store.results?.summary !== summary) return; // a newer analysis replaced these results
+      analysis.showValidation(validation);
+      store.setResults({ ...store.results, validation });
+      origin.update(results.key, { validation });
+    },
+  }).then((rows) => {
+    if (rows && store.results === results) {
+      store.setResults({ ...results, sweep: rows });
+      origin.update(results.key, { sweep: rows });
+    }
+  });
+}
+
 // One line in each derived view saying what it was computed from, and "out of date" when the files
 // in use changed since (one click re-runs).
 const provenance = new Provenance(['analysis', 'emotions', 'compare', 'styles'].map((view) => ({
@@ -176,8 +199,11 @@ const provenance = new Provenance(['analysis', 'emotions', 'compare', 'styles'].
 
 function refreshDerived() {
   const r = store.results;
-  const from = r && `Computed from ${r.data ?? 'the files loaded then'} with ${settingsInWords(r.settings)}.`;
-  const stale = r?.dataKey !== undefined && r.dataKey !== store.dataKey()
+  const shown = { shipped: ' Precomputed when this page was built (“Re-run live” in the Analyse tab fits it again).',
+    cache: ` Shown from this browser's cache (analysed ${new Date(r?.savedAt).toLocaleString()}).` }[r?.origin] ?? '';
+  const from = r && `Computed from ${r.data ?? 'the files loaded then'} with ${settingsInWords(r.settings)}.${shown}`;
+  // (Not while the demo corpus is being generated: its precomputed results are of the whole of it.)
+  const stale = !store.loading && r?.dataKey !== undefined && r.dataKey !== store.dataKey()
     ? `The files in use have changed since (${r.data} then, ${store.describeData()} now): these results are out of date.` : null;
   provenance.show({ text: from, stale }, [0, 1, 2]);
   const source = synthesis.source;
@@ -198,25 +224,30 @@ const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
-  onResult: async (result, settings, data) => {
+  origin,
+  onResult: async (result, settings, { key = null, entry = null, ...data }) => {
     compare.setTrials(result, settings);
-    const results = { settings, summary: result, modelText: null, sweep: null, ...data };
-    if (!result.cancelled) {
-      // Fig. 1 is kept with these results once it is done (a reload shows it without recomputing).
-      sweep.run(analysis.results, client, settings, {
-        onValidation: (validation) => {
-          if (store.results?.summary !== result) return; // a newer analysis replaced these results
-          analysis.showValidation(validation);
-          store.setResults({ ...store.results, validation });
-        },
-      }).then((rows) => {
-        if (rows && store.results === results) store.setResults({ ...results, sweep: rows });
-      });
+    const results = { settings, summary: result, modelText: entry?.modelText ?? null, sweep: entry?.sweep ?? null,
+      validation: entry?.validation ?? null, origin: entry?.origin ?? 'live', savedAt: entry?.savedAt ?? entry?.computedAt ?? null, key, ...data };
+    // Results from the cache: the worker's fit, if any, is of other results (X is built from the files
+    // when Fig. 1 needs it), and the model is sent at once (the plots are drawn meanwhile).
+    const modelLoaded = entry && Promise.all([client.call('forgetResults'), client.call('loadModel', { text: entry.modelText })]);
+    if (entry) await modelLoaded;
+    const files = entry ? store.inUse.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits })) : null;
+    if (results.sweep) {
+      sweep.show(analysis.results, results.sweep, settings, results.validation);
+      if (results.validation) analysis.showValidation(results.validation);
+    } else if (entry) {
+      sweep.offer(analysis.results, () => startSweep(results, files));
+    } else if (!result.cancelled) {
+      startSweep(results, null);
     }
-    if (result.model) {
-      results.modelText = (await client.call('modelJson')).text;
+    if (entry || result.model) {
+      results.modelText ??= (await client.call('modelJson')).text;
+      const model = entry ? (await modelLoaded)[1].model : result.model;
       store.setResults(results);
-      await synthesis.useModel(result.model);
+      if (!entry) origin.save(key, { settings, summary: result, modelText: results.modelText, data: data.data });
+      await synthesis.useModel(model);
     } else {
       // The worker dropped the old model with this analysis: its sliders go too.
       store.setResults(results);
@@ -227,10 +258,17 @@ const analysis = wireAnalysis($('analysis-panel'), {
     refreshDerived();
   },
   otherRunButtons: [synthesis.analyseButton],
+  // A new session worker after a cancel: the sliders' model goes to it first (a slider moved meanwhile
+  // waits for that, not for the files), then the files.
   restartWorker: async () => {
     client.terminate();
     client = newClient();
-    await client.call('init', { wasmBase });
+    const ready = client.call('init', { wasmBase });
+    const source = synthesis.source;
+    const modelText = source?.text ?? (source?.kind === 'analysis' ? store.results?.modelText : null);
+    const model = modelText ? client.call('loadModel', { text: modelText }) : null;
+    await ready;
+    await model;
     await store.reattach(client);
   },
 });
@@ -253,7 +291,8 @@ async function openShareLink() {
 }
 
 async function start() {
-  const { limits } = await client.call('init', { wasmBase });
+  const { limits, core } = await client.call('init', { wasmBase });
+  origin.setCore(core);
   analysis.setLimits(limits);
   sweep.setLimits(limits);
   document.body.dataset.wasm = 'ready';
@@ -280,7 +319,7 @@ async function start() {
     if (r) {
       analysis.writeSettings(r.settings);
       store.setGaitOptions({ useLoopingClips: $('set-loops').checked });
-      analysis.showResults(r.summary, r.settings);
+      analysis.showResults(r.summary, r.settings, r.key ?? null);
       if (r.sweep) sweep.show(analysis.results, r.sweep, r.settings, r.validation ?? null);
       if (r.validation) analysis.showValidation(r.validation);
       if (r.modelText) {
@@ -296,8 +335,16 @@ async function start() {
     setStatus('Restored your last session');
   } else {
     // First visit (or after "Clear session" and a reload): the built-in demo corpus.
-    const { count, milliseconds } = await store.loadDemo(undefined, { onFirst: (file) => showFile(file.id) });
-    setStatus(`Demo corpus: ${count} synthetic walks generated in ${(milliseconds / 1000).toFixed(2)} s`);
+    // With the first walk, the corpus's default analysis precomputed when the page was built: the
+    // sliders work while the other walks are still being generated.
+    let shipped = false;
+    const { count, milliseconds } = await store.loadDemo(undefined, { onFirst: async (file) => {
+      await showFile(file.id);
+      const plan = store.demoPlan;
+      shipped = await analysis.showShipped(plan, { dataKey: store.dataKey(plan), data: store.describeData(plan) });
+    } });
+    setStatus(shipped ? `Demo corpus (${count} walks) with its precomputed analysis: move the style sliders, or re-run it live in the Analyse tab`
+      : `Demo corpus: ${count} synthetic walks generated in ${(milliseconds / 1000).toFixed(2)} s`);
   }
   document.body.dataset.session = restored ? 'restored' : 'new';
 }

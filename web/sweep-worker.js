@@ -1,8 +1,11 @@
-// A second worker for the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with
-// and without positivity, n = 1..sweepSources of the core's limits()), so the sliders stay live in the main worker meanwhile.
+// A worker of the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with and without
+// positivity, n = 1..sweepSources of the core's limits()), one of a pool (sweep-pool.js), so the
+// sliders stay live in the session worker meanwhile; and the held-out validation's worker.
 import { serve, loadModule, sweepMethods } from './worker-protocol.js';
+import { sweepRows } from './sweep-pool.js';
 
 let moduleReady = null;
+let matrix = null; // X of the sweep, kept between cells
 
 serve(sweepMethods, {
   async init({ wasmBase }) {
@@ -11,19 +14,18 @@ serve(sweepMethods, {
     return {};
   },
 
-  async sweep({ X, options }, progress) {
+  // One or more cells of Fig. 1 (options: baselineSweep's, e.g. one method and one n: sweep-pool.js).
+  // X is sent with a worker's first cell and kept for the next ones (X: null).
+  async sweep({ X = null, options }, progress) {
     const module = await moduleReady;
+    if (X) matrix = X;
+    if (!matrix) throw new Error('sweep: no data matrix sent to this worker yet');
     let last = 0;
-    const result = module.baselineSweep(X, options, (p) => {
+    const result = module.baselineSweep(matrix, options, (p) => {
       if (p.cell !== last) progress(p);
       last = p.cell;
     });
-    const label = { pca: 'PCA', fastica: 'FastICA', anechoic: 'anechoic', 'anechoic-positive': 'anechoic, positive' };
-    const rows = [];
-    result.methods.forEach((method, m) => result.sources.forEach((n, c) => {
-      if (Number.isFinite(result.vaf[m][c])) rows.push({ method: label[method] ?? method, sources: n, vaf: result.vaf[m][c] });
-    }));
-    return { rows };
+    return { rows: sweepRows(result) };
   },
 
   // Leave-one-actor-out (validateAcrossActors): held-out VAF per n and method, the n it supports,

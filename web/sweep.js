@@ -1,15 +1,22 @@
 // Fig. 1 in the background after each analysis: the explained variance of PCA, FastICA and the
-// anechoic fit for 1..sweepSources sources (the core's limits()), in its own worker so that the sliders stay live in the session
-// worker meanwhile. A new run stops the previous one (its worker is terminated).
+// anechoic fit for 1..sweepSources sources (the core's limits()), on a pool of workers (one per
+// core, sweep-pool.js) so that the sliders stay live in the session worker meanwhile, drawn point
+// by point as the cells finish. A new run stops the previous one (its workers are terminated).
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
+import { runSweepPool, sweepLabel } from './sweep-pool.js';
+
+/** Workers of the sweep: one per logical core (navigator.hardwareConcurrency), at least 1. */
+export function sweepPoolSize() {
+  return Math.max(1, Math.min(16, navigator.hardwareConcurrency || 1));
+}
 
 const options = { restarts: 1, maxIterations: 30, seed: 1 };
 
 export class BackgroundSweep {
   #wasmBase;
-  #client = null;
+  #clients = [];
   #sources = null; // the core's limits().sweepSources, set once the module is there
 
   constructor({ wasmBase }) {
@@ -32,40 +39,65 @@ export class BackgroundSweep {
    * Computes and draws Fig. 1 at the top of `container` for the session's last analysis (`settings`),
    * and offers the leave-one-actor-out validation under it (a button: it refits per actor and n, minutes
    * on the demo corpus); onValidation(validation) when that is done. Resolves the rows drawn, or null
-   * when the sweep failed or was cancelled.
+   * when the sweep failed or was cancelled. matrix: {files, settings} to build X from when the session
+   * worker holds no fit of these results (they came from the cache).
    */
-  async run(container, sessionClient, settings, { onValidation } = {}) {
+  async run(container, sessionClient, settings, { onValidation, matrix = null } = {}) {
     this.cancel();
-    const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
-    this.#client = mine;
+    const mine = [];
+    this.#clients = mine;
     const holder = this.#holder(container);
+    const figure = document.createElement('div');
     // One line whatever the progress text says: a note that wrapped and unwrapped moved the plots below it.
     const what = `Explained variance for 1–${this.#sources} sources`;
     const note = Object.assign(document.createElement('p'), { className: 'help one-line', textContent: `${what}: computing in the background…` });
-    holder.append(note);
+    holder.append(figure, note);
+    const size = sweepPoolSize();
+    document.body.dataset.sweep = 'running';
+    document.body.dataset.sweepWorkers = String(size);
     try {
-      const { X } = await sessionClient.call('datasetMatrix');
-      await mine.call('init', { wasmBase: this.#wasmBase });
-      const { rows } = await mine.call('sweep', { X, options: { ...options, maxSources: this.#sources } }, {
-        onProgress: (p) => { note.textContent = `${what}: ${p.method}, ${p.sources} source(s) (${p.cell} of ${p.cells})…`; },
-        transfer: [X.data.buffer],
+      const { X } = await sessionClient.call('datasetMatrix', matrix ?? {});
+      const started = performance.now();
+      const rows = await runSweepPool({
+        X, options, maxSources: this.#sources, size,
+        spawn: async () => {
+          if (this.#clients !== mine) throw new Error('cancelled');
+          const client = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
+          mine.push(client);
+          await client.call('init', { wasmBase: this.#wasmBase });
+          return client;
+        },
+        onRows: (partial, { done, total, running }) => {
+          renderSweep(figure, partial, settings);
+          const now = running.map((t) => `${sweepLabel[t.methods[0]]} n = ${t.minSources}`).join(', ');
+          note.textContent = `${what}: ${done} of ${total} cells on ${size} worker${size === 1 ? '' : 's'}${now ? ` (running: ${now})` : ''}…`;
+          document.body.dataset.sweepCells = String(done);
+        },
       });
+      document.body.dataset.sweepSeconds = ((performance.now() - started) / 1000).toFixed(1);
       renderSweep(holder, rows, settings);
       document.body.dataset.sweep = 'done';
-      this.#offerValidation(holder, sessionClient, settings, rows, onValidation);
+      this.#offerValidation(holder, sessionClient, settings, rows, onValidation, matrix);
       return rows;
     } catch (error) {
       if (error.message !== 'cancelled') note.textContent = `The sweep failed: ${error.message}`;
       return null;
     } finally {
-      if (this.#client === mine) {
-        mine.terminate();
-        this.#client = null;
-      }
+      if (this.#clients === mine) this.cancel();
     }
   }
 
-  #offerValidation(holder, sessionClient, settings, rows, onValidation) {
+  /** Fig. 1 not computed for results shown from the cache: a button at the top of `container` starts it (start()). */
+  offer(container, start) {
+    const holder = this.#holder(container);
+    const note = Object.assign(document.createElement('p'), { className: 'help',
+      textContent: `Fig. 1 (explained variance for 1–${this.#sources} sources) was not kept with these results: it refits every n in the background.` });
+    const button = Object.assign(document.createElement('button'), { type: 'button', id: 'compute-sweep', textContent: 'Compute Fig. 1' });
+    button.addEventListener('click', start, { once: true });
+    holder.append(note, button);
+  }
+
+  #offerValidation(holder, sessionClient, settings, rows, onValidation, matrix) {
     const button = Object.assign(document.createElement('button'), { type: 'button', id: 'validate-actors', textContent: 'Held-out VAF on new actors' });
     const note = Object.assign(document.createElement('p'), { className: 'help', id: 'validation-note',
       textContent: 'Each actor left out in turn: the sources learned without them, only their weights and delays fitted — for n = 1–8 and each method, ' +
@@ -74,11 +106,12 @@ export class BackgroundSweep {
     button.addEventListener('click', async () => {
       button.disabled = true;
       const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
-      this.#client = mine;
+      this.cancel();
+      this.#clients = [mine];
       document.body.dataset.validation = 'running';
       try {
         await mine.call('init', { wasmBase: this.#wasmBase });
-        const { X, dofs, actors, styles, neutral } = await sessionClient.call('datasetMatrix');
+        const { X, dofs, actors, styles, neutral } = await sessionClient.call('datasetMatrix', matrix ?? {});
         note.textContent = 'Held-out VAF (each actor left out in turn): starting…';
         const { validation } = await mine.call('validate', {
           X, dofs, actors, styles, neutral, options: { ...options, minSources: 1, classifySources: settings.sources, positive: settings.positive },
@@ -96,10 +129,7 @@ export class BackgroundSweep {
         }
         document.body.dataset.validation = 'failed';
       } finally {
-        if (this.#client === mine) {
-          mine.terminate();
-          this.#client = null;
-        }
+        if (this.#clients[0] === mine) this.cancel();
       }
     });
   }
@@ -112,9 +142,9 @@ export class BackgroundSweep {
     return holder;
   }
 
-  /** Stops a running sweep (its figure keeps the note it had). */
+  /** Stops a running sweep or validation: its workers are terminated (its figure keeps the note it had). */
   cancel() {
-    this.#client?.terminate();
-    this.#client = null;
+    for (const client of this.#clients) client.terminate();
+    this.#clients = [];
   }
 }

@@ -43,8 +43,12 @@ export function serve(methods, handlers, scope = self) {
 
 // The wasm files sit in public/wasm, beside the page (not beside a bundled worker), so the
 // page tells each worker where they are.
-export async function loadModule(wasmBase) {
-  const wasmBinary = await (await fetch(new URL('anechoic.wasm', wasmBase))).arrayBuffer();
+export async function fetchCore(wasmBase) {
+  return (await fetch(new URL('anechoic.wasm', wasmBase))).arrayBuffer();
+}
+
+export async function loadModule(wasmBase, wasmBinary = null) {
+  wasmBinary ??= await fetchCore(wasmBase);
   const { default: createAnechoicModule } = await import(/* @vite-ignore */ new URL('anechoic.js', wasmBase).href);
   return createAnechoicModule({ wasmBinary });
 }

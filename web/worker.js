@@ -3,7 +3,9 @@
 // Parsed motions stay here, as Embind handles, until the page removes them; every handle
 // created here is deleted here. Only plain values and transferable typed arrays leave.
 
-import { serve, loadModule, sessionMethods } from './worker-protocol.js';
+import { serve, fetchCore, loadModule, sessionMethods } from './worker-protocol.js';
+import { analyseMotions, trialOptions } from './analysis-summary.js';
+import { sha256Hex } from './analysis-key.js';
 
 let moduleReady = null; // set by init, before any other request
 const motions = new Map(); // file id -> Motion handle
@@ -51,68 +53,10 @@ function useModel(module, text) {
   };
 }
 
-// What the page shows of an analysis: plots' data, and the emotion features at every gamma of
-// the path (so the gamma slider redraws without asking the worker).
-function summariseAnalysis(module, result) {
-  const { dataset, separation } = result;
-  const out = {
-    cancelled: result.cancelled,
-    vafDefinition: result.vafDefinition,
-    dofs: dataset.dofs,
-    sampleCount: dataset.sampleTrial.length,
-    rowDof: dataset.rows.dof,
-    rowTrial: dataset.rows.trial,
-    trials: dataset.trials.map((t) => ({ name: t.name, usable: t.usable, reason: t.reason, style: t.label.style,
-      keptCycles: t.gait.keptCycles, cycleDuration: t.gait.cycleDuration, speed: t.gait.speed })),
-    separation: { vaf: separation.vaf, stopReason: separation.stopReason, history: separation.history,
-      sources: { period: separation.sources.period, samples: separation.sources.samples },
-      weights: separation.weights, delays: separation.delays, vafDefinition: result.vafDefinition },
-    pcaVaf: result.pca?.vaf ?? NaN,
-    emotion: null,
-    emotionReason: result.emotionReason ?? '',
-  };
-  const e = result.emotion;
-  if (result.emotionFitted && e) {
-    const featuresByGamma = Array.from(e.path.gammas, (gamma, i) => module.emotionFeatures(
-      { ...e.model, gamma, neutralWeights: e.path.neutralWeights[i], styleEffects: e.path.styleEffects[i] },
-      { dofNames: dataset.dofs, gram: e.gram }));
-    // The change measured on the data's rows does not depend on γ: analyse() gives it once.
-    const measured = new Map(e.features.flatMap((s) => s.dofs.map((d) => [`${s.style}\n${d.dof}`, d.measuredChangePercent])));
-    for (const f of featuresByGamma)
-      for (const s of f.styles) for (const d of s.dofs) d.measuredChangePercent = measured.get(`${s.style}\n${d.dof}`) ?? NaN;
-    out.emotion = {
-      gammas: Array.from(e.path.gammas),
-      selectedIndex: e.path.selectedIndex,
-      nonZeroCounts: Array.from(e.path.nonZeroCounts),
-      crossValidated: e.crossValidated,
-      featuresByGamma,
-      delaySummary: e.delays.summary,
-      warnings: Array.from(e.warnings),
-      styles: e.model.styles,
-      neutral: e.model.neutral,
-    };
-  }
-  return out;
-}
-
-// The synchronous decompositions (PCA, FastICA) of the same X with the same n as the anechoic fit,
-// for the Analyse tab's method choice; a method that cannot run says why instead.
-function synchronousDecompositions(module, X, n) {
-  const attempt = (fit) => {
-    try {
-      return fit();
-    } catch (error) {
-      return { error: error.message };
-    }
-  };
-  return {
-    // Unit-RMS sources (the scale in the weights, X^ unchanged), like the other two methods' sources.
-    pca: attempt(() => module.pcaUnitRms(X, n)),
-    fastica: attempt(() => {
-      const { vaf, sources, weights, iterations, converged } = module.fastIca(X, { components: n, seed: 1 });
-      return { vaf, sources, weights, iterations, converged };
-    }),
-  };
+// A demo walk's actor and take, as the analysis always read them (its style is the layout's).
+function labelOf(module, name) {
+  const { actor, take } = module.labelFromFileName(name, '');
+  return { actor, take };
 }
 
 function summaryOf(motion) {
@@ -121,9 +65,12 @@ function summaryOf(motion) {
 
 const handlers = {
   async init({ wasmBase }) {
-    moduleReady = loadModule(wasmBase);
+    const bytes = fetchCore(wasmBase);
+    moduleReady = bytes.then((wasmBinary) => loadModule(wasmBase, wasmBinary)); // set at once: requests after init wait for it
+    // The core's identity (part of every cached analysis's key): a new build never shows an old one's results.
+    const core = await sha256Hex(await bytes);
     // The core's option ranges: the page's inputs and checks take theirs from here.
-    return { limits: (await moduleReady).limits() };
+    return { limits: (await moduleReady).limits(), core };
   },
 
   // {id, name, text} -> {id, actor, style, take, diagnostics, summary | null, roles, jointNames}; the motion stays in the worker.
@@ -158,11 +105,14 @@ const handlers = {
       dropMotion(id);
       const motion = module.generateDemoMotion(options, i);
       motions.set(id, motion);
-      const { actor, take } = module.labelFromFileName(trial.name, ''); // as the analysis always read them
+      const { actor, take } = labelOf(module, trial.name);
       files.push({ id, name: trial.name, actor, style: trial.style, take, diagnostics: [], summary: summaryOf(motion) });
       if (i % 15 === 14) progress({ done: i + 1, total: layout.length });
     }
-    return { files, total: layout.length, milliseconds: performance.now() - started };
+    // The whole corpus's names and labels, with its first call: the page knows what it will hold
+    // (and can show its precomputed analysis) before the rest is generated.
+    const plan = from === 0 ? layout.map((trial) => ({ name: trial.name, style: trial.style, ...labelOf(module, trial.name) })) : null;
+    return { files, plan, total: layout.length, milliseconds: performance.now() - started };
   },
 
   // The whole analysis on the files in use. `labels` carry the files' labels, `roles` edited joint
@@ -171,25 +121,14 @@ const handlers = {
   async analyse({ files, settings, cancel }, progress) {
     const module = await wasm();
     const flag = cancel ? new Int32Array(cancel) : null;
-    const motionsInUse = files.map((f) => motionOf(f.id));
-    const names = files.map((f) => f.name);
-    // Results saved before actor and take were kept: the default guess, as then.
-    const labels = files.map((f) => {
-      const guess = module.labelFromFileName(f.name, '');
-      return { actor: f.actor || guess.actor, style: f.style, take: f.take || guess.take };
-    });
-    const roles = files.map((f) => f.roleEdits ?? null);
-    const started = performance.now();
-    const result = module.analyse(motionsInUse, names, { ...settings, labels, roles, synthesis: true }, (p) => {
+    const { result, reply } = analyseMotions(module, files.map((f) => motionOf(f.id)), files, settings, (p) => {
       progress(p);
       return !(flag && Atomics.load(flag, 0) === 1);
     });
-    const milliseconds = performance.now() - started;
     lastAnalysis = { result, files, settings, pcaReconstruction: null };
     const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
     if (!model) forgetModel(); // the sliders of an older model must not outlive a failed one
-    const decompositions = synchronousDecompositions(module, result.dataset.X, result.separation.weights.cols);
-    return { ...summariseAnalysis(module, result), decompositions, milliseconds, model, synthesisReason: result.synthesisReason ?? '' };
+    return { ...reply, model };
   },
 
   // A saved model (anechoic-lab-model JSON): the sliders run on it without any data loaded.
@@ -229,7 +168,7 @@ const handlers = {
   // analysis used every cycle) of trial `trial` of the last analysis as three walks: the recorded
   // cycle, its anechoic reconstruction and its PCA reconstruction with as many sources.
   async compareTrial({ trial, sample = 0 }) {
-    if (!lastAnalysis) throw new Error('no analysis in this session yet: run the analysis (tab 2) to compare reconstructions');
+    if (!lastAnalysis) throw new Error('the fit is not in this session (the results shown were restored or come from the cache): re-run the analysis live (tab 2) to compare reconstructions');
     const module = await wasm();
     const { result, files, settings } = lastAnalysis;
     const summary = result.dataset.trials[trial];
@@ -286,10 +225,13 @@ const handlers = {
     return { results };
   },
 
-  // X of the last analysis (rows x samples, row-major), for the background sweep.
-  async datasetMatrix() {
-    if (!lastAnalysis) throw new Error('no analysis yet');
-    const { dataset } = lastAnalysis.result;
+  // X of the last analysis (rows x samples, row-major), for the background sweep. With {files,
+  // settings} and no analysis in this worker (results shown from the cache), X is built from them.
+  async datasetMatrix({ files = null, settings = null } = {}) {
+    if (!lastAnalysis && !files) throw new Error('no analysis yet');
+    const module = await wasm();
+    const dataset = lastAnalysis ? lastAnalysis.result.dataset
+      : module.buildDataset(files.map((f) => motionOf(f.id)), files.map((f) => f.name), { ...settings, ...trialOptions(module, files) });
     const { X } = dataset;
     const data = X.data.slice();
     // Per sample (dofs rows each) its actor and style: what leave-one-actor-out validation needs.

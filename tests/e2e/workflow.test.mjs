@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, changedFraction } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
+import { fromTypedJson } from '../../web/typed-json.js';
 
 let server;
 let browser;
@@ -46,8 +47,24 @@ test('demo corpus → analysis → emotion features, with no request to another 
   const [, anechoic, pca] = summary.match(/anechoic ([\d.]+)% .* PCA ([\d.]+)%/).map(Number);
   assert.ok(anechoic > pca, summary);
   assert.ok(anechoic > 97, summary);
-  assert.equal(await page.locator('#analysis-results figure.plot').count(), 3);
+  // The fit's three plots (Fig. 1 is drawn above them point by point as its cells finish).
+  assert.equal(await page.locator('#analysis-results figure.plot:not(#sweep-figure figure.plot)').count(), 3);
   await screenshot(page, 'body', 'workflow-3-analysed');
+  // This live run is the demo's default analysis: the one shipped with the page (dist/demo-analysis.json,
+  // computed at build time under Node) must be the same to the bit. The page cached its live result by the same key.
+  const shipped = fromTypedJson(await readFile(new URL('../../dist/demo-analysis.json', import.meta.url), 'utf8'));
+  const cached = await page.waitForFunction((key) => new Promise((resolve) => {
+    const open = indexedDB.open('anechoic-lab-analyses');
+    open.onsuccess = () => {
+      const get = open.result.transaction('analyses').objectStore('analyses').get(`analysis:${key}`);
+      get.onsuccess = () => resolve(get.result ? { vaf: get.result.summary.separation.vaf, weights: Array.from(get.result.summary.separation.weights.data), modelText: get.result.modelText } : null);
+      get.onerror = () => resolve(null);
+    };
+    open.onerror = () => resolve(null);
+  }), shipped.key, { timeout: 30_000 }).then((handle) => handle.jsonValue());
+  assert.equal(cached.vaf, shipped.summary.separation.vaf);
+  assert.deepEqual(cached.weights, Array.from(shipped.summary.separation.weights.data));
+  assert.equal(cached.modelText, shipped.modelText, 'the live model differs from the shipped one');
 
   // The Method setting redraws the same fit's results for PCA / FastICA (no refit) and back.
   const sourcesPlot = '#analysis-results figure.plot:has(figcaption:text-matches("^Source signals")) svg >> nth=-1';

@@ -60,20 +60,24 @@ async function startServerOnPort(port) {
 
 // The guided tour starts by itself on a first visit, over the page. Every page the tests open
 // counts as a returning visitor (the tour was dismissed), except in firstVisitContext().
-const tourDismissed = () => {
+// A new session also shows the demo's precomputed analysis (web/analysis-origin.js); test pages open
+// without it (no results, as before it was shipped), except in precomputedContext().
+const storing = (entries) => {
   try {
-    localStorage.setItem('anechoic-lab.tour', 'dismissed');
+    for (const [key, value] of entries) localStorage.setItem(key, value);
   } catch {
     // about:blank and other pages without storage
   }
 };
+const tourDismissed = ['anechoic-lab.tour', 'dismissed'];
+const precomputedOff = ['anechoic-lab.precomputed', 'off'];
 
 export async function launchBrowser() {
   const browser = await launchChromium();
   const newContext = browser.newContext.bind(browser);
   browser.newContext = async (options) => {
     const context = await newContext(options);
-    await context.addInitScript(tourDismissed);
+    await context.addInitScript(storing, [tourDismissed, precomputedOff]);
     return context;
   };
   browser.newPage = async (options) => {
@@ -87,8 +91,17 @@ export async function launchBrowser() {
 }
 
 /** A context whose pages are a first visit: the tour starts by itself. */
-export function firstVisitContext(browser, options) {
-  return browser.firstVisitContext(options);
+export async function firstVisitContext(browser, options) {
+  const context = await browser.firstVisitContext(options);
+  await context.addInitScript(storing, [precomputedOff]);
+  return context;
+}
+
+/** A context (tour dismissed) whose new sessions show the demo's precomputed analysis, as a visitor's do. */
+export async function precomputedContext(browser, options) {
+  const context = await browser.firstVisitContext(options);
+  await context.addInitScript(storing, [tourDismissed]);
+  return context;
 }
 
 function launchChromium() {

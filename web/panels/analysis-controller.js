@@ -8,7 +8,10 @@ import { createAnalysisProgress } from './analysis-progress.js';
 
 // root: the Analyse tab; emotionsRoot: the Emotions tab (its results follow each analysis).
 // otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
-export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [] }) {
+// origin: the AnalysisOrigin (analysis-origin.js): a run whose key is cached or shipped is shown from
+// there at once, unless those very results are on screen (the run is then live), or "Re-run live" asked.
+// onResult(result, settings, data) gets data.key and, for results not computed now, data.entry.
+export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null }) {
   const $ = parts(root, emotionsRoot);
   const form = $('analysis-form');
   const run = $('run-analysis');
@@ -17,6 +20,18 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
   const status = $('analysis-status');
   let cancelFlag = null;
   let running = false;
+  let live = null; // the live run in progress, {cancelled, flag, settled}
+  let winding = null; // while a cancelled run's worker finishes its iteration or is replaced
+  let shownKey = null; // the key of the results on screen
+  let forceLive = false; // the next run is live even if its results are cached ("Re-run live")
+  // Shown under the status line while the results on screen were not computed in this session's run.
+  const rerunLive = Object.assign(document.createElement('button'), { type: 'button', id: 'rerun-live', hidden: true,
+    textContent: 'Re-run live' });
+  status.after(rerunLive);
+  rerunLive.addEventListener('click', () => {
+    forceLive = true;
+    form.requestSubmit();
+  });
   let limits = null; // the core's option ranges, from the worker's init (setLimits)
 
   const setRunEnabled = (on) => {
@@ -41,8 +56,9 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     if (store.results?.settings === shown.settings) store.setResults(store.results);
   });
 
-  function showResults(result, settings) {
+  function showResults(result, settings, key = null) {
     shown = { result, settings };
+    shownKey = key;
     renderAnalysis($('analysis-results'), result, settings);
     $('validation-results').replaceChildren(); // the new results' validation follows Fig. 1 (showValidation)
     if (result.emotion) {
@@ -85,6 +101,16 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     }
     running = true;
     setRunEnabled(false);
+    await winding; // a cancelled run's worker, stopping
+    const key = await origin?.keyOf(inUse, settings).catch(() => null);
+    const entry = !forceLive && key && key !== shownKey ? await origin.lookup(key) : null;
+    forceLive = false;
+    if (entry) {
+      finish();
+      showEntry(entry, settings, { ...data, key });
+      return;
+    }
+    rerunLive.hidden = true;
     cancel.disabled = false;
     bar.hidden = false;
     bar.max = 1;
@@ -96,45 +122,84 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     status.textContent = `Analysing ${files.length} files…`;
     // The worker fits with the separation's defaults (3 starts of at most 100 iterations).
     const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
+    const mine = (live = { cancelled: false, flag: cancelFlag, settled: null });
+    const call = getClient().call('analyse', { files, settings, cancel: cancelFlag?.buffer ?? null }, {
+      onProgress: (p) => {
+        if (mine.cancelled) return;
+        const { fraction, text } = progress(p);
+        bar.value = fraction;
+        status.textContent = text;
+      },
+    });
+    mine.settled = call.then(() => {}, () => {});
     try {
-      const result = await getClient().call('analyse', { files, settings, cancel: cancelFlag?.buffer ?? null }, {
-        onProgress: (p) => {
-          const { fraction, text } = progress(p);
-          bar.value = fraction;
-          status.textContent = text;
-        },
-      });
-      showResults(result, settings);
+      const result = await call;
+      // A cancelled run's answer is shown only while no other run has started.
+      if (live !== mine && !(mine.cancelled && live === null)) return;
+      showResults(result, settings, result.cancelled ? null : key);
+      document.body.dataset.analysisOrigin = 'live';
       status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.` +
         (result.model ? ' Next: move the style sliders on the right, then Save BVH under them.' : '') +
         (!result.cancelled && !result.emotion ? ` No emotion model: ${result.emotionReason}.` : '') +
         (result.emotion?.warnings?.length ? ` Emotion model warnings: ${result.emotion.warnings.join('; ')}.` : '');
       document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
-      onResult?.(result, settings, data);
+      onResult?.(result, settings, { ...data, key: shownKey });
     } catch (error) {
-      if (error.message !== 'cancelled') status.textContent = `Analysis failed: ${error.message}`;
+      if (error.message !== 'cancelled' && live === mine) status.textContent = `Analysis failed: ${error.message}`;
     } finally {
-      finish();
+      if (live === mine) {
+        live = null;
+        finish();
+      }
     }
   });
 
-  cancel.addEventListener('click', async () => {
-    if (!running) return;
-    if (cancelFlag) {
-      Atomics.store(cancelFlag, 0, 1);
-      status.textContent = 'Cancelling at the next iteration…';
-      return;
-    }
-    // Without shared memory the only way to stop a running wasm call is a new worker.
-    status.textContent = 'Cancelled; restarting the worker and reloading the files…';
-    await restartWorker();
-    status.textContent = 'Cancelled.';
+  // Cancel: the page is idle at once (buttons back, no bar). With shared memory the fit stops at its
+  // next iteration and its best model so far is shown, if the worker answers within a second; a stage
+  // that does not look at the flag (or a page without shared memory) gets a new worker instead.
+  cancel.addEventListener('click', () => {
+    const mine = live;
+    if (!mine || mine.cancelled) return;
+    mine.cancelled = true;
+    live = null;
     finish();
+    const replace = () => {
+      status.textContent = 'Cancelled; restarting the worker and reloading the files…';
+      return restartWorker().then(() => {
+        if (!live) status.textContent = 'Cancelled.';
+      });
+    };
+    if (mine.flag) {
+      Atomics.store(mine.flag, 0, 1);
+      status.textContent = 'Cancelled: stopping the fit at its next iteration…';
+      let answered = false;
+      const timeout = new Promise((resolve) => setTimeout(resolve, 1000));
+      winding = Promise.race([mine.settled.then(() => (answered = true)), timeout])
+        .then(() => (answered ? null : replace())).finally(() => (winding = null));
+    } else {
+      winding = replace().finally(() => (winding = null));
+    }
   });
+
+  // Results not computed by this run: from this browser's cache or shipped with the page (entry.origin).
+  function showEntry(entry, settings, data) {
+    showResults(entry.summary, settings, data.key);
+    rerunLive.hidden = false;
+    document.body.dataset.analysisOrigin = entry.origin;
+    const took = `${(entry.summary.milliseconds / 1000).toFixed(1)} s`;
+    status.textContent = entry.origin === 'shipped'
+      ? `Shown: the demo corpus's analysis with these settings, precomputed when this page was built (the result a live run gives; it took ${took}).`
+      : `From this browser's cache: the same files and settings were analysed on ${new Date(entry.savedAt).toLocaleString()} (in ${took}).`;
+    status.textContent += ' “Re-run live” fits it again here.';
+    document.body.dataset.analysisDone = String(Number(document.body.dataset.analysisDone ?? 0) + 1);
+    return onResult?.(entry.summary, settings, { ...data, entry });
+  }
 
   /** No results: the Analyse and Emotions tabs as before any analysis. */
   function clearResults() {
     shown = null;
+    shownKey = null;
+    rerunLive.hidden = true;
     $('analysis-results').replaceChildren();
     status.textContent = '';
     $('emotions-empty').hidden = false;
@@ -165,6 +230,19 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     },
     /** Starts the analysis with the form's settings, as the Analyse button does. */
     run: () => form.requestSubmit(),
+    /**
+     * Shows the shipped demo analysis if it is the one the form's settings would compute on `files`
+     * (the store's files in use) and nothing else is on screen or running; true if it was shown.
+     */
+    async showShipped(files, data) {
+      if (running || shown || !origin) return false;
+      const settings = readSettings(root);
+      const key = await origin.keyOf(files, settings);
+      const entry = key && (await origin.shipped(key));
+      if (!entry || running || shown) return false;
+      await showEntry(entry, settings, { ...data, key });
+      return true;
+    },
     /** The results pane, where the background sweep puts Fig. 1. */
     results: $('analysis-results'),
   };

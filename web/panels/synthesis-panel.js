@@ -30,7 +30,7 @@ export class SynthesisPanel extends EventTarget {
     this.#setStatus = setStatus;
     this.#showErrors = showErrors;
     this.model = null; // {styles, skeleton, ...} of the current model
-    this.source = null; // {kind: 'analysis'} | {kind: 'file', name} | {kind: 'link'}
+    this.source = null; // {kind: 'analysis'} | {kind: 'file', name, text} | {kind: 'link', text} (text: the model file)
     this.analyseButton = $('styles-analyse');
     this.sliders = new StyleSliders({
       container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-start'),
@@ -81,7 +81,7 @@ export class SynthesisPanel extends EventTarget {
   /** Opens a share link's state ({model, styles, view}): the model, its slider values and the view. */
   async openShared(state) {
     const { model } = await this.#getClient().call('loadModel', { text: state.model });
-    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0), { kind: 'link' });
+    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0), { kind: 'link', text: state.model });
     this.#presentation.applyViewState(state.view ?? {});
   }
 
@@ -140,8 +140,9 @@ export class SynthesisPanel extends EventTarget {
     event.target.value = '';
     if (!file) return;
     try {
-      const { model } = await this.#getClient().call('loadModel', { text: await file.text() });
-      await this.useModel(model, null, { kind: 'file', name: file.name });
+      const text = await file.text();
+      const { model } = await this.#getClient().call('loadModel', { text });
+      await this.useModel(model, null, { kind: 'file', name: file.name, text });
       this.#setStatus(`Loaded the model ${file.name}`);
     } catch (error) {
       this.#showErrors([{ severity: 'error', text: `${file.name}: ${error.message}` }]);

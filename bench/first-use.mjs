@@ -1,0 +1,121 @@
+// Issue #18's first-use timings in headless Chromium (tests/support/browser.mjs, SwiftShader WebGL)
+// at 1280x720 on the built app (dist/), in one run so that ratios compare like with like:
+//   - a first visit as a visitor has it (the demo's analysis shipped with the page): navigation
+//     start -> first walker frame, -> the style sliders working;
+//   - the live path (a page opened without the shipped analysis): "Analyse the walks" clicked ->
+//     sliders, -> Fig. 1 complete, with the sweep's pool at navigator.hardwareConcurrency workers
+//     and, for the ratio, at 1 worker (hardwareConcurrency reported as 1); the walker's frames per
+//     second while the sweep runs.
+// Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
+// other load, and the load average. One JSON line per measurement.
+//   node bench/first-use.mjs
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { launchBrowser, precomputedContext, startServer } from '../tests/support/browser.mjs';
+
+const root = fileURLToPath(new URL('../', import.meta.url));
+const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+if (!existsSync(`${root}dist/index.html`) || !existsSync(chromium)) {
+  process.stderr.write(`first-use.mjs: skip, ${existsSync(chromium) ? 'dist/ missing (vite build)' : `no Chromium at ${chromium}`}\n`);
+  process.exit(0);
+}
+const loadAverage = () => (existsSync('/proc/loadavg') ? +readFileSync('/proc/loadavg', 'utf8').split(' ')[0] : null);
+const ticks = 100;
+// CPU seconds used so far by this benchmark's Chromium (the descendants of this process; other
+// engineers' browsers on the machine are not counted).
+function chromiumCpu() {
+  const children = new Map();
+  const seconds = new Map();
+  for (const entry of readdirSync('/proc')) {
+    if (!/^\d+$/.test(entry)) continue;
+    try {
+      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
+      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+      const parent = Number(fields[1]);
+      children.set(parent, [...(children.get(parent) ?? []), Number(entry)]);
+      seconds.set(Number(entry), (Number(fields[11]) + Number(fields[12])) / ticks);
+    } catch { /* ended meanwhile */ }
+  }
+  let total = 0;
+  const visit = (pid) => {
+    for (const child of children.get(pid) ?? []) {
+      total += seconds.get(child) ?? 0;
+      visit(child);
+    }
+  };
+  visit(process.pid);
+  return total;
+}
+
+// In the page from its first script: when the first walker frame is drawn, when the sliders exist.
+function instrument() {
+  window.__marks = {};
+  new MutationObserver(() => {
+    const d = document.body?.dataset ?? {};
+    if (d.loaded && !window.__marks.loaded) {
+      window.__marks.loaded = performance.now();
+      requestAnimationFrame(() => requestAnimationFrame(() => { window.__marks.firstFrame = performance.now(); }));
+    }
+    if (!window.__marks.sliders && document.querySelector('#style-sliders input')) window.__marks.sliders = performance.now();
+  }).observe(document, { attributes: true, childList: true, subtree: true });
+  window.__frames = 0;
+  const count = () => { window.__frames++; requestAnimationFrame(count); };
+  requestAnimationFrame(count);
+}
+
+const server = await startServer();
+const browser = await launchBrowser();
+try {
+  // 1. The visitor's first visit: the precomputed analysis.
+  {
+    const context = await precomputedContext(browser, { viewport: { width: 1280, height: 720 } });
+    await context.addInitScript(instrument);
+    const page = await context.newPage();
+    const load = loadAverage();
+    await page.goto(server.url);
+    await page.waitForFunction(() => window.__marks.sliders && window.__marks.firstFrame, null, { timeout: 120_000 });
+    const marks = await page.evaluate(() => window.__marks);
+    const origin = await page.evaluate(() => document.body.dataset.analysisOrigin);
+    console.log(JSON.stringify({ bench: 'first_use', path: 'first visit (shipped analysis)', viewport: '1280x720', open_to_first_frame_ms: Math.round(marks.firstFrame),
+      open_to_sliders_ms: Math.round(marks.sliders), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
+    await context.close();
+  }
+  // 2. The live path, the sweep on all cores and on one.
+  const cores = await (async () => {
+    const page = await browser.newPage();
+    const n = await page.evaluate(() => navigator.hardwareConcurrency);
+    await page.close();
+    return n;
+  })();
+  for (const workers of [...new Set([cores, 1])]) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    await context.addInitScript(instrument);
+    if (workers !== cores) await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), workers);
+    const page = await context.newPage();
+    await page.goto(server.url);
+    await page.waitForFunction(() => document.body.dataset.session && window.__marks.firstFrame, null, { timeout: 120_000 });
+    const load = loadAverage();
+    const cpu0 = chromiumCpu();
+    const clicked = await page.evaluate(() => performance.now());
+    await page.click('#styles-analyse');
+    await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 900_000, polling: 50 });
+    const sliders = await page.evaluate(() => performance.now());
+    const cpu1 = chromiumCpu();
+    // Frames of the walker over 5 s while the sweep runs.
+    const frames0 = await page.evaluate(() => [window.__frames, performance.now()]);
+    await page.waitForTimeout(5000);
+    const frames1 = await page.evaluate(() => [window.__frames, performance.now(), document.body.dataset.sweep]);
+    await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 1_800_000, polling: 200 });
+    const done = await page.evaluate(() => ({ at: performance.now(), workers: Number(document.body.dataset.sweepWorkers), seconds: Number(document.body.dataset.sweepSeconds) }));
+    const cpu2 = chromiumCpu();
+    console.log(JSON.stringify({ bench: 'first_use', path: 'live analysis', viewport: '1280x720', sweep_workers: done.workers,
+      click_to_sliders_ms: Math.round(sliders - clicked), sliders_to_fig1_ms: Math.round(done.at - sliders), fig1_sweep_s: done.seconds,
+      fps_during_sweep: +(((frames1[0] - frames0[0]) * 1000) / (frames1[1] - frames0[1])).toFixed(1), sweep_running_then: frames1[2] === 'running',
+      chromium_cpu_analysis_s: +(cpu1 - cpu0).toFixed(1), chromium_cpu_fig1_s: +(cpu2 - cpu1).toFixed(1), load_average: load,
+      note: 'targets: click -> sliders <= 8 s, Fig. 1 <= 30 s after' }));
+    await context.close();
+  }
+} finally {
+  await browser.close();
+  server.stop();
+}
