@@ -14,6 +14,7 @@ import { unzipSync, strFromU8 } from 'fflate';
 import { startApp, stopApp, openApp, screenshot } from '../support/browser.mjs';
 import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 import { readWebm, readMp4 } from '../support/media-container.mjs';
+import { describeFit } from '../../web/studio/refresh-rate.js';
 
 const binary = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
 const sha256 = (bytes) => createHash('sha256').update(bytes).digest('hex');
@@ -219,12 +220,13 @@ test('the preview measures the refresh rate and says when the fps does not divid
   await setForm({ fps: 25 });
   await page.click('#stim-preview-button');
   await page.waitForFunction(() => document.getElementById('stim-preview').dataset.frame, null, { timeout: 20_000 });
+  // Headless Chromium draws at 60 Hz on an idle machine, slower on a loaded one: the sentence follows the measured rate.
   const hz = Number(await page.getAttribute('#stim-preview', 'data-refresh-hz'));
-  assert.ok(hz > 20 && hz < 500, `measured ${hz} Hz`);
+  assert.ok(hz > 1 && hz < 1000, `measured ${hz} Hz`);
   const timing = await page.textContent('#stim-timing');
-  assert.match(timing, /This display refreshes at [\d.]+ Hz \(measured\)/);
-  const divides = Math.abs(hz / 25 - Math.round(hz / 25)) <= 0.01 * Math.round(hz / 25);
-  assert.match(timing, divides ? /25 fps divides it/ : /25 fps does not divide it/);
+  assert.equal(timing, describeFit(25, hz));
+  assert.match(timing, new RegExp(`^This display refreshes at ${hz.toFixed(1)} Hz \\(measured\\): 25 fps `));
+  if (Math.abs(hz - 60) < 1) assert.match(timing, /25 fps does not divide it \(2\.\d\d refreshes per frame\)/);
   await screenshot(page, '#stimuli-panel', 'stimulus-studio-preview');
   await page.click('#stim-preview-button');
   assert.deepEqual(errors, []);

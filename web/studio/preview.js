@@ -40,7 +40,7 @@ export class Preview {
     if (!this.#running || this.#stimulus !== stimulus) return;
     this.#hz = hz;
     this.#timing.textContent = describeFit(stimulus.fps, hz);
-    this.#canvas.dataset.refreshHz = hz.toFixed(2);
+    this.#canvas.dataset.refreshHz = String(hz);
     const start = performance.now();
     const step = (now) => {
       if (!this.#running || this.#stimulus !== stimulus) return;
