@@ -35,7 +35,8 @@ export async function startServer() {
 }
 
 async function startServerOnPort(port) {
-  const child = spawn(join(root, 'node_modules/.bin/vite'), ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
+  // --bypass-lock: Vite 8 refuses a second `vite preview` of the same project while one runs, and test files run two at a time.
+  const child = spawn(join(root, 'node_modules/.bin/vite'), ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
     cwd: root,
     stdio: ['ignore', 'pipe', 'pipe'],
   });
