@@ -3,9 +3,9 @@
 //   - a first visit as a visitor has it (the demo's analysis shipped with the page): navigation
 //     start -> first walker frame, -> the style sliders working;
 //   - the live path (a page opened without the shipped analysis): "Analyse the walks" clicked ->
-//     sliders, -> Fig. 1 complete, with the sweep's pool at navigator.hardwareConcurrency workers
-//     and, for the ratio, at 1 worker (hardwareConcurrency reported as 1); the walker's frames per
-//     second while the sweep runs.
+//     sliders, -> Fig. 1 complete, with the sweep's pool at 2 workers and at 1 (the page takes
+//     hardwareConcurrency - 1; it is reported as workers + 1); the walker's frames per second while
+//     the sweep runs.
 // Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
 // other load, and the load average. One JSON line per measurement.
 //   node bench/first-use.mjs
@@ -80,17 +80,12 @@ try {
       open_to_sliders_ms: Math.round(marks.sliders), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
     await context.close();
   }
-  // 2. The live path, the sweep on all cores and on one.
-  const cores = await (async () => {
-    const page = await browser.newPage();
-    const n = await page.evaluate(() => navigator.hardwareConcurrency);
-    await page.close();
-    return n;
-  })();
-  for (const workers of [...new Set([cores, 1])]) {
+  // 2. The live path, the sweep on 2 workers and on 1 (the page takes hardwareConcurrency - 1 workers:
+  // the cores it is told of are set to workers + 1).
+  for (const workers of [2, 1]) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     await context.addInitScript(instrument);
-    if (workers !== cores) await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), workers);
+    await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), workers + 1);
     const page = await context.newPage();
     await page.goto(server.url);
     await page.waitForFunction(() => document.body.dataset.session && window.__marks.firstFrame, null, { timeout: 120_000 });

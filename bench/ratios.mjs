@@ -114,6 +114,14 @@ export function ratios(byBench) {
   if (firstUse) lines.push(`Browser first use (demo, 1280x720, load average ${firstUse.load_average}): open → first walker ${firstUse.open_to_first_frame_ms} ms (target 2000), ` +
     `"Analyse the walks" → sliders ${f(firstUse.click_to_sliders_ms / 1000, 1)} s (target 8), → Fig. 1 complete ${firstUse.sliders_to_fig1_ms === null ? 'not finished' : `${f(firstUse.sliders_to_fig1_ms / 1000, 1)} s`} after (target 30)`);
   else missing('Browser first-use timings');
+  // bench/first-use.mjs: the shipped analysis on a first visit, the live one, Fig. 1 on all cores vs one worker.
+  const uses = rows('first_use');
+  const visit = uses.find((r) => r.analysis === 'shipped');
+  if (visit) lines.push(`Browser first visit (shipped demo analysis, load average ${visit.load_average}): open → first walker ${visit.open_to_first_frame_ms} ms (target 2000), → sliders ${visit.open_to_sliders_ms} ms (target 3000)`);
+  const live = uses.filter((r) => r.path === 'live analysis').sort((a, b) => b.sweep_workers - a.sweep_workers);
+  if (live.length) lines.push(`Browser live analysis (demo): "Analyse the walks" → sliders ${f(live[0].click_to_sliders_ms / 1000, 1)} s (target 8; Chromium CPU ${live[0].chromium_cpu_analysis_s} s), ` +
+    live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile)`).join(', ') +
+    (live.length > 1 ? ` = ${f(live[live.length - 1].fig1_sweep_s / live[0].fig1_sweep_s)}× (load average ${live.map((r) => r.load_average).join(', ')})` : ''));
   if (drop) lines.push(`Browser: dropped demo BVH (${Math.round(drop.bytes / 1000)} kB) → first frame ${drop.drop_to_first_frame_ms} ms`);
   if (fps) lines.push(`Browser: ${fps.fps_moving_input} fps while moving an input / ${fps.fps_idle} fps idle = ${f(fps.fps_moving_input / fps.fps_idle)} (${fps.note})`);
   return lines;

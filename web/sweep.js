@@ -1,15 +1,20 @@
 // Fig. 1 in the background after each analysis: the explained variance of PCA, FastICA and the
 // anechoic fit for 1..sweepSources sources (the core's limits()), on a pool of workers (one per
-// core, sweep-pool.js) so that the sliders stay live in the session worker meanwhile, drawn point
+// core but one, sweep-pool.js) so that the sliders stay live in the session worker meanwhile, drawn point
 // by point as the cells finish. A new run stops the previous one (its workers are terminated).
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
 import { runSweepPool, sweepLabel } from './sweep-pool.js';
 
-/** Workers of the sweep: one per logical core (navigator.hardwareConcurrency), at least 1. */
+/**
+ * Workers of the sweep: one per logical core but one (navigator.hardwareConcurrency - 1, at least 1),
+ * the core left to the page, so that the walker keeps moving. Measured on the 2-core machine at load
+ * ~24 (bench/RESULTS.md): 2 workers took Fig. 1 in 307 s with the walker at 5.3 fps, 1 worker in 274 s
+ * at 13.9 fps; with a spare core per worker the cells, being independent, run side by side.
+ */
 export function sweepPoolSize() {
-  return Math.max(1, Math.min(16, navigator.hardwareConcurrency || 1));
+  return Math.max(1, Math.min(16, (navigator.hardwareConcurrency || 1) - 1));
 }
 
 const options = { restarts: 1, maxIterations: 30, seed: 1 };

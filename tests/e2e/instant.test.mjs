@@ -64,7 +64,10 @@ test('the same files and settings again: shown from the cache at once, equal to 
   const wasm = await loadWasm();
   const demo = { actors: 2, takes: 1 };
   const files = wasm.demoCorpusLayout(demo).map((_, i) => wasm.generateDemoFile(demo, i));
-  const { page, errors } = await openApp(app.browser, app.server.url);
+  // 3 cores reported: a pool of 2 sweep workers (one core is left to the page).
+  const context = await app.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(() => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => 3 }));
+  const { page, errors } = await openApp(context, app.server.url);
   await clearApp(page);
   await dropFiles(page, 'body', files);
   await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('10 files: 10 loaded'));
@@ -79,11 +82,11 @@ test('the same files and settings again: shown from the cache at once, equal to 
   assert.equal(live.origin, 'live');
   assert.equal(await page.isVisible('#rerun-live'), false);
 
-  // Fig. 1 on a pool of workers (one per core), drawn cell by cell: the same numbers, to the bit,
+  // Fig. 1 on a pool of workers (one per core but one), drawn cell by cell: the same numbers, to the bit,
   // as one baselineSweep call over every cell under Node on the same X (item 1).
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 });
   const workers = Number(await page.evaluate(() => document.body.dataset.sweepWorkers));
-  assert.equal(workers, await page.evaluate(() => navigator.hardwareConcurrency));
+  assert.equal(workers, 2);
   console.log(`Fig. 1 of 10 walks on ${workers} workers in ${await page.evaluate(() => document.body.dataset.sweepSeconds)} s`);
   const pageRows = await page.evaluate(() => new Promise((resolve, reject) => {
     const open = indexedDB.open('keyval-store');
@@ -115,7 +118,8 @@ test('the same files and settings again: shown from the cache at once, equal to 
   assert.equal(cached.origin, 'cache');
   assert.equal(cached.summary, live.summary);
   assert.match(await page.textContent('#analysis-status'), /^From this browser's cache/);
-  assert.match(await page.textContent('#analysis-provenance .provenance-text'), /Shown from this browser's cache/);
+  // The provenance lines follow once the cached model is in the worker.
+  await page.waitForFunction(() => /Shown from this browser's cache/.test(document.querySelector('#analysis-provenance .provenance-text').textContent), null, { timeout: 30_000 });
   assert.equal(await page.locator('#style-sliders input[type=range]').count(), 4);
   await screenshot(page, 'body', 'instant-4-from-cache');
   console.log(`cached analysis shown in ${ms} ms after the click`);
@@ -125,7 +129,7 @@ test('the same files and settings again: shown from the cache at once, equal to 
   assert.equal(await page.textContent('#analysis-results .summary'), live.summary, 'the live re-run differs from the cached run');
   assert.equal(await page.isVisible('#rerun-live'), false);
   assert.deepEqual(errors, []);
-  await page.close();
+  await context.close();
 });
 
 test('Cancel at every stage of the analysis: the page is idle within 0.2 s, and the next run works', async (t) => {
