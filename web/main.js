@@ -16,7 +16,7 @@ import { wireAnalysis } from './panels/analysis-controller.js';
 import { RoleEditor } from './panels/role-editor.js';
 import { SynthesisPanel } from './panels/synthesis-panel.js';
 import { wireCompare } from './panels/compare-panel.js';
-import { Provenance, settingsInWords } from './panels/provenance.js';
+import { DerivedViews } from './derived-views.js';
 import { askHowToAdd } from './panels/add-files-dialog.js';
 import { BackgroundSweep } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
@@ -80,7 +80,7 @@ presentation.addEventListener('shown', ({ detail }) => {
 function renderFiles() {
   fileList.render(store.files);
   $('demo-banner').hidden = !store.demo;
-  refreshDerived();
+  derived.refresh();
 }
 
 async function showFile(id) {
@@ -124,7 +124,7 @@ acceptFiles({ zone: document.body, inputs: [$('file-input'), $('folder-input')],
 async function replaceDemo() {
   await store.loading?.catch(() => {});
   await store.removeDemo();
-  await forgetResults();
+  await derived.forget();
   presentation.clear();
 }
 
@@ -141,7 +141,7 @@ $('use-own').addEventListener('click', async () => {
 $('clear-session').addEventListener('click', async () => {
   await store.clear();
   labelControls.sync();
-  await forgetResults();
+  await derived.forget();
   presentation.clear();
   $('errors').replaceChildren();
   setStatus('Session cleared: drop BVH files or a folder');
@@ -155,17 +155,6 @@ const tour = new Tour({ selectTab: (id) => tabs.select(id), startButton: $('tour
 const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), { getClient, presentation, setStatus, showErrors });
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
 const sweep = new BackgroundSweep({ wasmBase });
-
-// The analysis, its model and everything shown from them, forgotten (the files stay).
-async function forgetResults() {
-  sweep.cancel();
-  store.forgetResults();
-  analysis.clearResults();
-  compare.setTrials(null);
-  synthesis.clear();
-  await client.call('forgetResults');
-  refreshDerived();
-}
 
 // Fig. 1 for `results` (the object the store keeps), kept with them and in the cache once done.
 // matrixFiles: the files X is built from when the worker has no fit of them (results from the cache).
@@ -187,35 +176,21 @@ function startSweep(results, matrixFiles) {
   });
 }
 
-// One line in each derived view saying what it was computed from, and "out of date" when the files
-// in use changed since (one click re-runs).
-const provenance = new Provenance(['analysis', 'emotions', 'compare', 'styles'].map((view) => ({
-  holder: $(`${view}-provenance`),
-  dims: { analysis: $('analysis-results'), emotions: $('emotion-results'), compare: $('compare-details'), styles: $('style-sliders') }[view],
-})), { onRerun: () => {
+// Every view derived from the files says what it came from, and is forgotten with the results.
+const derived = new DerivedViews(document.body, { store, synthesis, onRerun: () => {
   tabs.select('tab-analysis');
   analysis.run();
 } });
-
-function refreshDerived() {
-  const r = store.results;
-  const shown = { shipped: ' Precomputed when this page was built (“Re-run live” in the Analyse tab fits it again).',
-    cache: ` Shown from this browser's cache (analysed ${new Date(r?.savedAt).toLocaleString()}).` }[r?.origin] ?? '';
-  const from = r && `Computed from ${r.data ?? 'the files loaded then'} with ${settingsInWords(r.settings)}.${shown}`;
-  // (Not while the demo corpus is being generated: its precomputed results are of the whole of it.)
-  const stale = !store.loading && r?.dataKey !== undefined && r.dataKey !== store.dataKey()
-    ? `The files in use have changed since (${r.data} then, ${store.describeData()} now): these results are out of date.` : null;
-  provenance.show({ text: from, stale }, [0, 1, 2]);
-  const source = synthesis.source;
-  const model = !source ? null
-    : source.kind === 'file' ? { text: `Model loaded from ${source.name}, not computed from the files here.` }
-      : source.kind === 'link' ? { text: 'Model opened from a share link.' }
-        : { text: from && `Model ${from[0].toLowerCase()}${from.slice(1)}`, stale };
-  provenance.show(model ?? { text: null }, [3]);
-}
+derived.onForget(() => {
+  sweep.cancel();
+  analysis.clearResults();
+  compare.setTrials(null);
+  synthesis.clear();
+  return client.call('forgetResults');
+});
 const studio = new StudioPanel($('stimuli-panel'), { wasmBase, getSessionClient: getClient, styleValues: () => synthesis.sliders.named });
 synthesis.addEventListener('model', () => {
-  refreshDerived();
+  derived.refresh();
   studio.modelChanged();
 });
 synthesis.addEventListener('values', () => store.setView({ styleValues: synthesis.sliders.named }));
@@ -255,7 +230,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
         : `No synthesis model: ${result.synthesisReason || result.emotionReason}`);
       if (presentation.kind === 'synthesis') await showFirstUsable();
     }
-    refreshDerived();
+    derived.refresh();
   },
   otherRunButtons: [synthesis.analyseButton],
   // A new session worker after a cancel: the sliders' model goes to it first (a slider moved meanwhile
@@ -331,7 +306,7 @@ async function start() {
     if (view.stage) presentation.applyViewState({ ...view.stage, pointJoints: view.pointJoints ?? view.stage.pointJoints });
     if (view.camera) viewer.applyCameraState(view.camera);
     if (view.tab) tabs.select(view.tab);
-    refreshDerived();
+    derived.refresh();
     setStatus('Restored your last session');
   } else {
     // First visit (or after "Clear session" and a reload): the built-in demo corpus.

@@ -1,6 +1,7 @@
 // Keyboard and screen readers: a skip link takes the keyboard to "Analyse the walks" in one Tab
 // and Enter; every Tab stop shows its focus; "Open BVH files…", "Open folder…" and "Load model…"
-// are Tab stops; the workflow tabs follow the WAI-ARIA tabs pattern (arrows, Home, End); and
+// are Tab stops, the last within a few dozen presses (the 195-row file table is one Tab stop, a
+// WAI-ARIA grid with arrow keys inside); the workflow tabs follow the WAI-ARIA tabs pattern; and
 // axe-core finds no serious or critical violation on any tab, before and after a model is loaded.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -28,14 +29,61 @@ const focused = (page) => page.evaluate(() => {
   const box = el.getBoundingClientRect();
   const onScreen = box.width > 0 && box.height > 0 && box.bottom > 0 && box.right > 0 && box.top < innerHeight && box.left < innerWidth;
   const ring = style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) >= 2;
-  return { name: el.id || `${el.tagName.toLowerCase()} “${(el.textContent || el.getAttribute('aria-label') || el.name || '').trim().slice(0, 30)}”`, id: el.id, visible: onScreen && ring };
+  return { name: el.id || `${el.tagName.toLowerCase()} “${(el.textContent || el.getAttribute('aria-label') || el.name || '').trim().slice(0, 30)}”`, id: el.id, visible: onScreen && ring,
+    inFileTable: Boolean(el.closest('#file-table')), label: el.getAttribute('aria-label') ?? el.textContent.trim() };
 });
 
-test('keyboard: skip link to the main action, the file pickers and model loading are Tab stops, focus always visible', async () => {
+/** The file table: one Tab stop, arrow keys between cells (WAI-ARIA grid), Enter edits a label. */
+async function checkFileGrid(page) {
+  await page.waitForFunction(() => /^195 files/.test(document.getElementById('file-summary').textContent));
+  assert.equal(await page.getAttribute('#file-table', 'role'), 'grid');
+  const first = await page.$eval('#file-table tbody tr', (row) => row.querySelector('[tabindex="0"]').getAttribute('aria-label'));
+  assert.match(first, /^use .*\.bvh in the analysis$/);
+  await page.focus('#file-table [tabindex="0"]');
+  const at = () => focused(page);
+  const path = [];
+  for (const key of ['ArrowRight', 'ArrowRight', 'ArrowDown', 'ArrowDown', 'End', 'Home', 'PageDown', 'Control+End', 'Control+Home']) {
+    await page.keyboard.press(key);
+    const stop = await at();
+    assert.ok(stop.inFileTable && stop.visible, `${key}: focus left the table or is not visible (${stop.name})`);
+    path.push(stop.label);
+  }
+  const names = await page.$$eval('#file-table tbody tr[data-id] td.name button', (b) => b.map((x) => x.textContent));
+  assert.equal(path[0], names[0], 'ArrowRight: the file name');
+  assert.equal(path[1], `actor label of ${names[0]}`, 'ArrowRight: the actor');
+  assert.equal(path[2], `actor label of ${names[1]}`, 'ArrowDown: the same column, next row');
+  assert.equal(path[3], `actor label of ${names[2]}`);
+  assert.match(path[4], /^\d+$|^none$|^…$/, 'End: the last cell (cycles)');
+  assert.equal(path[5], `use ${names[2]} in the analysis`, 'Home: the row\'s first cell');
+  assert.equal(path[6], `use ${names[12]} in the analysis`, 'Page Down: 10 rows on');
+  assert.match(path[7], /^\d+$|^none$|^…$/, 'Control+End: the last row\'s last cell');
+  assert.equal(path[8], `use ${names[0]} in the analysis`, 'Control+Home: the first cell');
+  // Tab leaves the table; Shift+Tab comes back to the cell left.
+  await page.keyboard.press('Tab');
+  assert.equal((await at()).inFileTable, false);
+  await page.keyboard.press('Shift+Tab');
+  assert.equal((await at()).label, `use ${names[0]} in the analysis`);
+  // A label edited from the keyboard: to the style field, Enter, type, Enter keeps it.
+  for (const key of ['ArrowRight', 'ArrowRight', 'ArrowRight']) await page.keyboard.press(key);
+  assert.equal((await at()).label, `style label of ${names[0]}`);
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('End'); // editing: the caret moves, the focus stays
+  assert.equal((await at()).label, `style label of ${names[0]}`);
+  await page.keyboard.type('x');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((name) => [...document.querySelectorAll('#file-table tbody tr[data-id]')]
+    .find((r) => r.querySelector('td.name button').textContent === name)?.querySelector('input.label-style').value.endsWith('x'), names[0]);
+  // The rows were drawn again: the focus is still on that field, and the arrows move again.
+  assert.equal((await at()).label, `style label of ${names[0]}`);
+  await page.keyboard.press('ArrowDown');
+  assert.equal((await at()).label, `style label of ${names[1]}`);
+}
+
+test('keyboard: skip link to the main action, the file pickers and model loading are Tab stops, the file table one of them (arrow keys inside), focus always visible', async () => {
   const { page, errors } = await openApp(app.browser, app.server.url, { width: 1280, height: 720 });
   // Every Tab stop of the page from its start, once round: focus is visible on each.
   const stops = [];
-  for (let n = 0; n < 1500; ++n) {
+  for (let n = 0; n < 200; ++n) {
     await page.keyboard.press('Tab');
     const stop = await focused(page);
     if (stop.name === 'body') continue; // between the last stop and the first again
@@ -51,6 +99,9 @@ test('keyboard: skip link to the main action, the file pickers and model loading
     assert.ok(presses(id) > 0 && presses(id) <= limit, `${id}: ${presses(id)} Tab presses from the start (at most ${limit})`);
   }
   for (const id of ['load-model', 'styles-analyse', 'tab-files', 'play', 'scrubber', 'export-video']) assert.ok(presses(id) > 0, `${id} is not a Tab stop`);
+  // The file table (195 demo walks, about 10 controls and cells each) is one Tab stop.
+  assert.equal(stops.filter((s) => s.inFileTable).length, 1, 'Tab stops inside the file table');
+  assert.ok(presses('load-model') <= 60, `load-model: ${presses('load-model')} Tab presses from the start (at most 60)`);
   assert.ok(presses('open-files') < presses('tab-files') && presses('tab-files') < presses('styles-analyse') && presses('styles-analyse') < presses('load-model'),
     'Tab order: page tools, the workflow tabs, then the sliders and exports');
   // Focus is back on the skip link: Enter lands on "Analyse the walks" (1 Tab and Enter from the start).
@@ -61,6 +112,7 @@ test('keyboard: skip link to the main action, the file pickers and model loading
   assert.ok(analyse.visible);
   console.log([`${stops.length} Tab stops in all`, ...['open-files', 'open-folder', 'tab-files', 'styles-analyse', 'load-model', 'play']
     .map((id) => `${id}: ${presses(id)} Tab presses from the start`), 'styles-analyse with the skip link: 1 Tab + Enter'].join('\n'));
+  await checkFileGrid(page);
   assert.deepEqual(errors, []);
   await page.close();
 });

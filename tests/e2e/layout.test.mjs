@@ -1,6 +1,8 @@
-// Every screen: at 390x844 (phone), 800x600, 1280x720 and 1920x1080 the page has no horizontal
-// overflow, no text under 14 px, and every control of the main workflow can be scrolled to and
-// clicked (open files, analyse, the style sliders, exports, transport); the larger-text mode is
+// Every screen: at 390x844 (phone), 800x600, 1280x720, 1920x1080 and 3840x2160 (4K; and 1920x1080
+// at 2 device pixels per CSS pixel) the page has no horizontal overflow, no text under 14 px, and
+// every control of the main workflow can be scrolled to and clicked (open files, analyse, the
+// style sliders, exports, transport); on large screens the Files panel grows with the window (file
+// names on at most two lines, every column of the table in view); the larger-text mode is
 // remembered; on a touch screen one finger orbits the view and two fingers zoom it. Screenshots
 // of each layout go to test-artifacts/layout-*.png.
 import { test, before, after } from 'node:test';
@@ -58,6 +60,22 @@ const workflow = [
   ['#play'], ['#scrubber'], ['#presenter-mode'],
 ];
 
+/** The Files panel's table: the most lines a file name takes, and how far the table overflows its box sideways (px). */
+const fileTableFit = (page) => page.evaluate(() => {
+  const box = document.querySelector('#files-panel .table-scroll');
+  const names = [...document.querySelectorAll('#file-table td.name button')];
+  const lineHeight = parseFloat(getComputedStyle(names[0]).lineHeight) || 1.2 * parseFloat(getComputedStyle(names[0]).fontSize);
+  const lines = Math.max(...names.map((b) => Math.round(b.getBoundingClientRect().height / lineHeight)));
+  const fps = [...document.querySelectorAll('#file-table th')].find((th) => th.textContent === 'fps').getBoundingClientRect();
+  return { lines, overflow: box.scrollWidth - box.clientWidth, fpsInView: fps.right <= box.getBoundingClientRect().right + 0.5 };
+});
+
+async function assertFilesPanelFits(page, size) {
+  await page.click('#tab-files');
+  const fit = await fileTableFit(page);
+  assert.ok(fit.lines <= 2 && fit.overflow <= 0 && fit.fpsInView, `${size}: the Files panel is too narrow: ${JSON.stringify(fit)}`);
+}
+
 async function assertReachable(page, size) {
   for (const [selector, tab] of workflow) {
     if (tab) await page.click(tab);
@@ -70,6 +88,33 @@ async function assertReachable(page, size) {
   }
 }
 
+/**
+ * The 1920x1080 page, then the same page at 4K (3840x2160) and at 1920x1080 with 2 device pixels per
+ * CSS pixel (a 4K screen at 200%): the three columns (whose controls the 1920x1080 test reaches),
+ * the Files panel as wide as its table. Playback is paused: headless Chromium draws a 4K view in
+ * software, seconds a frame.
+ */
+async function largerScreens(page) {
+  await assertFilesPanelFits(page, '1920x1080');
+  await page.click('#play');
+  const cdp = await page.context().newCDPSession(page);
+  for (const [width, height, deviceScaleFactor] of [[3840, 2160, 1], [1920, 1080, 2]]) {
+    const size = `${width}x${height}${deviceScaleFactor > 1 ? `@${deviceScaleFactor}x` : ''}`;
+    await cdp.send('Emulation.setDeviceMetricsOverride', { width, height, deviceScaleFactor, mobile: false });
+    assert.equal(await page.evaluate(() => [innerWidth, devicePixelRatio].join(' ')), `${width} ${deviceScaleFactor}`);
+    assert.equal(await overflow(page), 0, `${size}: the page scrolls sideways`);
+    assert.deepEqual(await smallText(page), [], `${size}: text under 14 px`);
+    await assertFilesPanelFits(page, size);
+    const view = await page.locator('#viewport').boundingBox();
+    assert.ok(view.width >= 0.4 * width && view.height >= 0.6 * height, `${size}: the view is ${view.width}x${view.height}`);
+    // The window as it is (Playwright's own screenshot would reset this emulation); the page does not scroll here.
+    const { data } = await cdp.send('Page.captureScreenshot', { format: 'png' });
+    writeFileSync(join(artifactsDir, `layout-${size}.png`), Buffer.from(data, 'base64'));
+  }
+  await cdp.send('Emulation.clearDeviceMetricsOverride');
+  await page.click('#play');
+}
+
 for (const [width, height] of [[390, 844], [800, 600], [1280, 720], [1920, 1080]]) {
   const size = `${width}x${height}`;
   test(`layout at ${size}: no overflow, text >= 14 px, every workflow control reachable`, async () => {
@@ -79,6 +124,7 @@ for (const [width, height] of [[390, 844], [800, 600], [1280, 720], [1920, 1080]
     await fullPage(page, `layout-${size}`);
     assert.equal(await overflow(page), 0, `${size}: the page scrolls sideways`);
     assert.deepEqual(await smallText(page), [], `${size}: text under 14 px`);
+    if (width === 1920) await largerScreens(page);
     await assertReachable(page, size);
     // A style slider moved with the pointer where it is drawn.
     const slider = page.locator('#style-sliders input[type=range]').first();
@@ -94,6 +140,16 @@ for (const [width, height] of [[390, 844], [800, 600], [1280, 720], [1920, 1080]
       const side = await page.locator('.sidebar').boundingBox();
       const controls = await page.locator('.controls').boundingBox();
       assert.ok(view.y + view.height <= controls.y && controls.y < side.y, `phone order: view ${view.y}, controls ${controls.y}, panels ${side.y}`);
+      // The view stays pinned on screen while the page scrolls beneath it: at the slider just
+      // moved, and at the bottom of the panels; what is scrolled to is below it, not under it.
+      for (const selector of ['#style-sliders input[type=range]', '#tab-compare', '#export-points']) {
+        const target = page.locator(selector).first();
+        await target.scrollIntoViewIfNeeded();
+        const [pinned, below, scrolled] = [await page.locator('#viewport').boundingBox(), await target.boundingBox(), await page.evaluate(() => scrollY)];
+        assert.ok(pinned.y >= 0 && pinned.y + pinned.height <= height && pinned.height >= 0.3 * height, `${selector}: the view is at ${pinned.y}..${pinned.y + pinned.height}`);
+        assert.ok(below.y >= pinned.y + pinned.height - 1, `${selector} at ${below.y} is under the view (to ${pinned.y + pinned.height}), scrolled ${scrolled}`);
+      }
+      writeFileSync(join(artifactsDir, 'layout-390x844-scrolled.png'), await page.screenshot()); // the window: the view over the panels
     }
     assert.deepEqual(errors, []);
     await page.close();

@@ -1,8 +1,10 @@
 import { needsRoles } from './role-editor.js';
+import { GridKeys } from './grid-keys.js';
 
 // The Files panel: one row per file with what the parser found, a "use" checkbox, its label
 // (actor, style, take: editable in place), and the file's diagnostics under it. Everything
-// user-supplied is set as text, never as HTML.
+// user-supplied is set as text, never as HTML. The table is one Tab stop; arrow keys move inside
+// it (grid-keys.js), so 195 files do not stand between the keyboard and the rest of the page.
 
 // A file name as text nodes with a line-break opportunity after each _ - /, so that a long
 // name wraps between its parts ("a01_angry_" / "1.bvh") rather than in the middle of a word.
@@ -16,6 +18,7 @@ export class FileList {
   constructor({ table, summary, onSelect, onToggle, onLabel, onMapRoles }) {
     this.onMapRoles = onMapRoles;
     this.body = table.querySelector('tbody');
+    this.grid = new GridKeys(table, { label: 'Files' });
     this.summary = summary;
     this.onSelect = onSelect;
     this.onToggle = onToggle;
@@ -104,7 +107,9 @@ export class FileList {
         rows.push(detail);
       }
     }
+    const refocus = this.grid.hasFocus;
     this.body.replaceChildren(...rows);
+    this.grid.refresh({ refocus });
     const known = [...new Set(files.map((f) => f.style).filter(Boolean))].sort();
     this.styles.replaceChildren(...known.map((k) => Object.assign(document.createElement('option'), { value: k })));
     const usable = files.filter((f) => f.summary).length;
