@@ -270,6 +270,7 @@ async function start() {
   origin.setCore(core);
   analysis.setLimits(limits);
   sweep.setLimits(limits);
+  synthesis.setLimits(limits.synthesis);
   document.body.dataset.wasm = 'ready';
   try {
     if (await openShareLink()) {

@@ -9,7 +9,7 @@ import { readFile } from 'node:fs/promises';
 import { PNG } from 'pngjs';
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, changedFraction, artifactsDir } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, changedFraction, artifactsDir, smallPlotText } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
 
 let server;
@@ -228,6 +228,24 @@ test('Fig. 2: delays of every source per joint, drawn around each joint\'s circu
   assert.equal(await page.locator(`${figure} svg g[aria-label=dot] circle`).count(), rows.length);
   assert.equal(await page.locator(`${figure} svg g[aria-label=tick] line`).count(), groups.size);
   await checkExports('Delays per joint and source (Fig. 2)', figure, 'delays_anechoic_paper_n3');
+  assert.deepEqual(errors, []);
+});
+
+test('text in every plot at least 14 px on screen (the plots are not scaled down to fit), at 1280x720 and 390x740', async () => {
+  for (const [width, height] of [[1280, 720], [390, 740]]) {
+    await page.setViewportSize({ width, height });
+    for (const tab of ['tab-analysis', 'tab-emotions']) {
+      await page.click(`#${tab}`);
+      const shown = await page.locator('figure.plot').evaluateAll((figures) => figures.filter((f) => f.getClientRects().length).length);
+      assert.ok(shown >= (tab === 'tab-analysis' ? 4 : 1), `${width}x${height} ${tab}: ${shown} plots shown`);
+      assert.deepEqual(await smallPlotText(page), [], `${width}x${height} ${tab}: plot text under 14 px`);
+    }
+  }
+  // A heat map wider than its column scrolls in its own box, a Tab stop with a name while it does.
+  await page.click('#tab-emotions');
+  const box = await page.$eval('#emotion-results .plot-picture', (s) => ({ wide: s.scrollWidth > s.clientWidth + 1, tab: s.tabIndex, label: s.getAttribute('aria-label') }));
+  assert.deepEqual(box, { wide: true, tab: 0, label: 'Amplitude change relative to neutral (Fig. 3) (scrolls sideways)' });
+  await page.setViewportSize({ width: 1280, height: 720 });
   assert.deepEqual(errors, []);
 });
 

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot } from '../support/browser.mjs';
+import { startApp, stopApp, openApp, clearApp, dropFiles, screenshot, smallPlotText } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
 
 let server;
@@ -62,6 +62,7 @@ test('held-out VAF per n in Fig. 1, the chosen n on the plot, the style confusio
   const counts = (await page.locator(`${confusion} svg g[aria-label=text] text`).allTextContents()).map(Number);
   assert.equal(counts.reduce((a, b) => a + b, 0), 15);
   await screenshot(page, confusion, 'validation-2-confusion');
+  assert.deepEqual(await smallPlotText(page, confusion), [], 'confusion matrix text under 14 px');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -3,6 +3,7 @@
 // size limit, and the emotion model's designed effects.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
+import { demoOptions } from '../../web/demo-options.js';
 import { loadWasm } from '../support/wasm.mjs';
 
 let wasm;
@@ -68,7 +69,16 @@ test('analyse with one source finds the demo corpus\'s designed arm-swing effect
 
 test('limits(): the core\'s option ranges, the ones analyse enforces', () => {
   const limits = wasm.limits();
-  assert.deepEqual(limits, { sources: { min: 1, max: 16 }, sweepSources: 8, samples: { min: 8, max: 10000 } });
+  assert.deepEqual(limits, {
+    sources: { min: 1, max: 16 }, sweepSources: 8, samples: { min: 8, max: 10000 },
+    synthesis: { cycles: { min: 1, max: 50, default: 4 }, fps: { min: 10, max: 240, default: 60 } },
+    demo: { defaults: { seed: 2007, actors: 13, takes: 3, fps: 60 }, actors: { min: 1, max: 99 }, takes: { min: 1, max: 9 }, fps: [60, 120] },
+  });
+  // The demo's defaults are what generating without options gives, and the page's (web/demo-options.js,
+  // also read by the build's precomputed demo analysis); its limits are enforced.
+  assert.deepEqual(wasm.demoCorpusLayout(limits.demo.defaults), wasm.demoCorpusLayout({}));
+  assert.deepEqual({ ...demoOptions }, limits.demo.defaults);
+  assert.throws(() => wasm.demoCorpusLayout({ actors: limits.demo.actors.max + 1 }), /actors must be 1\.\.99, not 100/);
   assert.throws(() => wasm.analyse(motions, names, { ...quick, sources: limits.sources.max + 1 }, null),
     /sources = 17 must be between 1 and 16/);
   assert.throws(() => wasm.analyse(motions, names, { ...quick, samples: limits.samples.min - 1 }, null),

@@ -17,6 +17,23 @@ test('separate fits ground truth and reports progress, history and copies', () =
   assert.ok(fit.weights.data.every((w) => w >= 0));
   assert.equal(fit.reconstruction.cols, 100);
   assert.equal(fit.sources.samples.rows, 3);
+  // The sources' coefficients in the model file's form (per source re, im pairs, harmonics 0..K),
+  // giving the sampled signals by s_j(t) = (1/P) (Re S_j(0) + 2 sum_k Re(S_j(k) e^{2 pi i k t / P})).
+  const { period, bandLimit, coefficients, samples } = fit.sources;
+  assert.equal(coefficients.length, 3);
+  let largest = 0;
+  coefficients.forEach((row, j) => {
+    assert.equal(row.length, 2 * (bandLimit + 1));
+    for (let t = 0; t < period; ++t) {
+      let sum = row[0];
+      for (let k = 1; k <= bandLimit; ++k) {
+        const angle = (2 * Math.PI * k * t) / period;
+        sum += 2 * (row[2 * k] * Math.cos(angle) - row[2 * k + 1] * Math.sin(angle));
+      }
+      largest = Math.max(largest, Math.abs(sum / period - samples.data[j * samples.cols + t]));
+    }
+  });
+  assert.ok(largest < 1e-9, `sources from their coefficients differ from the samples by ${largest}`);
   assert.equal(fit.vafDefinition, '1 - ||X - X^||^2 / ||X - row means||^2');
   assert.ok(seen.length >= fit.history.length);
   for (let t = 1; t < fit.history.length; t++)

@@ -78,7 +78,8 @@ test('model JSON round trip gives identical points; newer versions are refused',
 test('bad style values and frame counts are refused with a message', () => {
   assert.throws(() => synth.pointPositions([1, 0], 30), /2 style values given, the model has 4/);
   assert.throws(() => synth.pointPositions([0, 0, 0, 0], 0), /frames per cycle/);
-  assert.throws(() => synth.toBvh([0, 0, 0, 0], 0, 60), /cycles and fps must be positive/);
+  assert.throws(() => synth.toBvh([0, 0, 0, 0], 0, 60), /cycles must be 1\.\.50, not 0/);
+  assert.throws(() => synth.pointsCsv([0, 0, 0, 0], 4, 241), /fps must be 10\.\.240, not 241/);
 });
 
 test('mean skeleton: offsets averaged over the trials; keepDataStride walks the data stride', () => {
@@ -131,5 +132,5 @@ test('motion(values, cycles, fps): the frames the BVH export writes, with the vi
   } finally {
     motion.delete();
   }
-  assert.throws(() => synth.motion(e, 0, 60), /cycles and fps must be positive/);
+  assert.throws(() => synth.motion(e, 0, 60), /cycles must be 1\.\.50, not 0/);
 });

@@ -197,3 +197,29 @@ export function averagedCells(png, columns = 160) {
   return out;
 }
 
+
+/**
+ * Text in the page's plots drawn under `min` px on screen: each SVG <text>'s font size times the
+ * SVG's scale on screen (a plot scaled down to fit shrinks its text), and the legends' HTML text.
+ * Returns [{text, size}] (empty: every plot's text is at least `min` px).
+ */
+export function smallPlotText(page, selector = 'figure.plot', min = 14) {
+  return page.evaluate(([scope, limit]) => {
+    const out = [];
+    for (const figure of document.querySelectorAll(scope)) {
+      if (!figure.getClientRects().length) continue; // in a hidden tab
+      for (const text of figure.querySelectorAll('svg text')) {
+        if (!text.textContent.trim()) continue;
+        const m = text.getScreenCTM();
+        const size = parseFloat(getComputedStyle(text).fontSize) * Math.sqrt(Math.abs(m.a * m.d - m.b * m.c));
+        if (size < limit - 0.01) out.push({ text: text.textContent.trim().slice(0, 30), size: Math.round(size * 10) / 10 });
+      }
+      for (const el of figure.querySelectorAll('div, span')) {
+        const own = [...el.childNodes].filter((n) => n.nodeType === Node.TEXT_NODE).map((n) => n.textContent.trim()).join(' ').trim();
+        const size = parseFloat(getComputedStyle(el).fontSize);
+        if (own && size < limit) out.push({ text: own.slice(0, 30), size });
+      }
+    }
+    return out;
+  }, [selector, min]);
+}

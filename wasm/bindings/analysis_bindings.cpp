@@ -1,7 +1,9 @@
 // Embind: the whole analysis (wasm/core/pipeline/analysis.hpp) in one call, for the app's worker.
 // Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
-//   limits() -> {sources: {min, max}, sweepSources, samples: {min, max}}
+//   limits() -> {sources: {min, max}, sweepSources, samples: {min, max},
+//                synthesis: {cycles: {min, max, default}, fps: {min, max, default}},
+//                demo: {defaults: {seed, actors, takes, fps}, actors: {min, max}, takes: {min, max}, fps: [60, 120]}}
 //   progress({stage}) at the start of each stage (and 'synthesis model' when options.synthesis),
 //   and {stage: 'separation', restart, iteration, cost, vaf} after every iteration of the fit;
 //   returning false from the latter cancels (the result then has cancelled = true and the best
@@ -9,6 +11,7 @@
 #include "analysis.hpp"
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
+#include "demo_corpus.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
 #include "results_to_js.hpp"
@@ -171,13 +174,38 @@ val range(int min, int max) {
     return r;
 }
 
-// The core's option ranges (separationLimits, datasetLimits): the page's inputs take theirs from here.
+val rangeWithDefault(double min, double max, double fallback) {
+    val r = range(min, max);
+    r.set("default", fallback);
+    return r;
+}
+
+// The core's option ranges (separationLimits, datasetLimits, synthesisLimits, demoCorpusLimits) and
+// the demo corpus's default options: the page's inputs and its demo take theirs from here.
 val limitsJs() {
     const SeparationLimits fit = separationLimits();
     val out = val::object();
     out.set("sources", range(fit.minSources, fit.maxSources));
     out.set("sweepSources", fit.sweepSources);
     out.set("samples", range(datasetLimits().minSamples, datasetLimits().maxSamples));
+    const SynthesisLimits walk = synthesisLimits();
+    val synthesis = val::object();
+    synthesis.set("cycles", rangeWithDefault(walk.minCycles, walk.maxCycles, walk.defaultCycles));
+    synthesis.set("fps", rangeWithDefault(walk.minFps, walk.maxFps, walk.defaultFps));
+    out.set("synthesis", synthesis);
+    const DemoCorpusLimits corpus = demoCorpusLimits();
+    const DemoCorpusOptions defaults;
+    val demo = val::object(), options = val::object(), rates = val::array();
+    options.set("seed", static_cast<double>(defaults.seed));
+    options.set("actors", defaults.actors);
+    options.set("takes", defaults.takes);
+    options.set("fps", defaults.fps);
+    for (int fps : corpus.fps) rates.call<void>("push", fps);
+    demo.set("defaults", options);
+    demo.set("actors", range(corpus.minActors, corpus.maxActors));
+    demo.set("takes", range(corpus.minTakes, corpus.maxTakes));
+    demo.set("fps", rates);
+    out.set("demo", demo);
     return out;
 }
 

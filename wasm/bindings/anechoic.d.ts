@@ -244,8 +244,8 @@ export interface FitProgress { restart: number; iteration: number; cost: number;
 
 /** The anechoic model: x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij); delays in samples. */
 export interface SeparationResult {
-  /** coefficients: S_j(k), count x (bandLimit + 1); samples: count x period, unit RMS. */
-  sources: { period: number; bandLimit: number; coefficients: { re: Matrix; im: Matrix }; samples: Matrix };
+  /** coefficients: S_j(k) per source j as re, im pairs for k = 0..bandLimit (as in the model file); samples: count x period, unit RMS. */
+  sources: { period: number; bandLimit: number; coefficients: number[][]; samples: Matrix };
   weights: Matrix; delays: Matrix; rowMeans: Float64Array; reconstruction: Matrix;
   vaf: number; vafPerRow: Float64Array; cost: number;
   /** replacedSource >= 0: not an iteration but that source regrown from the others' residual and the fit rerun (kept: it ended lower). */
@@ -484,8 +484,18 @@ export interface AnechoicModule {
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
-  /** The option ranges the core accepts (the CLI and the page use the same): sources per fit, the VAF table's 1..sweepSources, samples per cycle. */
-  limits(): { sources: { min: number; max: number }; sweepSources: number; samples: { min: number; max: number } };
+  /**
+   * The option ranges the core accepts (the CLI and the page use the same): sources per fit, the VAF
+   * table's 1..sweepSources, samples per cycle, a saved synthesised walk's cycles and fps, the demo
+   * corpus's options; and the demo corpus's default options.
+   */
+  limits(): {
+    sources: { min: number; max: number };
+    sweepSources: number;
+    samples: { min: number; max: number };
+    synthesis: { cycles: { min: number; max: number; default: number }; fps: { min: number; max: number; default: number } };
+    demo: { defaults: { seed: number; actors: number; takes: number; fps: number }; actors: { min: number; max: number }; takes: { min: number; max: number }; fps: number[] };
+  };
   /** X^ of PCA with `components` components (row means added back). */
   pcaReconstruction(X: Matrix, components: number): Matrix;
   /** Sample `sampleOfTrial` of one trial, cut with the analysis' dataset settings, as walks: original and one per X^ (DoFs x samples). */

@@ -27,12 +27,19 @@ inline val boolsToJs(const std::vector<bool>& values) {
     return out;
 }
 
-// {period, bandLimit, coefficients: {re, im} (count x (bandLimit + 1) matrices), samples}
+// {period, bandLimit, coefficients, samples}: coefficients as in the model file and the CLI's JSON
+// (to_json(SourceSignals), json_read::complexRowsJson): one array per source of re, im pairs,
+// harmonics 0..bandLimit ([re0, im0, re1, im1, ...]).
 inline val sourcesToJs(const SourceSignals& s) {
-    const Eigen::MatrixXd re = s.coefficients.real(), im = s.coefficients.imag();
-    val coefficients = val::object();
-    coefficients.set("re", matrixToJs(re));
-    coefficients.set("im", matrixToJs(im));
+    val coefficients = val::array();
+    for (Eigen::Index j = 0; j < s.coefficients.rows(); ++j) {
+        val row = val::array();
+        for (Eigen::Index k = 0; k < s.coefficients.cols(); ++k) {
+            row.call<void>("push", s.coefficients(j, k).real());
+            row.call<void>("push", s.coefficients(j, k).imag());
+        }
+        coefficients.call<void>("push", row);
+    }
     val out = val::object();
     out.set("period", s.period);
     out.set("bandLimit", s.bandLimit());

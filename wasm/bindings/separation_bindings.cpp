@@ -1,8 +1,8 @@
 // Embind: the anechoic fit and its ground-truth generator. Conversion only.
-//   separate({data, rows, cols}, options, progress or null) -> {sources: {period, bandLimit, coefficients: {re, im}
-//       (count x (bandLimit+1) matrices), samples: {rows, cols, data}}, weights, delays, rowMeans,
-//       reconstruction, vaf, vafPerRow, cost, history: [{iteration, cost, vaf, maxDelayChange}],
-//       stopReason, restartUsed, restartCosts, vafDefinition}
+//   separate({data, rows, cols}, options, progress or null) -> {sources: {period, bandLimit, coefficients: per
+//       source [re0, im0, re1, im1, ...] (as in the model file), samples: {rows, cols, data}}, weights, delays,
+//       rowMeans, reconstruction, vaf, vafPerRow, cost, history: [{iteration, cost, vaf, maxDelayChange}], stopReason,
+//       restartUsed, restartCosts, vafDefinition}
 //   progress({restart, iteration, cost, vaf}) is called every iteration; returning false cancels.
 //   vafByLabel({data, rows, cols}, {data, rows, cols}, labels) -> Float64Array
 //   syntheticMixture(options) -> {X, clean, weights, delays}

@@ -13,6 +13,7 @@ namespace {
 
 int demo(const std::vector<std::string>& args) {
     DemoCorpusOptions options;
+    constexpr DemoCorpusLimits limits = demoCorpusLimits();
     std::string out;
     OptionParser parser("demo", "usage: anechoic demo --out DIR [--seed S] [--actors N] [--takes N] [--fps 60|120]",
                         "Writes the synthetic emotional-walking corpus: N actors x 5 styles (neutral, happy, angry,\n"
@@ -24,11 +25,12 @@ int demo(const std::vector<std::string>& args) {
             "--seed", "S", 0, OptionParser::kNoUpperBound,
             [&options](long long v) { options.seed = static_cast<std::uint64_t>(v); },
             "seed of the corpus (default 2007)")
-        .integer("--actors", "N", options.actors, 1, 99, "actors (default 13)")
-        .integer("--takes", "N", options.takes, 1, 9, "takes per actor and style (default 3)")
+        .integer("--actors", "N", options.actors, limits.minActors, limits.maxActors, "actors (default 13)")
+        .integer("--takes", "N", options.takes, limits.minTakes, limits.maxTakes,
+                 "takes per actor and style (default 3)")
         .choice(
-            "--fps", "F", {"60", "120"}, [&options](const std::string& v) { options.fps = std::stoi(v); },
-            "frame rate (default 60)");
+            "--fps", "F", {std::to_string(limits.fps[0]), std::to_string(limits.fps[1])},
+            [&options](const std::string& v) { options.fps = std::stoi(v); }, "frame rate (default 60)");
     std::vector<std::string> positionals;
     try {
         if (!parser.parse(args, positionals)) {

@@ -73,7 +73,7 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
 struct Settings {
     std::string out, points, modelOut;
     std::vector<std::pair<std::string, double>> styles;
-    double cycles = 4, fps = 60;
+    double cycles = synthesisLimits().defaultCycles, fps = synthesisLimits().defaultFps;
     bool fitting = false, keepDataStride = false, lockFeet = false, report = false, json = false;
     AnalysisOptions analysis;
     SynthesisOptions synthesis;
@@ -94,7 +94,7 @@ OptionParser synthOptions(Settings& s) {
         "Fitting: runs the analysis (positive weights, CV gamma) on FILES (paths, folders, globs) and writes the\n"
         "model as an anechoic-lab-model version 1 JSON document (docs/synthesis.md).\n",
         "Exit codes: 0 done, 1 unreadable input or a model that cannot be used, 2 wrong usage.\n");
-    const double unbounded = std::numeric_limits<double>::infinity();
+    constexpr SynthesisLimits walk = synthesisLimits();
     parser
         .custom(
             "--style", "NAME=VALUE",
@@ -109,8 +109,8 @@ OptionParser synthOptions(Settings& s) {
                 s.styles.emplace_back(v.substr(0, eq), number);
             },
             "a style's value (repeatable); any real number")
-        .real("--cycles", "C", s.cycles, 0, unbounded, true, "gait cycles to write (default 4)")
-        .real("--fps", "F", s.fps, 0, unbounded, true, "frame rate (default 60)")
+        .real("--cycles", "C", s.cycles, walk.minCycles, walk.maxCycles, false, "gait cycles to write (default 4)")
+        .real("--fps", "F", s.fps, walk.minFps, walk.maxFps, false, "frame rate (default 60)")
         .text("--out", "FILE", s.out, "the BVH walk")
         .text("--points", "FILE", s.points, "CSV of joint positions per frame")
         .flag("--keep-data-stride", s.keepDataStride,

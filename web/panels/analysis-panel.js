@@ -1,6 +1,7 @@
 // The Analyse tab: settings, run with progress and cancel, and the results as plots.
 import * as Plot from '@observablehq/plot';
-import { showFigure, toCsv, palette } from '../plots/figure.js';
+import { showFigure, toCsv } from '../plots/figure.js';
+import { plotStyle, legendStyle, sourceStyle, widthFor } from '../plots/plot-style.js';
 import { parts } from './dom.js';
 import { showDelays } from '../plots/delays-plot.js';
 import { showVaf } from '../plots/vaf-plot.js';
@@ -101,11 +102,19 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
   const sep = synchronous ?? anechoic;
   const sourceSamples = synchronous ? synchronous.sources : anechoic.sources.samples;
 
-  // Source signals over one cycle.
+  // Source signals over one cycle; up to 16 told apart by colour, dash and marker (sourceStyle).
   const sourceRows = [];
+  const markerRows = [];
+  const names = Array.from({ length: sourceSamples.rows }, (_, j) => `s${j + 1}`);
+  const looks = names.map((_, j) => sourceStyle(j));
+  const markerStep = Math.max(1, Math.round(sourceSamples.cols / 5));
   for (let j = 0; j < sourceSamples.rows; ++j) {
+    // Five markers per line, shifted per source so that lines lying close keep their markers apart.
+    const shift = Math.round(((j % 8) / 8) * markerStep);
     for (let t = 0; t < sourceSamples.cols; ++t) {
-      sourceRows.push({ source: `s${j + 1}`, phase: (100 * t) / sourceSamples.cols, value: sourceSamples.data[j * sourceSamples.cols + t] });
+      const row = { source: names[j], phase: (100 * t) / sourceSamples.cols, value: sourceSamples.data[j * sourceSamples.cols + t] };
+      sourceRows.push(row);
+      if (t % markerStep === shift) markerRows.push(row);
     }
   }
   showFigure(block(), {
@@ -115,10 +124,13 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
     fileStem: `sources_${stem}`,
     csv: () => toCsv(sourceRows),
     render: () => Plot.plot({
-      width: plotWidth(), height: 180, marginLeft: 40, style: { background: 'transparent' },
+      width: plotWidth(), height: 220, marginLeft: 45, style: plotStyle,
       x: { label: 'gait cycle (%)' }, y: { label: 'source', grid: true },
-      color: { range: palette, legend: true },
-      marks: [Plot.ruleY([0]), Plot.line(sourceRows, { x: 'phase', y: 'value', stroke: 'source', strokeWidth: 2 })],
+      color: { domain: names, range: looks.map((l) => l.colour) },
+      symbol: { domain: names, range: looks.map((l) => l.symbol), legend: true, style: legendStyle },
+      marks: [Plot.ruleY([0]),
+        ...names.map((name, j) => Plot.line(sourceRows.filter((r) => r.source === name), { x: 'phase', y: 'value', stroke: 'source', strokeWidth: 2, strokeDasharray: looks[j].dash })),
+        Plot.dot(markerRows, { x: 'phase', y: 'value', stroke: 'source', fill: 'source', symbol: 'source', r: 3.5 })],
     }),
   });
 
@@ -151,10 +163,11 @@ export function renderAnalysis(container, result, settings, { keepSweep = false 
     fileStem: `weights_${stem}`,
     csv: () => toCsv(weightRows),
     render: () => Plot.plot({
-      width: plotWidth(), height: 60 + 18 * dofs.length, marginLeft: 100, style: { background: 'transparent' },
-      x: { label: null }, y: { label: null }, color: { scheme: 'PuOr', legend: true, label: 'weight', type: 'diverging' },
+      // A cell wide enough for "-12.3" at 14 px: many sources widen the plot (it scrolls sideways).
+      width: widthFor(plotWidth(), sep.weights.cols, 46, 130), height: 70 + 24 * dofs.length, marginLeft: 120, style: plotStyle,
+      x: { label: null }, y: { label: null }, color: { scheme: 'PuOr', legend: true, label: 'weight', type: 'diverging', style: legendStyle },
       marks: [Plot.cell(weightRows, { x: 'source', y: 'dof', fill: 'weight' }),
-        Plot.text(weightRows, { x: 'source', y: 'dof', text: (d) => d.weight.toFixed(1), fill: 'black', fontSize: 9 })],
+        Plot.text(weightRows, { x: 'source', y: 'dof', text: (d) => d.weight.toFixed(1), fill: 'black' })],
     }),
   });
 }

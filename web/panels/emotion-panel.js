@@ -4,6 +4,7 @@
 // the non-zero features in words.
 import * as Plot from '@observablehq/plot';
 import { showFigure, toCsv } from '../plots/figure.js';
+import { plotStyle, legendStyle, widthFor } from '../plots/plot-style.js';
 import { plotWidth } from './analysis-panel.js';
 
 const views = {
@@ -53,18 +54,20 @@ function amplitudeFigure(holder, features, stem) {
     fileStem: `emotion-amplitude_${stem}`,
     csv: () => toCsv(rows),
     render: () => Plot.plot({
-      width: plotWidth() + 10, height: 90 + 34 * features.styles.length, marginLeft: 60, marginBottom: 90, fontSize: 10, style: { background: 'transparent' },
+      // Cells wide and high enough for "+31" over "(+30.5)" at 14 px; more joints widen the plot (it scrolls).
+      width: widthFor(plotWidth() + 10, dofOrder(features).length, 60, 80), height: 110 + 46 * features.styles.length, marginLeft: 70, marginBottom: 110,
+      style: plotStyle,
       x: { label: null, tickRotate: -45, domain: dofOrder(features) }, y: { label: null, domain: features.styles.map((s) => s.style) },
-      color: { type: 'diverging', scheme: 'PuOr', domain: [-limit, limit], legend: true, label: 'amplitude change (%)' },
+      color: { type: 'diverging', scheme: 'PuOr', domain: [-limit, limit], legend: true, label: 'amplitude change (%)', style: legendStyle },
       marks: [
         Plot.cell(rows.filter((r) => !r.zero), { x: 'joint', y: 'style', fill: 'changePercent', inset: 0.5 }),
         Plot.cell(rows.filter((r) => r.zero), { x: 'joint', y: 'style', stroke: '#30363e', inset: 1 }),
-        Plot.text(rows.filter((r) => !r.zero), { x: 'joint', y: 'style', text: (d) => changeText(d.changePercent, d.changeDegrees), dy: measured.length ? -6 : 0,
-          fontSize: 9, fill: (d) => (Math.abs(d.changePercent) > 0.6 * limit ? 'white' : 'black') }),
-        // The measurement sits under the model's number, or alone in the middle of an unselected cell.
-        Plot.text(measured.filter((r) => !r.zero), { x: 'joint', y: 'style', text: (d) => `(${changeText(d.measuredChangePercent)})`, dy: 7, fontSize: 7,
+        Plot.text(rows.filter((r) => !r.zero), { x: 'joint', y: 'style', text: (d) => changeText(d.changePercent, d.changeDegrees), dy: measured.length ? -8 : 0,
           fill: (d) => (Math.abs(d.changePercent) > 0.6 * limit ? 'white' : 'black') }),
-        Plot.text(measured.filter((r) => r.zero), { x: 'joint', y: 'style', text: (d) => `(${changeText(d.measuredChangePercent)})`, fontSize: 7, fill: '#a7adb7' }),
+        // The measurement sits under the model's number, or alone in the middle of an unselected cell.
+        Plot.text(measured.filter((r) => !r.zero), { x: 'joint', y: 'style', text: (d) => `(${changeText(d.measuredChangePercent)})`, dy: 9,
+          fill: (d) => (Math.abs(d.changePercent) > 0.6 * limit ? 'white' : 'black') }),
+        Plot.text(measured.filter((r) => r.zero), { x: 'joint', y: 'style', text: (d) => `(${changeText(d.measuredChangePercent)})`, fill: '#a7adb7' }),
       ],
     }),
   });
@@ -82,14 +85,14 @@ function entriesFigure(holder, features, sources, stem) {
     fileStem: `emotion-matrix-C_${stem}`,
     csv: () => toCsv(rows),
     render: () => Plot.plot({
-      width: plotWidth() + 10, height: 100 + 16 * sources * features.styles.length, marginLeft: 60, marginRight: 50, marginBottom: 90, fontSize: 10,
-      style: { background: 'transparent' },
+      width: widthFor(plotWidth() + 10, dofOrder(features).length, 46, 130), height: 110 + 22 * sources * features.styles.length, marginLeft: 70, marginRight: 60,
+      marginBottom: 110, style: plotStyle,
       x: { label: null, tickRotate: -45, domain: dofOrder(features) }, y: { label: null }, fy: { label: null, domain: features.styles.map((s) => s.style) },
-      color: { type: 'diverging', scheme: 'PuOr', domain: [-limit, limit], legend: true, label: 'C entry (° per unit source)' },
+      color: { type: 'diverging', scheme: 'PuOr', domain: [-limit, limit], legend: true, label: 'C entry (° per unit source)', style: legendStyle },
       marks: [
         Plot.cell(rows.filter((r) => !r.zero), { x: 'joint', y: 'source', fy: 'style', fill: 'entry', inset: 0.5 }),
         Plot.cell(rows.filter((r) => r.zero), { x: 'joint', y: 'source', fy: 'style', stroke: '#30363e', inset: 1 }),
-        Plot.text(rows.filter((r) => !r.zero), { x: 'joint', y: 'source', fy: 'style', text: (d) => signed(d.entry, 1), fontSize: 7,
+        Plot.text(rows.filter((r) => !r.zero), { x: 'joint', y: 'source', fy: 'style', text: (d) => signed(d.entry, 1),
           fill: (d) => (Math.abs(d.entry) > 0.6 * limit ? 'white' : 'black') }),
       ],
     }),

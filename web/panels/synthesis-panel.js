@@ -11,7 +11,7 @@ import { describeStyles } from '../exports/file-names.js';
 import { parts } from './dom.js';
 
 const framesPerCycle = 90;
-const clampInt = (value, lo, hi, fallback) => Math.max(lo, Math.min(hi, Math.round(Number(value) || fallback)));
+const clampInt = (value, { min, max, default: fallback }) => Math.max(min, Math.min(max, Math.round(Number(value) || fallback)));
 
 export class SynthesisPanel extends EventTarget {
   #$;
@@ -20,6 +20,7 @@ export class SynthesisPanel extends EventTarget {
   #setStatus;
   #showErrors;
   #figureOf = null; // the model whose walker the stage shows
+  #limits = null; // the core's ranges of a saved walk: {cycles, fps: {min, max, default}}
 
   /** getClient() -> the session worker's client; presentation: presentation.js; setStatus(text); showErrors([{severity, text}]). */
   constructor(root, sharing, { getClient, presentation, setStatus, showErrors }) {
@@ -45,6 +46,15 @@ export class SynthesisPanel extends EventTarget {
     $('export-model').addEventListener('click', () => this.#saveModel());
     $('model-input').addEventListener('change', (event) => this.#loadModelFile(event));
     $('share-link').addEventListener('click', () => this.#copyShareLink());
+  }
+
+  /** The core's ranges of a saved walk (limits().synthesis): the inputs' min, max and first value. */
+  setLimits(limits) {
+    this.#limits = limits;
+    for (const [id, range] of [['synth-cycles', limits.cycles], ['synth-fps', limits.fps]]) {
+      Object.assign(this.#$(id), { min: String(range.min), max: String(range.max) });
+      if (this.#$(id).value === '') this.#$(id).value = String(range.default);
+    }
   }
 
   /** Makes `model` (the worker's answer) the sliders' model; values: one per style (default 0); source as this.source. */
@@ -106,8 +116,8 @@ export class SynthesisPanel extends EventTarget {
   #walkOptions() {
     return {
       styleValues: this.sliders.values,
-      cycles: clampInt(this.#$('synth-cycles').value, 1, 50, 4),
-      fps: clampInt(this.#$('synth-fps').value, 10, 240, 60),
+      cycles: clampInt(this.#$('synth-cycles').value, this.#limits.cycles),
+      fps: clampInt(this.#$('synth-fps').value, this.#limits.fps),
     };
   }
 

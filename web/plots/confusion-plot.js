@@ -3,6 +3,7 @@
 // chance level.
 import * as Plot from '@observablehq/plot';
 import { showFigure, toCsv } from './figure.js';
+import { plotStyle, legendStyle } from './plot-style.js';
 
 const percent = (v) => `${(100 * v).toFixed(0)}%`;
 
@@ -22,12 +23,12 @@ export function showConfusion(container, classification, { width, groups }) {
     fileStem: `style-confusion_n${sources}`,
     csv: () => toCsv(rows),
     render: () => Plot.plot({
-      width, height: 80 + 30 * styles.length, marginLeft: 70, marginBottom: 60, style: { background: 'transparent' },
+      width, height: 90 + 34 * styles.length, marginLeft: 80, marginBottom: 70, style: plotStyle,
       x: { label: 'predicted', domain: styles, tickRotate: -30 }, y: { label: 'recorded', domain: styles },
-      color: { scheme: 'Blues', domain: [0, 1], legend: true, label: 'share of the recorded style' },
+      color: { scheme: 'Blues', domain: [0, 1], legend: true, label: 'share of the recorded style', style: legendStyle },
       marks: [
         Plot.cell(rows, { x: 'predicted', y: 'truth', fill: 'share', inset: 0.5 }),
-        Plot.text(rows, { x: 'predicted', y: 'truth', text: (d) => String(d.count), fill: (d) => (d.share > 0.5 ? 'white' : 'black'), fontSize: 10 }),
+        Plot.text(rows, { x: 'predicted', y: 'truth', text: (d) => String(d.count), fill: (d) => (d.share > 0.5 ? 'white' : 'black') }),
       ],
     }),
   });

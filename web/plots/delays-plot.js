@@ -3,7 +3,8 @@
 // joint's circular mean: a tight cluster never splits into two at the top and bottom of the axis,
 // and the profile of the means over the joints can be read per source.
 import * as Plot from '@observablehq/plot';
-import { showFigure, toCsv, palette } from './figure.js';
+import { showFigure, toCsv } from './figure.js';
+import { plotStyle, sourceStyle } from './plot-style.js';
 
 /** x wrapped into [-0.5, 0.5) (cycles). */
 export const wrapCycle = (x) => x - Math.floor(x + 0.5);
@@ -70,10 +71,10 @@ export function showDelays(holder, result, sep, dofs, stem, width) {
     fileStem: `delays_${stem}`,
     csv: () => toCsv(dots.map(({ dof, source, trial, raw, delay, weight }) => ({ dof, source, trial, delayCycles: raw, drawnAt: delay, weight }))),
     render: () => Plot.plot({
-      width, height: 60 + 110 * sources, marginBottom: 75, marginLeft: 50, marginRight: 30, style: { background: 'transparent' },
+      width, height: 70 + 110 * sources, marginBottom: 100, marginLeft: 60, marginRight: 35, style: plotStyle,
       x: { label: null, tickRotate: -40, domain: order }, fy: { label: null },
       y: { label: 'delay (cycles)', grid: true, domain: [low, high], ticks },
-      color: { domain: Array.from({ length: sources }, (_, j) => `s${j + 1}`), range: palette },
+      color: { domain: Array.from({ length: sources }, (_, j) => `s${j + 1}`), range: Array.from({ length: sources }, (_, j) => sourceStyle(j).colour) },
       marks: [
         Plot.ruleY([-0.5, 0.5], { stroke: '#a7adb7', strokeDasharray: '2 3' }),
         Plot.dot(dots, { x: 'dof', y: 'delay', fy: 'source', fill: 'source', r: 2, fillOpacity: 0.5 }),

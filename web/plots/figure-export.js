@@ -2,12 +2,14 @@
 // own size. Observable Plot returns a bare <svg>, or, with a legend, a <figure> holding the legends
 // (a ramp <svg>, or a <div> of swatches: 15 px <svg>s beside text) before the plot's <svg>; the
 // export used to pick the first <svg> it met, a 15 x 15 px swatch.
+import { fontSize } from './plot-style.js';
+
 const ns = 'http://www.w3.org/2000/svg';
 export const exportColors = { text: '#e8e8e8', background: '#1d2026' };
 const pad = 8;
 const gap = 6;
-const legendFont = '10px system-ui, sans-serif'; // Plot's own legend font
-const titleFont = '600 13px system-ui, sans-serif';
+const legendFont = `${fontSize}px system-ui, sans-serif`; // the plots' legends are set to it (figure.js legendStyle)
+const titleFont = `600 ${fontSize}px system-ui, sans-serif`;
 
 let measureContext;
 function textWidth(text, font) {
@@ -79,8 +81,8 @@ export function figureSvg(picture, title) {
   out.append(background);
   let y = pad;
   if (title) {
-    out.append(element('text', { x: pad, y: y + 13, fill: 'currentColor', style: `font:${titleFont}` }, title));
-    y += 13 + gap + 4;
+    out.append(element('text', { x: pad, y: y + fontSize, fill: 'currentColor', style: `font:${titleFont}` }, title));
+    y += fontSize + gap + 4;
   }
   for (const child of children) {
     const tag = child.tagName.toLowerCase();
@@ -91,8 +93,8 @@ export function figureSvg(picture, title) {
     } else if (child.querySelector('svg')) {
       y = swatchRows(child, y, width, out) + gap;
     } else if (child.textContent.trim()) {
-      out.append(element('text', { x: pad, y: y + 11, fill: 'currentColor', style: `font:${legendFont}` }, child.textContent.trim()));
-      y += 14 + gap;
+      out.append(element('text', { x: pad, y: y + fontSize - 2, fill: 'currentColor', style: `font:${legendFont}` }, child.textContent.trim()));
+      y += fontSize + 4 + gap;
     }
   }
   const height = Math.ceil(y - gap + pad);

@@ -19,7 +19,25 @@ export function showFigure(container, { title, help, render, csv, fileStem }) {
     figure.append(p);
   }
   const picture = render();
-  figure.append(picture);
+  // Drawn at one SVG unit per CSS pixel (never scaled down to fit, which shrank the text under
+  // 14 px): a plot wider than its column scrolls sideways in its own box, a Tab stop while it does.
+  const scroller = document.createElement('div');
+  scroller.className = 'plot-picture';
+  scroller.append(picture);
+  new ResizeObserver(() => {
+    const wide = scroller.scrollWidth > scroller.clientWidth + 1;
+    if (wide === (scroller.tabIndex === 0)) return;
+    if (wide) {
+      scroller.tabIndex = 0;
+      scroller.setAttribute('role', 'region');
+      scroller.setAttribute('aria-label', `${title} (scrolls sideways)`);
+    } else {
+      scroller.removeAttribute('tabindex');
+      scroller.removeAttribute('role');
+      scroller.removeAttribute('aria-label');
+    }
+  }).observe(scroller);
+  figure.append(scroller);
   const actions = document.createElement('div');
   actions.className = 'button-row plot-actions';
   const button = (label, action) => {
@@ -50,6 +68,3 @@ export function toCsv(rows) {
   };
   return `${[keys.join(','), ...rows.map((r) => keys.map((k) => cell(r[k])).join(','))].join('\n')}\n`;
 }
-
-/** Okabe–Ito colours, safe for colour-blind viewers. */
-export const palette = ['#56b4e9', '#e69f00', '#009e73', '#f0e442', '#0072b2', '#d55e00', '#cc79a7', '#999999'];

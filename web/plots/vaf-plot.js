@@ -3,7 +3,8 @@
 // are drawn so that both stay visible: FastICA dashed with larger hollow squares over PCA's solid
 // line and small dots.
 import * as Plot from '@observablehq/plot';
-import { showFigure, toCsv, palette } from './figure.js';
+import { showFigure, toCsv } from './figure.js';
+import { palette, plotStyle, legendStyle } from './plot-style.js';
 
 export const vafMethods = ['PCA', 'FastICA', 'anechoic', 'anechoic, positive'];
 const symbols = ['circle', 'square', 'triangle', 'diamond'];
@@ -41,10 +42,10 @@ export function showVaf(container, rows, { stem, width, heldOut = [], chosen = n
     fileStem: stem,
     csv: () => toCsv([...rows.map((r) => ({ ...r, fit: 'in-sample' })), ...heldOut.map((r) => ({ ...r, fit: 'held-out actor' }))]),
     render: () => Plot.plot({
-      width, height: 240, marginLeft: 45, style: { background: 'transparent' },
+      width, height: 260, marginLeft: 50, style: plotStyle,
       x: { label: 'sources', ticks: 8 }, y: { label: 'VAF (%)', grid: true },
       color: { domain: methods, range: palette },
-      symbol: { domain: methods, range: symbols, legend: true },
+      symbol: { domain: methods, range: symbols, legend: true, style: legendStyle },
       marks: [
         ...(chosen ? [Plot.ruleX([chosen.sources], { stroke: '#a7adb7', strokeDasharray: '3 3' }),
           Plot.text([chosen], { x: 'sources', frameAnchor: 'bottom', dy: -4, dx: 4, textAnchor: 'start', text: (d) => `n = ${d.sources} chosen`, fill: 'currentColor' })] : []),

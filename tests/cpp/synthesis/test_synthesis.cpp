@@ -430,6 +430,21 @@ TEST(Synthesis, RefusesBadInput) {
     EXPECT_THROW(s.blend(nan), std::invalid_argument);
     EXPECT_THROW(s.motion(oneHot(0), 0, 60), std::invalid_argument);
     EXPECT_THROW(s.motion(oneHot(0), 1e9, 60), std::invalid_argument);
+    // synthesisLimits(): the ranges the CLI and the page offer, their ends included.
+    const SynthesisLimits walk = synthesisLimits();
+    for (const auto& [cycles, fps] :
+         {std::pair{walk.minCycles - 0.01, 60.0}, std::pair{walk.maxCycles + 0.01, 60.0},
+          std::pair{4.0, walk.minFps - 0.01}, std::pair{4.0, walk.maxFps + 0.01}, std::pair{4.0, std::nan("")}})
+        EXPECT_THROW(s.motion(oneHot(0), cycles, fps), std::invalid_argument)
+            << cycles << " cycles at " << fps << " fps";
+    EXPECT_EQ(s.motion(oneHot(0), walk.minCycles, walk.minFps).frameTime, 1 / walk.minFps);
+    EXPECT_GT(s.motion(oneHot(0), walk.minCycles, walk.maxFps).frameCount, walk.maxFps * 0.5);
+    try {
+        s.motion(oneHot(0), 4, 300);
+        ADD_FAILURE() << "300 fps accepted";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_STREQ(error.what(), "synthesis: fps must be 10..240, not 300");
+    }
     EXPECT_THROW(s.pointPositions(oneHot(0), 0), std::invalid_argument);
     EXPECT_THROW(styleValuesFrom(s.model(), {{"joyful", 1.0}}), std::invalid_argument);
     EXPECT_EQ(styleValuesFrom(s.model(), {{"sad", 0.5}})[2], 0.5);

@@ -123,17 +123,25 @@ const EmotionEffect& designedEmotionEffect(Emotion emotion) {
 }
 
 void validateDemoOptions(const DemoCorpusOptions& o) {
-    if (o.actors < 1 || o.actors > 99)
-        throw std::invalid_argument("demo corpus: actors must be 1..99, not " + std::to_string(o.actors));
-    if (o.takes < 1 || o.takes > 9)
-        throw std::invalid_argument("demo corpus: takes must be 1..9, not " + std::to_string(o.takes));
-    if (o.fps != 60 && o.fps != 120)
-        throw std::invalid_argument("demo corpus: fps must be 60 or 120, not " + std::to_string(o.fps));
+    constexpr DemoCorpusLimits l = demoCorpusLimits();
+    const auto range = [](int low, int high) { return std::to_string(low) + ".." + std::to_string(high); };
+    if (o.actors < l.minActors || o.actors > l.maxActors)
+        throw std::invalid_argument("demo corpus: actors must be " + range(l.minActors, l.maxActors) + ", not " +
+                                    std::to_string(o.actors));
+    if (o.takes < l.minTakes || o.takes > l.maxTakes)
+        throw std::invalid_argument("demo corpus: takes must be " + range(l.minTakes, l.maxTakes) + ", not " +
+                                    std::to_string(o.takes));
+    if (o.fps != l.fps[0] && o.fps != l.fps[1])
+        throw std::invalid_argument("demo corpus: fps must be " + std::to_string(l.fps[0]) + " or " +
+                                    std::to_string(l.fps[1]) + ", not " + std::to_string(o.fps));
 }
 
 std::string demoFileName(const DemoTrialId& id) {
-    if (id.actor < 1 || id.actor > 99 || id.take < 1 || id.take > 9)
-        throw std::invalid_argument("demo trial: actor must be 1..99 and take 1..9");
+    constexpr DemoCorpusLimits l = demoCorpusLimits();
+    if (id.actor < l.minActors || id.actor > l.maxActors || id.take < l.minTakes || id.take > l.maxTakes)
+        throw std::invalid_argument("demo trial: actor must be " + std::to_string(l.minActors) + ".." +
+                                    std::to_string(l.maxActors) + " and take " + std::to_string(l.minTakes) + ".." +
+                                    std::to_string(l.maxTakes));
     char actor[8];
     std::snprintf(actor, sizeof actor, "a%02d", id.actor);
     return std::string(actor) + "_" + emotionName(id.style) + "_" + std::to_string(id.take) + ".bvh";

@@ -40,12 +40,21 @@ struct DemoActor {
     std::array<double, kEmotionCount> strength{};  // how strongly this actor shows each style
 };
 
+// The defaults are the corpus the page and `anechoic demo` make unless told otherwise.
 struct DemoCorpusOptions {
     std::uint64_t seed = 2007;
-    int actors = 13;  // 1..99
-    int takes = 3;    // 1..9
-    int fps = 60;     // 60 or 120
+    int actors = 13;  // demoCorpusLimits()
+    int takes = 3;
+    int fps = 60;
 };
+// The options' ranges, the one copy that the CLI's parser and the page (the limits() binding) read;
+// validateDemoOptions refuses others. File names hold two digits of actor and one of take.
+struct DemoCorpusLimits {
+    int minActors = 1, maxActors = 99;
+    int minTakes = 1, maxTakes = 9;
+    std::array<int, 2> fps = {{60, 120}};
+};
+constexpr DemoCorpusLimits demoCorpusLimits() { return {}; }
 // Throws std::invalid_argument naming the bad option.
 void validateDemoOptions(const DemoCorpusOptions& options);
 

@@ -182,7 +182,8 @@ public:
     // One cycle, framesPerCycle frames at phases k / framesPerCycle: frames x pointCount x 3
     // (joints then end sites), the root travelling one stride over the cycle.
     std::vector<double> pointPositions(const Eigen::VectorXd& styleValues, int framesPerCycle) const;
-    // `cycles` cycles at `fps` on the reference skeleton (frames cover [0, cycles x duration]).
+    // `cycles` cycles at `fps` on the reference skeleton (frames cover [0, cycles x duration]);
+    // both within synthesisLimits(), else std::invalid_argument naming the range.
     Motion motion(const Eigen::VectorXd& styleValues, double cycles, double fps) const;
     double cycleSeconds(const Eigen::VectorXd& styleValues) const;
     // Displacement of the carrier per cycle, in its channels' axes (x, y, z): with ground contact
@@ -204,6 +205,16 @@ private:
     std::vector<int> dofOrder_;                        // applied DoFs by child joint (parents first)
     std::array<LegChain, 2> legs_;                     // hip, knee, ankle of the left and right leg
 };
+
+// The ranges of a saved synthesised walk, the one copy that the CLI's parser and the page's inputs
+// (through the limits() binding) read; Synthesizer::motion refuses others. 50 cycles are about a
+// minute of walking; 10 fps still gives about ten frames a cycle; 240 fps is the fastest common
+// motion-capture rate.
+struct SynthesisLimits {
+    double minCycles = 1, maxCycles = 50, defaultCycles = 4;
+    double minFps = 10, maxFps = 240, defaultFps = 60;
+};
+constexpr SynthesisLimits synthesisLimits() { return {}; }
 
 // BVH text of a synthesised walk (writeBvh), readable by readBvh and three.js BVHLoader.
 std::string synthesisBvh(const Synthesizer& synthesizer, const Eigen::VectorXd& styleValues, double cycles, double fps);

@@ -15,6 +15,12 @@ namespace {
 // Exported walks are refused beyond this many frames (a typo in --cycles must not hang the tool).
 constexpr double kMaxExportFrames = 1e6;
 
+std::string number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
 }  // namespace
 
 std::vector<double> Synthesizer::pointPositions(const Eigen::VectorXd& e, int framesPerCycle) const {
@@ -42,8 +48,13 @@ std::vector<double> Synthesizer::pointPositions(const Eigen::VectorXd& e, int fr
 }
 
 Motion Synthesizer::motion(const Eigen::VectorXd& e, double cycles, double fps) const {
-    if (!(cycles > 0) || !(fps > 0) || !std::isfinite(cycles) || !std::isfinite(fps))
-        throw std::invalid_argument("synthesis: cycles and fps must be positive numbers");
+    const SynthesisLimits limits = synthesisLimits();
+    if (!(cycles >= limits.minCycles && cycles <= limits.maxCycles))
+        throw std::invalid_argument("synthesis: cycles must be " + number(limits.minCycles) + ".." +
+                                    number(limits.maxCycles) + ", not " + number(cycles));
+    if (!(fps >= limits.minFps && fps <= limits.maxFps))
+        throw std::invalid_argument("synthesis: fps must be " + number(limits.minFps) + ".." + number(limits.maxFps) +
+                                    ", not " + number(fps));
     const BlendedStyle b = blend(e);
     const double frames = std::floor(cycles * b.cycleSeconds * fps + 1e-9) + 1;
     if (frames > kMaxExportFrames)
