@@ -2,7 +2,7 @@
 // bodies gives a walk. Corpora: five shared Bandai walks (3 styles) mixed with copies turned by
 // 180 degrees (0.85 x the size) and by 90 degrees (1.15 x), made here by tests/support/turn-bvh.mjs
 // (three.js, none of the C++); and the demo corpus's 13 actors (one take each). The native CLI fits
-// the model (analyze --no-sweep --out) and synthesises the neutral walk; the walk is measured
+// the model (analyze --no-sweep --out; on the Bandai corpus also with --full-body) and synthesises the neutral walk; the walk is measured
 // independently: hips -> head along the up axis (tests/support/body-axis.mjs), `anechoic cycles`
 // finds the same up axis and >= 2 cycles at a speed within the recordings' range, and the stance
 // foot slips no more than the recordings do (tests/support/walk-measure.mjs).
@@ -40,12 +40,19 @@ function cyclesOf(file) {
 }
 
 // Fits a model to `folder`, synthesises its neutral walk and checks it against the recordings.
-function checkNeutralWalk(folder, name) {
+function checkNeutralWalk(folder, name, { fullBody = false } = {}) {
   const model = join(dir, `${name}.json`);
   const walk = join(dir, `${name}-neutral.bvh`);
   run(['analyze', folder, '--sources', '3', '--positive', '--no-sweep', '--restarts', '1', '--iterations', '50',
-    '--quiet', '--out', model]);
+    '--quiet', '--out', model, ...(fullBody ? ['--full-body'] : [])]);
   run(['synth', model, '--cycles', '6', '--fps', '60', '--out', walk]);
+  if (fullBody) {
+    // The full-body model (issue #15, item 2): three rotation components per moving joint.
+    const f = JSON.parse(readFileSync(model, 'utf8')).fullBody;
+    assert.ok(f && f.dofs.length % 3 === 0 && f.dofs.length >= 45, JSON.stringify(f?.dofs));
+    assert.equal(f.vafPerDof.length, f.dofs.length);
+    assert.ok(f.vaf > 0.95, `full-body VAF ${f.vaf}`);
+  }
   const recordings = readdirSync(folder).map((f) => join(folder, f));
   const data = recordings.map((f) => ({
     cycles: cyclesOf(f),
@@ -95,6 +102,7 @@ test('Bandai walks mixed with copies turned by 180 and 90 degrees on scaled bodi
       turnAndScaleBvh(text, { degrees: 90, scale: 1.15 }));
   }
   checkNeutralWalk(folder, 'turned');
+  checkNeutralWalk(folder, 'turned-full-body', { fullBody: true });
 });
 
 test('the demo corpus of 13 actors gives an upright walk', { skip: noCli }, () => {

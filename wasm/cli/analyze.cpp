@@ -4,6 +4,7 @@
 #include "baselines.hpp"
 #include "bvh.hpp"
 #include "command.hpp"
+#include "full_body_report.hpp"
 #include "inputs.hpp"
 #include "labels_option.hpp"
 #include "model_file.hpp"
@@ -130,6 +131,9 @@ OptionParser analyzeOptions(Settings& s) {
                  "(default: the first usable neutral trial)")
         .flag("--mean-skeleton", s.synthesis.meanSkeleton,
               "the model walks on bone offsets averaged over the trials with that skeleton")
+        .flag("--full-body", s.synthesis.fullBody,
+              "with --out: fit the full-body model (every moving joint's rotation vector as rows of\n"
+              "X, docs/synthesis.md) and make the styles' rotations from it; prints its VAF per DoF")
         .text("--csv", "DIR", s.csv, "write X.csv, sources.csv, weights.csv, delays.csv, emotion.csv")
         .flag("--validate", s.validate,
               "leave-one-actor-out validation (docs/emotion-model.md): held-out VAF per n for the\n"
@@ -477,7 +481,7 @@ void addResults(Json& doc, const AnalysisResult& r, const AnalysisOptions& o, co
 
 void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& trialOfFile, const AnalysisResult* r,
                    const std::string& failure, const Settings& s, const SweepResult& table,
-                   const ValidationRun* validation = nullptr) {
+                   const ValidationRun* validation = nullptr, const SynthesisModel* model = nullptr) {
     const AnalysisOptions& o = s.analysis;
     Json doc = {{"schema", "anechoic-analyze"}, {"version", 1}};
     doc["options"] = {{"sources", o.separation.sources},
@@ -494,6 +498,7 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
     doc["vafDefinition"] = "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)";
     doc["files"] = filesJson(parsed, trialOfFile, r);
     if (r) addResults(doc, *r, o, table, validation);
+    if (model && model->fullBody.fitted) doc["fullBody"] = fullBodyJson(model->fullBody);
     printDocument(doc);
 }
 
@@ -636,18 +641,35 @@ std::unique_ptr<AnalysisResult> runAnalysis(const std::vector<TrialInput>& input
     return result;
 }
 
+// The synthesis model of --out (with its full-body fit), how long it took, or why there is none.
+struct ModelRun {
+    std::unique_ptr<SynthesisModel> model;
+    double seconds = 0;
+    std::string error;
+};
+
+ModelRun buildModel(const AnalysisResult& result, const std::vector<TrialInput>& inputs, const Settings& s) {
+    ModelRun run;
+    if (s.out.empty() || result.cancelled) return run;
+    const auto started = std::chrono::steady_clock::now();
+    try {
+        run.model = std::make_unique<SynthesisModel>(buildSynthesisModel(result, inputs, s.synthesis));
+    } catch (const std::invalid_argument& error) {
+        run.error = error.what();
+    }
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return run;
+}
+
 // --out (the synthesis model) and --csv; kInputError with a message when one cannot be written.
-int writeOutputFiles(const AnalysisResult& result, const std::vector<TrialInput>& inputs, const Settings& s) {
+int writeOutputFiles(const AnalysisResult& result, const ModelRun& model, const Settings& s) {
     if (!s.out.empty()) {
-        std::string modelText;
-        try {
-            modelText = synthesisModelToJson(buildSynthesisModel(result, inputs, s.synthesis));
-        } catch (const std::invalid_argument& error) {
-            std::cerr << s.out << ": error: no synthesis model to write: " << error.what() << '\n';
+        if (!model.model) {
+            std::cerr << s.out << ": error: no synthesis model to write: " << model.error << '\n';
             return kInputError;
         }
         std::ofstream out(s.out, std::ios::binary);
-        out << modelText;
+        out << synthesisModelToJson(*model.model);
         if (!out) {
             std::cerr << s.out << ": error: cannot write the model file\n";
             return kInputError;
@@ -708,13 +730,19 @@ int analyze(const std::vector<std::string>& args) {
     const SweepResult table = vafTable(*result, s, progress);
     std::unique_ptr<ValidationRun> validation;
     if (s.validate && !result->cancelled) validation = validate(*result, s, progress);
+    s.synthesis.fullBodyThreads = s.analysis.separation.threads;
+    const ModelRun model = buildModel(*result, inputs, s);
     if (s.json) {
-        writeDocument(parsed, trialOfFile, result.get(), "", s, table, validation.get());
+        writeDocument(parsed, trialOfFile, result.get(), "", s, table, validation.get(), model.model.get());
     } else {
         printTables(*result, table);
         if (validation) printValidation(validation->result, validation->seconds);
+        if (model.model && model.model->fullBody.fitted) {
+            std::cout << '\n';
+            printFullBody(std::cout, model.model->fullBody, model.seconds);
+        }
     }
-    if (writeOutputFiles(*result, inputs, s) != kSuccess) return kInputError;
+    if (writeOutputFiles(*result, model, s) != kSuccess) return kInputError;
     if (!s.quiet)
         std::cerr << "analyze: done in "
                   << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) << " s"

@@ -6,6 +6,7 @@
 #include "bvh.hpp"
 #include "command.hpp"
 #include "diagnostics.hpp"
+#include "full_body_report.hpp"
 #include "inputs.hpp"
 #include "labels_option.hpp"
 #include "model_file.hpp"
@@ -14,6 +15,7 @@
 #include "report_json.hpp"
 #include "synthesis.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -58,7 +60,11 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
         inputs.push_back(TrialInput{file.name, motions.back().get(), std::nullopt, labels[f].label, labels[f].error});
     }
     const AnalysisResult analysis = analyse(inputs, options);
-    const SynthesisModel model = buildSynthesisModel(analysis, inputs, synthesis);
+    const auto started = std::chrono::steady_clock::now();
+    SynthesisOptions withThreads = synthesis;
+    withThreads.fullBodyThreads = options.separation.threads;
+    const SynthesisModel model = buildSynthesisModel(analysis, inputs, withThreads);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     writeText(modelOut, synthesisModelToJson(model));
     std::cout << modelOut << ": model of " << inputs.size() << " files, reference '" << model.referenceTrial << "'"
               << (model.skeletonTrials > 0 ? ", mean skeleton of " + std::to_string(model.skeletonTrials) + " trials"
@@ -67,6 +73,7 @@ int fit(const std::vector<std::string>& files, const std::string& modelOut, cons
     for (const std::string& s : model.styles) std::cout << ' ' << s;
     std::cout << " (neutral " << model.neutral << "), VAF " << model.vaf << '\n';
     for (const std::string& note : model.notes) std::cout << "  note: " << note << '\n';
+    if (model.fullBody.fitted) printFullBody(std::cout, model.fullBody, seconds);
     return failures > 0 ? kInputError : kSuccess;
 }
 
@@ -137,6 +144,8 @@ OptionParser synthOptions(Settings& s) {
         .integer("--reference", "I", s.synthesis.referenceTrial, 0, std::numeric_limits<int>::max(),
                  "with --fit: the trial (index among the files, from 0) whose skeleton the model\n"
                  "walks on (default: the first usable neutral trial)")
+        .flag("--full-body", s.synthesis.fullBody,
+              "with --fit: fit the full-body model (docs/synthesis.md) and make the styles' rotations from it")
         .flag("--mean-skeleton", s.synthesis.meanSkeleton,
               "with --fit: bone offsets averaged over the trials (default: the reference trial's)");
     return parser;

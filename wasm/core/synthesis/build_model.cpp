@@ -3,6 +3,7 @@
 // calibration. Each step fills its part of the model.
 #include "synthesis.hpp"
 
+#include "detail/full_body.hpp"
 #include "detail/heading.hpp"
 #include "euler.hpp"
 #include "flexion_setting.hpp"
@@ -463,8 +464,10 @@ TrialFrames trialFrames(const Motion& motion, const TrialSummary& summary, int c
 }
 
 // Adds one trial's kept cycles, heading-free and scaled to the model's body, to its style's sums.
+// Each kept cycle's channels (channels x samples) are also written to `cycles` at its cycle index.
 void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeading& heading, const ChannelKinds& kinds,
-                    const Body& body, int samples, std::vector<double>& branch, std::vector<bool>& branchSet) {
+                    const Body& body, int samples, std::vector<double>& branch, std::vector<bool>& branchSet,
+                    std::vector<Eigen::MatrixXd>& cycles) {
     const int N = samples, channels = trial.motion.channelCount;
     // Root translations (height, stride, sway) scale with body size: bring them to the model's body.
     const double scale = trial.leg > 0 ? body.legLength / trial.leg : 1.0;
@@ -472,6 +475,8 @@ void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeadi
         const GaitCycle& cycle = trial.summary.gait.cycles[ci];
         if (cycle.endFrame - cycle.startFrame < 2) continue;
         const Eigen::MatrixXd rows = turnedCycle(trial, cycle, heading.radians, heading.angles);
+        Eigen::MatrixXd& kept = cycles[ci];
+        kept.resize(channels, N);
         for (int c = 0; c < channels; ++c) {
             std::vector<double> y = channelCycle(rows, cycle, c, kinds, scale, N, sums.displacement[c]);
             if (kinds.rotation[c]) {
@@ -484,8 +489,9 @@ void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeadi
                 const double shift = 360.0 * std::round((mean - branch[c]) / 360.0);
                 for (double& v : y) v -= shift;
             }
-            for (int k = 0; k < N; ++k) sums.cycles(c, k) += y[k];
+            for (int k = 0; k < N; ++k) kept(c, k) = y[k];
         }
+        sums.cycles += kept;
         sums.seconds += cycle.duration;
         ++sums.count;
     }
@@ -495,7 +501,10 @@ void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeadi
 // the reference's layout (the reference first: its rotation means fix each channel's branch),
 // each cycle turned to the reference's heading and scaled to the model's body (issue #15, item 6:
 // walks in opposite directions and on different bodies average to a walk).
-void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const ChannelKinds& kinds, const Body& body) {
+// Returns each dataset sample's cycle of every channel as averaged here (channels x samples; the
+// mean of the trial's kept cycles for a mean-cycle sample; empty for a trial left out).
+std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const ChannelKinds& kinds,
+                                               const Body& body) {
     const Dataset& data = in.data();
     const int N = data.samples, channels = in.reference().channelCount;
     std::vector<CycleSums> sums(in.styleCount(),
@@ -505,6 +514,7 @@ void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const Chann
     std::vector<int> order{in.ref};
     for (int t = 0; t < static_cast<int>(in.trials.size()); ++t)
         if (t != in.ref) order.push_back(t);
+    std::vector<Eigen::MatrixXd> sampleCycles(data.sampleCount());
     const CommonHeading heading =
         referenceHeading(trialFrames(in.reference(), in.referenceSummary(), model.translationJoint, kinds.vertical));
     int skippedLayout = 0;
@@ -517,8 +527,24 @@ void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const Chann
             ++skippedLayout;
             continue;
         }
+        std::vector<Eigen::MatrixXd> cycles(summary.gait.cycles.size());
         addTrialCycles(sums[s], trialFrames(*in.trials[t].motion, summary, model.translationJoint, kinds.vertical),
-                       heading, kinds, body, N, branch, branchSet);
+                       heading, kinds, body, N, branch, branchSet, cycles);
+        for (int sample = summary.firstSample; sample < summary.firstSample + summary.sampleCount; ++sample) {
+            const int cycle = data.rows[data.row(sample, 0)].cycle;
+            if (cycle >= 0) {
+                sampleCycles[sample] = cycles[cycle];
+                continue;
+            }
+            Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(channels, N);
+            int count = 0;
+            for (int ci : summary.gait.keptCycleIndices())
+                if (cycles[ci].size() > 0) {
+                    mean += cycles[ci];
+                    ++count;
+                }
+            if (count > 0) sampleCycles[sample] = mean / count;
+        }
     }
     if (skippedLayout > 0)
         model.notes.push_back(std::to_string(skippedLayout) + " trial(s) with another skeleton layout than '" +
@@ -547,6 +573,7 @@ void meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const Chann
         tables.cycleSeconds = sum.seconds / sum.count;
         tables.cyclesAveraged = sum.count;
     }
+    return sampleCycles;
 }
 
 // Step 6: calibration of the reference frames against the data's per-trial frames (see
@@ -617,7 +644,13 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     model.ground = groundContactOf(reference, track, summary.roles, vertical, referenceLeg);
     const Body body =
         options.meanSkeleton ? meanSkeleton(model, in, referenceLeg) : Body{referenceLeg, offsetChannels(model)};
-    meanChannelCycles(model, in, channelKinds(reference, model.translationJoint, vertical), body);
+    const std::vector<Eigen::MatrixXd> sampleCycles =
+        meanChannelCycles(model, in, channelKinds(reference, model.translationJoint, vertical), body);
+    if (options.fullBody)
+        detail::fitFullBody(model,
+                            {sampleCycles, analysis.emotionTrials, !emotion.actors.empty(),
+                             analysis.separation.sources.count(), (analysis.separation.weights.array() >= 0).all()},
+                            options);
     flexionCalibration(model, in);
     return model;
 }

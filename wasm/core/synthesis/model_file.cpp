@@ -151,6 +151,23 @@ void readSkeleton(const json& skeleton, SynthesisModel& m) {
 
 }  // namespace
 
+void to_json(json& j, const FullBodySummary& f) {
+    j = {{"sources", f.sources},     {"samples", f.samples}, {"dofs", f.dofs},
+         {"vafPerDof", f.vafPerDof}, {"vaf", f.vaf},         {"gamma", f.gamma}};
+}
+
+void from_json(const json& j, FullBodySummary& f) {
+    f.fitted = true;
+    f.sources = json_read::integer(at(j, "sources"), "sources", 1);
+    f.samples = json_read::integer(at(j, "samples"), "samples", 1);
+    f.dofs = json_read::strings(at(j, "dofs"), "dofs");
+    const Eigen::VectorXd vaf =
+        json_read::vector(at(j, "vafPerDof"), "vafPerDof", static_cast<Eigen::Index>(f.dofs.size()));
+    f.vafPerDof.assign(vaf.data(), vaf.data() + vaf.size());
+    f.vaf = json_read::number(at(j, "vaf"), "vaf");
+    f.gamma = json_read::number(at(j, "gamma"), "gamma");
+}
+
 void to_json(json& j, const SynthesisModel& m) {
     j = json::object();
     j["skeleton"] = {{"referenceTrial", m.referenceTrial},
@@ -176,6 +193,7 @@ void to_json(json& j, const SynthesisModel& m) {
     j["perStyle"] = perStyle;
     j["preprocessing"] = {
         {"samples", m.samples}, {"cycleSelection", m.cycleSelection}, {"harmonics", m.harmonics}, {"vaf", m.vaf}};
+    if (m.fullBody.fitted) j["fullBody"] = m.fullBody;
     j["notes"] = m.notes;
 }
 
@@ -219,6 +237,8 @@ void from_json(const json& j, SynthesisModel& m) {
         m.perStyle.push_back(json_read::read<StyleTables>(perStyle[s], where));
         checkStyleTables(m.perStyle.back(), m, where);
     }
+    // Optional (files written before the full-body model, or without it): rotations follow the mean cycles.
+    if (json_read::hasField(j, "fullBody")) m.fullBody = json_read::read<FullBodySummary>(j["fullBody"], "fullBody");
     if (json_read::hasField(j, "notes")) m.notes = json_read::strings(j["notes"], "notes");
 }
 

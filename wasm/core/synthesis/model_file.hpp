@@ -39,6 +39,8 @@ void to_json(nlohmann::json& j, const SynthesisDof& dof);
 void from_json(const nlohmann::json& j, SynthesisDof& dof);
 void to_json(nlohmann::json& j, const StyleTables& tables);
 void from_json(const nlohmann::json& j, StyleTables& tables);
+void to_json(nlohmann::json& j, const FullBodySummary& summary);
+void from_json(const nlohmann::json& j, FullBodySummary& summary);
 void to_json(nlohmann::json& j, const SynthesisModel& model);  // without "format" and "version"
 void from_json(const nlohmann::json& j, SynthesisModel& model);
 

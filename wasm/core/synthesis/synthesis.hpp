@@ -36,6 +36,7 @@
 
 #include <array>
 #include <complex>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,22 @@ struct StyleTables {
     Eigen::MatrixXcd flexionCalibration;
 };
 
+// The full-body anechoic model (issue #15, item 2): rows of X are the three components of every
+// joint's rotation vector (degrees) relative to its mean pose, for every joint with three distinct
+// rotation channels, from the same heading-free cycles as the mean channel cycles; fitted with the
+// analysis's number of sources and sign constraint, with an emotion model of its own on its
+// weights (Eq. 8-9). Each style's rotation channel cycles are then the model's trajectory for that
+// style (weights a_0 + C e_style, the style's delays fitted to its mean reconstructed cycle).
+struct FullBodySummary {
+    bool fitted = false;
+    int sources = 0;
+    int samples = 0;                // rows = samples x dofs
+    std::vector<std::string> dofs;  // "<joint>.rx", "<joint>.ry", "<joint>.rz"
+    std::vector<double> vafPerDof;  // of the separation's reconstruction, per DoF over the samples
+    double vaf = 0;                 // over all rows
+    double gamma = 0;               // of its emotion model
+};
+
 struct SynthesisModel {
     // Reference skeleton: joints, offsets, channel layout, end sites of one trial (no frames).
     Motion skeleton;
@@ -120,6 +137,7 @@ struct SynthesisModel {
     int samples = 0;
     std::string cycleSelection;
     double vaf = 0;
+    FullBodySummary fullBody;
     std::vector<std::string> notes;
 
     int styleCount() const { return static_cast<int>(styles.size()); }
@@ -135,6 +153,17 @@ struct SynthesisOptions {
     // trial with its joint names, hierarchy and channels (root translations and foot heights then
     // scale to the mean body's leg length).
     bool meanSkeleton = false;
+    // The full-body model (FullBodySummary) drives every joint's rotation; false: the rotations
+    // follow each style's mean cycles (only the modelled flexions follow the analysis's model).
+    // Off by default (CLI: --full-body): the extra fit costs seconds of CPU per model, and on the
+    // Bandai walks its foot rotations make the stance feet slip more at the 90th percentile
+    // (docs/synthesis.md).
+    bool fullBody = false;
+    // Its fit (sources and positive come from the analysis).
+    int fullBodyRestarts = 1;
+    int fullBodyIterations = 100;
+    std::uint64_t fullBodySeed = 1;
+    int fullBodyThreads = 1;  // native only; the result is identical for any value
 };
 
 // Throws std::invalid_argument when the analysis has no emotion model, was fitted on whole clips
