@@ -51,7 +51,7 @@ printf '\n######## web lane (wasm build, front-end build, Node tests)\n'
 cat "$logs/web.log"
 
 # The longest files first, so that two at a time finish together; every other file after them.
-first=(workflow accessibility first-use validation figures session-state layout compare tour units-matrix)
+first=(workflow instant stimulus-studio accessibility first-use validation figures session-state layout compare tour units-matrix)
 e2e_files=()
 for name in "${first[@]}"; do [ -f "tests/e2e/$name.test.mjs" ] && e2e_files+=("tests/e2e/$name.test.mjs"); done
 for file in tests/e2e/*.test.mjs; do
