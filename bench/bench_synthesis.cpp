@@ -1,9 +1,12 @@
 // Cost of one full-body pose of the synthesis (target <= 20 µs native), of blending a new slider
-// vector, and of the viewer's one-cycle point call, on a model of the demo corpus (5 actors x 5
-// styles x 2 takes, n = 3, positive). One JSON line per measurement.
+// vector (also with the stance feet locked), of the viewer's one-cycle point call, of that cycle
+// with its plausibility report (what the page calls per slider move) and of the report of a saved
+// walk, on a model of the demo corpus (5 actors x 5 styles x 2 takes, n = 3, positive). One JSON
+// line per measurement.
 #include "analysis.hpp"
 #include "bvh.hpp"
 #include "demo_corpus.hpp"
+#include "plausibility.hpp"
 #include "synthesis.hpp"
 
 #include <chrono>
@@ -65,6 +68,27 @@ int main() {
         v[0] = 0.001 * i;
         sink += synthesizer.pointPositions(v, 60)[5];
     });
+    const double reported = microsecondsPerCall(30, [&](int i) {
+        Eigen::VectorXd v = e;
+        v[0] = 0.001 * i;
+        sink += reportedCycle(synthesizer, v, 90).points[5];
+    });
+    const Motion walk = synthesizer.motion(e, 4, 60);
+    const double report =
+        microsecondsPerCall(30, [&](int) { sink += plausibilityReport(synthesizer, e, walk).stride; });
+    SynthesisModel lockedModel = m;
+    lockedModel.ground.lockFeet = true;
+    const Synthesizer locked(lockedModel);
+    const double lockedBlend = microsecondsPerCall(50, [&](int i) {
+        Eigen::VectorXd v = e;
+        v[0] = 0.001 * i;
+        sink += locked.blend(v).cycleSeconds;
+    });
+    const BlendedStyle lockedStyle = locked.blend(e);
+    const double lockedPose = microsecondsPerCall(50000, [&](int i) {
+        locked.pose(lockedStyle, i * 0.00731, channels.data());
+        sink += channels[3];
+    });
     std::printf(
         "{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
         inputs.size(), analysisSeconds, modelSeconds);
@@ -75,6 +99,17 @@ int main() {
     std::printf(
         "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
         cycle, cycle / 60);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"reportedCycle (viewer cycle + plausibility), 90 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
+        reported, reported / 90);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"plausibility report of a saved walk\", \"frames\": %d, \"microseconds\": %.3f}\n",
+        walk.frameCount, report);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f}\n",
+        lockedBlend);
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f}\n",
+                lockedPose);
     std::fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }

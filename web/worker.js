@@ -136,20 +136,24 @@ const handlers = {
     return { model: useModel(await wasm(), text) };
   },
 
-  // One synthesised cycle for the viewer: framesPerCycle x points x 3.
+  // One synthesised cycle for the viewer (framesPerCycle x points x 3) and its plausibility report (same poses).
   async synthCycle({ styleValues, framesPerCycle }) {
     const s = synthesizerOrThrow();
-    const positions = s.pointPositions(styleValues, framesPerCycle);
+    const { positions, report } = s.reportedCycle(styleValues, framesPerCycle);
     const seconds = s.cycleSeconds(styleValues);
-    return { motion: { positions, frameCount: framesPerCycle, frameTime: seconds / framesPerCycle, cyclic: true }, transfer: [positions.buffer] };
+    return { motion: { positions, frameCount: framesPerCycle, frameTime: seconds / framesPerCycle, cyclic: true },
+      report: JSON.parse(report), transfer: [positions.buffer] };
   },
 
+  // The walk's text and the plausibility report of that walk.
   async synthBvh({ styleValues, cycles, fps }) {
-    return { text: synthesizerOrThrow().toBvh(styleValues, cycles, fps) };
+    const s = synthesizerOrThrow();
+    return { text: s.toBvh(styleValues, cycles, fps), report: JSON.parse(s.report(styleValues, cycles, fps)) };
   },
 
   async synthCsv({ styleValues, cycles, fps }) {
-    return { text: synthesizerOrThrow().pointsCsv(styleValues, cycles, fps) };
+    const s = synthesizerOrThrow();
+    return { text: s.pointsCsv(styleValues, cycles, fps), report: JSON.parse(s.report(styleValues, cycles, fps)) };
   },
 
   // `cycles` cycles at `fps` as viewer positions (joints then end sites, the points of synthCycle), e.g. for the marker CSV.

@@ -101,7 +101,7 @@ for (const [width, height] of [[1280, 720], [1920, 1080]]) {
     const seconds = (Date.now() - started) / 1000;
     await screenshot(page, 'body', `first-use-${size}-5-saved`);
     t.diagnostic(`${size}: ${interactions} interactions (clicks and one slider move), ${seconds.toFixed(1)} s from opening the page to the download`);
-    assert.equal(download.suggestedFilename(), 'synth_angry-1.00_4cycles_60fps.bvh');
+    assert.match(download.suggestedFilename(), /^synth_angry-1\.00_4cycles_60fps_plausibility-(green|amber|red)\.bvh$/);
 
     // Looking around afterwards: the Emotions tab opens at its title even though the Analyse tab was
     // scrolled down to its plots, and the Analyse tab comes back where it was left.

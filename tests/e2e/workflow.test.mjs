@@ -124,7 +124,7 @@ test('demo corpus → analysis → emotion features, with no request to another 
   // Export the angry walk as BVH and load it back as a file.
   await page.fill('#synth-cycles', '3');
   const [bvhDownload] = await Promise.all([page.waitForEvent('download'), page.click('#export-bvh')]);
-  assert.equal(bvhDownload.suggestedFilename(), 'synth_angry-1.00_3cycles_60fps.bvh');
+  assert.match(bvhDownload.suggestedFilename(), /^synth_angry-1\.00_3cycles_60fps_plausibility-(green|amber|red)\.bvh$/);
   const bvhText = await readFile(await bvhDownload.path(), 'utf8');
   assert.match(bvhText, /^HIERARCHY/);
   await page.click('#tab-files');

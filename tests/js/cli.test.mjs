@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { measureWalk } from '../support/walk-measure.mjs';
+import { sharedData } from '../support/wasm.mjs';
 
 const binary = fileURLToPath(new URL('../../build/native/anechoic', import.meta.url));
 const skip = existsSync(binary) ? false : `native CLI not built at ${binary} (bash scripts/build-native.sh)`;
@@ -228,12 +229,12 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   assert.equal(emotion.length, 31);
 });
 
-// The model written by the analyze --json test above (2 actors x 5 styles, a quick fit).
-test('synth --report and --json: the plausibility report, its slip and balance as walk-measure.mjs (three.js) measures the BVH', { skip }, () => {
-  const model = join(dir, 'model.json');
-  assert.ok(existsSync(model), 'the analyze --json test writes the model');
+// synth --json and --report on `model`: the report's slip, balance and penetration are what
+// walk-measure.mjs (three.js, none of the C++) measures on the BVH written. three.js keeps keyframes
+// as float32: agreement to 0.01 cm/s (measured: within 0.0015).
+function expectReportAgrees(model, vectors) {
   const walk = join(dir, 'report.bvh');
-  for (const styles of [[], ['angry=1'], ['angry=0.5', 'sad=0.5'], ['sad=2']]) {
+  for (const styles of vectors) {
     const args = ['synth', model, '--cycles', '6', '--fps', '60', '--out', walk, ...styles.flatMap((s) => ['--style', s])];
     const r = run([...args, '--json']);
     assert.equal(r.status, 0, r.stderr);
@@ -244,7 +245,6 @@ test('synth --report and --json: the plausibility report, its slip and balance a
     assert.match(p.grade, /^(green|amber|red)$/);
     assert.deepEqual(p.checks.map((c) => c.name),
       ['slip', 'penetration', 'clearance', 'stance symmetry', 'step symmetry', 'stride', 'speed', 'range']);
-    // three.js keeps keyframes as float32: agreement to 0.01 cm/s (measured: within 0.0011).
     const m = measureWalk(readFileSync(walk, 'utf8'));
     const label = styles.join(' + ') || 'neutral';
     assert.ok(Math.abs(m.slipMedian - p.slip.median) < 0.01, `${label}: ${m.slipMedian} vs ${p.slip.median}`);
@@ -254,9 +254,27 @@ test('synth --report and --json: the plausibility report, its slip and balance a
     assert.equal(doc.frames, m.frames);
     const text = run([...args, '--report']);
     assert.equal(text.status, 0, text.stderr);
-    assert.match(text.stdout, new RegExp(`\nplausibility: ${p.grade}: `));
+    assert.match(text.stdout, new RegExp(`\\nplausibility: ${p.grade}: `));
     assert.match(text.stdout, /\n {2}(green|amber|red)\tslip: stance feet slip \d+\.\d cm\/s median/);
   }
+}
+
+// The model written by the analyze --json test above (2 actors x 5 styles, a quick fit).
+test('synth --report and --json on a demo model: the plausibility report measures as walk-measure.mjs (three.js)', { skip }, () => {
+  const model = join(dir, 'model.json');
+  assert.ok(existsSync(model), 'the analyze --json test writes the model');
+  expectReportAgrees(model, [[], ['angry=1'], ['angry=0.5', 'sad=0.5'], ['sad=2']]);
+});
+
+const bandai = join(sharedData, 'bandai-d1-walk');
+test('synth --report and --json on a Bandai model (5 recorded walks): the report measures as walk-measure.mjs', {
+  skip: skip || (existsSync(bandai) ? false : `shared data absent at ${sharedData}`),
+}, () => {
+  const files = ['normal_001', 'angry_001', 'angry_002', 'sad_001', 'sad_002'].map((s) => join(bandai, `dataset-1_walk_${s}.bvh`));
+  const model = join(dir, 'bandai-model.json');
+  const fit = run(['analyze', ...files, '--sources', '3', '--positive', '--no-sweep', '--out', model, ...quick]);
+  assert.equal(fit.status, 0, fit.stderr);
+  expectReportAgrees(model, [[], ['angry=1'], ['angry=0.5', 'sad=0.5']]);
 });
 
 test('analyze: the text report, and --threads gives the same numbers as one thread', { skip }, () => {

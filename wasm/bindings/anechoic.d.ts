@@ -338,6 +338,10 @@ export interface Synthesizer {
   motion(styleValues: ArrayLike<number>, cycles: number, fps: number): Motion;
   /** Header frame,time,<point>_x,_y,_z...; one row per frame. */
   pointsCsv(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** pointPositions' cycle and its plausibility report from the same poses (report: JSON text, docs/cli.md anechoic-synth's plausibility). */
+  reportedCycle(styleValues: ArrayLike<number>, framesPerCycle: number): { positions: Float64Array; report: string };
+  /** The plausibility report (JSON text) of the walk toBvh(styleValues, cycles, fps) writes. */
+  report(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
   /** The model as an anechoic-lab-model version 1 JSON document. */
   toJson(): string;
   notes(): string[];

@@ -8,6 +8,7 @@
 #include "convert.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
+#include "plausibility.hpp"
 #include "synthesis.hpp"
 
 #include <memory>
@@ -65,6 +66,24 @@ public:
     }
     std::string pointsCsv(const val& styleValues, double cycles, double fps) const {
         return guarded([&] { return synthesisPointsCsv(synthesizer_, values(styleValues), cycles, fps); });
+    }
+    // One viewer cycle (pointPositions) and its plausibility report from the same poses:
+    // {positions, report: JSON text (plausibility.hpp's plausibilityJson)}.
+    val reportedCycle(const val& styleValues, int framesPerCycle) const {
+        return guarded([&] {
+            const ReportedCycle cycle = anechoic::reportedCycle(synthesizer_, values(styleValues), framesPerCycle);
+            val out = val::object();
+            out.set("positions", copyToTypedArray(cycle.points));
+            out.set("report", plausibilityJson(cycle.report));
+            return out;
+        });
+    }
+    // The plausibility report (JSON text) of the walk toBvh writes with these arguments.
+    std::string report(const val& styleValues, double cycles, double fps) const {
+        return guarded([&] {
+            const Eigen::VectorXd e = values(styleValues);
+            return plausibilityJson(plausibilityReport(synthesizer_, e, synthesizer_.motion(e, cycles, fps)));
+        });
     }
     std::string toJson() const {
         return guarded([&] { return synthesisModelToJson(synthesizer_.model()); });
@@ -129,6 +148,8 @@ EMSCRIPTEN_BINDINGS(synthesis) {
         .function("toBvh", &SynthesizerHandle::toBvh)
         .function("pointsCsv", &SynthesizerHandle::pointsCsv)
         .function("motion", &SynthesizerHandle::motion)
+        .function("reportedCycle", &SynthesizerHandle::reportedCycle)
+        .function("report", &SynthesizerHandle::report)
         .function("toJson", &SynthesizerHandle::toJson)
         .function("notes", &SynthesizerHandle::notes);
     emscripten::function("synthesizerFromJson", &synthesizerFromJson, emscripten::allow_raw_pointers());

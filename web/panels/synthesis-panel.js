@@ -9,6 +9,7 @@ import { makeShareLink } from '../exports/share-link.js';
 import { download } from '../exports/download.js';
 import { describeStyles } from '../exports/file-names.js';
 import { parts } from './dom.js';
+import { PlausibilityReadout } from './plausibility-readout.js';
 
 const framesPerCycle = 90;
 const clampInt = (value, { min, max, default: fallback }) => Math.max(min, Math.min(max, Math.round(Number(value) || fallback)));
@@ -21,6 +22,7 @@ export class SynthesisPanel extends EventTarget {
   #showErrors;
   #figureOf = null; // the model whose walker the stage shows
   #limits = null; // the core's ranges of a saved walk: {cycles, fps: {min, max, default}}
+  #readout;
 
   /** getClient() -> the session worker's client; presentation: presentation.js; setStatus(text); showErrors([{severity, text}]). */
   constructor(root, sharing, { getClient, presentation, setStatus, showErrors }) {
@@ -33,6 +35,7 @@ export class SynthesisPanel extends EventTarget {
     this.model = null; // {styles, skeleton, ...} of the current model
     this.source = null; // {kind: 'analysis'} | {kind: 'file', name, text} | {kind: 'link', text} (text: the model file)
     this.analyseButton = $('styles-analyse');
+    this.#readout = new PlausibilityReadout($('plausibility'));
     this.sliders = new StyleSliders({
       container: $('style-sliders'), resetButton: $('styles-neutral'), empty: $('styles-start'),
       onValues: (values) => {
@@ -73,6 +76,7 @@ export class SynthesisPanel extends EventTarget {
     this.model = null;
     this.source = null;
     this.sliders.build([]);
+    this.#readout.show(null);
     this.#enable(false);
     this.setEmptyReason(reason);
     delete document.body.dataset.synthStyles;
@@ -96,7 +100,8 @@ export class SynthesisPanel extends EventTarget {
   }
 
   #resynthesise = coalesce(async (styleValues) => {
-    const { motion } = await this.#getClient().call('synthCycle', { styleValues, framesPerCycle });
+    const { motion, report } = await this.#getClient().call('synthCycle', { styleValues, framesPerCycle });
+    this.#readout.show(report);
     // Only the same model's walker is re-posed: a new model (another skeleton, other units) gets
     // a new figure sized for it (re-posing the old one drew a crumpled blob at the old scale).
     const showing = this.#presentation.kind === 'synthesis' && this.#figureOf === this.model;
@@ -130,14 +135,13 @@ export class SynthesisPanel extends EventTarget {
 
   async #saveWalk(method, kind) {
     const o = this.#walkOptions();
-    const { text } = await this.#getClient().call(method, o);
-    const stem = `synth_${describeStyles(this.sliders.named)}_${o.cycles}cycles_${o.fps}fps`;
-    if (kind === 'bvh') {
-      download(text, `${stem}.bvh`);
-      this.#setStatus(`Saved ${stem}.bvh (${(text.length / 1024).toFixed(0)} kB)`);
-    } else {
-      download(text, `${stem}_joint-positions.csv`, 'text/csv');
-    }
+    const { text, report } = await this.#getClient().call(method, o);
+    // BVH and CSV have no place for comments: the file name carries the walk's plausibility grade
+    // (of the saved walk, measured by the core), the status line its reason.
+    const stem = `synth_${describeStyles(this.sliders.named)}_${o.cycles}cycles_${o.fps}fps_plausibility-${report.grade}`;
+    const name = kind === 'bvh' ? `${stem}.bvh` : `${stem}_joint-positions.csv`;
+    download(text, name, kind === 'bvh' ? undefined : 'text/csv');
+    this.#setStatus(`Saved ${name} (${(text.length / 1024).toFixed(0)} kB); plausibility ${report.grade}: ${report.summary}`);
   }
 
   async #saveModel() {

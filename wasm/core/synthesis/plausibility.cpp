@@ -163,7 +163,11 @@ StepMeasure measureSteps(const FootTracks& feet, int up, double metresPerUnit, d
 
 FootTracks footTracksOf(const Motion& walk, const std::array<std::vector<FootPoint>, 2>& feet,
                         PositionChannels convention) {
-    const SkeletonTrack track = sampleSkeleton(walk, convention);
+    return footTracksOf(sampleSkeleton(walk, convention), walk, feet);
+}
+
+FootTracks footTracksOf(const SkeletonTrack& track, const Motion& walk,
+                        const std::array<std::vector<FootPoint>, 2>& feet) {
     FootTracks out;
     out.frames = track.frameCount;
     out.frameTime = walk.frameTime;
@@ -422,9 +426,9 @@ PlausibilityReport plausibilityReport(const Synthesizer& synthesizer, const Eige
     if (walk.channelCount != m.channelCount())
         throw std::invalid_argument("plausibility: the walk is not on the model's skeleton");
     WalkUnderTest w;
-    w.feet = footTracksOf(walk, m.ground.feet, conventionOf(m));
-    for (int f = 0; f < walk.frameCount; ++f) w.frames.push_back(walk.frame(f));
     const SkeletonTrack track = sampleSkeleton(walk, conventionOf(m));
+    w.feet = footTracksOf(track, walk, m.ground.feet);
+    for (int f = 0; f < walk.frameCount; ++f) w.frames.push_back(walk.frame(f));
     const Eigen::Vector3d travel =
         track.position(track.frameCount - 1, m.translationJoint) - track.position(0, m.translationJoint);
     const double seconds = (walk.frameCount - 1) * walk.frameTime;
@@ -454,7 +458,7 @@ ReportedCycle reportedCycle(const Synthesizer& synthesizer, const Eigen::VectorX
         throw std::invalid_argument(
             "plausibility: the model has no ground contact (its feet were not found), so its walks cannot be measured");
     // The cycle walked three times: poses repeat, the body moves on by the travel per cycle.
-    const FootTracks one = footTracksOf(cycle, m.ground.feet, conventionOf(m));
+    const FootTracks one = footTracksOf(track, cycle, m.ground.feet);
     WalkUnderTest w;
     w.feet.frames = 3 * framesPerCycle;
     w.feet.frameTime = cycle.frameTime;

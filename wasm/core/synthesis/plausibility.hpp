@@ -3,7 +3,7 @@
 // each graded green / amber / red with the reason in words.
 //
 // The ground-contact figures are the issue's own measure, the one tests/support/walk-measure.mjs
-// computes with three.js (and agrees with to 0.1 cm/s, tests/cpp/synthesis/test_plausibility.cpp):
+// computes with three.js (agreement within 0.0015 cm/s, asserted to 0.01 in tests/js/cli.test.mjs):
 // per frame the lowest point of each foot (ankle, toe and their end sites); the ground is the 5th
 // percentile over the walk of the lower foot's lowest point; a foot is in stance when one of its
 // points is within 3 cm of the ground; slip = the horizontal speed (central difference) of the
@@ -15,6 +15,7 @@
 // disagreed, e.g. 0.2-1 against 17.7 cm/s median for the demo's sad walk.)
 #pragma once
 
+#include "anatomy.hpp"
 #include "motion.hpp"
 #include "synthesis.hpp"
 
@@ -62,6 +63,9 @@ StepMeasure measureSteps(const FootTracks& feet, int up, double metresPerUnit, d
 // The foot points of a walk on a model's skeleton (model.ground.feet), every frame of `walk`.
 FootTracks footTracksOf(const Motion& walk, const std::array<std::vector<FootPoint>, 2>& feet,
                         PositionChannels convention);
+// The same from the walk's forward kinematics already sampled (sampleSkeleton of `walk`).
+FootTracks footTracksOf(const SkeletonTrack& track, const Motion& walk,
+                        const std::array<std::vector<FootPoint>, 2>& feet);
 // The foot points of any walk from its joint roles: each side's ankle and toe and their end sites.
 // Throws std::invalid_argument when a side has no ankle or toe.
 std::array<std::vector<FootPoint>, 2> footPointsOf(const Motion& walk);
