@@ -11,12 +11,12 @@
 // Style sliders (#style-sliders, after an analysis of the demo corpus) are moved at 30 Hz; each
 // move re-synthesises a cycle in the worker.
 //   node bench/browser.mjs [repeats]
-import { execFileSync } from 'node:child_process';
-import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser, dropFiles } from '../tests/support/browser.mjs';
+import { chromiumCpuMs } from './chromium-cpu.mjs';
 import { loadWasm } from '../tests/support/wasm.mjs';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
@@ -28,44 +28,6 @@ if (!existsSync(`${root}dist/index.html`) || !existsSync(chromium)) {
 const repeats = Math.max(1, Number(process.argv[2] ?? 2));
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 
-// CPU time (ms) used so far by this process's Chromium children, by process type (gpu-process:
-// the WebGL rasteriser, SwiftShader; renderer: the page, its workers and its compositing). Per
-// drawn frame, this says where a frame's time goes and, unlike frames per second, hardly depends
-// on what else the machine is running. Linux only (/proc); empty elsewhere.
-const clockTicks = (() => {
-  try { return Number(execFileSync('getconf', ['CLK_TCK'], { encoding: 'utf8' })); } catch { return 100; }
-})();
-function chromiumCpuMs() {
-  if (!existsSync('/proc/self/stat')) return {};
-  const children = new Map();
-  const stats = new Map();
-  for (const entry of readdirSync('/proc')) {
-    if (!/^\d+$/.test(entry)) continue;
-    try {
-      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
-      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-      const parent = Number(fields[1]);
-      if (!children.has(parent)) children.set(parent, []);
-      children.get(parent).push(Number(entry));
-      stats.set(Number(entry), (Number(fields[11]) + Number(fields[12])) * (1000 / clockTicks));
-    } catch { /* the process ended meanwhile */ }
-  }
-  const total = {};
-  const visit = (pid) => {
-    for (const child of children.get(pid) ?? []) {
-      try {
-        const commandLine = readFileSync(`/proc/${child}/cmdline`, 'utf8');
-        if (commandLine.includes('chromium')) {
-          const type = commandLine.match(/--type=([\w-]+)/)?.[1] ?? 'browser';
-          total[type] = (total[type] ?? 0) + stats.get(child);
-        }
-      } catch { /* ended */ }
-      visit(child);
-    }
-  };
-  visit(process.pid);
-  return total;
-}
 /** CPU ms per frame by process type between two chromiumCpuMs() readings. */
 function cpuPerFrame(before, after, frames) {
   return Object.fromEntries(['gpu-process', 'renderer'].filter((k) => k in after)

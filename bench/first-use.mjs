@@ -9,9 +9,13 @@
 // Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
 // other load, and the load average. One JSON line per measurement.
 //   node bench/first-use.mjs
-import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser, precomputedContext, startServer } from '../tests/support/browser.mjs';
+import { chromiumCpuMs } from './chromium-cpu.mjs';
+
+// CPU seconds used so far by this benchmark's Chromium (its own processes only, not other browsers on the machine).
+const chromiumCpu = () => Object.values(chromiumCpuMs()).reduce((sum, ms) => sum + ms, 0) / 1000;
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -20,33 +24,6 @@ if (!existsSync(`${root}dist/index.html`) || !existsSync(chromium)) {
   process.exit(0);
 }
 const loadAverage = () => (existsSync('/proc/loadavg') ? +readFileSync('/proc/loadavg', 'utf8').split(' ')[0] : null);
-const ticks = 100;
-// CPU seconds used so far by this benchmark's Chromium (the descendants of this process; other
-// engineers' browsers on the machine are not counted).
-function chromiumCpu() {
-  const children = new Map();
-  const seconds = new Map();
-  for (const entry of readdirSync('/proc')) {
-    if (!/^\d+$/.test(entry)) continue;
-    try {
-      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
-      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-      const parent = Number(fields[1]);
-      children.set(parent, [...(children.get(parent) ?? []), Number(entry)]);
-      seconds.set(Number(entry), (Number(fields[11]) + Number(fields[12])) / ticks);
-    } catch { /* ended meanwhile */ }
-  }
-  let total = 0;
-  const visit = (pid) => {
-    for (const child of children.get(pid) ?? []) {
-      total += seconds.get(child) ?? 0;
-      visit(child);
-    }
-  };
-  visit(process.pid);
-  return total;
-}
-
 // In the page from its first script: when the first walker frame is drawn, when the sliders exist.
 function instrument() {
   window.__marks = {};
