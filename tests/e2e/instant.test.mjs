@@ -165,8 +165,9 @@ test('Cancel at every stage of the analysis: the page is idle within 0.2 s, and 
     const { shown, ms } = await armed;
     t.diagnostic(`cancel during "${stage}" (status: ${shown.slice(0, 60)}): idle after ${ms.toFixed(1)} ms`);
     assert.ok(ms < 200, `cancel during ${stage}: idle after ${ms} ms`);
-    // The worker is back (the fit's best model so far shown, or a new worker) before the next stage's run.
-    await page.waitForFunction(() => /^(Cancelled|Done)/.test(document.getElementById('analysis-status').textContent), null, { timeout: 60_000 });
+    // The worker is back (the fit's best model so far shown, or a new worker) before the next stage's
+    // run: not "Cancelled: stopping the fit…" or "Cancelled; restarting the worker…", which are on the way.
+    await page.waitForFunction(() => /^(Cancelled\.$|Cancelled: showing|Done)/.test(document.getElementById('analysis-status').textContent), null, { timeout: 60_000 });
   }
   // And the next run is a normal, complete one.
   await page.fill('#set-samples', '100');

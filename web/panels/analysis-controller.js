@@ -101,6 +101,8 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     }
     running = true;
     setRunEnabled(false);
+    // Busy from the click on: waiting for a cancelled run's worker or the cache is part of this run.
+    document.body.dataset.analysis = 'running';
     await winding; // a cancelled run's worker, stopping
     const key = await origin?.keyOf(inUse, settings).catch(() => null);
     const entry = !forceLive && key && key !== shownKey ? await origin.lookup(key) : null;
@@ -134,8 +136,9 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     mine.settled = call.then(() => {}, () => {});
     try {
       const result = await call;
-      // A cancelled run's answer is shown only while no other run has started.
-      if (live !== mine && !(mine.cancelled && live === null)) return;
+      // A cancelled run's answer is shown only while no other run has started (running: one was
+      // clicked and is waiting for this worker or the cache).
+      if (live !== mine && !(mine.cancelled && live === null && !running)) return;
       showResults(result, settings, result.cancelled ? null : key);
       document.body.dataset.analysisOrigin = 'live';
       status.textContent = `${result.cancelled ? 'Cancelled: showing the best model so far. ' : ''}Done in ${(result.milliseconds / 1000).toFixed(1)} s.` +
