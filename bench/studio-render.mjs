@@ -1,7 +1,7 @@
 // The stimulus studio in headless Chromium (SwiftShader, tests/support/browser.mjs, the built
 // dist/): a 3 s, 60 fps, 1280x720 point-light stimulus rendered frame by frame and saved as WebM
 // (VP9) and, where this Chromium encodes H.264, MP4, with the ratio of its duration to the render
-// time (> 1 = faster than real time); and the 12-stimulus set of the reproducibility tests
+// time (> 1 = faster than real time), and the same as a mannequin (WebM); and the 12-stimulus set of the reproducibility tests
 // (tests/support/stimuli.mjs, 1280x720, 30 frames each) typed into the design table and saved as
 // one zip with a WebM per stimulus, its total time. Times are the page's own (from the click to
 // the file), one run each. Prints JSON lines.
@@ -41,9 +41,18 @@ try {
     await page.selectOption('#stim-format', format);
     await Promise.all([page.waitForEvent('download', { timeout: 300_000 }), page.click('#stim-render')]);
     const { frames, seconds } = JSON.parse(await page.getAttribute('#stimuli-panel', 'data-last-render'));
-    console.log(JSON.stringify({ bench: 'studio_render_3s_60fps', format, width: 1280, height: 720, frames,
+    console.log(JSON.stringify({ bench: 'studio_render_3s_60fps', format, display: 'dots', width: 1280, height: 720, frames,
       render_s: +seconds.toFixed(2), real_time_ratio: +(3 / seconds).toFixed(2) }));
   }
+
+  // The same stimulus shown as a mannequin (WebGL through SwiftShader, then the same encoder).
+  await page.selectOption('#stim-display', 'mannequin');
+  await page.selectOption('#stim-format', 'webm');
+  await Promise.all([page.waitForEvent('download', { timeout: 300_000 }), page.click('#stim-render')]);
+  const body = JSON.parse(await page.getAttribute('#stimuli-panel', 'data-last-render'));
+  console.log(JSON.stringify({ bench: 'studio_render_3s_60fps', format: 'webm', display: 'mannequin', width: 1280, height: 720,
+    frames: body.frames, render_s: +body.seconds.toFixed(2), real_time_ratio: +(3 / body.seconds).toFixed(2) }));
+  await page.selectOption('#stim-display', 'dots');
 
   // The 12-stimulus set: base parameters and factors as in the reproducibility design.
   const { base, factors } = twelveStimuliDesign;

@@ -6,12 +6,14 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
-import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync, strFromU8 } from 'fflate';
-import { startApp, stopApp, openApp, screenshot } from '../support/browser.mjs';
+import { PNG } from 'pngjs';
+import validator from 'gltf-validator';
+import { startApp, stopApp, openApp, screenshot, artifactsDir } from '../support/browser.mjs';
 import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 import { readWebm, readMp4 } from '../support/media-container.mjs';
 import { describeFit } from '../../web/studio/refresh-rate.js';
@@ -120,6 +122,85 @@ test('the mannequin with its animation as GLB: one keyframe per frame, at k / fp
   assert.ok(channels.includes('rotation') && channels.includes('translation'));
   const meshes = gltf.nodes.filter((n) => n.mesh !== undefined).length;
   assert.ok(meshes >= 20, `${meshes} mesh nodes (body segments and joints)`);
+  // The Khronos glTF validator finds no error (warnings and infos are listed, not fatal).
+  const report = await validator.validateBytes(new Uint8Array(glb));
+  const errorsFound = report.issues.messages.filter((m) => m.severity === 0);
+  assert.equal(report.issues.numErrors, 0, JSON.stringify(errorsFound.slice(0, 5)));
+  console.log(`# gltf-validator ${report.validatorVersion}: ${report.issues.numErrors} errors, ${report.issues.numWarnings} warnings, ` +
+    `${report.issues.numInfos} infos; ${report.info?.animationCount} animation, ${report.info?.totalTriangleCount} triangles`);
+});
+
+// Frame 0 of a PNG sequence zip, decoded.
+const firstFrame = (bytes) => {
+  const zip = unzipSync(new Uint8Array(bytes));
+  return PNG.sync.read(Buffer.from(zip[Object.keys(zip).sort()[0]]));
+};
+const lit = (png, i) => png.data[i] + png.data[i + 1] + png.data[i + 2] > 3 * 40;  // not the black background
+
+test('shown as a mannequin: the dots\' camera and frame times, in the preview and the PNG frames', async () => {
+  // A view that exercises the camera: perspective, turned, from above, inverted and mirrored.
+  await setForm({ azimuthDeg: 60, elevationDeg: 15, facingDeg: 20 });
+  await page.selectOption('#stim-projection', 'perspective');
+  await page.check('#stim-inverted');
+  await page.check('#stim-mirrored');
+  const dots = firstFrame((await renderAndSave('png')).bytes);
+  await page.check('#stim-spatialScramble');
+  await page.selectOption('#stim-display', 'mannequin');
+  // The dot-only manipulations are switched off and disabled with the mannequin, and the page says why.
+  assert.equal(await page.isChecked('#stim-spatialScramble'), false);
+  assert.equal(await page.isDisabled('#stim-noiseDots'), true);
+  assert.match(await page.textContent('#stim-display-note'), /manipulations of dots only/);
+  const { name, bytes } = await renderAndSave('png');
+  assert.equal(name, 'stimulus_15frames_30fps_png.zip', 'the same frames and rate');
+  const body = firstFrame(bytes);
+  mkdirSync(artifactsDir, { recursive: true });
+  writeFileSync(join(artifactsDir, 'stimulus-mannequin-frame0.png'), PNG.sync.write(body));
+  writeFileSync(join(artifactsDir, 'stimulus-dots-frame0.png'), PNG.sync.write(dots));
+  // Every dot pixel of the dots' frame 0 is covered by the body in the mannequin's frame 0, and the
+  // body is much more than dots, inside the dots' box widened by a body's thickness.
+  let dotPixels = 0;
+  let covered = 0;
+  let bodyPixels = 0;
+  let outside = 0;
+  const box = { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity };
+  for (let y = 0; y < dots.height; y++) {
+    for (let x = 0; x < dots.width; x++) {
+      const i = (y * dots.width + x) * 4;
+      if (!lit(dots, i)) continue;
+      dotPixels++;
+      covered += lit(body, i);
+      Object.assign(box, { x0: Math.min(box.x0, x), x1: Math.max(box.x1, x), y0: Math.min(box.y0, y), y1: Math.max(box.y1, y) });
+    }
+  }
+  const margin = 0.15 * (box.y1 - box.y0);
+  for (let y = 0; y < body.height; y++) {
+    for (let x = 0; x < body.width; x++) {
+      if (!lit(body, (y * body.width + x) * 4)) continue;
+      bodyPixels++;
+      outside += x < box.x0 - margin || x > box.x1 + margin || y < box.y0 - margin || y > box.y1 + margin;
+    }
+  }
+  assert.ok(dotPixels > 100, `${dotPixels} dot pixels`);
+  assert.ok(covered >= 0.97 * dotPixels, `${covered} of ${dotPixels} dot pixels under the body`);
+  assert.ok(bodyPixels > 3 * dotPixels, `${bodyPixels} body pixels, ${dotPixels} dot pixels`);
+  assert.ok(outside <= 0.01 * bodyPixels, `${outside} of ${bodyPixels} body pixels outside the dots' box`);
+  console.log(`# mannequin frame 0: ${covered}/${dotPixels} dot pixels covered, ${bodyPixels} body pixels, ${outside} outside`);
+
+  // The preview: the mannequin's joints through its three.js camera land on the core's dots.
+  await page.click('#stim-preview-button');
+  await page.waitForFunction(() => document.getElementById('stim-preview').dataset.registrationPx, null, { timeout: 20_000 });
+  const registration = Number(await page.getAttribute('#stim-preview', 'data-registration-px'));
+  assert.ok(registration < 1, `joints ${registration} px from the dots`);
+  await page.waitForFunction(() => /land within/.test(document.getElementById('stim-status').textContent));
+  assert.match(await page.textContent('#stim-status'), /^Preview: 15 frames at 30 fps, a mannequin \(\d+ joints\), 320×240 px/);
+  await screenshot(page, '#stimuli-panel', 'stimulus-studio-mannequin');
+  await page.click('#stim-preview-button');
+  // Back to the dots' view for the tests below.
+  await page.selectOption('#stim-display', 'dots');
+  await page.selectOption('#stim-projection', 'orthographic');
+  await page.uncheck('#stim-inverted');
+  await page.uncheck('#stim-mirrored');
+  await setForm({ azimuthDeg: 90, elevationDeg: 0, facingDeg: 0 });
 });
 
 test('Cancel stops a render part way: nothing is saved and the page says so', async () => {

@@ -71,9 +71,9 @@ test('untrusted manifests and a different model are refused with a message', { s
     writeFileSync(path, typeof doc === 'string' ? doc : JSON.stringify(doc));
     return run(['stimuli', path, '--model', modelPath, '--out', join(dir, `out-${name}`)]);
   };
-  const newer = attempt({ ...manifest, version: 2 }, 'newer.json');
+  const newer = attempt({ ...manifest, version: 3 }, 'newer.json');
   assert.equal(newer.status, 1);
-  assert.match(newer.stderr, /newer\.json: error: version: the file is version 2, made by a newer Anechoic Lab/);
+  assert.match(newer.stderr, /newer\.json: error: version: the file is version 3, made by a newer Anechoic Lab/);
   const broken = attempt('{"format": "anechoic-lab-stimuli",\n "version": 1,, }', 'broken.json');
   assert.equal(broken.status, 1);
   assert.match(broken.stderr, /broken\.json:2:\d+: error: not valid JSON/);
@@ -94,4 +94,22 @@ test('untrusted manifests and a different model are refused with a message', { s
   assert.match(wrongModel.stderr, /this model's SHA-256 is [0-9a-f]{64}, the manifest was made with/);
   const usage = run(['stimuli', join(dir, 'design.json')]);
   assert.equal(usage.status, 2);
+});
+
+test('display as a design factor: dots and mannequin share their coordinates; dot-only manipulations are refused with the mannequin', { skip }, () => {
+  const design = { format: 'anechoic-lab-stimulus-design', version: 2, base: { duration: 0.2, durationUnit: 's', fps: 30, inverted: true },
+    factors: [{ name: 'shown', parameter: 'display', levels: ['dots', 'mannequin'] }] };
+  writeFileSync(join(dir, 'display.json'), JSON.stringify(design));
+  const made = run(['stimuli', join(dir, 'display.json'), '--model', model, '--out', join(dir, 'display'), '--no-bvh']);
+  assert.equal(made.status, 0, made.stderr);
+  const manifest = JSON.parse(readFileSync(join(dir, 'display', 'manifest.json'), 'utf8'));
+  assert.equal(manifest.version, 2);
+  assert.deepEqual(manifest.stimuli.map((st) => st.parameters.display), ['dots', 'mannequin']);
+  const rows = (st) => readFileSync(join(dir, 'display', st.files.csv), 'utf8').split('\n').slice(1).join('\n');
+  assert.equal(rows(manifest.stimuli[1]), rows(manifest.stimuli[0]), 'the same dots, shown two ways (the first line names the id)');
+  assert.match(readFileSync(join(dir, 'display', 'manifest.csv'), 'utf8').split('\n')[0], /(^|,)display(,|$)/);
+  writeFileSync(join(dir, 'noisy.json'), JSON.stringify({ ...design, base: { ...design.base, noiseDots: 5 } }));
+  const noisy = run(['stimuli', join(dir, 'noisy.json'), '--model', model, '--out', join(dir, 'noisy')]);
+  assert.equal(noisy.status, 1);
+  assert.match(noisy.stderr, /display: the mannequin shows the walker's body: spatialScramble, phaseScramble, lifetimeDots and noiseDots are dot-only manipulations/);
 });

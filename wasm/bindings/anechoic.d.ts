@@ -373,6 +373,10 @@ export interface MadeStimulus {
   /** Per dot: 0 walker, 1 lifetime, 2 noise. */
   kinds: Int32Array;
   screen: Float64Array;
+  /** The camera of `screen` (column-major 4x4, on positions in file units): clip = projection * view * (x, y, z, 1). */
+  view: Float64Array; projection: Float64Array; near: number; far: number;
+  /** Display mannequin only: every joint below the carrier in the dots' frame (file units, frames x joints x 3), and each walker dot's joint. */
+  body?: { jointNames: string[]; parents: Int32Array; positions: Float64Array; dotJoint: Int32Array };
 }
 
 /** The stimulus studio on one model (docs/stimuli.md); the same sets as `anechoic stimuli`. Caller deletes. */

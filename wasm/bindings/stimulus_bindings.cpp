@@ -4,7 +4,9 @@
 //     .designCount(designText) -> number                     refuses bad designs with the reader's message
 //     .expand(designText) -> [{id, parameters}]              parameters: JSON text of every field
 //     .make(designText, index, bvh) -> {id, csv, bvh, csvSha256, bvhSha256, frames, fps, durationSeconds,
-//           cycleSeconds, walkerHeightPx, dotSizePx, dots, kinds, screen: Float64Array frames x dots x 2 (px)}
+//           cycleSeconds, walkerHeightPx, dotSizePx, dots, kinds, screen: Float64Array frames x dots x 2 (px),
+//           view, projection: Float64Array(16) column-major (file units -> clip), near, far,
+//           body (display mannequin): {jointNames, parents, positions: frames x joints x 3 (file units), dotJoint}}
 //     .manifest(designText, modelFile, modelSha256) -> {json, csv}   of the stimuli made so far, by index
 //     .manifestPromise(manifestText) -> {appVersion, modelSha256, ids, csvSha256}
 //   sha256Hex(text) -> hex;  stimulusAppVersion() -> the version the manifests record
@@ -32,6 +34,20 @@ auto readerGuarded(F&& f) -> decltype(f()) {
             throw std::invalid_argument(error.diagnostic().toString());
         }
     });
+}
+
+val bodyToJs(const StimulusBody& body) {
+    val out = val::object();
+    val names = val::array();
+    for (const std::string& name : body.jointNames) names.call<void>("push", name);
+    out.set("jointNames", names);
+    out.set("parents", copyToTypedArray(body.parents));
+    std::vector<double> positions(body.position.size());
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i] = static_cast<double>(body.position[i]) * kPositionGrid;
+    out.set("positions", copyToTypedArray(positions));
+    out.set("dotJoint", copyToTypedArray(body.dotJoint));
+    return out;
 }
 
 class StimulusStudio {
@@ -80,6 +96,12 @@ public:
             std::vector<double> screen(st.screen.size());
             for (std::size_t i = 0; i < screen.size(); ++i) screen[i] = static_cast<double>(st.screen[i]) * kScreenGrid;
             out.set("screen", copyToTypedArray(screen));
+            const StimulusView view = stimulusView(st, all[index].spec);
+            out.set("view", copyToTypedArray(view.view, 16));
+            out.set("projection", copyToTypedArray(view.projection, 16));
+            out.set("near", view.nearPlane);
+            out.set("far", view.farPlane);
+            if (!st.body.position.empty()) out.set("body", bodyToJs(st.body));
             r.csv.clear();
             r.bvh.clear();
             made_[index] = std::move(r);

@@ -25,7 +25,7 @@ export function parseLevels(text, factor) {
 /** Factor parameters offered in the table ('' = levels are objects of parameters). */
 export function parameterChoices(styles) {
   return [
-    ...styles.map((s) => [`style.${s}`, `style: ${s}`]),
+    ...styles.map((s) => [`style.${s}`, `style: ${s}`]), ['display', 'show as (dots, mannequin)'],
     ['azimuthDeg', 'azimuth (°)'], ['elevationDeg', 'elevation (°)'], ['facingDeg', 'facing (°)'], ['dotSet', 'dot set'],
     ['projection', 'projection'], ['walkerHeight', 'walker height'], ['speed', 'speed (×)'], ['startPhase', 'start phase (cycles)'],
     ['fps', 'frame rate (fps)'], ['seed', 'seed'], ['', 'several parameters (levels: JSON objects)'],

@@ -1,7 +1,7 @@
 // The studio's parameter form, made from parameter-fields.js: fill(parameters) shows the core's
 // values, read() gives the parameters as typed (numbers that do not parse are passed on as text,
 // so the core's reader names the field that is wrong).
-import { parameterGroups } from './parameter-fields.js';
+import { parameterGroups, dotOnlyFields } from './parameter-fields.js';
 
 const idOf = (name) => `stim-${name}`;
 
@@ -42,6 +42,22 @@ export class DisplayForm {
     root.replaceChildren(...parameterGroups.map(([legend, fields]) =>
       element('fieldset', {}, [element('legend', { textContent: legend }), ...fields.map(row)])));
     this.fields = parameterGroups.flatMap(([, fields]) => fields);
+    const note = element('p', { id: 'stim-display-note', className: 'help', textContent: 'Mannequin: the walker\'s body, drawn by ' +
+      'the dots\' camera at the dots\' frame times; inversion, mirroring, facing and travel apply to it. Spatial and phase ' +
+      'scrambling, limited-lifetime dots and noise dots are manipulations of dots only: they are off with the mannequin.' });
+    this.#control('display').closest('.row').after(note);
+    this.#control('display').addEventListener('change', () => this.#showDisplay(true));
+  }
+
+  // The dot-only manipulations are disabled with the mannequin (and switched off when it is chosen).
+  #showDisplay(chosen) {
+    const body = this.#control('display').value === 'mannequin';
+    for (const name of dotOnlyFields) {
+      const control = this.#control(name);
+      control.disabled = body;
+      if (body && chosen && control.type === 'checkbox' && name !== 'noisePhase') control.checked = false;
+      if (body && chosen && (name === 'lifetimeDots' || name === 'noiseDots')) control.value = '0';
+    }
   }
 
   #control(name) {
@@ -58,6 +74,7 @@ export class DisplayForm {
       else control.value = String(value);
       if (field.withUnit) this.#control(field.withUnit).value = parameters[field.withUnit];
     }
+    this.#showDisplay(false);
   }
 
   /** The parameters as the person set them (every field). */

@@ -7,6 +7,8 @@ const choice = (...values) => values.map((v) => [v, v]);
 /** [group legend, [field]]; field: {name, label, unit, kind: number|choice|flag|colour|list|triple, options, step, withUnit}. */
 export const parameterGroups = [
   ['View', [
+    { name: 'display', label: 'Show as', kind: 'choice', options: [['dots', 'dots'], ['mannequin', 'mannequin (body)']],
+      help: 'the same stimulus as dots or as a body: the same camera, frame times, inversion, mirroring, facing and travel' },
     { name: 'azimuthDeg', label: 'Azimuth', unit: '°', kind: 'number', step: 1, help: '0 = in front, 90 = the walker\'s left side, any value' },
     { name: 'elevationDeg', label: 'Elevation', unit: '°', kind: 'number', step: 1, help: '−90..90, above (> 0) or below' },
     { name: 'facingDeg', label: 'Facing', unit: '°', kind: 'number', step: 1, help: 'the walker turned about the vertical' },
@@ -45,3 +47,6 @@ export const parameterGroups = [
     { name: 'seed', label: 'Seed', kind: 'number', step: 1, help: 'one seed for every random choice of the stimulus' },
   ]],
 ];
+
+/** Manipulations of the dots alone: off and disabled while the stimulus is shown as a mannequin (the core refuses them with it). */
+export const dotOnlyFields = ['spatialScramble', 'phaseScramble', 'lifetimeDots', 'lifetimeFrames', 'noiseDots', 'noiseRegion', 'noisePhase'];

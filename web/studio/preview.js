@@ -1,6 +1,7 @@
 // The live preview: the stimulus's own frames (the core's screen coordinates) drawn smaller on a
 // canvas in the panel, frame k shown from k / fps s after the start, looping. Before playback the
-// display's refresh rate is measured and the page says whether the stimulus's fps divides it.
+// display's refresh rate is measured and the page says whether the stimulus's fps divides it. A
+// stimulus shown as a mannequin is drawn by mannequin-painter.js with the core's camera.
 import { paintFrame } from './frame-painter.js';
 import { measureRefreshRate, describeFit } from './refresh-rate.js';
 
@@ -10,6 +11,7 @@ export class Preview {
   #stimulus = null;
   #running = false;
   #hz = null;
+  #painter = null;
 
   constructor(canvas, timing) {
     this.#canvas = canvas;
@@ -25,19 +27,32 @@ export class Preview {
     return this.#hz;
   }
 
+  /** Plays `stimulus`; returns, for a mannequin, how far (px) its joints land from the dots in frame 0. */
   async play(stimulus) {
     this.stop();
     this.#stimulus = stimulus;
+    delete this.#canvas.dataset.frame;  // set again by this playback's first frame
     const { width, height } = stimulus.parameters;
     const scale = Math.min(1, 640 / width);
     this.#canvas.width = Math.round(width * scale);
     this.#canvas.height = Math.round(height * scale);
     const ctx = this.#canvas.getContext('2d', { alpha: false });
-    paintFrame(ctx, stimulus, 0, scale);
+    let registration = null;
+    if (stimulus.body) {
+      const { MannequinPainter } = await import('./mannequin-painter.js');
+      this.#painter = new MannequinPainter(stimulus);
+      registration = this.#painter.registrationPx(0);
+      this.#canvas.dataset.registrationPx = String(registration);
+    } else {
+      delete this.#canvas.dataset.registrationPx;
+    }
+    const painter = this.#painter;
+    const paint = (k) => (painter ? painter.paint(ctx, k) : paintFrame(ctx, stimulus, k, scale));
+    paint(0);
     this.#running = true;
     this.#timing.textContent = 'Measuring the display\'s refresh rate…';
     const { hz } = await measureRefreshRate();
-    if (!this.#running || this.#stimulus !== stimulus) return;
+    if (!this.#running || this.#stimulus !== stimulus) return registration;
     this.#hz = hz;
     this.#timing.textContent = describeFit(stimulus.fps, hz);
     this.#canvas.dataset.refreshHz = String(hz);
@@ -45,14 +60,17 @@ export class Preview {
     const step = (now) => {
       if (!this.#running || this.#stimulus !== stimulus) return;
       const k = Math.floor(((now - start) / 1000) * stimulus.fps) % stimulus.frames;
-      paintFrame(ctx, stimulus, k, scale);
+      paint(k);
       this.#canvas.dataset.frame = String(k);
       requestAnimationFrame(step);
     };
     requestAnimationFrame(step);
+    return registration;
   }
 
   stop() {
     this.#running = false;
+    this.#painter?.dispose();
+    this.#painter = null;
   }
 }

@@ -46,7 +46,9 @@ const handlers = {
   // One stimulus of the design: its CSV (and BVH), hashes, timing and the screen coordinates to draw.
   async make({ design, index, bvh }) {
     const made = studioOrThrow().make(design, index, bvh);
-    return { ...made, transfer: [made.screen.buffer, made.kinds.buffer] };
+    const transfer = [made.screen.buffer, made.kinds.buffer];
+    if (made.body) transfer.push(made.body.positions.buffer);
+    return { ...made, transfer };
   },
 
   // Forgets the stimuli made so far: the next manifest lists only those made after this.

@@ -107,8 +107,14 @@ export class StudioPanel {
       const stimulus = await this.#session.make(this.singleDesign(), 0);
       button.textContent = 'Stop preview';
       const { width, height } = stimulus.parameters;
-      this.#say(`Preview: ${stimulus.frames} frames at ${stimulus.fps} fps, ${stimulus.dots} dots, ${width}×${height} px shown smaller.`);
-      await this.preview.play(stimulus);
+      const shown = stimulus.body ? `a mannequin (${stimulus.body.jointNames.length} joints)` : `${stimulus.dots} dots`;
+      const line = `Preview: ${stimulus.frames} frames at ${stimulus.fps} fps, ${shown}, ${width}×${height} px shown smaller.`;
+      this.#say(line);
+      const registration = await this.preview.play(stimulus);
+      if (registration !== null) {
+        this.#say(`${line} The mannequin's joints, through its three.js camera, land within ${registration.toFixed(4)} px ` +
+          `of the core's dots (frame 0).`, registration <= 1 ? 'info' : 'error');
+      }
     } catch (error) {
       this.#say(error.message, 'error');
     }

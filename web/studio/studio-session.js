@@ -4,7 +4,7 @@
 import { WasmClient } from '../wasm-client.js';
 import { stimulusMethods } from '../worker-protocol.js';
 
-export const designFormat = { format: 'anechoic-lab-stimulus-design', version: 1 };
+export const designFormat = { format: 'anechoic-lab-stimulus-design', version: 2 };
 
 export class StudioSession {
   #wasmBase;

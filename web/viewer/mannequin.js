@@ -9,13 +9,16 @@ const capsuleCapSegments = 4;
 const capsuleRadialSegments = 10;
 
 export class Mannequin {
-  /** skeleton: {jointNames, parents}; motion: {positions: frames x joints x 3, frameCount}. */
-  constructor({ jointNames, parents }, { positions, frameCount }, { color = 0xd9c9b6 } = {}) {
+  /**
+   * skeleton: {jointNames, parents}; motion: {positions: frames x joints x 3, frameCount}.
+   * headUp: -1 puts the head sphere below its joint (an inverted figure).
+   */
+  constructor({ jointNames, parents }, { positions, frameCount }, { color = 0xd9c9b6, jointColor = 0x8f7f70, headUp = 1 } = {}) {
     this.parents = parents;
     this.jointCount = parents.length;
     this.group = new THREE.Group();
     this.material = new THREE.MeshStandardMaterial({ color, roughness: 0.65, metalness: 0.05 });
-    this.jointMaterial = new THREE.MeshStandardMaterial({ color: 0x8f7f70, roughness: 0.7 });
+    this.jointMaterial = new THREE.MeshStandardMaterial({ color: jointColor, roughness: 0.7 });
     const height = bodyHeight(positions, this.jointCount, frameCount);
     this.bones = [];
     this.geometries = [];
@@ -51,7 +54,7 @@ export class Mannequin {
       if (radius <= 0) continue;
       const mesh = new THREE.Mesh(jointGeometry, isHead ? this.material : this.jointMaterial);
       mesh.scale.setScalar(isHead ? radius : radius * 1.05);
-      if (isHead) mesh.position.set(0, 0.04 * height, 0);
+      if (isHead) mesh.position.set(0, 0.04 * height * headUp, 0);
       const holder = new THREE.Group();
       holder.add(mesh);
       this.group.add(holder);

@@ -310,3 +310,77 @@ TEST(StimulusDots, FoundFromRolesOnTheBandaiLayout) {
         for (int j : joints) EXPECT_NE(model.skeleton.joints[j].name, "joint_Root") << "no dot on the dummy root";
     }
 }
+
+// The mannequin: its joints are the dots' joints (the same grid positions, with the same travel,
+// mirroring and inversion), and the view and projection matrices the page builds its three.js
+// camera from reproduce the core's screen coordinates.
+TEST(StimulusMannequin, BodyJointsAreTheDotsAndTheMatricesProjectThem) {
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        StimulusSpec s = baseSpec();
+        s.display = StimulusDisplay::Mannequin;
+        s.projection = projection;
+        s.inverted = s.mirrored = s.translating = true;
+        s.azimuthDeg = 60;
+        s.elevationDeg = 20;
+        s.facingDeg = 30;
+        const Stimulus st = computeStimulus(synthesizer(), s);
+        const StimulusBody& body = st.body;
+        const std::size_t B = body.jointNames.size();
+        ASSERT_GT(B, 15u);
+        ASSERT_EQ(body.parents.size(), B);
+        ASSERT_EQ(body.position.size(), static_cast<std::size_t>(st.frameCount) * B * 3);
+        ASSERT_EQ(body.dotJoint.size(), static_cast<std::size_t>(st.dotCount()));
+        EXPECT_EQ(std::count(body.parents.begin(), body.parents.end(), -1), 1) << "one root: the carrier";
+        const StimulusView v = stimulusView(st, s);
+        EXPECT_GT(v.nearPlane, 0);
+        double worst = 0;
+        for (int k = 0; k < st.frameCount; ++k) {
+            for (int d = 0; d < st.dotCount(); ++d) {
+                const int j = body.dotJoint[d];
+                ASSERT_GE(j, 0);
+                for (int a = 0; a < 3; ++a)
+                    ASSERT_EQ(body.position[(static_cast<std::size_t>(k) * B + j) * 3 + a], st.at(k, d, a))
+                        << "frame " << k << " dot " << d;
+                double p[4] = {0, 0, 0, 1}, e[4] = {0, 0, 0, 0}, clip[4] = {0, 0, 0, 0};
+                for (int a = 0; a < 3; ++a) p[a] = static_cast<double>(st.at(k, d, a)) * kPositionGrid;
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 4; ++c) e[r] += v.view[c * 4 + r] * p[c];
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 4; ++c) clip[r] += v.projection[c * 4 + r] * e[c];
+                const double x = (clip[0] / clip[3] + 1) / 2 * s.width, y = (1 - clip[1] / clip[3]) / 2 * s.height;
+                const std::size_t cell = (static_cast<std::size_t>(k) * st.dotCount() + d) * 2;
+                worst = std::max({worst, std::fabs(x - st.screen[cell] * kScreenGrid),
+                                  std::fabs(y - st.screen[cell + 1] * kScreenGrid)});
+                EXPECT_LT(std::fabs(clip[2] / clip[3]), 1.0) << "between the near and far planes";
+            }
+        }
+        EXPECT_LT(worst, 1e-3) << "px";  // the screen grid is 1e-4 px
+        // The CSV is the dots' (a manifest of a mannequin stimulus names the same coordinates).
+        StimulusSpec dots = s;
+        dots.display = StimulusDisplay::Dots;
+        const Stimulus plain = computeStimulus(synthesizer(), dots);
+        EXPECT_EQ(stimulusCsv(plain, "s", dots), stimulusCsv(st, "s", s));
+        EXPECT_TRUE(plain.body.position.empty());
+    }
+}
+
+TEST(StimulusMannequin, RefusesTheDotOnlyManipulations) {
+    auto refusal = [](void (*set)(StimulusSpec&)) -> std::string {
+        StimulusSpec s = baseSpec();
+        s.display = StimulusDisplay::Mannequin;
+        set(s);
+        try {
+            computeStimulus(synthesizer(), s);
+        } catch (const std::invalid_argument& error) {
+            return error.what();
+        }
+        return "";
+    };
+    for (auto set :
+         {+[](StimulusSpec& s) { s.spatialScramble = true; }, +[](StimulusSpec& s) { s.phaseScramble = true; },
+          +[](StimulusSpec& s) { s.lifetimeDots = 6, s.lifetimeFrames = 4; },
+          +[](StimulusSpec& s) { s.noiseDots = 5; }})
+        EXPECT_NE(refusal(set).find("display: the mannequin shows the walker's body"), std::string::npos)
+            << refusal(set);
+    EXPECT_EQ(refusal(+[](StimulusSpec& s) { s.inverted = s.mirrored = true; }), "") << "body manipulations apply";
+}

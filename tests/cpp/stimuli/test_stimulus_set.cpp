@@ -80,7 +80,7 @@ TEST(StimulusDesign, RefusesBadDocumentsWithAMessage) {
               std::string::npos);
     EXPECT_NE(refusal(R"({"format": "anechoic-lab-model", "version": 1})").find("is not anechoic-lab-stimulus-design"),
               std::string::npos);
-    EXPECT_NE(refusal(R"({"format": "anechoic-lab-stimuli", "version": 2})").find("newer"), std::string::npos);
+    EXPECT_NE(refusal(R"({"format": "anechoic-lab-stimuli", "version": 3})").find("newer"), std::string::npos);
     EXPECT_NE(refusal(R"({"format": "anechoic-lab-stimulus-design", "version": 1, "base": {"fsp": 60}})")
                   .find("base.fsp: is not a stimulus parameter"),
               std::string::npos);
@@ -133,4 +133,14 @@ TEST(StimulusManifest, RegeneratesEqualHashesAndRefusesTampering) {
     doc["stimuli"][0]["sha256"] = 7;
     EXPECT_THROW(manifestPromiseFromJson(doc.dump(), "m.json"), InputError);
     EXPECT_THROW(manifestPromiseFromJson(kDesign, "design.json"), InputError) << "a design is not a manifest";
+
+    // A version-1 manifest (before `display`) is still read, as dots, with the same hashes.
+    doc = nlohmann::json::parse(manifest);
+    EXPECT_EQ(doc["version"], 2);
+    EXPECT_EQ(doc["stimuli"][0]["parameters"]["display"], "dots");
+    doc["version"] = 1;
+    for (auto& st : doc["stimuli"]) st["parameters"].erase("display");
+    EXPECT_EQ(manifestPromiseFromJson(doc.dump(), "old.json").csvSha256, promise.csvSha256);
+    doc["stimuli"][0]["parameters"]["display"] = "mannequin";
+    EXPECT_THROW(manifestPromiseFromJson(doc.dump(), "m.json"), InputError) << "a display its design does not give";
 }

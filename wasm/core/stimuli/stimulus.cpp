@@ -327,6 +327,34 @@ void writeColumn(Stimulus& st, std::size_t dot, const std::vector<Grid3>& traj, 
 
 }  // namespace
 
+namespace {
+
+// The mannequin: every joint below the carrier (a dummy root above it would not move with the
+// body), sampled like the dots and centred on the same box, so a dot's joint is at the dot.
+void fillBody(Stimulus& st, const SynthesisModel& model, WalkerSampler& walker, const Timing& t,
+              const std::vector<int>& dotJoints, const Grid3& centre) {
+    const Motion& skeleton = model.skeleton;
+    std::vector<bool> aboveCarrier(skeleton.joints.size(), false);
+    for (int j = skeleton.joints[model.translationJoint].parent; j >= 0; j = skeleton.joints[j].parent)
+        aboveCarrier[j] = true;
+    std::vector<int> joints, indexOf(skeleton.joints.size(), -1);
+    StimulusBody& body = st.body;
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+        if (aboveCarrier[j]) continue;
+        indexOf[j] = static_cast<int>(joints.size());
+        joints.push_back(static_cast<int>(j));
+        body.jointNames.push_back(skeleton.joints[j].name);
+        const int parent = skeleton.joints[j].parent;
+        body.parents.push_back(parent >= 0 ? indexOf[parent] : -1);
+    }
+    for (int j : dotJoints) body.dotJoint.push_back(indexOf[j]);
+    const std::vector<Grid3> traj = trajectory(walker, t, joints, 0, centre);
+    body.position.reserve(traj.size() * 3);
+    for (const Grid3& p : traj) body.position.insert(body.position.end(), p.begin(), p.end());
+}
+
+}  // namespace
+
 Stimulus computeStimulus(const Synthesizer& synthesizer, const StimulusSpec& spec, const StimulusLimits& limits) {
     validateSpec(spec, limits);
     std::vector<std::string> labels;
@@ -416,20 +444,73 @@ Stimulus computeStimulus(const Synthesizer& synthesizer, const StimulusSpec& spe
     }
     if (lifetime) fillLifetimeDots(st, spec, base, labels, 0);
 
+    if (spec.display == StimulusDisplay::Mannequin) fillBody(st, synthesizer.model(), walker, t, joints, centre);
+
     const double middle = 0.5 * (t.cyclesAt(0) + t.cyclesAt(t.frames - 1));
+    const std::size_t B = st.body.jointNames.size();
     for (int k = 0; k < t.frames; ++k) {
         const std::int64_t travel = spec.translating ? walker.travelAt(t.cyclesAt(k)) - walker.travelAt(middle) : 0;
-        for (std::size_t d = 0; d < D; ++d) {
-            std::int64_t* p = &st.position[(static_cast<std::size_t>(k) * D + d) * 3];
-            if (st.dots[d].kind != DotKind::Noise) p[2] += travel;  // noise dots stay in their region
+        // The same travel, mirroring and inversion for the dots and the body.
+        auto place = [&](std::int64_t* p, bool travels) {
+            if (travels) p[2] += travel;
             if (spec.mirrored) p[0] = -p[0];
             if (spec.inverted) p[1] = -p[1];
-        }
+        };
+        for (std::size_t d = 0; d < D; ++d)  // noise dots stay in their region
+            place(&st.position[(static_cast<std::size_t>(k) * D + d) * 3], st.dots[d].kind != DotKind::Noise);
+        for (std::size_t j = 0; j < B; ++j) place(&st.body.position[(static_cast<std::size_t>(k) * B + j) * 3], true);
     }
     const Camera camera = makeCamera(spec, st.boxMax[1] - st.boxMin[1], st.walkerHeightPx);
     st.screen.assign(cells * 2, 0);
     for (std::size_t cell = 0; cell < cells; ++cell) project(camera, &st.position[cell * 3], &st.screen[cell * 2]);
     return st;
+}
+
+StimulusView stimulusView(const Stimulus& st, const StimulusSpec& spec) {
+    const Camera c = makeCamera(spec, st.boxMax[1] - st.boxMin[1], st.walkerHeightPx);
+    // How far each point is in front of the walker's centre, towards the camera (grid steps).
+    const std::vector<std::int64_t>& points = st.body.position.empty() ? st.position : st.body.position;
+    double nearest = -INFINITY, farthest = INFINITY;
+    for (std::size_t i = 0; i + 2 < points.size(); i += 3) {
+        const double x = static_cast<double>(points[i]), y = static_cast<double>(points[i + 1]);
+        const double z = static_cast<double>(points[i + 2]);
+        const double w[3] = {c.facingCos * x + c.facingSin * z, y, -c.facingSin * x + c.facingCos * z};
+        const double towards = c.back[0] * w[0] + c.back[1] * w[1] + c.back[2] * w[2];
+        nearest = std::max(nearest, towards);
+        farthest = std::min(farthest, towards);
+    }
+    if (!(nearest >= farthest)) nearest = farthest = 0;
+    // The body reaches past its joints by its radii (under a tenth of its height).
+    const double margin = 0.25 * static_cast<double>(std::max<std::int64_t>(st.boxMax[1] - st.boxMin[1], 1));
+    // Orthographic: any distance in front of the nearest point gives the same image.
+    const double distance = c.perspective ? c.distance : nearest + 2 * margin;
+    double nearPlane = distance - nearest - margin, farPlane = distance - farthest + margin;
+    if (c.perspective) nearPlane = std::max(nearPlane, 0.25 * (distance - nearest));
+    StimulusView v{};
+    const double facing[3][3] = {{c.facingCos, 0, c.facingSin}, {0, 1, 0}, {-c.facingSin, 0, c.facingCos}};
+    const double* rows[3] = {c.right, c.up, c.back};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            v.view[j * 4 + i] = rows[i][0] * facing[0][j] + rows[i][1] * facing[1][j] + rows[i][2] * facing[2][j];
+    v.view[14] = -distance * kPositionGrid;
+    v.view[15] = 1;
+    v.nearPlane = nearPlane * kPositionGrid;
+    v.farPlane = farPlane * kPositionGrid;
+    const double n = v.nearPlane, f = v.farPlane;
+    // Pixels per file unit (orthographic) or the focal length in px (perspective).
+    const double scale = c.perspective ? c.scale : c.scale / kPositionGrid;
+    v.projection[0] = 2 * scale / spec.width;
+    v.projection[5] = 2 * scale / spec.height;
+    if (c.perspective) {
+        v.projection[10] = -(f + n) / (f - n);
+        v.projection[11] = -1;
+        v.projection[14] = -2 * f * n / (f - n);
+    } else {
+        v.projection[10] = -2 / (f - n);
+        v.projection[14] = -(f + n) / (f - n);
+        v.projection[15] = 1;
+    }
+    return v;
 }
 
 std::string stimulusCsv(const Stimulus& st, const std::string& id, const StimulusSpec& spec) {

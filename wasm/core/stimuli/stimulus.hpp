@@ -28,6 +28,24 @@ struct StimulusDot {
     double phase = 0;   // cycles added to the gait phase (phase scrambling, noise phases)
 };
 
+// The mannequin (display mannequin): every joint of the skeleton below the carrier (no dummy root),
+// in the dots' frame with the same travel, mirroring and inversion, at the same frame times.
+struct StimulusBody {
+    std::vector<std::string> jointNames;
+    std::vector<int> parents;            // index into jointNames, -1 for the carrier
+    std::vector<std::int64_t> position;  // kPositionGrid steps: frames x joints x 3
+    std::vector<int> dotJoint;           // per walker dot: its joint's index in jointNames
+};
+
+// The camera that projects the dots, as 4x4 matrices (column-major, as OpenGL and three.js store
+// them) on positions in file units (the CSV's x, y, z): clip = projection * view * (x, y, z, 1),
+// screen px = ((ndc_x + 1) / 2 * width, (1 - ndc_y) / 2 * height). The view includes the facing
+// turn; near and far enclose the walker (body or dots) over the whole stimulus.
+struct StimulusView {
+    double view[16], projection[16];
+    double nearPlane = 0, farPlane = 0;
+};
+
 struct Stimulus {
     int frameCount = 0;
     double fps = 0;
@@ -44,6 +62,7 @@ struct Stimulus {
     std::vector<int> life, segment;
     std::vector<double> along;
     std::int64_t boxMin[3] = {0, 0, 0}, boxMax[3] = {0, 0, 0};  // the unmanipulated walker's dots
+    StimulusBody body;                                          // display mannequin only (empty for dots)
 
     int dotCount() const { return static_cast<int>(dots.size()); }
     std::int64_t at(int frame, int dot, int axis) const {
@@ -58,6 +77,9 @@ std::vector<int> stimulusDotJoints(const SynthesisModel& model, const StimulusSp
 
 // Throws std::invalid_argument for an invalid spec, an unknown style or roles the skeleton lacks.
 Stimulus computeStimulus(const Synthesizer& synthesizer, const StimulusSpec& spec, const StimulusLimits& limits = {});
+
+// The camera of computeStimulus's screen coordinates (same spec, same stimulus).
+StimulusView stimulusView(const Stimulus& stimulus, const StimulusSpec& spec);
 
 // One row per dot per frame: frame,time_s,dot,kind,label,life,x,y,z,screen_x,screen_y after a
 // "#" line stating the id, frame count, fps and units.

@@ -144,6 +144,9 @@ void setParameter(StimulusSpec& s, const std::string& key, const json& v, const 
         for (int a = 0; a < 3; ++a) s.noiseRegion[a] = number(v[a], at + "[" + std::to_string(a) + "]");
     } else if (key == "noisePhase") {
         s.noisePhase = flag(v, at);
+    } else if (key == "display") {
+        s.display = choice<StimulusDisplay>(
+            v, at, {{"dots", StimulusDisplay::Dots}, {"mannequin", StimulusDisplay::Mannequin}});
     } else if (key == "seed") {
         if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<std::uint64_t>() >= (1ull << 53))
             fail(at, "must be an integer in 0..2^53-1");
@@ -224,7 +227,8 @@ std::string specToJson(const StimulusSpec& s) {
               {"noiseDots", s.noiseDots},
               {"noiseRegion", s.noiseRegion},
               {"noisePhase", s.noisePhase},
-              {"seed", s.seed}};
+              {"seed", s.seed},
+              {"display", s.display == StimulusDisplay::Dots ? "dots" : "mannequin"}};
     return j.dump();
 }
 
@@ -252,6 +256,11 @@ void validateSpec(const StimulusSpec& s, const StimulusLimits& limits) {
     require(s.dotSet != DotSet::Custom || !s.customDots.empty(), "customDots", "non-empty for dotSet custom");
     require(static_cast<int>(s.customDots.size()) <= limits.maxDots, "customDots", "at most maxDots");
     require(s.seed < (1ull << 53), "seed", "below 2^53 (with the repetition added)");
+    if (s.display == StimulusDisplay::Mannequin &&
+        (s.spatialScramble || s.phaseScramble || s.lifetimeDots > 0 || s.noiseDots > 0))
+        fail("display",
+             "the mannequin shows the walker's body: spatialScramble, phaseScramble, lifetimeDots and noiseDots "
+             "are dot-only manipulations (switch them off, or show dots)");
 }
 
 StimulusDesign designFromJson(const std::string& source, const std::string& fileName, const StimulusLimits& limits) {
@@ -427,7 +436,10 @@ ManifestPromise manifestPromiseFromJson(const std::string& text, const std::stri
         if (!id.is_string() || id.get<std::string>() != expected[i].id)
             throw refuse(at + ".id must be '" + expected[i].id + "'");
         // The listed parameters must be what the design gives (a hand-edited list would not regenerate).
-        if (!parameters.is_object() || parameters != json::parse(specToJson(expected[i].spec)))
+        // Version 1 manifests list no `display`: their stimuli are dots.
+        json listed = parameters;
+        if (listed.is_object() && !listed.contains("display")) listed["display"] = "dots";
+        if (!listed.is_object() || listed != json::parse(specToJson(expected[i].spec)))
             throw refuse(at + ".parameters differ from what the manifest's design gives for " + expected[i].id);
         if (!hashes.is_object() || !hashes.value("csv", json()).is_string())
             throw refuse(at + ".sha256.csv must be a string");

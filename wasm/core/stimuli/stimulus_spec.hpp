@@ -14,6 +14,9 @@ enum class DotSet { Johansson13, Troje15, AllJoints, Custom };
 enum class Projection { Orthographic, Perspective };
 enum class SizeUnit { Pixels, Degrees };  // degrees of visual angle (viewingDistanceCm, pixelsPerCm)
 enum class DurationUnit { Cycles, Seconds };
+// Dots, or the mannequin (the body drawn by the dots' camera at the dots' frame times; dot-only
+// manipulations are refused with it).
+enum class StimulusDisplay { Dots, Mannequin };
 
 struct StimulusSpec {
     std::map<std::string, double> style;  // style name -> slider value; unlisted styles 0
@@ -42,6 +45,7 @@ struct StimulusSpec {
     std::array<double, 3> noiseRegion = {{1.5, 1, 1.5}};  // x walker's half-extents (lateral, vertical, depth)
     bool noisePhase = true;                               // noise dots move at random phases
     std::uint64_t seed = 1;                               // below 2^53, so JavaScript holds it exactly
+    StimulusDisplay display = StimulusDisplay::Dots;      // version 1 files have no such field: dots
 };
 
 // What the page and the CLI refuse before any work (untrusted manifests and designs).
@@ -77,7 +81,7 @@ struct DesignedStimulus {
 
 constexpr const char* kDesignFormat = "anechoic-lab-stimulus-design";
 constexpr const char* kManifestFormat = "anechoic-lab-stimuli";
-constexpr int kStimulusFormatVersion = 1;
+constexpr int kStimulusFormatVersion = 2;  // 2: `display` (dots or mannequin); 1 is read as dots
 
 // Parameters from a JSON object over `base` (unknown names, wrong types and values out of range
 // throw std::invalid_argument naming the field); the spec as a JSON object of every field.
