@@ -106,6 +106,8 @@ test('the mannequin with its animation as GLB: one keyframe per frame, at k / fp
   assert.equal(download.suggestedFilename(), 'mannequin_15frames_30fps.glb');
   const glb = readFileSync(await download.path());
   assert.equal(glb.toString('latin1', 0, 4), 'glTF');
+  mkdirSync(artifactsDir, { recursive: true });
+  writeFileSync(join(artifactsDir, 'stimulus-mannequin.glb'), glb);  // for a look in Blender or a glTF viewer
   const jsonLength = glb.readUInt32LE(12);
   const gltf = JSON.parse(glb.toString('utf8', 20, 20 + jsonLength));
   assert.equal(gltf.animations.length, 1);
@@ -138,8 +140,10 @@ const firstFrame = (bytes) => {
 const lit = (png, i) => png.data[i] + png.data[i + 1] + png.data[i + 2] > 3 * 40;  // not the black background
 
 test('shown as a mannequin: the dots\' camera and frame times, in the preview and the PNG frames', async () => {
-  // A view that exercises the camera: perspective, turned, from above, inverted and mirrored.
-  await setForm({ azimuthDeg: 60, elevationDeg: 15, facingDeg: 20 });
+  // A view that exercises the camera: perspective, turned, from above, inverted and mirrored; one
+  // frame (1/30 s) at phase 0.3 keeps it cheap (every frame's body = dots is the native test's).
+  // (320x240 at 30 fps, durations in s, from the tests above.)
+  await setForm({ azimuthDeg: 60, elevationDeg: 15, facingDeg: 20, startPhase: 0.3, duration: 1 / 30 });
   await page.selectOption('#stim-projection', 'perspective');
   await page.check('#stim-inverted');
   await page.check('#stim-mirrored');
@@ -151,9 +155,8 @@ test('shown as a mannequin: the dots\' camera and frame times, in the preview an
   assert.equal(await page.isDisabled('#stim-noiseDots'), true);
   assert.match(await page.textContent('#stim-display-note'), /manipulations of dots only/);
   const { name, bytes } = await renderAndSave('png');
-  assert.equal(name, 'stimulus_15frames_30fps_png.zip', 'the same frames and rate');
+  assert.equal(name, 'stimulus_1frames_30fps_png.zip', 'the same frames and rate');
   const body = firstFrame(bytes);
-  mkdirSync(artifactsDir, { recursive: true });
   writeFileSync(join(artifactsDir, 'stimulus-mannequin-frame0.png'), PNG.sync.write(body));
   writeFileSync(join(artifactsDir, 'stimulus-dots-frame0.png'), PNG.sync.write(dots));
   // Every dot pixel of the dots' frame 0 is covered by the body in the mannequin's frame 0, and the
@@ -192,15 +195,14 @@ test('shown as a mannequin: the dots\' camera and frame times, in the preview an
   const registration = Number(await page.getAttribute('#stim-preview', 'data-registration-px'));
   assert.ok(registration < 1, `joints ${registration} px from the dots`);
   await page.waitForFunction(() => /land within/.test(document.getElementById('stim-status').textContent));
-  assert.match(await page.textContent('#stim-status'), /^Preview: 15 frames at 30 fps, a mannequin \(\d+ joints\), 320×240 px/);
-  await screenshot(page, '#stimuli-panel', 'stimulus-studio-mannequin');
+  assert.match(await page.textContent('#stim-status'), /^Preview: 1 frames at 30 fps, a mannequin \(\d+ joints\), 320×240 px/);
   await page.click('#stim-preview-button');
   // Back to the dots' view for the tests below.
   await page.selectOption('#stim-display', 'dots');
   await page.selectOption('#stim-projection', 'orthographic');
   await page.uncheck('#stim-inverted');
   await page.uncheck('#stim-mirrored');
-  await setForm({ azimuthDeg: 90, elevationDeg: 0, facingDeg: 0 });
+  await setForm({ azimuthDeg: 90, elevationDeg: 0, facingDeg: 0, startPhase: 0, duration: 0.5 });
 });
 
 test('Cancel stops a render part way: nothing is saved and the page says so', async () => {
