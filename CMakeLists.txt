@@ -148,11 +148,14 @@ else()
   target_compile_definitions(anechoic PRIVATE ANECHOIC_APP_VERSION="${ANECHOIC_APP_VERSION}")
   install(TARGETS anechoic RUNTIME DESTINATION bin)
 
-  # Native benchmarks: each bench/bench_*.cpp is its own executable (run by npm run bench).
+  # Native benchmarks: each bench/bench_*.cpp is its own executable, built and run by npm run bench
+  # (target native_benchmarks), not by the default build that the tests need.
   file(GLOB ANECHOIC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/bench_*.cpp)
+  add_custom_target(native_benchmarks)
   foreach(src ${ANECHOIC_BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
+    add_executable(${name} EXCLUDE_FROM_ALL ${src})
+    add_dependencies(native_benchmarks ${name})
     target_link_libraries(${name} PRIVATE anechoic_core Threads::Threads)
     target_compile_options(${name} PRIVATE -Wall -Wextra)
     target_compile_definitions(${name} PRIVATE ANECHOIC_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")

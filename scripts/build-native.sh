@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the native core, tests and CLI into build/native. Incremental.
+# Builds the native core, tests and CLI into build/native (or only the targets given: --target anechoic). Incremental.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p build
@@ -8,4 +8,4 @@ flock 9
 if [ ! -f build/native/build.ninja ]; then
   cmake --preset native >/dev/null
 fi
-cmake --build --preset native
+cmake --build --preset native "$@"

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Every test: the style check, C++ (ctest), the wasm module under Node, the page in headless Chromium.
-# Two lanes run side by side, each stage after the one it needs: native (build -> ctest -> sanitizer run)
-# and web (wasm build -> front-end build -> Node tests, which also run the native CLI, so they wait for
-# the native build). The browser tests start as soon as the web lane is done (they need the wasm, dist/
-# and the CLI, not the sanitizer run), two files at a time, the longest first; the tests that time
-# frames measure the page's own behaviour under load (render scale, readout rate), not the machine.
-# Every stage runs even when another fails; the exit code is non-zero if any did.
+# Two lanes run side by side, each stage after the one it needs, the longest work (the browser tests)
+# started first:
+#   native: CLI -> the rest of the build -> ctest -> Node tests (need the wasm) -> sanitizer run
+#   web:    wasm build -> front-end build -> browser tests (need dist/ and the CLI), two files at a time,
+#           the longest first.
+# Everything is CPU-bound on a 2-core machine, so the order only decides what finishes last; the tests
+# that time frames measure the page's own behaviour under load (render scale, readout rate), not the
+# machine. Every stage runs even when another fails; the exit code is non-zero if any did.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 logs=build/test-logs
 mkdir -p "$logs"
-rm -f "$logs"/*.failed "$logs/native-build.done"
+rm -f "$logs"/*.failed "$logs"/*.done
 
 # stage LANE NAME COMMAND...: runs the command, its output to the lane's log, and records a failure.
 stage() {
@@ -26,17 +28,34 @@ stage() {
 }
 
 native_lane() {
-  stage native "native build" bash scripts/build-native.sh
-  touch "$logs/native-build.done"
+  stage native "native build: the CLI" bash scripts/build-native.sh --target anechoic
+  touch "$logs/cli.done"
+  stage native "native build: tests" bash scripts/build-native.sh
   stage native "C++ tests (ctest)" ctest --preset native -j 2
+  wait_for wasm.done
+  stage native "wasm module under Node (and the native CLI)" node --test tests/js/
   stage native "BVH parser under ASan + UBSan" bash scripts/test-sanitize.sh
 }
 
 web_lane() {
   stage web "wasm build" bash scripts/build-wasm.sh
+  touch "$logs/wasm.done"
   stage web "front-end build" npx vite build --logLevel warn
-  while [ ! -f "$logs/native-build.done" ]; do sleep 2; done
-  stage web "wasm module under Node (and the native CLI)" node --test tests/js/
+  wait_for cli.done
+  browser_tests
+}
+
+wait_for() { while [ ! -f "$logs/$1" ]; do sleep 2; done; }
+
+# The longest files first, so that two at a time finish together; every other file after them.
+browser_tests() {
+  local first=(workflow instant stimulus-studio accessibility first-use validation figures session-state layout compare tour units-matrix)
+  local files=() name file
+  for name in "${first[@]}"; do [ -f "tests/e2e/$name.test.mjs" ] && files+=("tests/e2e/$name.test.mjs"); done
+  for file in tests/e2e/*.test.mjs; do
+    case " ${files[*]} " in *" $file "*) ;; *) files+=("$file") ;; esac
+  done
+  stage web "browser end-to-end (headless Chromium)" node --test --test-concurrency=2 "${files[@]}"
 }
 
 stage main "format and lint" bash scripts/lint.sh
@@ -46,22 +65,12 @@ native_lane > "$logs/native.log" 2>&1 &
 native_pid=$!
 web_lane > "$logs/web.log" 2>&1 &
 web_pid=$!
-wait "$web_pid"
-printf '\n######## web lane (wasm build, front-end build, Node tests)\n'
-cat "$logs/web.log"
-
-# The longest files first, so that two at a time finish together; every other file after them.
-first=(workflow instant stimulus-studio accessibility first-use validation figures session-state layout compare tour units-matrix)
-e2e_files=()
-for name in "${first[@]}"; do [ -f "tests/e2e/$name.test.mjs" ] && e2e_files+=("tests/e2e/$name.test.mjs"); done
-for file in tests/e2e/*.test.mjs; do
-  case " ${e2e_files[*]} " in *" $file "*) ;; *) e2e_files+=("$file") ;; esac
-done
-stage main "browser end-to-end (headless Chromium)" node --test --test-concurrency=2 "${e2e_files[@]}"
-
 wait "$native_pid"
-printf '\n######## native lane (build, ctest, sanitizers)\n'
+printf '\n######## native lane (CLI, build, ctest, Node tests, sanitizers)\n'
 cat "$logs/native.log"
+wait "$web_pid"
+printf '\n######## web lane (wasm build, front-end build, browser tests)\n'
+cat "$logs/web.log"
 
 failed=$(cat "$logs"/*.failed 2>/dev/null | paste -sd ',' -)
 if [ -n "$failed" ]; then

@@ -156,6 +156,9 @@ const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), {
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
 const sweep = new BackgroundSweep({ wasmBase });
 
+// What the worker needs of each file to build X again (results not fitted in this worker).
+const filesForMatrix = (files) => files.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits }));
+
 // Fig. 1 for `results` (the object the store keeps), kept with them and in the cache once done.
 // matrixFiles: the files X is built from when the worker has no fit of them (results from the cache).
 function startSweep(results, matrixFiles) {
@@ -208,7 +211,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
     // when Fig. 1 needs it), and the model is sent at once (the plots are drawn meanwhile).
     const modelLoaded = entry && Promise.all([client.call('forgetResults'), client.call('loadModel', { text: entry.modelText })]);
     if (entry) await modelLoaded;
-    const files = entry ? store.inUse.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits })) : null;
+    const files = entry ? filesForMatrix(store.inUse) : null;
     if (results.sweep) {
       sweep.show(analysis.results, results.sweep, settings, results.validation);
       if (results.validation) analysis.showValidation(results.validation);
@@ -297,6 +300,9 @@ async function start() {
       store.setGaitOptions({ useLoopingClips: $('set-loops').checked });
       analysis.showResults(r.summary, r.settings, r.key ?? null);
       if (r.sweep) sweep.show(analysis.results, r.sweep, r.settings, r.validation ?? null);
+      // Reloaded before Fig. 1 was done: offered again, built from the files (the worker holds no fit),
+      // while they are still the files these results are of.
+      else if (r.dataKey === store.dataKey()) sweep.offer(analysis.results, () => startSweep(r, filesForMatrix(store.inUse)));
       if (r.validation) analysis.showValidation(r.validation);
       if (r.modelText) {
         const { model } = await client.call('loadModel', { text: r.modelText });

@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { startApp, stopApp, screenshot, changedFraction } from '../support/browser.mjs';
+import { startApp, stopApp, screenshot, changedFraction, precomputedContext } from '../support/browser.mjs';
 import { loadWasm } from '../support/wasm.mjs';
 
 let server;
@@ -33,10 +33,15 @@ function brightFraction(image) {
 
 const primaryButton = [0x1f, 0x5f, 0x86]; // button.primary in styles.css
 
-for (const [width, height] of [[1280, 720], [1920, 1080]]) {
+// At 1280×720 the visitor analyses the demo walks live (as with their own files, or "Re-run live"); at
+// 1920×1080 the page opens as a first visit does, with the demo's analysis precomputed when the page was
+// built (one live demo analysis is enough: it is the costliest step of the browser tests).
+for (const [width, height, shipped] of [[1280, 720, false], [1920, 1080, true]]) {
   const size = `${width}x${height}`;
-  test(`first use at ${width}×${height}: demo walks → Analyse → angry → Save BVH, and the BVH walks`, async (t) => {
-    const context = await browser.newContext({ viewport: { width, height }, acceptDownloads: true });
+  const path = shipped ? 'the precomputed analysis' : 'Analyse';
+  test(`first use at ${width}×${height}: demo walks → ${path} → angry → Save BVH, and the BVH walks`, async (t) => {
+    const options = { viewport: { width, height }, acceptDownloads: true };
+    const context = shipped ? await precomputedContext(browser, options) : await browser.newContext(options);
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (error) => errors.push(error.message));
@@ -56,28 +61,37 @@ for (const [width, height] of [[1280, 720], [1920, 1080]]) {
     // 1. Opened: the demo walks are listed and one plays; the sliders' panel explains itself and offers the next step.
     await page.getByText(/^195 files: 195 loaded/).waitFor({ timeout: 60_000 });
     const styles = page.getByRole('region', { name: 'Emotional style' });
-    await styles.getByText('The sliders appear once the walks are analysed').waitFor();
-    const analyse = styles.getByRole('button', { name: 'Analyse the walks' });
-    await onScreen(analyse, 'the "Analyse the walks" button');
-    await page.waitForTimeout(300);
-    const opened = await screenshot(page, 'body', `first-use-${size}-1-opened`);
-    const stage = await screenshot(page, '#viewport', `first-use-${size}-1a-opened-stage`);
-    assert.ok(brightFraction(stage) > 0.01, `no walker drawn on opening (${brightFraction(stage)})`);
-    const button = await screenshot(page, '#styles-analyse', `first-use-${size}-1b-analyse-button`);
-    assert.ok(colourFraction(button, primaryButton) > 0.5, 'the "Analyse the walks" button is not drawn as the primary action');
-    assert.ok(colourFraction(opened, primaryButton) < 0.01, 'the primary colour is spread over the page');
-
-    // 2. Analyse: the Analyse tab opens with its progress bar; the sliders appear when it is done.
-    await analyse.click();
-    interactions++;
-    await page.getByRole('tab', { name: /Analyse/, selected: true }).waitFor();
-    await page.getByRole('progressbar').waitFor({ timeout: 10_000 });
-    await screenshot(page, 'body', `first-use-${size}-2-analysing`);
     const angry = page.getByRole('slider', { name: 'angry', exact: true });
-    await angry.waitFor({ timeout: 300_000 });
-    await page.getByText(/^Done in [\d.]+ s\. Next: move the style sliders on the right/).waitFor();
-    await onScreen(angry, 'the angry slider');
-    await screenshot(page, 'body', `first-use-${size}-3-analysed`);
+    if (shipped) {
+      await page.getByText(/^Demo corpus \(195 walks\) with its precomputed analysis/).waitFor({ timeout: 60_000 });
+      await onScreen(angry, 'the angry slider');
+      await page.waitForTimeout(300);
+      const stage = await screenshot(page, '#viewport', `first-use-${size}-1a-opened-stage`);
+      assert.ok(brightFraction(stage) > 0.01, `no walker drawn on opening (${brightFraction(stage)})`);
+      await screenshot(page, 'body', `first-use-${size}-3-analysed`);
+    } else {
+      await styles.getByText('The sliders appear once the walks are analysed').waitFor();
+      const analyse = styles.getByRole('button', { name: 'Analyse the walks' });
+      await onScreen(analyse, 'the "Analyse the walks" button');
+      await page.waitForTimeout(300);
+      const opened = await screenshot(page, 'body', `first-use-${size}-1-opened`);
+      const stage = await screenshot(page, '#viewport', `first-use-${size}-1a-opened-stage`);
+      assert.ok(brightFraction(stage) > 0.01, `no walker drawn on opening (${brightFraction(stage)})`);
+      const button = await screenshot(page, '#styles-analyse', `first-use-${size}-1b-analyse-button`);
+      assert.ok(colourFraction(button, primaryButton) > 0.5, 'the "Analyse the walks" button is not drawn as the primary action');
+      assert.ok(colourFraction(opened, primaryButton) < 0.01, 'the primary colour is spread over the page');
+
+      // 2. Analyse: the Analyse tab opens with its progress bar; the sliders appear when it is done.
+      await analyse.click();
+      interactions++;
+      await page.getByRole('tab', { name: /Analyse/, selected: true }).waitFor();
+      await page.getByRole('progressbar').waitFor({ timeout: 10_000 });
+      await screenshot(page, 'body', `first-use-${size}-2-analysing`);
+      await angry.waitFor({ timeout: 300_000 });
+      await page.getByText(/^Done in [\d.]+ s\. Next: move the style sliders on the right/).waitFor();
+      await onScreen(angry, 'the angry slider');
+      await screenshot(page, 'body', `first-use-${size}-3-analysed`);
+    }
 
     // 3. angry = 1: the value reads 1.00 next to its name and the walker changes (paused only to compare pixels).
     const pause = page.getByRole('button', { name: 'Pause' });
@@ -105,6 +119,7 @@ for (const [width, height] of [[1280, 720], [1920, 1080]]) {
 
     // Looking around afterwards: the Emotions tab opens at its title even though the Analyse tab was
     // scrolled down to its plots, and the Analyse tab comes back where it was left.
+    if (shipped) await page.getByRole('tab', { name: /Analyse/ }).click();
     await page.getByRole('tab', { name: /Analyse/ }).hover();
     await page.mouse.move(100, height / 2);
     await page.mouse.wheel(0, 400);

@@ -4,7 +4,8 @@
 // and sliders away; a failed model takes the old sliders away; results say what they came from
 // and turn "out of date" (with one button to re-run) when the files in use change; exports keep a
 // style value's decimals and the marker CSV follows the frames per second and cycles asked for;
-// a reload restores the slider values, Fig. 1, the camera, the display mode and the open tab.
+// a reload restores the slider values, Fig. 1 (offered again if the reload came before it was done),
+// the camera, the display mode and the open tab.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
@@ -191,13 +192,20 @@ test('exports: a style value keeps its decimals; the marker CSV has the frames p
   await context.close();
 });
 
-test('a reload restores the slider values, Fig. 1, the camera, the display mode and the open tab', async () => {
+test('a reload restores the slider values, Fig. 1 (or offers it again), the camera, the display mode and the open tab', async () => {
   const { page, errors } = await openApp(browser, server.url);
   await clearApp(page);
   await dropFiles(page, 'body', demoFiles());
   await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('10 files: 10 loaded'));
   await analyse(page);
+  // Reloaded while Fig. 1 is computed: the results come back and Fig. 1 is offered again, built from the same files.
+  await page.waitForFunction(() => document.body.dataset.sweep === 'running');
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
+  await page.click('#tab-analysis');
+  await page.getByRole('button', { name: 'Compute Fig. 1' }).click();
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 });
+  assert.equal(await page.locator('#sweep-figure figure.plot').count(), 1);
   await page.getByRole('slider', { name: 'sad', exact: true }).fill('0.75');
   await page.waitForFunction(() => document.body.dataset.synthStyles === 'sad-0.75');
   await page.getByLabel('Point lights').check();

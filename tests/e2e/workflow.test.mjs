@@ -142,10 +142,11 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.setInputFiles('#model-input', { name: 'model.json', mimeType: 'application/json', buffer: Buffer.from(modelText) });
   await page.waitForFunction(() => document.body.dataset.loaded === 'synthesis');
 
-  // Fig. 1, computed in the background meanwhile: four methods, n = 1..8, anechoic above PCA at n = 3.
+  // Fig. 1, computed in the background meanwhile, drawn cell by cell: PCA for every n, then n = 1 of the
+  // other three methods. (The whole 195-walk sweep takes minutes of CPU; the pool's rows are checked
+  // against the core's on 10 walks in instant.test.mjs.)
   await page.click('#tab-analysis');
-  // 240 s was not enough on the shared machine at a load average of about 20 (two cores).
-  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 420_000 });
+  await page.waitForFunction(() => Number(document.body.dataset.sweepCells ?? 0) >= 4, null, { timeout: 300_000 });
   assert.equal(await page.locator('#analysis-results figure.plot').count(), 4);
   await screenshot(page, '#sweep-figure', 'workflow-8-vaf-vs-sources');
 
@@ -166,12 +167,15 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await shared.close();
 
   // Reload: files, settings and results are still there.
+  const sweepDone = await page.evaluate(() => document.body.dataset.sweep === 'done');
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
   assert.match(await page.textContent('#file-summary'), /^196 files/);
   await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length === 4);
-  // The three result plots and Fig. 1, kept with the results (not recomputed).
-  assert.equal(await page.locator('#analysis-results figure.plot').count(), 4);
+  // The three result plots, and Fig. 1 if it was done (kept with the results, not recomputed). An
+  // unfinished one is not offered again: the files changed since (session-state.test.mjs reloads a done one).
+  assert.equal(await page.locator('#analysis-results figure.plot').count(), sweepDone ? 4 : 3);
+  assert.equal(await page.locator('#compute-sweep').count(), 0);
   // The analysis was of the 195 demo walks; one file was added since: out of date, one click re-runs.
   assert.match(await page.textContent('#analysis-provenance .stale-note'), /195 demo walks then, 195 demo walks \+ 1 of your files now/);
   assert.deepEqual(foreign, []);

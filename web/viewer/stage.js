@@ -23,11 +23,12 @@ export class Stage {
     this.viewer = viewer;
     this.actors = [];
     this.playback = null;
-    this.inPlace = true;
+    this.travelInPlace = true;
     this.mode = 'mannequin';
     this.pointOptions = { dotSize: 1.2, lines: false, joints: null }; // joints: names with dots, null = default
     this.view = 'side';
     this.speed = 1; // playback speed factor, kept across motions
+    this.shown = null; // what the actors show (frame, loop, travel): a tick that changes none of it draws nothing
     this.forward = new THREE.Vector3(0, 0, 1);
     this.height = 1;
     this.middleY = 0.5;
@@ -41,8 +42,24 @@ export class Stage {
     viewer.onFrame = (time) => this.#tick(time);
   }
 
+  /** Something shown changed outside the clock (motion, display, dots, travel): draw it at the next frame. */
+  changed() {
+    this.shown = null;
+    this.viewer.invalidate();
+  }
+
+  get inPlace() {
+    return this.travelInPlace;
+  }
+
+  set inPlace(on) {
+    this.travelInPlace = on;
+    this.changed();
+  }
+
   /** Replaces all actors. entries: [{skeleton, motion, color?, label?}], placed side by side across the view. */
   setActors(entries) {
+    this.changed();
     for (const actor of this.actors) {
       this.viewer.scene.remove(actor.group);
       actor.dispose();
@@ -82,6 +99,7 @@ export class Stage {
 
   /** New motion content for one actor (same skeleton), keeping the phase of the clock. */
   updateMotion(index, motion) {
+    this.changed();
     this.actors[index].setMotion(motion, { keepFigure: true });
     if (index === 0) this.playback.retime(motion.frameCount, motion.frameTime);
     this.readout.frame = null;
@@ -91,6 +109,7 @@ export class Stage {
     this.mode = mode;
     for (const actor of this.actors) actor.setMode(mode);
     this.viewer.setDarkRoom(mode === 'points');
+    this.changed();
   }
 
   setSpeed(speed) {
@@ -116,6 +135,7 @@ export class Stage {
   setPointOptions(options) {
     Object.assign(this.pointOptions, options);
     for (const actor of this.actors) actor.setPointOptions(options);
+    this.changed();
   }
 
   /** The first actor's points: {names, defaults, selected} (indices), for the joint checkboxes; null with no actor. */
@@ -146,10 +166,15 @@ export class Stage {
     this.viewer.lookAt(center, direction, distance);
   }
 
+  /** One animation frame: shows the clock's frame; true when the picture changed. */
   #tick(time) {
-    if (!this.playback) return;
+    if (!this.playback) return false;
     this.playback.tick(time);
     const { frame, loop } = this.playback;
+    const shown = `${frame} ${loop} ${this.inPlace}`;
+    // A changed camera also moves the captions (viewer.dirty: the frame is drawn anyway).
+    if (shown === this.shown && !this.viewer.dirty) return false;
+    this.shown = shown;
     const center = new THREE.Vector3();
     const roots = this.actors.map((actor) => actor.show(frame % actor.motion.frameCount, loop, this.inPlace));
     for (const root of roots) center.add(root);
@@ -165,6 +190,7 @@ export class Stage {
       readout.time = time;
       this.onFrame(frame, this.playback);
     }
+    return true;
   }
 
   // Each caption just above its actor's head, in CSS pixels of the canvas.
