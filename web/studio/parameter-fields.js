@@ -7,7 +7,7 @@ const choice = (...values) => values.map((v) => [v, v]);
 /** [group legend, [field]]; field: {name, label, unit, kind: number|choice|flag|colour|list|triple, options, step, withUnit}. */
 export const parameterGroups = [
   ['View', [
-    { name: 'display', label: 'Show as', kind: 'choice', options: [['dots', 'dots'], ['mannequin', 'mannequin (body)']],
+    { name: 'display', label: 'Show as', kind: 'choice', options: [['dots', 'dots'], ['mannequin', 'mannequin']],
       help: 'the same stimulus as dots or as a body: the same camera, frame times, inversion, mirroring, facing and travel' },
     { name: 'azimuthDeg', label: 'Azimuth', unit: '°', kind: 'number', step: 1, help: '0 = in front, 90 = the walker\'s left side, any value' },
     { name: 'elevationDeg', label: 'Elevation', unit: '°', kind: 'number', step: 1, help: '−90..90, above (> 0) or below' },
