@@ -325,10 +325,6 @@ void writeColumn(Stimulus& st, std::size_t dot, const std::vector<Grid3>& traj, 
             st.position[(static_cast<std::size_t>(k) * D + dot) * 3 + a] = traj[k * stride + column][a] + offset[a];
 }
 
-}  // namespace
-
-namespace {
-
 // The mannequin: every joint below the carrier (a dummy root above it would not move with the
 // body), sampled like the dots and centred on the same box, so a dot's joint is at the dot.
 void fillBody(Stimulus& st, const SynthesisModel& model, WalkerSampler& walker, const Timing& t,
