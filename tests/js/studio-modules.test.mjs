@@ -1,10 +1,12 @@
-// The stimulus studio's page modules that need no browser: the design table's level reader, the
+// The stimulus studio's page modules that need no browser: the design table's level reader and the
+// "Show as" choice, the
 // refresh-rate measurement and its sentence, and the reader of the files a person opens to
 // regenerate a set (untrusted: sizes, which file is the manifest, which the model).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { zipSync, strToU8 } from 'fflate';
-import { parseLevels } from '../../web/studio/design-table.js';
+import { parseLevels, parameterChoices } from '../../web/studio/design-table.js';
+import { parameterGroups, dotOnlyFields } from '../../web/studio/parameter-fields.js';
 import { measureRefreshRate, fpsFit, describeFit } from '../../web/studio/refresh-rate.js';
 import { readManifestFiles } from '../../web/studio/manifest-files.js';
 
@@ -15,6 +17,15 @@ test('levels are read as a person types them', () => {
   assert.deepEqual(parseLevels('[{"inverted": true}, {}]', 'm'), [{ inverted: true }, {}]);
   assert.throws(() => parseLevels('[{"inverted": tru}]', 'manipulation'), /factor 'manipulation': the levels are not a valid JSON array/);
   assert.throws(() => parseLevels('[', 'm'), /not a valid JSON array/);
+});
+
+test('"Show as" is a form field and a design-table factor; the fields it disables are the dot-only manipulations of the form', () => {
+  const fields = parameterGroups.flatMap(([, group]) => group);
+  const display = fields.find((f) => f.name === 'display');
+  assert.deepEqual(display.options.map(([value]) => value), ['dots', 'mannequin']);
+  assert.ok(parameterChoices([]).some(([parameter]) => parameter === 'display'));
+  for (const name of dotOnlyFields) assert.ok(fields.some((f) => f.name === name), `${name} is a field of the form`);
+  assert.deepEqual([...dotOnlyFields].sort(), ['lifetimeDots', 'lifetimeFrames', 'noiseDots', 'noisePhase', 'noiseRegion', 'phaseScramble', 'spatialScramble']);
 });
 
 test('the refresh rate is the median animation-frame interval', async () => {
