@@ -1,7 +1,6 @@
 // The stimulus studio's page modules that need no browser: the design table's level reader and the
-// "Show as" choice, the
-// refresh-rate measurement and its sentence, and the reader of the files a person opens to
-// regenerate a set (untrusted: sizes, which file is the manifest, which the model).
+// "Show as" choice, the refresh-rate measurement and its sentence, and the reader of the files a
+// person opens to regenerate a set (untrusted: sizes, which file is the manifest, which the model).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { zipSync, strToU8 } from 'fflate';
