@@ -1,16 +1,31 @@
-// Fig. 1's cells on a pool of workers: PCA for every n (one SVD), then n by n FastICA, anechoic and
-// anechoic with positive weights, each cell (method, n) one baselineSweep call of its own in
-// whichever worker is free. Every cell is computed independently by the same core function on the
-// same X, so the rows do not depend on the pool size or on which worker ran what (tested: 1, 2 and
-// 3 workers, and against one baselineSweep call under Node). Rows arrive cell by cell (onRows).
+// Fig. 1's cells on a pool of workers: PCA for every n (one SVD), FastICA n by n, and each anechoic
+// method (with and without positive weights) as its n = 1 cell and one chain n = 2..maxSources (the
+// core's warm start: n + 1 sources fitted from the n-source fit from n = 3 on, SweepOptions::warmStart,
+// the default, so a chain must run in one call), each task one
+// baselineSweep call of its own in whichever worker is free. Every task is computed by the same core
+// function on the same X, so the rows do not depend on the pool size or on which worker ran what
+// (tested: 1, 2 and 3 workers, and against one baselineSweep call under Node). Rows arrive cell by
+// cell (onRows): a chain's cells as its worker reports them done.
 
 export const sweepLabel = { pca: 'PCA', fastica: 'FastICA', anechoic: 'anechoic', 'anechoic-positive': 'anechoic, positive' };
 const methodOrder = Object.keys(sweepLabel);
 
-/** The cells, in the order they are started: PCA for 1..maxSources at once, then n by n. */
-export function sweepTasks(maxSources) {
+/**
+ * The tasks, in the order they are started: PCA for 1..maxSources at once, FastICA n by n (each a
+ * fraction of a second), the anechoic n = 1 cells, then the two anechoic chains n = 2..maxSources
+ * (the long ones, side by side on two workers).
+ * With warmStart false (cold refits) every anechoic cell is a task of its own, n by n.
+ */
+export function sweepTasks(maxSources, { warmStart = true } = {}) {
   const tasks = [{ methods: ['pca'], minSources: 1, maxSources }];
-  for (let n = 1; n <= maxSources; ++n) for (const method of methodOrder.slice(1)) tasks.push({ methods: [method], minSources: n, maxSources: n });
+  const cell = (method, n) => ({ methods: [method], minSources: n, maxSources: n });
+  if (!warmStart) {
+    for (let n = 1; n <= maxSources; ++n) for (const method of methodOrder.slice(1)) tasks.push(cell(method, n));
+    return tasks;
+  }
+  for (let n = 1; n <= maxSources; ++n) tasks.push(cell('fastica', n));
+  for (const method of methodOrder.slice(2)) tasks.push(cell(method, 1));
+  if (maxSources >= 2) for (const method of methodOrder.slice(2)) tasks.push({ methods: [method], minSources: 2, maxSources });
   return tasks;
 }
 
@@ -27,31 +42,44 @@ const rank = (row) => Object.values(sweepLabel).indexOf(row.method);
 const ordered = (rows) => [...rows].sort((a, b) => rank(a) - rank(b) || a.sources - b.sources);
 
 /**
- * Runs the sweep of X ({rows, cols, data}) for n = 1..maxSources with `options` (separation options)
- * on `size` workers made by spawn() (each a WasmClient of sweep-worker.js, initialised). onRows(rows,
- * {done, total, running}) after every finished cell; onProgress({task, p}) relays a cell's progress.
- * Resolves all rows, method by method and n by n. The workers are the caller's to terminate.
+ * Runs the sweep of X ({rows, cols, data}) for n = 1..maxSources with `options` (baselineSweep's
+ * options, warmStart included) on `size` workers made by spawn() (each a WasmClient of
+ * sweep-worker.js, initialised). onRows(rows, {done, total, running}) after every finished cell
+ * (done and total count cells; running: the tasks in progress, each {methods, minSources, maxSources,
+ * current: the n being fitted}); onProgress({task, worker, p}) relays a task's progress. Resolves all
+ * rows, method by method and n by n. The workers are the caller's to terminate.
  */
 export async function runSweepPool({ X, options, maxSources, size, spawn, onRows = () => {}, onProgress = () => {} }) {
-  const tasks = sweepTasks(maxSources);
+  const tasks = sweepTasks(maxSources, { warmStart: options.warmStart !== false });
   const workers = await Promise.all(Array.from({ length: Math.max(1, Math.min(size, tasks.length)) }, () => spawn()));
-  const rows = [];
+  const cells = new Map(); // `${label}:${n}` -> row
+  const total = methodOrder.length * maxSources;
   const running = new Set();
+  const report = () => onRows(ordered([...cells.values()]), { done: cells.size, total, running: [...running] });
+  const keep = (row) => cells.set(`${row.method}:${row.sources}`, row);
   let next = 0;
-  let done = 0;
   await Promise.all(workers.map(async (worker, w) => {
-    let sent = false; // each worker gets X once (a copy), then only the cells
+    let sent = false; // each worker gets X once (a copy), then only the tasks
     while (next < tasks.length) {
-      const task = tasks[next++];
+      const cell = tasks[next++];
+      const task = { ...cell, current: cell.minSources };
       running.add(task);
-      const { rows: cellRows } = await worker.call('sweep', { X: sent ? null : X, options: { ...options, ...task } }, {
-        onProgress: (p) => onProgress({ task, worker: w, p }),
+      const { rows: taskRows } = await worker.call('sweep', { X: sent ? null : X, options: { ...options, ...cell } }, {
+        onProgress: (p) => {
+          onProgress({ task, worker: w, p });
+          // A chain's cell done (iteration -1): drawn now, not when the whole chain is.
+          if (p.iteration === -1 && task.maxSources > task.minSources && Number.isFinite(p.vaf)) {
+            keep({ method: sweepLabel[p.method] ?? p.method, sources: p.sources, vaf: p.vaf });
+            task.current = Math.min(task.maxSources, p.sources + 1);
+            report();
+          }
+        },
       });
       sent = true;
       running.delete(task);
-      rows.push(...cellRows);
-      onRows(ordered(rows), { done: ++done, total: tasks.length, running: [...running] });
+      taskRows.forEach(keep);
+      report();
     }
   }));
-  return ordered(rows);
+  return ordered([...cells.values()]);
 }

@@ -74,7 +74,7 @@ export class BackgroundSweep {
         },
         onRows: (partial, { done, total, running }) => {
           renderSweep(figure, partial, settings);
-          const now = running.map((t) => `${sweepLabel[t.methods[0]]} n = ${t.minSources}`).join(', ');
+          const now = running.map((t) => `${sweepLabel[t.methods[0]]} n = ${t.current}`).join(', ');
           note.textContent = `${what}: ${done} of ${total} cells on ${size} worker${size === 1 ? '' : 's'}${now ? ` (running: ${now})` : ''}…`;
           document.body.dataset.sweepCells = String(done);
         },

@@ -39,16 +39,23 @@ function fakeWorker(log) {
   };
 }
 
-test('the pool gives the same Fig. 1 rows for 1, 2 and 3 workers as one baselineSweep call', async () => {
+test('the pool gives the same Fig. 1 rows for 1, 2 and 3 workers as one baselineSweep call, warm-started or cold', async () => {
   const X = demoMatrix();
-  const direct = sweepRows(wasm.baselineSweep(X, { ...options, minSources: 1, maxSources }, null));
-  assert.equal(direct.length, 4 * maxSources);
-  for (const size of [1, 2, 3]) {
-    const log = [];
-    let calls = 0;
-    const rows = await runSweepPool({ X, options, maxSources, size, spawn: async () => fakeWorker(log), onRows: () => calls++ });
-    assert.deepEqual(rows, direct, `pool of ${size}`);
-    assert.equal(log.length, sweepTasks(maxSources).length);
-    assert.equal(calls, log.length, 'rows were not reported cell by cell');
+  for (const warmStart of [true, false]) {
+    const settings = { ...options, warmStart };
+    const direct = sweepRows(wasm.baselineSweep(X, { ...settings, minSources: 1, maxSources }, null));
+    assert.equal(direct.length, 4 * maxSources);
+    for (const size of [1, 2, 3]) {
+      const log = [];
+      let calls = 0;
+      const rows = await runSweepPool({ X, options: settings, maxSources, size, spawn: async () => fakeWorker(log), onRows: () => calls++ });
+      assert.deepEqual(rows, direct, `pool of ${size}, warmStart ${warmStart}`);
+      assert.equal(log.length, sweepTasks(maxSources, { warmStart }).length);
+      assert.equal(calls, log.length, 'rows were not reported task by task');
+    }
   }
+  // Warm: each anechoic method's n = 2..3 is one task (the chain), cold: one task per cell.
+  assert.equal(sweepTasks(3).length, 1 + 3 + 2 + 2);
+  assert.equal(sweepTasks(3, { warmStart: false }).length, 1 + 3 * 3);
+  assert.equal(sweepTasks(1).length, 1 + 1 + 2);
 });

@@ -7,7 +7,8 @@
 //   vafByLabel({data, rows, cols}, {data, rows, cols}, labels) -> Float64Array
 //   syntheticMixture(options) -> {X, clean, weights, delays}
 //   baselineSweep(X, {minSources, maxSources, methods: ["pca", "fastica", "anechoic", "anechoic-positive"],
-//       fastIcaSeed, ...separation options}, progress or null) -> {sources: Int32Array, methods: string[],
+//       fastIcaSeed, warmStart (default true: each anechoic method one chain n -> n + 1), stopOnPlateau,
+//       ...separation options}, progress or null) -> {sources: Int32Array, methods: string[],
 //       vaf: Float64Array[] (per method, per n; NaN = not run), cancelled}
 //       progress({method, sources, cell, cells, iteration, vaf}); returning false cancels.
 //   crossValidateSources(X, trialOfRow, {folds, minSources, maxSources, foldSeed, ...separation options},
@@ -92,6 +93,8 @@ val baselineSweepJs(const val& X, const val& options, const val& progress) {
         o.separation = separationOptionsFrom(options);
         if (has(options, "minSources")) o.minSources = options["minSources"].as<int>();
         if (has(options, "maxSources")) o.maxSources = options["maxSources"].as<int>();
+        if (has(options, "warmStart")) o.warmStart = options["warmStart"].as<bool>();
+        if (has(options, "stopOnPlateau")) o.stopOnPlateau = options["stopOnPlateau"].as<bool>();
         if (has(options, "fastIcaSeed"))
             o.fastIcaSeed = static_cast<std::uint64_t>(options["fastIcaSeed"].as<double>());
         if (has(options, "methods")) {

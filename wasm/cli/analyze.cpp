@@ -40,8 +40,9 @@ struct Settings {
     LabelSource labels;
     SynthesisOptions synthesis;
     bool json = false, quiet = false;
-    bool sweep = true;      // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
-    bool validate = false;  // leave-one-actor-out validation (pipeline/validation.hpp)
+    bool sweep = true;       // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
+    bool coldSweep = false;  // the table's anechoic cells from cold restarts, not warm-started n -> n + 1
+    bool validate = false;   // leave-one-actor-out validation (pipeline/validation.hpp)
     int validateMax = 8;
     std::string validateBy = "actor";
 };
@@ -117,6 +118,10 @@ OptionParser analyzeOptions(Settings& s) {
             "--no-sweep", [&s] { s.sweep = false; },
             "VAF table of PCA (n = 1.." + std::to_string(fit.sweepSources) +
                 ") and the fitted model only, without refitting every n")
+        .flag(
+            "--cold-sweep", [&s] { s.coldSweep = true; },
+            "refit each n of the VAF table from the fit's restarts (slower) instead of\n"
+            "warm-starting n + 1 sources from the n-source fit")
         .integer(
             "--max-values", "V", 0, OptionParser::kNoUpperBound,
             [&a](long long v) { a.maxMatrixValues = static_cast<std::size_t>(v); },
@@ -218,6 +223,7 @@ SweepResult vafTable(const AnalysisResult& r, const Settings& s, ProgressLine& p
         o.maxSources = std::min<int>(upTo, static_cast<int>(std::min(r.dataset.X.rows(), r.dataset.X.cols())));
         o.separation = s.analysis.separation;
         o.separation.progress = nullptr;
+        o.warmStart = !s.coldSweep;
         const auto started = std::chrono::steady_clock::now();
         o.progress = [&](const SweepProgress& p) {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -26,6 +26,11 @@ const char* baselineMethodName(BaselineMethod method) {
 }
 
 namespace {
+// The first n a warm start fits (from the cold n - 1 fit). From one source it lost up to 0.2 % VAF
+// at n = 2 against cold restarts on demo walks (0.9895 vs 0.9916, 10 walks, positive weights): the
+// 1-source fit is every row's average shape, a poor base for two.
+constexpr int kWarmFrom = 3;
+
 // PCA's VAF for n = 1..upTo from one SVD: the share of the centred energy in the first n
 // singular values (equal to 1 - ||X - X^_n||^2 / ||X - row means||^2 up to rounding).
 std::vector<double> pcaVafs(const Eigen::MatrixXd& X, int upTo) {
@@ -75,38 +80,54 @@ SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options)
             const std::vector<double> v = pcaVafs(X, options.maxSources);
             for (std::size_t c = 0; c < count && !stop; ++c) done(m, c, v[options.minSources - 1 + c]);
         }
+    // With warm starts an anechoic method's cells from n = kWarmFrom - 1 on are one chain, queued
+    // at its first n; the cells below it are cold.
+    const auto single = [&](std::size_t m, std::size_t c) {
+        return options.methods[m] == BaselineMethod::FastIca || !options.warmStart || c == 0 ||
+               result.sources[c] <= kWarmFrom - 1;
+    };
     for (std::size_t c = 0; c < count; ++c)
         for (std::size_t m = 0; m < options.methods.size(); ++m)
-            if (options.methods[m] != BaselineMethod::Pca) queue.emplace_back(m, c);
+            if (options.methods[m] != BaselineMethod::Pca && single(m, c)) queue.emplace_back(m, c);
+
+    // One anechoic cell: a cold fit, or (previous != nullptr) warm-started from n - 1's.
+    const auto fitCell = [&](BaselineMethod method, int n, const SeparationResult* previous) {
+        SeparationOptions fit = options.separation;
+        fit.sources = n;
+        fit.positive = method == BaselineMethod::AnechoicPositive;
+        fit.threads = 1;
+        fit.stopOnPlateau = fit.stopOnPlateau || options.stopOnPlateau;
+        fit.progress = [&, method, n](const FitProgress& p) {
+            const std::lock_guard<std::mutex> guard(lock);
+            if (!stop) report({method, n, finished, cells, p.iteration, p.vaf});
+            return !stop;
+        };
+        return previous ? separateFrom(X, *previous, fit) : separate(X, fit);
+    };
 
     // The remaining cells, one per thread at a time in that order (the cells are the parallel
-    // grain, each fit runs on one thread): every cell is computed independently, so the table
-    // does not depend on the thread count.
+    // grain, each fit runs on one thread): every cell (or chain) is computed independently, so
+    // the table does not depend on the thread count.
     std::atomic<std::size_t> next{0};
     parallelFor(options.separation.threads, options.separation.threads, [&](int, int, int) {
         for (std::size_t q = next++; q < queue.size() && !stop; q = next++) {
             const auto [m, c] = queue[q];
             const BaselineMethod method = options.methods[m];
-            const int n = result.sources[c];
-            double vaf = 0;
             if (method == BaselineMethod::FastIca) {
                 FastIcaOptions ica;
-                ica.components = n;
+                ica.components = result.sources[c];
                 ica.seed = options.fastIcaSeed;
-                vaf = fastIca(X, ica).vaf;
-            } else {
-                SeparationOptions fit = options.separation;
-                fit.sources = n;
-                fit.positive = method == BaselineMethod::AnechoicPositive;
-                fit.threads = 1;
-                fit.progress = [&, method, n](const FitProgress& p) {
-                    const std::lock_guard<std::mutex> guard(lock);
-                    if (!stop) report({method, n, finished, cells, p.iteration, p.vaf});
-                    return !stop;
-                };
-                vaf = separate(X, fit).vaf;
+                const double vaf = fastIca(X, ica).vaf;
+                if (!stop) done(m, c, vaf);
+                continue;
             }
-            if (!stop) done(m, c, vaf);
+            SeparationResult fit = fitCell(method, result.sources[c], nullptr);
+            if (!stop) done(m, c, fit.vaf);
+            if (!options.warmStart || result.sources[c] < kWarmFrom - 1) continue;
+            for (std::size_t w = c + 1; w < count && !stop; ++w) {
+                fit = fitCell(method, result.sources[w], &fit);
+                if (!stop) done(m, w, fit.vaf);
+            }
         }
     });
     result.cancelled = stop;

@@ -5,7 +5,9 @@
 // Order: PCA for every n at once (one SVD), then n by n the other methods (FastICA, anechoic,
 // anechoic positive for n, then for n + 1), so the curves grow from the left as cells finish.
 // With separation.threads > 1 (native) the cells run in parallel, one fit per thread; the table
-// is identical for any thread count.
+// is identical for any thread count. With warmStart each anechoic method's cells from n = 2 (or
+// minSources) on are one chain run on one thread: its first n cold, every further n warm-started
+// from n - 1 (separateFrom); n = 1 is its own cold cell.
 #pragma once
 
 #include "separation.hpp"
@@ -38,6 +40,11 @@ struct SweepOptions {
     std::vector<BaselineMethod> methods{BaselineMethod::Pca, BaselineMethod::FastIca, BaselineMethod::Anechoic,
                                         BaselineMethod::AnechoicPositive};
     SeparationOptions separation;  // for the anechoic fits (sources and positive are set per cell)
+    // The anechoic fits' shortcuts (measured in docs/separation.md): stop a restart on a plateau
+    // (SeparationOptions::stopOnPlateau), and fit n + 1 sources from the n-source fit plus the
+    // residual's best new source instead of from separation.restarts cold starts.
+    bool stopOnPlateau = false;
+    bool warmStart = true;
     std::uint64_t fastIcaSeed = 1;
     SweepProgressCallback progress;  // called from one thread at a time (possibly not the caller's)
 };

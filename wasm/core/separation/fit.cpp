@@ -193,9 +193,13 @@ StopReason Fit::iterate(int maxIterations, double reportFloor, bool watchPlateau
 }
 
 Fit runRestart(FitContext& context, int restart) {
+    return runRestart(context, restart, initialise(context.problem, context.options, restart));
+}
+
+Fit runRestart(FitContext& context, int restart, State start) {
     const Problem& p = context.problem;
     const SeparationOptions& options = context.options;
-    Fit fit(context, restart, initialise(p, options, restart));
+    Fit fit(context, restart, std::move(start));
     const double cost = fit.cost();
     fit.history.push_back({0, cost, vafOf(p, cost), 0.0});
     if (options.progress && !options.progress({restart, 0, cost, vafOf(p, cost)})) {
@@ -216,8 +220,9 @@ Fit runRestart(FitContext& context, int restart) {
          round < kReplacementRounds && fit.budget > 0 && (fit.stop == StopReason::Converged || fit.plateau); ++round)
         if (!replaceOnce(fit)) break;
     if (context.cancelled) return fit;
-    // A plateau that no replacement improved: spend the rest of the budget where it is.
-    if (fit.plateau) {
+    // A plateau that no replacement improved: spend the rest of the budget where it is (unless
+    // the options stop there).
+    if (fit.plateau && !options.stopOnPlateau) {
         const int used = static_cast<int>(fit.history.size()) - 1;
         fit.iterate(std::max(0, options.maxIterations - used), fit.cost(), false);
     }

@@ -4,6 +4,7 @@
 #include "separation.hpp"
 
 #include "detail/fit.hpp"
+#include "detail/initialisation.hpp"
 #include "detail/problem.hpp"
 #include "detail/steps.hpp"
 
@@ -213,20 +214,51 @@ std::vector<double> vafByLabel(const Eigen::MatrixXd& X, const Eigen::MatrixXd& 
     return out;
 }
 
-SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& options) {
-    validate(X, options, "separate");
+namespace {
+
+// The model of `previous` with one more source, in the problem's scaling: its sources, weights
+// and delays, the new source (the last) grown from the residual they leave.
+State warmStart(const Problem& p, const SeparationResult& previous) {
+    const int n = previous.sources.count();
+    if (n + 1 != p.sources || previous.period != p.period || previous.bandLimit != p.bins ||
+        previous.weights.rows() != p.rows || previous.delays.rows() != p.rows || previous.weights.cols() != n ||
+        previous.delays.cols() != n)
+        throw std::invalid_argument(
+            "separateFrom: the previous fit (" + std::to_string(n) + " sources, " +
+            std::to_string(previous.weights.rows()) + " rows, period " + std::to_string(previous.period) +
+            ", band limit " + std::to_string(previous.bandLimit) + ") is not one of " + std::to_string(p.sources - 1) +
+            " sources on these " + std::to_string(p.rows) + " rows, period " + std::to_string(p.period) +
+            ", band limit " + std::to_string(p.bins));
+    State state;
+    state.S.assign(static_cast<std::size_t>(p.sources * p.bins), cd(0, 0));
+    const double scale = std::sqrt(2.0 / p.period);  // toSignals' inverse
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < p.bins; ++k) state.S[j * p.bins + k] = scale * previous.sources.coefficients(j, k + 1);
+    state.A = Eigen::MatrixXd::Zero(p.rows, p.sources);
+    state.T = Eigen::MatrixXd::Zero(p.rows, p.sources);
+    state.A.leftCols(n) = previous.weights;
+    state.T.leftCols(n) = previous.delays;
+    return replaceSources(p, state, {n});
+}
+
+// separate() and separateFrom(): the restarts (or the one warm start) run and the best kept,
+// polished and reconstructed.
+SeparationResult fitModel(const Eigen::MatrixXd& X, const SeparationOptions& options, const SeparationResult* previous,
+                          const char* who) {
+    validate(X, options, who);
     const int N = static_cast<int>(X.cols());
     SeparationResult result;
     result.rowMeans = rowMeansOf(X);
     const Eigen::MatrixXd centred = centredRows(X, result.rowMeans, options.periodic);
     const int period = static_cast<int>(centred.cols());
-    const Problem problem = makeProblem(centred, chooseBandLimit(options.bandLimit, period, "separate"), options);
+    const Problem problem = makeProblem(centred, chooseBandLimit(options.bandLimit, period, who), options);
 
     FitContext context{problem, options};
     double rowIterations = 0;  // work of the restarts, for the polish's budget
     std::optional<Fit> best;
-    for (int restart = 0; restart < options.restarts && !context.cancelled; ++restart) {
-        Fit fit = runRestart(context, restart);
+    const int restarts = previous ? 1 : options.restarts;
+    for (int restart = 0; restart < restarts && !context.cancelled; ++restart) {
+        Fit fit = previous ? runRestart(context, restart, warmStart(problem, *previous)) : runRestart(context, restart);
         rowIterations += static_cast<double>(fit.history.size()) * problem.rows;
         const double cost = fit.cost();
         result.restartCosts.push_back(cost);
@@ -252,6 +284,17 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
     const double total = centredEnergy(X, result.rowMeans);
     result.vaf = total > 0 ? 1.0 - result.cost / total : 1.0;
     return result;
+}
+
+}  // namespace
+
+SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& options) {
+    return fitModel(X, options, nullptr, "separate");
+}
+
+SeparationResult separateFrom(const Eigen::MatrixXd& X, const SeparationResult& previous,
+                              const SeparationOptions& options) {
+    return fitModel(X, options, &previous, "separateFrom");
 }
 
 RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, const SeparationOptions& options) {

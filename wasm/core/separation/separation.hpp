@@ -93,6 +93,10 @@ struct SeparationOptions {
                               // above the median relative residual every searchInterval-th
                               // iteration, otherwise on clear outliers only (the other rows get
                               // the continuous refinement)
+    // A restart (or source-replacement trial) that plateaus (less than 0.1 % relative gain over 25
+    // iterations) and that no source replacement improves stops there instead of spending the
+    // rest of maxIterations creeping (the Fig. 1 sweep's refits; the main fit keeps the default).
+    bool stopOnPlateau = false;
     ProgressCallback progress;
 };
 
@@ -128,6 +132,16 @@ struct SeparationResult {
 };
 
 SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& options);
+
+// A fit of one source more than `previous` (a fit of the same X with the same options but
+// previous.sources.count() sources; options.sources must be that + 1), warm-started: the
+// previous sources, weights and delays kept and the new source grown from the residual they
+// leave (as the greedy start grows one), then step II, source replacement and the polish as in
+// separate(), from this one start (options.restarts is not used). The start's cost is at most the
+// previous fit's, and no step raises it, so the VAF does not fall with n. The Fig. 1 sweep's chain
+// n -> n + 1 (SweepOptions::warmStart).
+SeparationResult separateFrom(const Eigen::MatrixXd& X, const SeparationResult& previous,
+                              const SeparationOptions& options);
 
 struct RowFit {
     Eigen::MatrixXd weights, delays;

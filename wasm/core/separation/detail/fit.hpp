@@ -46,8 +46,10 @@ public:
     int budget = 0;        // iterations the source-replacement trials may still spend
 };
 
-// One restart: its start, step II, source replacement while it gains.
+// One restart: its start (initialise(), or `start` when given: a warm start), step II, source
+// replacement while it gains.
 Fit runRestart(FitContext& context, int restart);
+Fit runRestart(FitContext& context, int restart, State start);
 
 // The kept restart's outlier rows try every placement, the fit rerun if any moved, within a
 // share of the work the restarts did (`rowIterations`: their iterations x rows).
