@@ -4,8 +4,9 @@
 // both. One JSON line per cell (VAF, CPU seconds) and one per variant (totals, largest VAF gap
 // to the cold curve). CPU time per cell from the progress callback's "cell done" events (one
 // thread, so the cells finish one after the other).
-//   bench_sweep [actors] [variants]   actors: 1..13 (15 walks each; default 2), variants: any of
-//                                      c (cold), p (plateau), w (warm), b (both); default "cpwb"
+//   bench_sweep [actors] [variants]   actors: 15 walks each (default 1), variants: any of c (cold),
+//                                      p (plateau), w (warm, the default), b (both); default "cw"
+// (npm run bench runs the defaults, about 80 s of CPU).
 #include "analysis.hpp"
 #include "baselines.hpp"
 #include "bvh.hpp"
@@ -58,8 +59,8 @@ struct Variant {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const int actors = std::clamp(argc > 1 ? std::atoi(argv[1]) : 2, 1, demoCorpusLimits().maxActors);
-    const std::string keys = argc > 2 ? argv[2] : "cpwb";
+    const int actors = std::clamp(argc > 1 ? std::atoi(argv[1]) : 1, 1, demoCorpusLimits().maxActors);
+    const std::string keys = argc > 2 ? argv[2] : "cw";
     const Eigen::MatrixXd X = demoMatrix(actors);
     std::vector<std::vector<double>> cold;  // [method][n - 1] of the cold variant, when run
     for (const Variant& v : {Variant{'c', "cold", false, false}, Variant{'p', "plateau", true, false},

@@ -26,16 +26,17 @@ function childrenCpu() {
 try {
   const made = spawnSync(binary, ['demo', '--out', dir, '--actors', String(actors)], { encoding: 'utf8' });
   if (made.status !== 0) throw new Error(`anechoic demo failed: ${made.stderr}`);
-  for (const threads of [1, 2]) {
+  for (const [threads, sweep] of [[2, 'warm'], [2, 'cold'], [1, 'warm']]) {
     const cpuBefore = childrenCpu();
     const started = performance.now();
-    const run = spawnSync(binary, ['analyze', dir, '--sources', '3', '--positive', '--json', '--quiet', '--threads', String(threads)],
+    const cold = sweep === 'cold' ? ['--cold-sweep'] : [];
+    const run = spawnSync(binary, ['analyze', dir, '--sources', '3', '--positive', '--json', '--quiet', '--threads', String(threads), ...cold],
       { encoding: 'utf8', maxBuffer: 1 << 28 });
     const seconds = (performance.now() - started) / 1000;
     if (run.status !== 0) throw new Error(`anechoic analyze --threads ${threads} exited ${run.status}: ${run.stderr.slice(-500)}`);
     const doc = JSON.parse(run.stdout);
     const cell = (method, n) => doc.vaf.find((r) => r.method === method && r.n === n)?.vaf ?? null;
-    console.log(JSON.stringify({ bench: 'cli_sweep', build: 'native', files: doc.files.length, threads, seconds: +seconds.toFixed(2),
+    console.log(JSON.stringify({ bench: 'cli_sweep', build: 'native', files: doc.files.length, threads, sweep, seconds: +seconds.toFixed(2),
       cpu_seconds: +(childrenCpu() - cpuBefore).toFixed(2), cells: doc.vaf.length,
       vaf_pca_3: cell('pca', 3), vaf_anechoic_positive_3: cell('anechoic-positive', 3), vaf_anechoic_positive_8: cell('anechoic-positive', 8),
       load_average: +readFileSync('/proc/loadavg', 'utf8').split(' ')[0],
