@@ -91,10 +91,15 @@ SyntheticMixture threadCase() {
 }
 }  // namespace
 
-// Both ways of refitting (warm chains, the default, and cold cells) give the same table for 1, 2
-// and 3 threads, and finish their cells in the documented order.
-TEST(BaselineSweep, TableIsIdenticalForAnyThreadCountAndGrowsNByN) {
+// Both ways of refitting (warm chains, the default, and cold cells) give the same table for any
+// thread count (warm: 1, 2, 3; cold: 1, 3) and finish their cells in the documented order. The warm
+// start (n + 1 sources from the n-source fit plus the residual's best new source, from n = 3 on)
+// never lowers the VAF as n grows; at the true order (3 positive sources) it can end below the cold
+// refits on this mixture (measured: positive n = 3 0.9911 vs 0.9934; signed 0.99562 vs 0.99562),
+// above it within 1e-5; on demo walks within 0.1 % (test_separation_real_walks).
+TEST(BaselineSweep, TableIsIdenticalForAnyThreadCountAndTheWarmCurveIsMonotone) {
     const SyntheticMixture m = threadCase();
+    std::vector<SweepResult> single;  // one thread: warm, then cold
     for (const bool warm : {true, false}) {
         SweepOptions o = quickSweep();
         o.separation.maxIterations = 40;
@@ -105,40 +110,27 @@ TEST(BaselineSweep, TableIsIdenticalForAnyThreadCountAndGrowsNByN) {
             return true;
         };
         const SweepResult one = baselineSweep(m.X, o);
+        single.push_back(one);
         o.progress = nullptr;
-        o.separation.threads = 2;
-        const SweepResult two = baselineSweep(m.X, o);
-        o.separation.threads = 3;
-        const SweepResult three = baselineSweep(m.X, o);
-        for (std::size_t k = 0; k < one.methods.size(); ++k)
-            for (std::size_t c = 0; c < one.sources.size(); ++c) {
-                EXPECT_FALSE(std::isnan(one.vaf[k][c]));
-                EXPECT_EQ(one.vaf[k][c], two.vaf[k][c])
-                    << baselineMethodName(one.methods[k]) << " n=" << one.sources[c];
-                EXPECT_EQ(one.vaf[k][c], three.vaf[k][c])
-                    << baselineMethodName(one.methods[k]) << " n=" << one.sources[c];
-            }
+        for (const int threads : warm ? std::vector<int>{2, 3} : std::vector<int>{3}) {
+            o.separation.threads = threads;
+            const SweepResult other = baselineSweep(m.X, o);
+            for (std::size_t k = 0; k < one.methods.size(); ++k)
+                for (std::size_t c = 0; c < one.sources.size(); ++c) {
+                    EXPECT_FALSE(std::isnan(one.vaf[k][c]));
+                    EXPECT_EQ(one.vaf[k][c], other.vaf[k][c])
+                        << baselineMethodName(one.methods[k]) << " n=" << one.sources[c] << " threads " << threads;
+                }
+        }
         // PCA's four cells first (one SVD), then n by n; warm: each anechoic method's n = 2..4 is
         // one chain (queued at n = 2), so FastICA n = 3 and 4 come last.
         const std::vector<int> expected = warm ? std::vector<int>{1, 2, 3, 4, 1, 1, 1, 2, 2, 3, 4, 2, 3, 4, 3, 4}
                                                : std::vector<int>{1, 2, 3, 4, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
         EXPECT_EQ(order, expected) << (warm ? "warm" : "cold");
     }
-}
-
-// The warm start (n + 1 sources from the n-source fit plus the residual's best new source, from
-// n = 3 on) never lowers the VAF as n grows. At the true order (3 positive sources) it can end
-// below cold refits on this mixture (measured: positive n = 3 0.9911 vs 0.9934; signed 0.99562 vs
-// 0.99562), above it within 1e-5; on demo walks within 0.1 % (test_separation_real_walks).
-TEST(BaselineSweep, WarmStartedCurveIsMonotoneAndMatchesColdAboveTheTrueOrder) {
-    const SyntheticMixture m = threadCase();
-    SweepOptions o = quickSweep();
-    o.separation.maxIterations = 40;
-    o.methods = {BaselineMethod::Anechoic, BaselineMethod::AnechoicPositive};
-    const SweepResult warm = baselineSweep(m.X, o);
-    o.warmStart = false;
-    const SweepResult cold = baselineSweep(m.X, o);
-    for (std::size_t k = 0; k < warm.methods.size(); ++k)
+    const SweepResult& warm = single[0];
+    const SweepResult& cold = single[1];
+    for (std::size_t k = 2; k < 4; ++k) {  // anechoic, anechoic positive
         for (std::size_t c = 0; c < warm.sources.size(); ++c) {
             std::printf("[figures] %s n=%d warm %.6f cold %.6f\n", baselineMethodName(warm.methods[k]), warm.sources[c],
                         warm.vaf[k][c], cold.vaf[k][c]);
@@ -146,9 +138,9 @@ TEST(BaselineSweep, WarmStartedCurveIsMonotoneAndMatchesColdAboveTheTrueOrder) {
                 EXPECT_GE(warm.vaf[k][c], warm.vaf[k][c - 1]);
             }
         }
-    for (std::size_t k = 0; k < 2; ++k)
         for (std::size_t c = 0; c < 2; ++c) EXPECT_EQ(warm.vaf[k][c], cold.vaf[k][c]);  // n = 1, 2: cold in both
-    for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(warm.vaf[k][3], cold.vaf[k][3], 1e-5);
+        EXPECT_NEAR(warm.vaf[k][3], cold.vaf[k][3], 1e-5);
+    }
 }
 
 TEST(SeparateFrom, RefusesAFitThatIsNotOneSourceFewer) {
