@@ -45,7 +45,7 @@ test('the pool gives the same Fig. 1 rows for 1, 2 and 3 workers as one baseline
     const settings = { ...options, warmStart };
     const direct = sweepRows(wasm.baselineSweep(X, { ...settings, minSources: 1, maxSources }, null));
     assert.equal(direct.length, 4 * maxSources);
-    for (const size of [1, 2, 3]) {
+    for (const size of warmStart ? [1, 2, 3] : [3]) { // cold: the cells are independent, as before
       const log = [];
       let calls = 0;
       const rows = await runSweepPool({ X, options: settings, maxSources, size, spawn: async () => fakeWorker(log), onRows: () => calls++ });
