@@ -1,5 +1,5 @@
 // Cost of one full-body pose of the synthesis (target <= 20 µs native), of blending a new slider
-// vector (feet locked by default; also without the leg IK), of the viewer's one-cycle point call, of that cycle
+// vector (also with the stance feet locked), of the viewer's one-cycle point call, of that cycle
 // with its plausibility report (what the page calls per slider move) and of the report of a saved
 // walk, on a model of the demo corpus (5 actors x 5 styles x 2 takes, n = 3, positive). One JSON
 // line per measurement.
@@ -76,18 +76,17 @@ int main() {
     const Motion walk = synthesizer.motion(e, 4, 60);
     const double report =
         microsecondsPerCall(30, [&](int) { sink += plausibilityReport(synthesizer, e, walk).stride; });
-    // The default locks the feet; the same model without the leg IK, for comparison.
-    SynthesisModel freeModel = m;
-    freeModel.ground.lockFeet = false;
-    const Synthesizer unlocked(freeModel);
-    const double freeBlend = microsecondsPerCall(50, [&](int i) {
+    SynthesisModel lockedModel = m;
+    lockedModel.ground.lockFeet = true;
+    const Synthesizer locked(lockedModel);
+    const double lockedBlend = microsecondsPerCall(50, [&](int i) {
         Eigen::VectorXd v = e;
         v[0] = 0.001 * i;
-        sink += unlocked.blend(v).cycleSeconds;
+        sink += locked.blend(v).cycleSeconds;
     });
-    const BlendedStyle freeStyle = unlocked.blend(e);
-    const double freePose = microsecondsPerCall(50000, [&](int i) {
-        unlocked.pose(freeStyle, i * 0.00731, channels.data());
+    const BlendedStyle lockedStyle = locked.blend(e);
+    const double lockedPose = microsecondsPerCall(50000, [&](int i) {
+        locked.pose(lockedStyle, i * 0.00731, channels.data());
         sink += channels[3];
     });
     std::printf(
@@ -107,11 +106,10 @@ int main() {
         "{\"bench\": \"synthesis\", \"what\": \"plausibility report of a saved walk\", \"frames\": %d, \"microseconds\": %.3f}\n",
         walk.frameCount, report);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, free feet (no leg IK)\", \"microseconds\": %.3f}\n",
-        freeBlend);
-    std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose, free feet (no leg IK)\", \"microseconds\": %.3f}\n",
-        freePose);
+        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f}\n",
+        lockedBlend);
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f}\n",
+                lockedPose);
     std::fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }

@@ -81,7 +81,7 @@ struct Settings {
     std::string out, points, modelOut;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = synthesisLimits().defaultCycles, fps = synthesisLimits().defaultFps;
-    bool fitting = false, keepDataStride = false, freeFeet = false, report = false, json = false;
+    bool fitting = false, keepDataStride = false, lockFeet = false, report = false, json = false;
     AnalysisOptions analysis;
     SynthesisOptions synthesis;
     LabelSource labels;
@@ -92,7 +92,7 @@ OptionParser synthOptions(Settings& s) {
     OptionParser parser(
         "synth",
         "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
-        "                      [--free-feet] [--report] [--json] --out WALK.bvh\n"
+        "                      [--lock-feet] [--report] [--json] --out WALK.bvh\n"
         "                      [--points WALK.csv]\n"
         "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] "
         "[--mean-skeleton]",
@@ -122,9 +122,9 @@ OptionParser synthOptions(Settings& s) {
         .text("--points", "FILE", s.points, "CSV of joint positions per frame")
         .flag("--keep-data-stride", s.keepDataStride,
               "a cycle travels the data's mean stride (default: the stride the legs make, feet planted)")
-        .flag("--free-feet", s.freeFeet,
-              "no leg IK: the legs keep the model's hip and knee flexions exactly (default: stance\n"
-              "feet locked where they land, swing feet raised clear of the ground)")
+        .flag("--lock-feet", s.lockFeet,
+              "stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
+              "then leave the model's values)")
         .flag("--report", s.report,
               "print the walk's plausibility report: foot slip, penetration, swing clearance, step\n"
               "symmetry, stride and speed against the data, joints outside the styles' range\n"
@@ -216,7 +216,7 @@ int synth(const std::vector<std::string>& args) {
         }
         SynthesisModel model = synthesisModelFromJson(text, modelPath);
         if (s.keepDataStride) model.ground.keepDataStride = true;
-        if (s.freeFeet) model.ground.lockFeet = false;
+        if (s.lockFeet) model.ground.lockFeet = true;
         const Synthesizer synthesizer(std::move(model));
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), s.styles);
         const Motion walk = synthesizer.motion(e, s.cycles, s.fps);

@@ -1,6 +1,6 @@
 // The stance-foot lock (detail/foot_lock.hpp): the two-bone IK puts the ankle where it is asked,
-// keeps the foot's world orientation and leaves the rest of the body alone; the swing foot's roll
-// turns the foot about the ankle and nothing above it.
+// keeps the foot's world orientation and leaves the rest of the body alone; the lock table is 0
+// at touch-down and holds the pivot still through a stance.
 #include "anatomy.hpp"
 #include "detail/foot_lock.hpp"
 #include "joint_roles.hpp"
@@ -9,8 +9,6 @@
 #include "trial_sets.hpp"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
 
 using namespace anechoic;
 
@@ -57,42 +55,5 @@ TEST(FootLock, TwoBoneIkPutsTheAnkleAtTheTargetAndKeepsTheFoot) {
             const int otherAnkle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + 1 - side)];
             EXPECT_LT((after.position(0, otherAnkle) - before.position(0, otherAnkle)).norm(), 1e-9);
         }
-    }
-}
-
-TEST(FootLock, RollFootRaisesTheToeAboutTheAnkleAndLeavesTheLegAlone) {
-    const Motion& motion = *corpus().inputs[0].motion;
-    const JointRoles roles = findJointRoles(motion);
-    const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL))];
-    const LegChain leg = detail::legChainOf(motion.joints, ankle);
-    ASSERT_TRUE(leg.valid());
-    int toe = -1;
-    for (int j = 0; j < static_cast<int>(motion.joints.size()); ++j)
-        if (motion.joints[j].parent == ankle) toe = j;
-    ASSERT_GE(toe, 0);
-    const int up = 1;
-    for (const double rise : {0.2, -0.2, 20.0}) {
-        std::vector<double> channels(motion.frame(7), motion.frame(7) + motion.channelCount);
-        const SkeletonTrack before = trackOf(motion, channels);
-        std::vector<Eigen::Quaterniond> rotations(before.jointCount);
-        std::vector<Eigen::Vector3d> positions(before.jointCount);
-        for (int j = 0; j < before.jointCount; ++j) {
-            rotations[j] = before.rotation(0, j);
-            positions[j] = before.position(0, j);
-        }
-        const double maxTurn = 5 * std::acos(-1.0) / 180;
-        const Eigen::Vector3d moved = detail::rollFoot(motion.joints, leg, positions[toe], rise, up, maxTurn,
-                                                       channels.data(), rotations, positions);
-        const SkeletonTrack after = trackOf(motion, channels);
-        // The toe moved by what it returns; a small rise is met exactly, a large one stops at the
-        // largest turn; the ankle, knee and hip stay where they were.
-        EXPECT_LT((after.position(0, toe) - before.position(0, toe) - moved).norm(), 1e-9) << rise;
-        if (std::abs(rise) < 1)
-            EXPECT_NEAR(moved[up], rise, 1e-9);
-        else
-            EXPECT_NEAR(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), maxTurn, 1e-9);
-        for (int j : {leg.hip, leg.knee, ankle})
-            EXPECT_LT((after.position(0, j) - before.position(0, j)).norm(), 1e-9) << j;
-        EXPECT_LT(after.rotation(0, leg.knee).angularDistance(before.rotation(0, leg.knee)), 1e-9);
     }
 }

@@ -146,24 +146,6 @@ Eigen::Vector3d travelPerCycle(const Synthesizer& s, const Eigen::VectorXd& e) {
     return (track.position(1, m.translationJoint) - track.position(0, m.translationJoint)) / 2;
 }
 
-// The largest distance over the frames between the lowest foot point and its planted height.
-double lowestFootPointOffGround(const Motion& walk, const SynthesisModel& m) {
-    const SkeletonTrack frames = sampleSkeleton(
-        walk, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
-    double worst = 0;
-    for (int f = 0; f < frames.frameCount; ++f) {
-        double lowest = 1e300;
-        for (const auto& foot : m.ground.feet)
-            for (const FootPoint& p : foot) {
-                Eigen::Vector3d x = frames.position(f, p.joint);
-                if (p.endSite >= 0) x += frames.rotation(f, p.joint) * m.skeleton.endSites[p.endSite].offset;
-                lowest = std::min(lowest, x[m.ground.verticalAxis] - p.plantedHeight);
-            }
-        worst = std::max(worst, std::abs(lowest));
-    }
-    return worst;
-}
-
 // Stance-foot slip of the walks of a few style vectors with ground contact (the default,
 // following the feet), with the data's stride kept, and without ground contact (constant
 // root speed); the travel per cycle; the lowest foot point on the ground.
@@ -196,21 +178,30 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
         EXPECT_NEAR(keptTravel.x(), data.x(), 1e-9 * (1 + data.norm())) << name;
         EXPECT_NEAR(keptTravel.z(), data.z(), 1e-9 * (1 + data.norm())) << name;
         EXPECT_GT(std::hypot(legs.x(), legs.z()), 0.2 * m.ground.legLength) << name;
-        // Feet locked by the leg IK (the default) and free (the ground contact alone).
-        ASSERT_TRUE(m.ground.lockFeet);
-        SynthesisModel freeModel = m;
-        freeModel.ground.lockFeet = false;
-        const Motion freeWalk = Synthesizer(freeModel).motion(e, 3, 120);
-        // Free, in every frame some foot point is at the height it has when planted. Locked, the
-        // stance foot's pin leaves it up to 0.02 leg lengths above it and a raised swing foot can
-        // have been the lowest: the lowest point stays within 0.03 leg lengths (measured up to 0.026).
-        EXPECT_LT(lowestFootPointOffGround(walk, m), 0.03 * m.ground.legLength) << name;
-        EXPECT_LT(lowestFootPointOffGround(freeWalk, m), 0.01 * m.ground.legLength) << name;
-        // The stance foot's short slips (the 90th percentile) are no larger locked than free.
-        const FootSlip freeSlip = stanceFootSlip(freeWalk, m.positionsReplaceOffsets, metresPerUnit);
-        std::cout << "[ synthesis ] " << name << ": free feet (no leg IK): slip median " << 100 * freeSlip.median
-                  << " cm/s (90% " << 100 * freeSlip.p90 << ")\n";
-        EXPECT_LE(after.p90, freeSlip.p90 + 0.01) << name;
+        // In every frame some foot point is at the height it has when planted.
+        const SkeletonTrack frames = sampleSkeleton(
+            walk, m.positionsReplaceOffsets ? PositionChannels::ReplaceOffset : PositionChannels::AddToOffset);
+        double worst = 0;
+        for (int f = 0; f < frames.frameCount; ++f) {
+            double lowest = 1e300;
+            for (const auto& foot : m.ground.feet)
+                for (const FootPoint& p : foot) {
+                    Eigen::Vector3d x = frames.position(f, p.joint);
+                    if (p.endSite >= 0) x += frames.rotation(f, p.joint) * m.skeleton.endSites[p.endSite].offset;
+                    lowest = std::min(lowest, x[m.ground.verticalAxis] - p.plantedHeight);
+                }
+            worst = std::max(worst, std::abs(lowest));
+        }
+        EXPECT_LT(worst, 0.01 * m.ground.legLength) << name;
+        // Feet locked by the leg IK: the stance foot's short slips (the 90th percentile) shrink.
+        SynthesisModel lockedModel = m;
+        lockedModel.ground.lockFeet = true;
+        const Synthesizer locked(lockedModel);
+        const FootSlip lockedSlip = stanceFootSlip(locked.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        std::cout << "[ synthesis ] " << name << ": feet locked: slip median " << 100 * lockedSlip.median
+                  << " cm/s (90% " << 100 * lockedSlip.p90 << ")\n";
+        EXPECT_LT(lockedSlip.median, bound) << name;
+        EXPECT_LE(lockedSlip.p90, after.p90 + 0.01) << name;
     }
 }
 
@@ -266,19 +257,14 @@ TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
             }
         }
         EXPECT_LE(std::abs(bestLag), N / 4) << styleName(style);
-        // With the feet locked (the default) the leg IK moves the hips and knees a little: the
-        // issue asks 0.95, the lock was made default only at >= 0.97 (0.977-0.981 measured).
-        EXPECT_GE(walkedVaf, 0.97) << styleName(style);
+        EXPECT_GE(walkedVaf, 0.95) << styleName(style);
         std::cout << "[ synthesis ] " << styleName(style) << ": VAF model " << vaf(expected, model) << ", walked BVH "
                   << walkedVaf << " (phase shift " << bestLag << " of " << N << " samples)\n";
     }
 }
 
 TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
-    // Without the leg IK (which moves hips and knees to hold the feet): the flexion layer alone.
-    SynthesisModel freeModel = synthesizer().model();
-    freeModel.ground.lockFeet = false;
-    const Synthesizer s(freeModel);
+    const Synthesizer& s = synthesizer();
     const SynthesisModel& m = s.model();
     const BlendedStyle b = s.blend(oneHot(1) * 1.5 - oneHot(3) * 0.5);
     Motion walk = s.motion(b.styleValues, 1, 60);

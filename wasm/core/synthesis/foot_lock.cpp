@@ -39,10 +39,9 @@ LegChain legChainOf(const std::vector<Joint>& joints, int ankle) {
     return leg;
 }
 
-Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, double slow, double clearance,
-                              double tolerance) {
+Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, double slow, double clearance) {
     const int M = static_cast<int>(samples.clearance.size());
-    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(M, 8);
+    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(M, 6);
     std::array<std::vector<bool>, 2> stance{{std::vector<bool>(M), std::vector<bool>(M)}};
     for (int side = 0; side < 2; ++side)
         for (int i = 0; i < M; ++i) {
@@ -64,7 +63,7 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             Eigen::Vector3d value = Eigen::Vector3d::Zero();
             if (on[previous] && k > 0)
                 value = d[previous] - (samples.to[previous][side] - samples.from[previous][side]);
-            value[up] = -std::max(0.0, samples.clearance[i][side] - tolerance);
+            value[up] = -samples.clearance[i][side];
             d[i] = value;
         }
         // Swings: from the lift-off's offset to the next touch-down's; raised to the clearance
@@ -78,35 +77,12 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             for (int s = 0; s < length; ++s) {
                 const int j = (i + s) % M;
                 d[j] = start + (end - start) * smoothstep((s + 1.0) / (length + 1.0));
-                if (stance[1 - side][j] && clearance - samples.clearance[j][side] > d[j][up]) {
-                    table(j, 6 + side) = clearance - samples.clearance[j][side] - d[j][up];
-                    d[j][up] += table(j, 6 + side);
-                }
+                if (stance[1 - side][j]) d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
             }
         }
         for (int i = 0; i < M; ++i) table.block<1, 3>(i, 3 * side) = d[i].transpose();
     }
     return table;
-}
-
-Eigen::Vector3d rollFoot(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& point,
-                         double rise, int up, double maxTurn, double* channels,
-                         std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions) {
-    const Eigen::Vector3d r = point - positions[leg.ankle];
-    Eigen::Vector3d across = r;
-    across[up] = 0;
-    const double rho = r.norm(), reach = across.norm();
-    if (!(reach > 1e-6 * rho) || rise == 0) return Eigen::Vector3d::Zero();
-    // The point's elevation seen from the ankle, turned in the vertical plane through both.
-    const double elevation = std::atan2(r[up], reach);
-    const double wanted = std::asin(std::clamp((r[up] + rise) / rho, -1.0, 1.0));
-    const double turned = elevation + std::clamp(wanted - elevation, -maxTurn, maxTurn);
-    Eigen::Vector3d moved = across / reach * rho * std::cos(turned);
-    moved[up] = rho * std::sin(turned);
-    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(r, moved);
-    rotations[leg.ankle] = turn * rotations[leg.ankle];
-    writeLocal(joints[leg.ankle], rotations[leg.knee].conjugate() * rotations[leg.ankle], channels);
-    return moved - r;
 }
 
 void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,

@@ -24,12 +24,6 @@ constexpr double kContactBand = 0.04;
 constexpr double kPlantedSpeed = 0.5;
 // The least height (fraction of the leg length) of a swing foot's lowest point above its planted height.
 constexpr double kSwingClearance = 0.025;
-// The foot lock: a foot is in stance below this ground speed (fraction of the data's walking
-// speed; at kPlantedSpeed a landing foot still sweeping forwards was frozen short of where it
-// lands, and the hip and knee were bent to hold it there), and a stance foot is pulled down only
-// by what its pivot floats above this clearance (leg lengths; the walk measure's band is 3 cm, about 0.035).
-constexpr double kLockSpeed = 0.25;
-constexpr double kPinTolerance = 0.02;
 
 // The carrier's horizontal velocity per sample (per cycle) against the planted feet: each foot's
 // lowest point, weighted by how near the ground it is (clearance per sample and point, rows of P)
@@ -221,9 +215,9 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
             samples.to[i][side] = world[i + 1][side][pivot[side][i]];
         }
     stride[up] = 0;
-    b.footLock = detail::footLockTable(samples, up, kContactBand * m.ground.legLength,
-                                       kLockSpeed * std::max(stride.norm(), 1e-12) / M,
-                                       kSwingClearance * m.ground.legLength, kPinTolerance * m.ground.legLength);
+    b.footLock =
+        detail::footLockTable(samples, up, kContactBand * m.ground.legLength,
+                              kPlantedSpeed * std::max(stride.norm(), 1e-12) / M, kSwingClearance * m.ground.legLength);
 }
 
 void detail::periodicCatmullRom(const Eigen::MatrixXd& table, double phase, double* out) {

@@ -66,11 +66,11 @@ struct GroundContact {
     // stays put. true: it travels the data's mean stride, and the feet slide by the difference
     // (the sparse emotion model's legs need not step exactly the style's recorded stride).
     bool keepDataStride = false;
-    // true (default): stance feet are locked where they were planted by a two-bone leg IK (and
-    // swing feet raised clear of the ground, rolled toes-up first), at the price of small moves of
-    // the hip and knee flexions off the model's values (one-hot walks read back with VAF >= 0.977
-    // on the test's demo model; docs/synthesis.md). A run-time option, not in the model file.
-    bool lockFeet = true;
+    // true: stance feet are locked where they were planted by a two-bone leg IK (and swing feet
+    // clear the ground), at the price of hip and knee flexions moving off the model's values. A
+    // run-time option (not in the model file); off by default until the one-hot walks keep their
+    // VAF with it (issue #15).
+    bool lockFeet = false;
 };
 
 // Hip, knee and ankle joints of one leg, each with three distinct rotation channels and the parent
@@ -182,8 +182,7 @@ struct BlendedStyle {
     // i / rows (rows = 0 when the model has no ground contact), interpolated periodically.
     Eigen::MatrixXd groundCorrection;
     // Stance feet locked (detail/foot_lock.hpp): per sample (phases i / rows), the world offsets of
-    // the left then the right foot's pivot (columns 0-5), and the part of each one's vertical offset
-    // that raises a swing foot (6, 7); rows = 0 without ground contact, leg chains or lockFeet.
+    // the left then the right ankle (6 columns); rows = 0 without ground contact or leg chains.
     Eigen::MatrixXd footLock;
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;

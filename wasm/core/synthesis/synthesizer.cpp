@@ -18,11 +18,6 @@ namespace {
 
 using cd = std::complex<double>;
 using portable::kPi;
-// The swing foot's roll (lockFeet): over how much clearance difference (leg lengths) between its
-// ankle and toe it is shared in, and its largest angle (a larger roll took the ankle outside the
-// styles' range of motion on the Bandai walks: 10 degrees put 3 more vectors outside it).
-constexpr double kRollBand = 0.02;
-constexpr double kMaxSwingRoll = 5 * kPi / 180;
 
 // Re c_0 + 2 Re sum_{k=1}^{K} c_k z^k, with powers[k] = z^k.
 double seriesValue(const cd* coefficients, int harmonics, const cd* powers) {
@@ -246,44 +241,17 @@ void Synthesizer::setFlexions(const BlendedStyle& b, const cd* powers, double* c
 }
 
 void Synthesizer::lockFeet(const BlendedStyle& b, double phase, double* channels) const {
-    double offsets[8];
+    double offsets[6];
     detail::periodicCatmullRom(b.footLock, phase, offsets);
     thread_local std::vector<Eigen::Quaterniond> rotations;
     thread_local std::vector<Eigen::Vector3d> positions;
     rotations.resize(model_.skeleton.joints.size());
     positions.resize(model_.skeleton.joints.size());
     forwardKinematics(channels, rotations, &positions, 0);
-    const SynthesisModel& m = model_;
-    const int up = m.ground.verticalAxis;
     // The legs are separate chains: moving one leaves the other's joints where they were.
-    for (int side = 0; side < 2; ++side) {
-        const LegChain& leg = legs_[side];
-        Eigen::Vector3d offset(offsets + 3 * side);
-        // A swing foot is raised by rolling it about the ankle (toes up) as far as kMaxSwingRoll,
-        // where a toe is its lowest point (shared smoothly over kRollBand of clearance, so the
-        // foot does not jump when the lowest point hands over to the ankle); the knee takes the
-        // rest. Raising it through the knee alone moved the modelled knee flexion of crouched walks.
-        double ankleClearance = 1e300, toeClearance = 1e300;
-        Eigen::Vector3d toe = Eigen::Vector3d::Zero();
-        for (const FootPoint& point : m.ground.feet[side]) {
-            Eigen::Vector3d at = positions[point.joint];
-            if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
-            const double clearance = at[up] - point.plantedHeight;
-            if (point.joint == leg.ankle && point.endSite < 0)
-                ankleClearance = clearance;
-            else if (clearance < toeClearance) {
-                toeClearance = clearance;
-                toe = at;
-            }
-        }
-        const double raise = offsets[6 + side];
-        if (raise > 0 && ankleClearance < 1e300 && toeClearance < 1e300) {
-            const double t = std::clamp((ankleClearance - toeClearance) / (kRollBand * m.ground.legLength), 0.0, 1.0);
-            offset[up] -= detail::rollFoot(m.skeleton.joints, leg, toe, t * t * (3 - 2 * t) * raise, up, kMaxSwingRoll,
-                                           channels, rotations, positions)[up];
-        }
-        detail::moveAnkle(m.skeleton.joints, leg, offset, channels, rotations, positions);
-    }
+    for (int side = 0; side < 2; ++side)
+        detail::moveAnkle(model_.skeleton.joints, legs_[side], Eigen::Vector3d(offsets + 3 * side), channels, rotations,
+                          positions);
 }
 
 double Synthesizer::cycleSeconds(const Eigen::VectorXd& e) const { return blend(e).cycleSeconds; }
