@@ -52,7 +52,6 @@ export class Viewer {
     this.setGround(1);
     // onFrame(seconds): advances what is shown; true when something moved (a frame must be drawn).
     this.onFrame = () => false;
-    this.frames = 0;
     // A frame is drawn when something moved, the camera changed or invalidate() was called, not on every
     // animation frame: a paused or empty view costs next to nothing. Measured in headless Chromium
     // (SwiftShader, 2 cores): an empty view drawn on every frame took 0.7 of a core, 0.09 now. A video
@@ -71,7 +70,6 @@ export class Viewer {
       if (!moved && !this.dirty && !this.fixed) return;
       this.dirty = false;
       this.renderer.render(this.scene, this.camera);
-      this.frames++;
     });
   }
 
