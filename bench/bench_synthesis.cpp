@@ -1,5 +1,6 @@
 // Cost of one full-body pose of the synthesis (target <= 20 µs native), of blending a new slider
-// vector (also with the stance feet locked), of the viewer's one-cycle point call, of that cycle
+// vector (also with the stance feet locked), of the viewer's one-cycle point call (also locked:
+// the blend included, as the viewer pays it per slider move), of that cycle
 // with its plausibility report (what the page calls per slider move) and of the report of a saved
 // walk, on a model of the demo corpus (5 actors x 5 styles x 2 takes, n = 3, positive). One JSON
 // line per measurement.
@@ -11,17 +12,23 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 using namespace anechoic;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+// Wall time per call (µs); the process CPU time per call goes to *cpu (the machine may be shared:
+// wall time then counts the other processes' turns too).
 template <typename F>
-double microsecondsPerCall(int calls, F&& f) {
+double microsecondsPerCall(int calls, F&& f, double* cpu = nullptr) {
+    const std::clock_t cpuStart = std::clock();
     const auto start = Clock::now();
     for (int i = 0; i < calls; ++i) f(i);
-    return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls;
+    const double wall = std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls;
+    if (cpu) *cpu = 1e6 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC / calls;
+    return wall;
 }
 }  // namespace
 
@@ -54,20 +61,30 @@ int main() {
     std::vector<double> channels(m.channelCount());
     double sink = 0;
     const int poses = 200000;
-    const double pose = microsecondsPerCall(poses, [&](int i) {
-        synthesizer.pose(blended, i * 0.00731, channels.data());
-        sink += channels[3];
-    });
-    const double blend = microsecondsPerCall(200, [&](int i) {
-        Eigen::VectorXd v = e;
-        v[0] = 0.001 * i;
-        sink += synthesizer.blend(v).cycleSeconds;
-    });
-    const double cycle = microsecondsPerCall(100, [&](int i) {
-        Eigen::VectorXd v = e;
-        v[0] = 0.001 * i;
-        sink += synthesizer.pointPositions(v, 60)[5];
-    });
+    double poseCpu = 0, blendCpu = 0, cycleCpu = 0, lockedBlendCpu = 0, lockedPoseCpu = 0, lockedCycleCpu = 0;
+    const double pose = microsecondsPerCall(
+        poses,
+        [&](int i) {
+            synthesizer.pose(blended, i * 0.00731, channels.data());
+            sink += channels[3];
+        },
+        &poseCpu);
+    const double blend = microsecondsPerCall(
+        200,
+        [&](int i) {
+            Eigen::VectorXd v = e;
+            v[0] = 0.001 * i;
+            sink += synthesizer.blend(v).cycleSeconds;
+        },
+        &blendCpu);
+    const double cycle = microsecondsPerCall(
+        100,
+        [&](int i) {
+            Eigen::VectorXd v = e;
+            v[0] = 0.001 * i;
+            sink += synthesizer.pointPositions(v, 60)[5];
+        },
+        &cycleCpu);
     const double reported = microsecondsPerCall(30, [&](int i) {
         Eigen::VectorXd v = e;
         v[0] = 0.001 * i;
@@ -79,26 +96,42 @@ int main() {
     SynthesisModel lockedModel = m;
     lockedModel.ground.lockFeet = true;
     const Synthesizer locked(lockedModel);
-    const double lockedBlend = microsecondsPerCall(50, [&](int i) {
-        Eigen::VectorXd v = e;
-        v[0] = 0.001 * i;
-        sink += locked.blend(v).cycleSeconds;
-    });
+    const double lockedBlend = microsecondsPerCall(
+        50,
+        [&](int i) {
+            Eigen::VectorXd v = e;
+            v[0] = 0.001 * i;
+            sink += locked.blend(v).cycleSeconds;
+        },
+        &lockedBlendCpu);
+    const double lockedCycle = microsecondsPerCall(
+        30,
+        [&](int i) {
+            Eigen::VectorXd v = e;
+            v[0] = 0.001 * i;
+            sink += locked.pointPositions(v, 60)[5];
+        },
+        &lockedCycleCpu);
     const BlendedStyle lockedStyle = locked.blend(e);
-    const double lockedPose = microsecondsPerCall(50000, [&](int i) {
-        locked.pose(lockedStyle, i * 0.00731, channels.data());
-        sink += channels[3];
-    });
+    const double lockedPose = microsecondsPerCall(
+        50000,
+        [&](int i) {
+            locked.pose(lockedStyle, i * 0.00731, channels.data());
+            sink += channels[3];
+        },
+        &lockedPoseCpu);
     std::printf(
         "{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
         inputs.size(), analysisSeconds, modelSeconds);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f}\n",
-        m.channelCount(), m.dofs.size(), pose);
-    std::printf("{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f}\n", blend);
+        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
+        m.channelCount(), m.dofs.size(), pose, poseCpu);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
-        cycle, cycle / 60);
+        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
+        blend, blendCpu);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f, \"cpuMicrosecondsPerFrame\": %.3f}\n",
+        cycle, cycle / 60, cycleCpu / 60);
     std::printf(
         "{\"bench\": \"synthesis\", \"what\": \"reportedCycle (viewer cycle + plausibility), 90 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
         reported, reported / 90);
@@ -106,10 +139,14 @@ int main() {
         "{\"bench\": \"synthesis\", \"what\": \"plausibility report of a saved walk\", \"frames\": %d, \"microseconds\": %.3f}\n",
         walk.frameCount, report);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f}\n",
-        lockedBlend);
-    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f}\n",
-                lockedPose);
+        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
+        lockedBlend, lockedBlendCpu);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
+        lockedPose, lockedPoseCpu);
+    std::printf(
+        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle, feet locked\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f, \"cpuMicrosecondsPerFrame\": %.3f}\n",
+        lockedCycle, lockedCycle / 60, lockedCycleCpu / 60);
     std::fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }

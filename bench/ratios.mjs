@@ -81,13 +81,22 @@ export function ratios(byBench) {
   // ---- synthesis and the emotion model ----
   const synthesis = rows('synthesis');
   const poseOf = (build) => synthesis.find((r) => r.what === 'one full-body pose' && (r.build ?? 'native') === build);
-  const cycleOf = (build) => synthesis.find((r) => r.what?.startsWith('pointPositions') && (r.build ?? 'native') === build);
+  const cycleOf = (build) => synthesis.find((r) => r.what === 'pointPositions, 60 frames per cycle' && (r.build ?? 'native') === build);
+  const lockedOf = (build, what) => synthesis.find((r) => r.what === what && (r.build ?? 'native') === build);
   const [poseNative, poseWasm] = [poseOf('native'), poseOf('wasm')];
   if (poseNative && poseWasm) {
     lines.push(`Synthesis: one full-body pose, wasm ${f(poseWasm.microseconds, 2)} µs (target 50) / native ${f(poseNative.microseconds, 2)} µs (target 20) = ${f(poseWasm.microseconds / poseNative.microseconds)}`);
     const [cn, cw] = [cycleOf('native'), cycleOf('wasm')];
     if (cn && cw) lines.push(`Synthesis: viewer cycle per frame including forward kinematics, wasm ${f(cw.microsecondsPerFrame, 2)} µs / native ${f(cn.microsecondsPerFrame, 2)} µs = ${f(cw.microsecondsPerFrame / cn.microsecondsPerFrame)}`);
   } else missing('Synthesis pose cost, wasm / native');
+  // Issue #15's budgets with the stance feet locked: a new slider vector <= 20 ms, a viewer frame <= 60 µs (wasm).
+  const [bn, bw] = ['native', 'wasm'].map((b) => lockedOf(b, 'blend a new style vector, feet locked'));
+  if (bn && bw) lines.push(`Synthesis, feet locked: blend a new slider vector, wasm ${f(bw.microseconds / 1000, 2)} ms (target 20) / native ${f(bn.microseconds / 1000, 2)} ms = ${f(bw.microseconds / bn.microseconds)}`);
+  else missing('Synthesis blend with the feet locked, wasm / native');
+  const [ln, lw] = ['native', 'wasm'].map((b) => lockedOf(b, 'pointPositions, 60 frames per cycle, feet locked'));
+  const [pn, pw] = ['native', 'wasm'].map((b) => lockedOf(b, 'one full-body pose, feet locked'));
+  if (ln && lw && pn && pw) lines.push(`Synthesis, feet locked: viewer frame (the cycle's blend shared by its 60 frames) wasm ${f(lw.microsecondsPerFrame, 2)} µs (target 60) / native ${f(ln.microsecondsPerFrame, 2)} µs = ${f(lw.microsecondsPerFrame / ln.microsecondsPerFrame)}; one pose wasm ${f(pw.microseconds, 2)} µs / native ${f(pn.microseconds, 2)} µs`);
+  else missing('Synthesis viewer frame with the feet locked, wasm / native');
   for (const model of ['pooled', 'actor offsets']) {
     const cv = (build) => rows('emotion_cv').find((r) => r.model === model && r.trials === 195 && (r.build ?? 'native') === build);
     const [n, w] = [cv('native'), cv('wasm')];

@@ -5,6 +5,7 @@ import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { loadWasm, sharedData } from '../support/wasm.mjs';
 import { walkingFigureBvh } from '../support/make-bvh.mjs';
+import { measureWalk } from '../support/walk-measure.mjs';
 
 const wasm = await loadWasm();
 const bandai = join(sharedData, 'bandai-d1-walk');
@@ -44,6 +45,10 @@ test('CMU walk: angles, cycles, cadence and speed', { skip: !existsSync(bandai) 
     assert.ok(gait.keptCycles >= 2);
     assert.ok(gait.cycleDuration > 0.9 && gait.cycleDuration < 1.3, `${gait.cycleDuration}`);
     assert.ok(gait.speed > 0.8 && gait.speed < 1.6, `${gait.speed}`);
+    // walk-measure.mjs (three.js) reads the figure's units as the core does (not as centimetres:
+    // it stands about 30 units tall).
+    const measured = measureWalk(readFileSync(path, 'utf8'));
+    assert.ok(Math.abs(measured.metresPerUnit / gait.unitScale - 1) < 1e-5, `${measured.metresPerUnit} vs ${gait.unitScale}`);
     const doubled = wasm.analyseGait(motion, { unitScale: 2 * gait.unitScale });
     assert.ok(Math.abs(doubled.speed - 2 * gait.speed) < 1e-9);
     assert.equal(doubled.unitScaleInferred, false);

@@ -44,6 +44,12 @@ test('a packed share link opens the same stimulus and is a few per cent of the d
   assert.ok(difference.poseCm < 1, `poses differ by ${difference.poseCm} cm (${difference.where})`);
   assert.ok(difference.cycleSeconds < 0.01, `cycle duration differs by ${difference.cycleSeconds}`);
   assert.ok(difference.rootPath < 0.025, `root path differs by ${difference.rootPath} of the stride`);
+  // The plausibility readout's data range (the recorded cycles' spread) travels with the link.
+  const neutral = synthesizer.styles().map(() => 0);
+  const [before, after] = [synthesizer, shared].map((s) => JSON.parse(s.reportedCycle(neutral, 40).report).data);
+  assert.ok(before.stride[0] < before.stride[1] && before.speed[0] < before.speed[1], JSON.stringify(before));
+  for (const key of ['stride', 'speed'])
+    before[key].forEach((v, i) => assert.ok(Math.abs(after[key][i] / v - 1) < 1e-3, `${key}: ${after[key]} vs ${before[key]}`));
   shared.delete();
 });
 

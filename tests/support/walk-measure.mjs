@@ -4,7 +4,9 @@
 // per-frame lowest foot point; a foot is in stance when one of its points is within 3 cm of the
 // ground; slip = the horizontal speed of the slowest planted point of the lower foot (frames
 // where the lower foot is in stance); balance = min / max of the two feet's stance frames.
-// Units: centimetres when the figure is over 20 units tall, else metres (x 100). Files whose
+// Units: the core's guess from the leg length (hip -> knee -> ankle, mean of both sides; 0.84 m
+// snapped to m, dm, cm, mm or inches within 20%, else that body scale: inferUnitScale in
+// gait_cycles.cpp), so a CMU figure about 30 units tall is not read as centimetres. Files whose
 // position channels repeat the joints' OFFSETs (Bandai) are read as the project reads them
 // (the channels replace OFFSET; the stock loader adds both and doubles every bone).
 //
@@ -64,7 +66,13 @@ function footTracks(text) {
   const frames = clip.tracks[0].times.length;
   const dt = frames > 1 ? clip.tracks[0].times[1] - clip.tracks[0].times[0] : 1;
   const root = bones[0];
-  let tall = 0;
+  // The ankle: the side's foot bone whose parent is not a foot bone; then the knee and the hip.
+  const chains = points.map((side) => {
+    const ankle = side.find((b) => !side.includes(b.parent));
+    return [ankle, ankle.parent, ankle.parent?.parent];
+  });
+  if (chains.some((chain) => chain.some((b) => !b))) throw new Error('no hip -> knee -> ankle chain above the feet');
+  let leg = 0;
   const out = points.map((side) => side.map(() => new Float64Array(frames * 3)));
   const p = new Vector3();
   for (let f = 0; f < frames; ++f) {
@@ -74,22 +82,30 @@ function footTracks(text) {
     }
     root.updateMatrixWorld(true);
     points.forEach((side, s) => side.forEach((bone, i) => bone.getWorldPosition(p).toArray(out[s][i], f * 3)));
-    if (f === 0) {
-      const ys = bones.map((b) => b.getWorldPosition(p).y);
-      tall = Math.max(...ys) - Math.min(...ys);
-    }
+    if (f === 0)
+      for (const [ankle, knee, hip] of chains) {
+        const [a, k, h] = [ankle, knee, hip].map((b) => b.getWorldPosition(new Vector3()));
+        leg += (a.distanceTo(k) + k.distanceTo(h)) / 2;
+      }
   }
-  return { out, frames, dt, tall };
+  return { out, frames, dt, metresPerUnit: unitScale(leg) };
 }
 
-// { frames, slipMedian, slip90, balance, penetration, stance: [left, right] } in cm, cm/s.
+// Metres per file unit from the leg length in file units (the core's inferUnitScale).
+export function unitScale(legUnits) {
+  const scale = 0.84 / legUnits;
+  for (const unit of [1, 0.1, 0.01, 0.001, 0.0254]) if (Math.abs(scale / unit - 1) < 0.2) return unit;
+  return scale;
+}
+
+// { frames, slipMedian, slip90, balance, penetration, stance: [left, right], metresPerUnit } in cm, cm/s.
 export function measureWalk(text) {
-  const { out, frames, dt, tall } = footTracks(text);
+  const { out, frames, dt, metresPerUnit } = footTracks(text);
   const lowest = (f, s) => Math.min(...out[s].map((t) => t[f * 3 + 1]));
   const heights = [];
   for (let f = 0; f < frames; ++f) heights.push(Math.min(lowest(f, 0), lowest(f, 1)));
   const ground = percentile(heights, 0.05);
-  const unit = tall > 20 ? 1 : 100;
+  const unit = 100 * metresPerUnit; // cm per file unit
   const band = kStanceBand / unit;
   const stance = [0, 0];
   const slips = [];
@@ -116,6 +132,7 @@ export function measureWalk(text) {
     balance: Math.min(...stance) / Math.max(1, ...stance),
     penetration,
     stance,
+    metresPerUnit,
   };
 }
 

@@ -210,7 +210,11 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
       endSites: skeleton.endSites.map((e) => ({ ...e, offset: e.offset.map(hundredths) })),
     },
     dofs: dofs.map((d) => Object.fromEntries(Object.entries(d).filter(([k]) => !frameKeys.includes(k)))),
-    perStyle: perStyle.map((s) => ({ style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged })),
+    perStyle: perStyle.map((s) => ({
+      style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged,
+      // The recorded cycles' stride and speed spread (the plausibility readout's data range).
+      ...(s.strideRange && { strideRange: s.strideRange.map((v) => round(v, 4)), speedRange: s.speedRange.map((v) => round(v, 4)) }),
+    })),
     sources: { bandLimit: sources.bandLimit, period: sources.period },
     packBudget: budget,
   };

@@ -180,7 +180,8 @@ TEST(ModelFile, EveryMissingFieldIsNamedOrOptional) {
         missing.at(pointer.parent_pointer()).erase(pointer.back());
         const std::string message = loadMessage(missing);
         ++tried;
-        if (std::find(optional.begin(), optional.end(), path) != optional.end()) {
+        const bool spread = pointer.back() == "strideRange" || pointer.back() == "speedRange";  // any perStyle[i]
+        if (spread || std::find(optional.begin(), optional.end(), path) != optional.end()) {
             EXPECT_EQ(message, "") << path;
         } else if (path == "format" || path == "version") {
             EXPECT_NE(message.find(path == "format" ? "not an Anechoic Lab model" : "\"version\" must be"),
@@ -279,12 +280,16 @@ TEST(ModelFile, OutOfRangeIndicesAndMismatchedSizesSayWhatAndWhere) {
 
 TEST(ModelFile, AFileWithoutEveryOptionalFieldLoads) {
     // A version-1 file as the first writers made it: no ground contact, carrier, skeleton trial
-    // count, stride option or notes. It loads as a root-carried, constant-speed model.
+    // count, stride option, recorded cycles' spread or notes. It loads as a root-carried, constant-speed model.
     json doc = json::parse(synthesisModelToJson(fittedModel()));
     doc.erase("ground");
     doc.erase("notes");
     doc["skeleton"].erase("translationJoint");
     doc["skeleton"].erase("skeletonTrials");
+    for (json& style : doc["perStyle"]) {
+        style.erase("strideRange");
+        style.erase("speedRange");
+    }
     const SynthesisModel loaded = synthesisModelFromJson(doc.dump(), "old.json");
     EXPECT_FALSE(loaded.ground.available);
     EXPECT_EQ(loaded.translationJoint, 0);
@@ -292,4 +297,7 @@ TEST(ModelFile, AFileWithoutEveryOptionalFieldLoads) {
     EXPECT_TRUE(loaded.notes.empty());
     EXPECT_EQ(loaded.perStyle.size(), fittedModel().perStyle.size());
     EXPECT_TRUE(loaded.perStyle[1].channelCycles == fittedModel().perStyle[1].channelCycles);
+    EXPECT_EQ(loaded.perStyle[1].strideRange[1], 0);  // unknown: the report takes the style's mean
+    EXPECT_GT(fittedModel().perStyle[1].strideRange[0], 0);
+    EXPECT_GT(fittedModel().perStyle[1].speedRange[1], fittedModel().perStyle[1].speedRange[0]);
 }

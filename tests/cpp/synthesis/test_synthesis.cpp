@@ -547,3 +547,51 @@ TEST(Synthesis, MeanSkeletonAveragesTheTrialsOffsetsAndWalks) {
                 0.05 * gait.speed);
     EXPECT_LT(stanceFootSlip(walk, m.positionsReplaceOffsets, gait.unitScale).median, 0.05);
 }
+
+// The plausibility readout's data range (issue #15, item 3) is the spread of the recorded cycles,
+// not one mean per style: per style, the lowest and highest of the kept cycles' horizontal pelvis
+// travel and speed as the gait analysis measured them (GaitCycle::speed, duration), brought to the
+// model's body by the leg lengths, like the model's stride.
+TEST(Synthesis, DataRangeIsTheRecordedCyclesSpread) {
+    const SynthesisModel& m = synthesizer().model();
+    const double modelMetres = inferUnitScale(m.ground.legLength);
+    for (int style = -1; style < m.styleCount(); ++style) {
+        double strideLow = 1e300, strideHigh = 0, speedLow = 1e300, speedHigh = 0;
+        for (std::size_t t = 0; t < analysis().dataset.trials.size(); ++t) {
+            const TrialSummary& trial = analysis().dataset.trials[t];
+            if (!trial.usable || trial.label.style != styleName(style)) continue;
+            const SkeletonTrack track = sampleSkeleton(*corpus().inputs[t].motion);
+            double leg = 0;
+            for (int f = 0; f < track.frameCount; ++f)
+                for (int side = 0; side < 2; ++side) {
+                    const auto p = [&](BodyRole r) {
+                        return track.position(f, trial.roles[roleAt(static_cast<int>(r) + side)]);
+                    };
+                    leg += ((p(BodyRole::KneeL) - p(BodyRole::HipL)).norm() +
+                            (p(BodyRole::AnkleL) - p(BodyRole::KneeL)).norm()) /
+                           (2.0 * track.frameCount);
+                }
+            // m/s of this trial -> m/s of the model's body.
+            const double toModel = m.ground.legLength / leg * modelMetres / trial.gait.unitScale;
+            for (int ci : trial.gait.keptCycleIndices()) {
+                const GaitCycle& c = trial.gait.cycles[ci];
+                strideLow = std::min(strideLow, c.speed * c.duration * toModel);
+                strideHigh = std::max(strideHigh, c.speed * c.duration * toModel);
+                speedLow = std::min(speedLow, c.speed * toModel);
+                speedHigh = std::max(speedHigh, c.speed * toModel);
+            }
+        }
+        const StyleTables& t = m.perStyle[style + 1];
+        EXPECT_NEAR(t.strideRange[0] * modelMetres, strideLow, 0.005 * strideLow) << styleName(style);
+        EXPECT_NEAR(t.strideRange[1] * modelMetres, strideHigh, 0.005 * strideHigh) << styleName(style);
+        EXPECT_NEAR(t.speedRange[0] * modelMetres, speedLow, 0.005 * speedLow) << styleName(style);
+        EXPECT_NEAR(t.speedRange[1] * modelMetres, speedHigh, 0.005 * speedHigh) << styleName(style);
+        // The readout's range of a one-hot walk is that style's spread.
+        const PlausibilityReport r = reportedCycle(synthesizer(), oneHot(style), 60).report;
+        EXPECT_NEAR(r.dataStrideLow, strideLow, 0.005 * strideLow) << styleName(style);
+        EXPECT_NEAR(r.dataSpeedHigh, speedHigh, 0.005 * speedHigh) << styleName(style);
+        EXPECT_GT(strideHigh - strideLow, 0.01) << styleName(style);  // 6 trials of 3 actors: a real spread
+        std::cout << "[ synthesis ] " << styleName(style) << ": recorded stride " << strideLow << "-" << strideHigh
+                  << " m, speed " << speedLow << "-" << speedHigh << " m/s\n";
+    }
+}

@@ -368,6 +368,7 @@ struct CycleSums {
     Eigen::VectorXd displacement;
     double seconds = 0;
     int count = 0;
+    std::vector<double> strides, speeds;  // per cycle: horizontal carrier travel, and over the duration
 };
 
 // The frames of one gait cycle (rows start..end, frame i = i % loopPeriod in a looping clip) with
@@ -491,6 +492,12 @@ void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeadi
             }
             for (int k = 0; k < N; ++k) kept(c, k) = y[k];
         }
+        Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+        for (int c = 0; c < channels; ++c)
+            if (kinds.carrierAxis[c] >= 0 && kinds.carrierAxis[c] != kinds.vertical)
+                travel[kinds.carrierAxis[c]] = scale * (rows(c, rows.cols() - 1) - rows(c, 0));
+        sums.strides.push_back(travel.norm());
+        sums.speeds.push_back(travel.norm() / cycle.duration);
         sums.cycles += kept;
         sums.seconds += cycle.duration;
         ++sums.count;
@@ -507,8 +514,9 @@ std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const Buil
                                                const Body& body) {
     const Dataset& data = in.data();
     const int N = data.samples, channels = in.reference().channelCount;
-    std::vector<CycleSums> sums(in.styleCount(),
-                                CycleSums{Eigen::MatrixXd::Zero(channels, N), Eigen::VectorXd::Zero(channels), 0.0, 0});
+    std::vector<CycleSums> sums(
+        in.styleCount(),
+        CycleSums{Eigen::MatrixXd::Zero(channels, N), Eigen::VectorXd::Zero(channels), 0.0, 0, {}, {}});
     std::vector<double> branch(channels, 0.0);
     std::vector<bool> branchSet(channels, false);
     std::vector<int> order{in.ref};
@@ -572,6 +580,12 @@ std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const Buil
         tables.channelDisplacement = sum.displacement / sum.count;
         tables.cycleSeconds = sum.seconds / sum.count;
         tables.cyclesAveraged = sum.count;
+        const auto range = [](const std::vector<double>& v) {
+            const auto [low, high] = std::minmax_element(v.begin(), v.end());
+            return std::array<double, 2>{{*low, *high}};
+        };
+        tables.strideRange = range(sum.strides);
+        tables.speedRange = range(sum.speeds);
     }
     return sampleCycles;
 }

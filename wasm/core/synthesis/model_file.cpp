@@ -103,6 +103,8 @@ void to_json(json& j, const StyleTables& t) {
          {"dofMeans", json_read::vectorJson(t.dofMeans)},
          {"cycleSeconds", t.cycleSeconds},
          {"cyclesAveraged", t.cyclesAveraged},
+         {"strideRange", t.strideRange},
+         {"speedRange", t.speedRange},
          {"channelDisplacement", json_read::vectorJson(t.channelDisplacement)},
          {"channelCycles", json_read::complexRowsJson(t.channelCycles)},
          {"flexionCalibration", json_read::complexRowsJson(t.flexionCalibration)}};
@@ -114,6 +116,14 @@ void from_json(const json& j, StyleTables& t) {
     t.cycleSeconds = json_read::number(at(j, "cycleSeconds"), "cycleSeconds");
     t.cyclesAveraged = json_read::integer(at(j, "cyclesAveraged"), "cyclesAveraged", 0);
     t.channelDisplacement = json_read::vector(at(j, "channelDisplacement"), "channelDisplacement");
+    // Optional (files written before the recorded cycles' spread).
+    for (const auto& [key, range] : {std::pair{"strideRange", &t.strideRange}, std::pair{"speedRange", &t.speedRange}})
+        if (json_read::hasField(j, key)) {
+            const Eigen::VectorXd v = json_read::vector(j[key], key, 2);
+            if (!(v[0] >= 0 && v[1] >= v[0]))
+                throw json_read::FieldError(key, "must be [low, high] with 0 <= low <= high");
+            *range = {{v[0], v[1]}};
+        }
     const json& cycles = at(j, "channelCycles");
     t.channelCycles = json_read::complexRows(cycles, "channelCycles", cycles.is_array() ? cycles.size() : 0, -1);
     const json& calibration = at(j, "flexionCalibration");

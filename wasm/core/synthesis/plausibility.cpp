@@ -237,18 +237,26 @@ struct WalkUnderTest {
     double speed = 0;                   // the carrier's horizontal speed, m/s
 };
 
-// Per style (neutral first): the data's mean stride (m) and speed (m/s) from the carrier's
-// per-cycle displacement.
-std::vector<std::pair<double, double>> dataStrides(const SynthesisModel& m, double metresPerUnit) {
+// Per style (neutral first): the recorded cycles' stride (m) and speed (m/s), lowest and highest;
+// for a model file without them, the mean stride from the carrier's per-cycle displacement.
+struct DataRange {
+    double strideLow, strideHigh, speedLow, speedHigh;
+};
+std::vector<DataRange> dataRanges(const SynthesisModel& m, double metresPerUnit) {
     const Joint& carrier = m.skeleton.joints[m.translationJoint];
-    std::vector<std::pair<double, double>> out;
+    std::vector<DataRange> out;
     for (const StyleTables& t : m.perStyle) {
+        if (t.strideRange[1] > 0 && t.speedRange[1] > 0) {
+            out.push_back({t.strideRange[0] * metresPerUnit, t.strideRange[1] * metresPerUnit,
+                           t.speedRange[0] * metresPerUnit, t.speedRange[1] * metresPerUnit});
+            continue;
+        }
         Eigen::Vector3d d = Eigen::Vector3d::Zero();
         for (std::size_t c = 0; c < carrier.channels.size(); ++c)
             if (!isRotation(carrier.channels[c]))
                 d[channelAxis(carrier.channels[c])] = t.channelDisplacement[carrier.firstChannel + c];
         const double stride = horizontal(d, m.ground.verticalAxis) * metresPerUnit;
-        out.emplace_back(stride, stride / t.cycleSeconds);
+        out.push_back({stride, stride, stride / t.cycleSeconds, stride / t.cycleSeconds});
     }
     return out;
 }
@@ -343,7 +351,7 @@ Grade withinRange(double value, double low, double high) {
 void dataChecks(PlausibilityReport& r) {
     std::string styles;
     for (const std::string& s : r.nearestStyles) styles += (styles.empty() ? "" : ", ") + s;
-    const std::string of = " for the " + styles + " walks (the styles' means)";
+    const std::string of = " of the recorded " + styles + " cycles";
     r.checks.push_back({"stride", withinRange(r.stride, r.dataStrideLow, r.dataStrideHigh),
                         format("stride %.2f m against %.2f-%.2f m", r.stride, r.dataStrideLow, r.dataStrideHigh) + of});
     r.checks.push_back({"speed", withinRange(r.speed, r.dataSpeedLow, r.dataSpeedHigh),
@@ -394,15 +402,15 @@ PlausibilityReport report(const Synthesizer& synthesizer, const Eigen::VectorXd&
         r.stepLength[s] = percentile(steps, 0.5);
     }
     r.stride = percentile(strides, 0.5);
-    const std::vector<std::pair<double, double>> data = dataStrides(m, r.metresPerUnit);
+    const std::vector<DataRange> data = dataRanges(m, r.metresPerUnit);
     r.dataStrideLow = r.dataSpeedLow = std::numeric_limits<double>::infinity();
     r.dataStrideHigh = r.dataSpeedHigh = 0;
     for (int s : nearestStyles(e)) {
         r.nearestStyles.push_back(s == 0 ? m.neutral : m.styles[s - 1]);
-        r.dataStrideLow = std::min(r.dataStrideLow, data[s].first);
-        r.dataStrideHigh = std::max(r.dataStrideHigh, data[s].first);
-        r.dataSpeedLow = std::min(r.dataSpeedLow, data[s].second);
-        r.dataSpeedHigh = std::max(r.dataSpeedHigh, data[s].second);
+        r.dataStrideLow = std::min(r.dataStrideLow, data[s].strideLow);
+        r.dataStrideHigh = std::max(r.dataStrideHigh, data[s].strideHigh);
+        r.dataSpeedLow = std::min(r.dataSpeedLow, data[s].speedLow);
+        r.dataSpeedHigh = std::max(r.dataSpeedHigh, data[s].speedHigh);
     }
     r.extrapolating = e.sum() > 1 + 1e-9 || (e.array() < -1e-9).any() || (e.array() > 1 + 1e-9).any();
     r.outsideRange = rangeExcursions(m, walk.frames);

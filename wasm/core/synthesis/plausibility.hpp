@@ -93,7 +93,8 @@ struct PlausibilityReport {
     double stride = 0, speed = 0;              // m (median, footprint to footprint of a foot), m/s (of the carrier)
     std::array<double, 2> stepLength{{0, 0}};  // m, medians: left (right footprint -> next left), right
     double swingPeak = 0;                      // m, the lowest of the swing peaks
-    // The data's range for the nearest styles (their mean cycles): stride m, speed m/s.
+    // The data's range for the nearest styles (their recorded cycles, StyleTables::strideRange
+    // and speedRange): stride m, speed m/s.
     double dataStrideLow = 0, dataStrideHigh = 0, dataSpeedLow = 0, dataSpeedHigh = 0;
     std::vector<std::string> nearestStyles;
     bool extrapolating = false;  // some blend weight outside [0, 1]
@@ -106,7 +107,7 @@ struct PlausibilityReport {
 // Grades (targets of issue #15, item 5): slip median <= 3 cm/s and 90th percentile <= 30 cm/s
 // green, up to twice that amber; penetration <= 1 cm green, <= 2 cm amber; stance time and step
 // length symmetry (min / max of the two sides) >= 0.8 green, >= 0.6 amber; the smallest swing peak
-// >= 0.03 leg lengths green, >= 0.015 amber; stride and speed within the nearest styles' range
+// >= 0.03 leg lengths green, >= 0.015 amber; stride and speed within the nearest styles' recorded range
 // widened by 10% green, by 25% amber; no joint channel beyond the range of every style's mean
 // cycle by more than 10% of its span (at least 1 degree) green, else amber with the joint named
 // (the model file holds the styles' mean cycles, not every recorded frame, and the means span

@@ -90,6 +90,10 @@ struct StyleTables {
     Eigen::VectorXd channelDisplacement;  // per channel, per cycle (0 except the carrier's positions)
     double cycleSeconds = 0;              // mean cycle duration (s)
     int cyclesAveraged = 0;               // gait cycles in the means
+    // The recorded cycles' spread (lowest, highest over the style's kept cycles): the carrier's
+    // horizontal travel per cycle (file units, scaled to the model's body like the mean stride) and
+    // its speed (units/s). {0, 0} in model files written before it (the mean stands for both).
+    std::array<double, 2> strideRange{{0, 0}}, speedRange{{0, 0}};
     // dofs x (harmonics + 1) Fourier coefficients of (flexion of the style's base pose in the
     // reference trial's segment frames) - (the style's mean measured flexion cycle). The dataset
     // measures each trial in its own frames (the pelvis' up is that trial's mean posture), so the
