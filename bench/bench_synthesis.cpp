@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <string>
 
 using namespace anechoic;
 using Clock = std::chrono::steady_clock;
@@ -29,6 +30,19 @@ double microsecondsPerCall(int calls, F&& f, double* cpu = nullptr) {
     const double wall = std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls;
     if (cpu) *cpu = 1e6 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC / calls;
     return wall;
+}
+
+// `, "<name>": value` for the JSON lines; nothing in the wasm build, whose clock() is wall time.
+std::string cpuField(const char* name, double value) {
+#ifdef __EMSCRIPTEN__
+    (void)name;
+    (void)value;
+    return "";
+#else
+    char text[80];
+    std::snprintf(text, sizeof text, ", \"%s\": %.3f", name, value);
+    return text;
+#endif
 }
 }  // namespace
 
@@ -124,14 +138,13 @@ int main() {
         "{\"bench\": \"synthesis\", \"what\": \"build model\", \"trials\": %zu, \"analysisSeconds\": %.3f, \"modelSeconds\": %.3f}\n",
         inputs.size(), analysisSeconds, modelSeconds);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
-        m.channelCount(), m.dofs.size(), pose, poseCpu);
+        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose\", \"channels\": %d, \"modelledDofs\": %zu, \"microseconds\": %.3f%s}\n",
+        m.channelCount(), m.dofs.size(), pose, cpuField("cpuMicroseconds", poseCpu).c_str());
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f%s}\n", blend,
+                cpuField("cpuMicroseconds", blendCpu).c_str());
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
-        blend, blendCpu);
-    std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f, \"cpuMicrosecondsPerFrame\": %.3f}\n",
-        cycle, cycle / 60, cycleCpu / 60);
+        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f%s}\n",
+        cycle, cycle / 60, cpuField("cpuMicrosecondsPerFrame", cycleCpu / 60).c_str());
     std::printf(
         "{\"bench\": \"synthesis\", \"what\": \"reportedCycle (viewer cycle + plausibility), 90 frames per cycle\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f}\n",
         reported, reported / 90);
@@ -139,14 +152,13 @@ int main() {
         "{\"bench\": \"synthesis\", \"what\": \"plausibility report of a saved walk\", \"frames\": %d, \"microseconds\": %.3f}\n",
         walk.frameCount, report);
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
-        lockedBlend, lockedBlendCpu);
+        "{\"bench\": \"synthesis\", \"what\": \"blend a new style vector, feet locked\", \"microseconds\": %.3f%s}\n",
+        lockedBlend, cpuField("cpuMicroseconds", lockedBlendCpu).c_str());
+    std::printf("{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f%s}\n",
+                lockedPose, cpuField("cpuMicroseconds", lockedPoseCpu).c_str());
     std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"one full-body pose, feet locked\", \"microseconds\": %.3f, \"cpuMicroseconds\": %.3f}\n",
-        lockedPose, lockedPoseCpu);
-    std::printf(
-        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle, feet locked\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f, \"cpuMicrosecondsPerFrame\": %.3f}\n",
-        lockedCycle, lockedCycle / 60, lockedCycleCpu / 60);
+        "{\"bench\": \"synthesis\", \"what\": \"pointPositions, 60 frames per cycle, feet locked\", \"microseconds\": %.3f, \"microsecondsPerFrame\": %.3f%s}\n",
+        lockedCycle, lockedCycle / 60, cpuField("cpuMicrosecondsPerFrame", lockedCycleCpu / 60).c_str());
     std::fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }
