@@ -4,8 +4,11 @@
 // both. One JSON line per cell (VAF, CPU seconds) and one per variant (totals, largest VAF gap
 // to the cold curve). CPU time per cell from the progress callback's "cell done" events (one
 // thread, so the cells finish one after the other).
-//   bench_sweep [actors] [variants]   actors: 15 walks each (default 1), variants: any of c (cold),
-//                                      p (plateau), w (warm, the default), b (both); default "cw"
+//   bench_sweep [actors] [variants] [restarts iterations]
+//     actors: 15 walks each (default 1); variants: any of c (cold), p (plateau), w (warm, the
+//     default), b (both), default "cw"; restarts and iterations of each fit: default 3 and 100 (the
+//     CLI's), the page's Fig. 1 uses 1 and 30 (web/sweep-pool.js sweepOptions; bench/first-use.mjs
+//     runs `bench_sweep 13 w 1 30` as the native side of the browser's sweep).
 // (npm run bench runs the defaults, about 80 s of CPU).
 #include "analysis.hpp"
 #include "baselines.hpp"
@@ -13,6 +16,7 @@
 #include "demo_corpus.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -61,6 +65,8 @@ struct Variant {
 int main(int argc, char** argv) {
     const int actors = std::clamp(argc > 1 ? std::atoi(argv[1]) : 1, 1, demoCorpusLimits().maxActors);
     const std::string keys = argc > 2 ? argv[2] : "cw";
+    const int restarts = argc > 3 ? std::max(1, std::atoi(argv[3])) : SeparationOptions{}.restarts;
+    const int iterations = argc > 4 ? std::max(1, std::atoi(argv[4])) : SeparationOptions{}.maxIterations;
     const Eigen::MatrixXd X = demoMatrix(actors);
     std::vector<std::vector<double>> cold;  // [method][n - 1] of the cold variant, when run
     for (const Variant& v : {Variant{'c', "cold", false, false}, Variant{'p', "plateau", true, false},
@@ -70,6 +76,8 @@ int main(int argc, char** argv) {
         o.stopOnPlateau = v.plateau;
         o.warmStart = v.warm;
         o.separation.threads = 1;
+        o.separation.restarts = restarts;
+        o.separation.maxIterations = iterations;
         std::vector<std::vector<double>> seconds(o.methods.size(), std::vector<double>(o.maxSources, 0.0));
         double last = cpuNow();
         o.progress = [&](const SweepProgress& p) {
@@ -81,8 +89,10 @@ int main(int argc, char** argv) {
             return true;
         };
         const double started = cpuNow();
+        const auto wallStarted = std::chrono::steady_clock::now();
         const SweepResult r = baselineSweep(X, o);
         const double total = cpuNow() - started;
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStarted).count();
         double gap = 0, refits = 0;
         bool monotone = true;
         for (std::size_t m = 0; m < r.methods.size(); ++m)
@@ -103,9 +113,9 @@ int main(int argc, char** argv) {
         if (v.key == 'c') cold = r.vaf;
         std::printf(
             "{\"bench\":\"sweep_refits\",\"build\":\"native\",\"variant\":\"%s\",\"files\":%d,\"rows\":%ld,\"threads\":1,"
-            "\"cpu_seconds\":%.2f,\"anechoic_cpu_seconds\":%.2f,\"largest_vaf_below_cold\":%.6f,\"monotone\":%s}\n",
-            v.name, actors * 15, static_cast<long>(X.rows()), total, refits, cold.empty() ? 0.0 : gap,
-            monotone ? "true" : "false");
+            "\"restarts\":%d,\"iterations\":%d,\"seconds\":%.2f,\"cpu_seconds\":%.2f,\"anechoic_cpu_seconds\":%.2f,\"largest_vaf_below_cold\":%.6f,\"monotone\":%s}\n",
+            v.name, actors * 15, static_cast<long>(X.rows()), restarts, iterations, wall, total, refits,
+            cold.empty() ? 0.0 : gap, monotone ? "true" : "false");
         std::fflush(stdout);
     }
     return 0;

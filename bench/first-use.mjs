@@ -7,12 +7,17 @@
 //     hardwareConcurrency - 1; it is reported as workers + 1); the walker's frames per second while
 //     the sweep runs.
 // Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
-// other load, and the load average. One JSON line per measurement.
+// other load, and the load average. Then the native side of the browser's sweep: the same cells
+// with the page's fit options (web/sweep-pool.js sweepOptions) on the same demo X, one thread
+// (`build/native/bench_sweep 13 w R I`), for the browser (pool of 1) / native ratio. One JSON line
+// per measurement.
 //   node bench/first-use.mjs
+import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser, precomputedContext, startServer } from '../tests/support/browser.mjs';
 import { chromiumCpuMs } from './chromium-cpu.mjs';
+import { sweepOptions } from '../web/sweep-pool.js';
 
 // CPU seconds used so far by this benchmark's Chromium (its own processes only, not other browsers on the machine).
 const chromiumCpu = () => Object.values(chromiumCpuMs()).reduce((sum, ms) => sum + ms, 0) / 1000;
@@ -91,3 +96,15 @@ try {
   await browser.close();
   server.stop();
 }
+// The native side: bench_sweep's warm variant with the page's options (its record says rows, CPU and wall seconds).
+const native = `${root}build/native/bench_sweep`;
+if (existsSync(native)) {
+  const load = loadAverage();
+  const run = spawnSync(native, ['13', 'w', String(sweepOptions.restarts), String(sweepOptions.maxIterations)], { encoding: 'utf8' });
+  const refits = (run.stdout ?? '').split('\n').filter((l) => l.includes('"sweep_refits"')).map((l) => JSON.parse(l))[0];
+  if (refits) {
+    console.log(JSON.stringify({ bench: 'first_use', path: 'native sweep, the page\'s options', build: 'native', files: refits.files, rows: refits.rows, threads: 1,
+      restarts: refits.restarts, iterations: refits.iterations, fig1_sweep_s: refits.seconds, cpu_seconds: refits.cpu_seconds, load_average: load,
+      note: 'bench_sweep 13 w: the browser Fig. 1 target is <= 1.5x native' }));
+  } else process.stderr.write(`first-use.mjs: note, bench_sweep gave no result (exit ${run.status})\n`);
+} else process.stderr.write('first-use.mjs: note, build/native/bench_sweep missing: no native side of the sweep\n');

@@ -105,11 +105,16 @@ export function ratios(byBench) {
   }
 
   // ---- CLI with the full Fig. 1 sweep (issue #18: <= 60 s on 2 threads) ----
+  // bench/cli-sweep.mjs: warm-started refits (the default) on 2 and 1 threads, --cold-sweep (the before) on 2.
   const sweep = rows('cli_sweep');
-  const [oneThread, twoThreads] = [1, 2].map((t) => sweep.find((r) => r.threads === t));
-  if (oneThread && twoThreads) lines.push(`CLI analyze with the full Fig. 1 sweep, ${twoThreads.files} demo walks: 2 threads ${f(twoThreads.seconds, 1)} s (target 60; CPU ${f(twoThreads.cpu_seconds, 1)} s) / ` +
-    `1 thread ${f(oneThread.seconds, 1)} s (CPU ${f(oneThread.cpu_seconds, 1)} s) = ${f(oneThread.seconds / twoThreads.seconds)}× (load average ${twoThreads.load_average}; same table: ${oneThread.vaf_anechoic_positive_8 === twoThreads.vaf_anechoic_positive_8})`);
-  else missing('CLI sweep timings');
+  const cliRun = (threads, kind) => sweep.find((r) => r.threads === threads && (r.sweep ?? 'warm') === kind);
+  const [warmTwo, warmOne, coldTwo] = [cliRun(2, 'warm'), cliRun(1, 'warm'), cliRun(2, 'cold')];
+  if (warmTwo) {
+    lines.push(`CLI analyze with the full Fig. 1 sweep, ${warmTwo.files} demo walks: 2 threads ${f(warmTwo.seconds, 1)} s (target 60; CPU ${f(warmTwo.cpu_seconds, 1)} s)` +
+      (warmOne ? ` / 1 thread ${f(warmOne.seconds, 1)} s (CPU ${f(warmOne.cpu_seconds, 1)} s) = ${f(warmOne.seconds / warmTwo.seconds)}× (same table: ${warmOne.vaf_anechoic_positive_8 === warmTwo.vaf_anechoic_positive_8})` : '') +
+      (coldTwo ? `; cold refits (--cold-sweep, the before) 2 threads ${f(coldTwo.seconds, 1)} s (CPU ${f(coldTwo.cpu_seconds, 1)} s) = ${f(coldTwo.seconds / warmTwo.seconds)}× the warm wall time, ${f(coldTwo.cpu_seconds / warmTwo.cpu_seconds)}× its CPU` : '') +
+      ` (load average ${[warmTwo, warmOne, coldTwo].filter(Boolean).map((r) => r.load_average).join(', ')})`);
+  } else missing('CLI sweep timings');
 
   // ---- browser ----
   const browser = rows('browser');
@@ -131,6 +136,11 @@ export function ratios(byBench) {
   if (live.length) lines.push(`Browser live analysis (demo): "Analyse the walks" → sliders ${f(live[0].click_to_sliders_ms / 1000, 1)} s (target 8; Chromium CPU ${live[0].chromium_cpu_analysis_s} s), ` +
     live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile)`).join(', ') +
     (live.length > 1 ? ` = ${f(live[live.length - 1].fig1_sweep_s / live[0].fig1_sweep_s)}× (load average ${live.map((r) => r.load_average).join(', ')})` : ''));
+  const nativeSweep = uses.find((r) => r.build === 'native');
+  const oneWorker = live.find((r) => r.sweep_workers === 1);
+  if (nativeSweep && oneWorker) lines.push(`Browser Fig. 1 on 1 worker ${oneWorker.fig1_sweep_s} s / native, the same cells and options (${nativeSweep.restarts} start x ${nativeSweep.iterations} iterations, ` +
+    `${nativeSweep.rows} rows, 1 thread) ${nativeSweep.fig1_sweep_s} s (CPU ${nativeSweep.cpu_seconds} s) = ${f(oneWorker.fig1_sweep_s / nativeSweep.fig1_sweep_s)} (target 1.5; load average ${oneWorker.load_average}, ${nativeSweep.load_average})`);
+  else if (live.length) missing('Browser / native Fig. 1 (bench_sweep with the page\'s options)');
   if (drop) lines.push(`Browser: dropped demo BVH (${Math.round(drop.bytes / 1000)} kB) → first frame ${drop.drop_to_first_frame_ms} ms`);
   if (fps) lines.push(`Browser: ${fps.fps_moving_input} fps while moving an input / ${fps.fps_idle} fps idle = ${f(fps.fps_moving_input / fps.fps_idle)} (${fps.note})`);
   return lines;

@@ -7,6 +7,13 @@
 // (tested: 1, 2 and 3 workers, and against one baselineSweep call under Node). Rows arrive cell by
 // cell (onRows): a chain's cells as its worker reports them done.
 
+/**
+ * The page's fit options of every Fig. 1 cell (baselineSweep's): one start of at most 30 iterations
+ * (the warm-started chains use one start anyway), where the CLI's table takes the main fit's 3 x 100.
+ * bench/first-use.mjs times the same work natively (bench_sweep) for the browser / native ratio.
+ */
+export const sweepOptions = Object.freeze({ restarts: 1, maxIterations: 30, seed: 1 });
+
 export const sweepLabel = { pca: 'PCA', fastica: 'FastICA', anechoic: 'anechoic', 'anechoic-positive': 'anechoic, positive' };
 const methodOrder = Object.keys(sweepLabel);
 

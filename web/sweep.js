@@ -5,7 +5,7 @@
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
-import { runSweepPool, sweepLabel } from './sweep-pool.js';
+import { runSweepPool, sweepLabel, sweepOptions as options } from './sweep-pool.js';
 
 /**
  * Workers of the sweep: one per logical core but one (navigator.hardwareConcurrency - 1, at least 1),
@@ -16,8 +16,6 @@ import { runSweepPool, sweepLabel } from './sweep-pool.js';
 export function sweepPoolSize() {
   return Math.max(1, Math.min(16, (navigator.hardwareConcurrency || 1) - 1));
 }
-
-const options = { restarts: 1, maxIterations: 30, seed: 1 };
 
 export class BackgroundSweep {
   #wasmBase;

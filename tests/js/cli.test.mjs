@@ -22,7 +22,7 @@ function run(args, { input } = {}) {
   return { status: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 // Small and quick: the fit's work is fixed by restarts and iterations.
-const quick = ['--restarts', '1', '--iterations', '6', '--quiet'];
+const quick = ['--restarts', '1', '--iterations', '6', '--sweep-iterations', '6', '--quiet'];
 
 before(() => {
   if (skip) return;
@@ -158,6 +158,7 @@ test('analyze --json: VAF table per method and n, per-file cycles, emotion model
   assert.equal(doc.schema, 'anechoic-analyze');
   assert.equal(doc.version, 1);
   assert.equal(doc.analysed, true);
+  assert.deepEqual([doc.options.sweepRestarts, doc.options.sweepIterations, doc.options.warmSweep], [1, 6, true]);
   assert.equal(doc.dataset.rows, 100);
   assert.equal(doc.dataset.cols, 100);
   const pca = doc.vaf.filter((v) => v.method === 'pca');
@@ -289,7 +290,7 @@ test('analyze: the text report, and --threads gives the same numbers as one thre
   delete b.options.threads;
   assert.deepEqual(a, b);
 
-  const text = run(['analyze', corpus, ...quick.slice(0, 4)]);
+  const text = run(['analyze', corpus, ...quick.filter((a) => a !== '--quiet')]);
   assert.equal(text.status, 0, text.stderr);
   assert.match(text.stdout, /^data: 10 usable of 10 files, X = 100 x 100/);
   assert.match(text.stdout, /\nPCA +0\.\d{4} /);

@@ -42,7 +42,12 @@ struct Settings {
     bool json = false, quiet = false;
     bool sweep = true;       // the full VAF table: PCA, FastICA, anechoic with and without positivity, n = 1..8
     bool coldSweep = false;  // the table's anechoic cells from cold restarts, not warm-started n -> n + 1
-    bool validate = false;   // leave-one-actor-out validation (pipeline/validation.hpp)
+    // The table's fits: the page's Fig. 1 options (web/sweep-pool.js sweepOptions), so the CLI's table
+    // is the page's. On the 195 demo walks they cost 88 s of CPU where the main fit's 3 x 100 cost
+    // about 249 s, every cell within 0.0015 of those (bench/RESULTS.md).
+    int sweepRestarts = 1;
+    int sweepIterations = 30;
+    bool validate = false;  // leave-one-actor-out validation (pipeline/validation.hpp)
     int validateMax = 8;
     std::string validateBy = "actor";
 };
@@ -120,8 +125,12 @@ OptionParser analyzeOptions(Settings& s) {
                 ") and the fitted model only, without refitting every n")
         .flag(
             "--cold-sweep", [&s] { s.coldSweep = true; },
-            "refit each n of the VAF table from the fit's restarts (slower) instead of\n"
+            "refit each n of the VAF table from its restarts (slower) instead of\n"
             "warm-starting n + 1 sources from the n-source fit")
+        .integer("--sweep-restarts", "R", s.sweepRestarts, 1, 1000,
+                 "starts of each cold fit of the VAF table (default 1, as the app's Fig. 1)")
+        .integer("--sweep-iterations", "I", s.sweepIterations, 1, 100000,
+                 "iteration limit of each fit of the VAF table (default 30, as the app's Fig. 1)")
         .integer(
             "--max-values", "V", 0, OptionParser::kNoUpperBound,
             [&a](long long v) { a.maxMatrixValues = static_cast<std::size_t>(v); },
@@ -222,6 +231,8 @@ SweepResult vafTable(const AnalysisResult& r, const Settings& s, ProgressLine& p
         SweepOptions o;
         o.maxSources = std::min<int>(upTo, static_cast<int>(std::min(r.dataset.X.rows(), r.dataset.X.cols())));
         o.separation = s.analysis.separation;
+        o.separation.restarts = s.sweepRestarts;
+        o.separation.maxIterations = s.sweepIterations;
         o.separation.progress = nullptr;
         o.warmStart = !s.coldSweep;
         const auto started = std::chrono::steady_clock::now();
@@ -498,7 +509,10 @@ void writeDocument(const std::vector<Parsed>& parsed, const std::vector<int>& tr
                       {"restarts", o.separation.restarts},
                       {"maxIterations", o.separation.maxIterations},
                       {"seed", o.separation.seed},
-                      {"threads", o.separation.threads}};
+                      {"threads", o.separation.threads},
+                      {"sweepRestarts", s.sweepRestarts},
+                      {"sweepIterations", s.sweepIterations},
+                      {"warmSweep", !s.coldSweep}};
     doc["analysed"] = r != nullptr;
     doc["error"] = failure;
     doc["vafDefinition"] = "1 - ||X - X^||^2 / ||X - row means||^2 (row means = each row's temporal mean)";
@@ -732,7 +746,8 @@ int analyze(const std::vector<std::string>& args) {
         }
     if (!s.quiet && s.sweep)
         std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << " on "
-                  << s.analysis.separation.threads << " thread(s)\n";
+                  << s.analysis.separation.threads << " thread(s), " << s.sweepRestarts << " start(s) x "
+                  << s.sweepIterations << " iterations per cold fit\n";
     const SweepResult table = vafTable(*result, s, progress);
     std::unique_ptr<ValidationRun> validation;
     if (s.validate && !result->cancelled) validation = validate(*result, s, progress);

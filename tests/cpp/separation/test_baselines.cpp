@@ -122,9 +122,9 @@ TEST(BaselineSweep, TableIsIdenticalForAnyThreadCountAndTheWarmCurveIsMonotone) 
                         << baselineMethodName(one.methods[k]) << " n=" << one.sources[c] << " threads " << threads;
                 }
         }
-        // PCA's four cells first (one SVD), then n by n; warm: each anechoic method's n = 2..4 is
-        // one chain (queued at n = 2), so FastICA n = 3 and 4 come last.
-        const std::vector<int> expected = warm ? std::vector<int>{1, 2, 3, 4, 1, 1, 1, 2, 2, 3, 4, 2, 3, 4, 3, 4}
+        // PCA's four cells first (one SVD), then n by n; warm: FastICA's four (quick) cells, then
+        // the anechoic n = 1 cells and each anechoic method's n = 2..4 as one chain.
+        const std::vector<int> expected = warm ? std::vector<int>{1, 2, 3, 4, 1, 2, 3, 4, 1, 1, 2, 3, 4, 2, 3, 4}
                                                : std::vector<int>{1, 2, 3, 4, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
         EXPECT_EQ(order, expected) << (warm ? "warm" : "cold");
     }

@@ -86,9 +86,17 @@ SweepResult baselineSweep(const Eigen::MatrixXd& X, const SweepOptions& options)
         return options.methods[m] == BaselineMethod::FastIca || !options.warmStart || c == 0 ||
                result.sources[c] <= kWarmFrom - 1;
     };
+    // With warm starts FastICA's cells (a fraction of a second each) come first: queued n by n
+    // beside the chains, its n >= 3 waited for a chain to end (on 2 threads, the whole sweep).
+    const auto fastIcaFirst = [&](std::size_t m) {
+        return options.warmStart && options.methods[m] == BaselineMethod::FastIca;
+    };
     for (std::size_t c = 0; c < count; ++c)
         for (std::size_t m = 0; m < options.methods.size(); ++m)
-            if (options.methods[m] != BaselineMethod::Pca && single(m, c)) queue.emplace_back(m, c);
+            if (fastIcaFirst(m)) queue.emplace_back(m, c);
+    for (std::size_t c = 0; c < count; ++c)
+        for (std::size_t m = 0; m < options.methods.size(); ++m)
+            if (options.methods[m] != BaselineMethod::Pca && !fastIcaFirst(m) && single(m, c)) queue.emplace_back(m, c);
 
     // One anechoic cell: a cold fit, or (previous != nullptr) warm-started from n - 1's.
     const auto fitCell = [&](BaselineMethod method, int n, const SeparationResult* previous) {

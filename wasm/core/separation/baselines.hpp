@@ -3,7 +3,8 @@
 // definition (1 - ||X - X^||^2 / ||X - row means||^2). The app runs it in its worker, so it
 // reports progress and can be cancelled.
 // Order: PCA for every n at once (one SVD), then n by n the other methods (FastICA, anechoic,
-// anechoic positive for n, then for n + 1), so the curves grow from the left as cells finish.
+// anechoic positive for n, then for n + 1), so the curves grow from the left as cells finish;
+// with warmStart FastICA's cells for every n first (they are quick), then the anechoic ones.
 // With separation.threads > 1 (native) the cells run in parallel, one fit per thread; the table
 // is identical for any thread count. With warmStart each anechoic method's cells from n = 2 (or
 // minSources) on are one chain run on one thread: its first n cold, every further n warm-started

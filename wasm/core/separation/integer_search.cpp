@@ -47,33 +47,39 @@ double RowSearch::integerCost(int i, const int* g, double* w) const {
 }
 
 // Appends the `want` highest local maxima of the score (c for positive weights, |c| else).
+// Plain arrays: a std::pair array was zero-filled on every call (8 % of this function's time).
 void RowSearch::topPeaks(const double* c, int want, int* out, int& count) {
     const int G = G_;
-    std::pair<double, int> top[kMaxSmallSolve];
+    double topScore[kMaxSmallSolve];
+    int topIndex[kMaxSmallSolve];
     int found = 0;
-    double* score = peakScore_.data();
-    if (p_.positive)
-        for (int g = 0; g < G; ++g) score[g] = c[g];
-    else
-        for (int g = 0; g < G; ++g) score[g] = std::abs(c[g]);
+    const double* score = c;
+    if (!p_.positive) {
+        double* magnitude = peakScore_.data();
+        for (int g = 0; g < G; ++g) magnitude[g] = std::abs(c[g]);
+        score = magnitude;
+    }
     for (int g = 0; g < G; ++g) {
         const double s = score[g];
         const double left = g > 0 ? score[g - 1] : (p_.bounded ? -1.0 : score[G - 1]);
         const double right = g + 1 < G ? score[g + 1] : (p_.bounded ? -1.0 : score[0]);
         if (!(s >= left && s > right) || s <= 0) continue;
         if (found < want) {
-            top[found++] = {s, g};
-        } else if (s > top[found - 1].first) {
-            top[found - 1] = {s, g};
-        } else {
+            ++found;
+        } else if (!(s > topScore[found - 1])) {
             continue;
         }
-        for (int q = found - 1; q > 0 && top[q].first > top[q - 1].first; --q) std::swap(top[q], top[q - 1]);
+        topScore[found - 1] = s;
+        topIndex[found - 1] = g;
+        for (int q = found - 1; q > 0 && topScore[q] > topScore[q - 1]; --q) {
+            std::swap(topScore[q], topScore[q - 1]);
+            std::swap(topIndex[q], topIndex[q - 1]);
+        }
     }
     for (int q = 0; q < found; ++q) {
         bool duplicate = false;
-        for (int e = 0; e < count; ++e) duplicate = duplicate || out[e] == top[q].second;
-        if (!duplicate) out[count++] = top[q].second;
+        for (int e = 0; e < count; ++e) duplicate = duplicate || out[e] == topIndex[q];
+        if (!duplicate) out[count++] = topIndex[q];
     }
 }
 
@@ -101,6 +107,12 @@ void RowSearch::beamSearch(int i, const Offer& offer) {
     for (int level = 0; level < n; ++level) {
         next_.clear();
         keys_.clear();
+        // An open-addressing table of the children's keys (index into next_, -1 empty), at most
+        // half full: the linear scan it replaces was a fifth of search()'s own time at n = 8.
+        std::size_t slots = 16;
+        while (slots < 2 * beam_.size() * static_cast<std::size_t>(n * std::max(peaks, 1))) slots <<= 1;
+        slots_.assign(slots, -1);
+        const std::size_t mask = slots - 1;
         for (const Partial& partial : beam_)
             for (int j = 0; j < n; ++j) {
                 if (partial.use[j]) continue;
@@ -115,11 +127,19 @@ void RowSearch::beamSearch(int i, const Offer& offer) {
                     // The same placement reached in another order has the same cost and
                     // weights (the sums run in source order): evaluate it once.
                     const std::uint64_t key = placementKey(child);
+                    std::size_t slot = (key ^ (key >> 32)) & mask;
                     bool seen = false;
-                    for (std::size_t q = 0; q < next_.size() && !seen; ++q)
-                        seen = keys_[q] == key && samePlacement(next_[q], child);
+                    while (slots_[slot] >= 0) {
+                        const auto q = static_cast<std::size_t>(slots_[slot]);
+                        if (keys_[q] == key && samePlacement(next_[q], child)) {
+                            seen = true;
+                            break;
+                        }
+                        slot = (slot + 1) & mask;
+                    }
                     if (seen) continue;
                     child.cost = subsetCost(i, child);
+                    slots_[slot] = static_cast<int>(next_.size());
                     next_.push_back(child);
                     keys_.push_back(key);
                 }

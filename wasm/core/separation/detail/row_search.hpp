@@ -76,6 +76,7 @@ private:
     std::vector<Partial> beam_, next_;
     std::vector<int> order_;
     std::vector<std::uint64_t> keys_;
+    std::vector<int> slots_;  // the beam level's hash table of keys_
 };
 
 }  // namespace anechoic::detail
