@@ -21,6 +21,8 @@ import { sweepOptions } from '../web/sweep-pool.js';
 
 // CPU seconds used so far by this benchmark's Chromium (its own processes only, not other browsers on the machine).
 const chromiumCpu = () => Object.values(chromiumCpuMs()).reduce((sum, ms) => sum + ms, 0) / 1000;
+// The renderer processes alone (the page, its workers' wasm): without the GPU process's software rasteriser.
+const rendererCpu = () => (chromiumCpuMs().renderer ?? 0) / 1000;
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -54,12 +56,14 @@ try {
     await context.addInitScript(instrument);
     const page = await context.newPage();
     const load = loadAverage();
+    const cpu0 = chromiumCpu();
     await page.goto(server.url);
     await page.waitForFunction(() => window.__marks.sliders && window.__marks.firstFrame, null, { timeout: 120_000 });
+    const cpu = chromiumCpu() - cpu0;
     const marks = await page.evaluate(() => window.__marks);
     const origin = await page.evaluate(() => document.body.dataset.analysisOrigin);
     console.log(JSON.stringify({ bench: 'first_use', path: 'first visit (shipped analysis)', viewport: '1280x720', open_to_first_frame_ms: Math.round(marks.firstFrame),
-      open_to_sliders_ms: Math.round(marks.sliders), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
+      open_to_sliders_ms: Math.round(marks.sliders), chromium_cpu_s: +cpu.toFixed(1), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
     await context.close();
   }
   // 2. The live path, the sweep on 2 workers and on 1 (the page takes hardwareConcurrency - 1 workers:
@@ -73,11 +77,13 @@ try {
     await page.waitForFunction(() => document.body.dataset.session && window.__marks.firstFrame, null, { timeout: 120_000 });
     const load = loadAverage();
     const cpu0 = chromiumCpu();
+    const renderer0 = rendererCpu();
     const clicked = await page.evaluate(() => performance.now());
     await page.click('#styles-analyse');
     await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 900_000, polling: 50 });
     const sliders = await page.evaluate(() => performance.now());
     const cpu1 = chromiumCpu();
+    const renderer1 = rendererCpu();
     // Frames of the walker over 5 s while the sweep runs.
     const frames0 = await page.evaluate(() => [window.__frames, performance.now()]);
     await page.waitForTimeout(5000);
@@ -88,7 +94,7 @@ try {
     console.log(JSON.stringify({ bench: 'first_use', path: 'live analysis', viewport: '1280x720', sweep_workers: done.workers,
       click_to_sliders_ms: Math.round(sliders - clicked), sliders_to_fig1_ms: Math.round(done.at - sliders), fig1_sweep_s: done.seconds,
       fps_during_sweep: +(((frames1[0] - frames0[0]) * 1000) / (frames1[1] - frames0[1])).toFixed(1), sweep_running_then: frames1[2] === 'running',
-      chromium_cpu_analysis_s: +(cpu1 - cpu0).toFixed(1), chromium_cpu_fig1_s: +(cpu2 - cpu1).toFixed(1), load_average: load,
+      chromium_cpu_analysis_s: +(cpu1 - cpu0).toFixed(1), renderer_cpu_analysis_s: +(renderer1 - renderer0).toFixed(1), chromium_cpu_fig1_s: +(cpu2 - cpu1).toFixed(1), load_average: load,
       note: 'targets: click -> sliders <= 8 s, Fig. 1 <= 30 s after' }));
     await context.close();
   }

@@ -131,7 +131,8 @@ export function ratios(byBench) {
   // bench/first-use.mjs: the shipped analysis on a first visit, the live one, Fig. 1 on all cores vs one worker.
   const uses = rows('first_use');
   const visit = uses.find((r) => r.analysis === 'shipped');
-  if (visit) lines.push(`Browser first visit (shipped demo analysis, load average ${visit.load_average}): open → first walker ${visit.open_to_first_frame_ms} ms (target 2000), → sliders ${visit.open_to_sliders_ms} ms (target 3000)`);
+  if (visit) lines.push(`Browser first visit (shipped demo analysis, load average ${visit.load_average}): open → first walker ${visit.open_to_first_frame_ms} ms (target 2000), → sliders ${visit.open_to_sliders_ms} ms (target 3000)` +
+    (visit.chromium_cpu_s !== undefined ? `; Chromium CPU ${visit.chromium_cpu_s} s meanwhile` : ''));
   const live = uses.filter((r) => r.path === 'live analysis').sort((a, b) => b.sweep_workers - a.sweep_workers);
   if (live.length) lines.push(`Browser live analysis (demo): "Analyse the walks" → sliders ${f(live[0].click_to_sliders_ms / 1000, 1)} s (target 8; Chromium CPU ${live[0].chromium_cpu_analysis_s} s), ` +
     live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile)`).join(', ') +

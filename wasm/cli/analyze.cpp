@@ -746,8 +746,8 @@ int analyze(const std::vector<std::string>& args) {
         }
     if (!s.quiet && s.sweep)
         std::cerr << "analyze: VAF table: refitting every method for n = 1.." << kSweep << " on "
-                  << s.analysis.separation.threads << " thread(s), " << s.sweepRestarts << " start(s) x "
-                  << s.sweepIterations << " iterations per cold fit\n";
+                  << s.analysis.separation.threads << " thread(s), each fit at most " << s.sweepIterations
+                  << " iterations, " << s.sweepRestarts << " start(s) for a cold one\n";
     const SweepResult table = vafTable(*result, s, progress);
     std::unique_ptr<ValidationRun> validation;
     if (s.validate && !result->cancelled) validation = validate(*result, s, progress);
