@@ -4,7 +4,7 @@
 # started first:
 #   native: CLI -> the rest of the build -> ctest -> Node tests (need the wasm) -> sanitizer run
 #   web:    wasm build -> front-end build -> browser tests (need dist/ and the CLI), two files at a time,
-#           the longest first.
+#           the longest first, each file's wall and CPU time printed as it ends.
 # Everything is CPU-bound on a 2-core machine, so the order only decides what finishes last; the tests
 # that time frames measure the page's own behaviour under load (render scale, readout rate), not the
 # machine. Every stage runs even when another fails; the exit code is non-zero if any did.
@@ -14,15 +14,27 @@ logs=build/test-logs
 mkdir -p "$logs"
 rm -f "$logs"/*.failed "$logs"/*.done
 
+# CPU seconds (user + sys) of the lane's finished children, left in $cpu: everything is CPU-bound on
+# 2 cores, so a stage's CPU says what it costs better than its wall time beside the other lane.
+# (times must run in the lane's own shell, not in a $(...) subshell, which has no children yet.)
+children_cpu() {
+  times > "$logs/.times.$1"
+  cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t }' "$logs/.times.$1")
+}
+
 # stage LANE NAME COMMAND...: runs the command, its output to the lane's log, and records a failure.
 stage() {
   local lane=$1 name=$2; shift 2
-  local start=$SECONDS
+  local start=$SECONDS cpu before
+  children_cpu "$lane"
+  before=$cpu
   printf '\n==== %s ====\n' "$name"
   if "$@"; then
-    printf '==== %s: passed in %d s\n' "$name" $((SECONDS - start))
+    children_cpu "$lane"
+    printf '==== %s: passed in %d s (CPU %d s)\n' "$name" $((SECONDS - start)) $((cpu - before))
   else
-    printf '==== %s: FAILED after %d s\n' "$name" $((SECONDS - start))
+    children_cpu "$lane"
+    printf '==== %s: FAILED after %d s (CPU %d s)\n' "$name" $((SECONDS - start)) $((cpu - before))
     echo "$name" >> "$logs/$lane.failed"
   fi
 }
@@ -55,7 +67,7 @@ browser_tests() {
   for file in tests/e2e/*.test.mjs; do
     case " ${files[*]} " in *" $file "*) ;; *) files+=("$file") ;; esac
   done
-  stage web "browser end-to-end (headless Chromium)" node --test --test-concurrency=2 "${files[@]}"
+  stage web "browser end-to-end (headless Chromium)" bash scripts/run-test-files.sh 2 "$logs/e2e" "${files[@]}"
 }
 
 stage main "format and lint" bash scripts/lint.sh
@@ -71,6 +83,9 @@ cat "$logs/native.log"
 wait "$web_pid"
 printf '\n######## web lane (wasm build, front-end build, browser tests)\n'
 cat "$logs/web.log"
+
+children_cpu main
+printf '\nAll stages: %d s, CPU %d s (user + sys, both lanes)\n' "$SECONDS" "$cpu"
 
 failed=$(cat "$logs"/*.failed 2>/dev/null | paste -sd ',' -)
 if [ -n "$failed" ]; then

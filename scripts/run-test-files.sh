@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Runs node test files JOBS at a time, each in its own `node --test` with its own log, in the order
+# given (put the longest first), and prints each file's wall and CPU time as it ends: on a 2-core
+# machine the CPU a file costs (its headless Chromium included) is what decides the suite's length.
+# Usage: scripts/run-test-files.sh JOBS LOGDIR FILE...   Exit status: non-zero if any file failed;
+# the logs of the failed files are printed whole at the end.
+set -uo pipefail
+jobs=$1 logdir=$2; shift 2
+mkdir -p "$logdir"
+
+run_one() {
+  local file=$1 log start cpu
+  log="$logdir/$(basename "$file" .mjs).log"
+  start=$SECONDS
+  node --test "$file" > "$log" 2>&1
+  local status=$?
+  times > "$log.times"
+  cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t }' "$log.times")
+  rm -f "$log.times"
+  local summary
+  summary=$(grep -E '^# (pass|fail|skipped) ' "$log" | tr '\n' ' ')
+  if [ "$status" -eq 0 ]; then
+    printf '  ok   %-36s %4d s, CPU %4d s  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$summary"
+  else
+    printf '  FAIL %-36s %4d s, CPU %4d s  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$summary"
+    touch "$log.failed"
+  fi
+  return "$status"
+}
+
+rm -f "$logdir"/*.failed
+running=0
+for file in "$@"; do
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n
+    running=$((running - 1))
+  fi
+  run_one "$file" &
+  running=$((running + 1))
+done
+wait
+
+failed=0
+for marker in "$logdir"/*.failed; do
+  [ -e "$marker" ] || continue
+  failed=1
+  printf '\n---- %s ----\n' "$(basename "${marker%.failed}")"
+  cat "${marker%.failed}"
+done
+exit "$failed"
