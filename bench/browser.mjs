@@ -73,7 +73,7 @@ async function startServer() {
 const wasm = await loadWasm();
 const demoFile = wasm.generateDemoFile({ actors: 1, takes: 1 }, 2); // a01_angry_1.bvh
 const server = await startServer();
-const browser = await launchBrowser();
+const browser = await launchBrowser({ motion: true });
 const startup = { wasmReady: [], loaded: [], firstFrame: [] };
 const drop = [];
 const firstUse = { clickToSliders: [], slidersToFig1: [] };

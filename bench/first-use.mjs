@@ -48,7 +48,7 @@ function instrument() {
 }
 
 const server = await startServer();
-const browser = await launchBrowser();
+const browser = await launchBrowser({ motion: true });
 try {
   // 1. The visitor's first visit: the precomputed analysis.
   {

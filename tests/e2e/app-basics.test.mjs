@@ -7,7 +7,7 @@ import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp()));
+before(async () => ({ server, browser } = await startApp({ motion: true })));
 after(() => stopApp({ server, browser }));
 
 function meanBrightness(png) {

@@ -9,7 +9,7 @@ import { loadWasm } from '../support/wasm.mjs';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp()));
+before(async () => ({ server, browser } = await startApp({ motion: true })));
 after(() => stopApp({ server, browser }));
 
 // Fraction of the pixels in columns [from, to) of an image brighter than the background, grid and floor lines.

@@ -12,7 +12,7 @@ import { loadWasm } from '../support/wasm.mjs';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp()));
+before(async () => ({ server, browser } = await startApp({ motion: true })));
 after(() => stopApp({ server, browser }));
 
 // Fraction of pixels within `tolerance` of an RGB colour.

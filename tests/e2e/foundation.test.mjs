@@ -6,7 +6,7 @@ import { walkingFigureBvh, brokenBvh } from '../support/make-bvh.mjs';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp()));
+before(async () => ({ server, browser } = await startApp({ motion: true })));
 after(() => stopApp({ server, browser }));
 
 test('a dropped BVH is drawn and plays; a broken one shows its error and the animation keeps playing', async () => {

@@ -16,7 +16,7 @@ import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 let app;
 let modelText;
 before(async () => {
-  app = await startApp();
+  app = await startApp({ motion: true });
   const wasm = await loadWasm();
   modelText = smallDemoModelJson(wasm);
 });

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { startApp, stopApp, openApp, screenshot } from '../support/browser.mjs';
 
 let app;
-before(async () => (app = await startApp()));
+before(async () => (app = await startApp({ motion: true })));
 after(() => stopApp(app));
 
 /** Fraction of pixels brighter than `level` in every channel (the white dots on black). */

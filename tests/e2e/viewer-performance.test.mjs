@@ -115,7 +115,7 @@ async function firstFrame(page, name) {
 }
 
 describe('in the app', () => {
-  before(async () => ({ server, browser } = await startApp()));
+  before(async () => ({ server, browser } = await startApp({ motion: true })));
   after(() => stopApp({ server, browser }));
 
   test('slow frames (40 ms each) lower the pixel ratio to the floor; the mannequin is drawn as at full scale', async () => {

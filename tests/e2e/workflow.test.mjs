@@ -9,7 +9,7 @@ import { fromTypedJson } from '../../web/typed-json.js';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp()));
+before(async () => ({ server, browser } = await startApp({ motion: true })));
 after(() => stopApp({ server, browser }));
 
 test('demo corpus → analysis → emotion features, with no request to another origin', async () => {

@@ -73,11 +73,15 @@ const storing = (entries) => {
 const tourDismissed = ['anechoic-lab.tour', 'dismissed'];
 const precomputedOff = ['anechoic-lab.precomputed', 'off'];
 
-export async function launchBrowser() {
+// Pages ask for reduced motion unless a file needs the walker playing (startApp({ motion: true })):
+// the app then opens with the walker paused, and a playing walker is most of what an e2e page
+// costs in software WebGL (measured 0.56-0.83 of a core playing, 0.12 paused). First visits
+// (firstVisitContext, precomputedContext) keep the system default, as a newcomer's browser has.
+export async function launchBrowser({ motion = false } = {}) {
   const browser = await launchChromium();
   const newContext = browser.newContext.bind(browser);
   browser.newContext = async (options) => {
-    const context = await newContext(options);
+    const context = await newContext({ reducedMotion: motion ? 'no-preference' : 'reduce', ...options });
     await context.addInitScript(storing, [tourDismissed, precomputedOff]);
     return context;
   };
@@ -118,9 +122,9 @@ function launchChromium() {
   });
 }
 
-/** The preview server and a browser for one test file (stopApp ends both). */
-export async function startApp() {
-  return { server: await startServer(), browser: await launchBrowser() };
+/** The preview server and a browser for one test file (stopApp ends both); motion: the walker plays on opening. */
+export async function startApp({ motion = false } = {}) {
+  return { server: await startServer(), browser: await launchBrowser({ motion }) };
 }
 
 export async function stopApp({ server, browser } = {}) {

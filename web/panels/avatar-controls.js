@@ -1,6 +1,7 @@
 // The Avatar panel and the transport bar: display mode, dots, camera, travel, speed, play/scrub.
 // The stage holds the state (stage.viewState()); these controls set it and show it.
 import { parts } from './dom.js';
+import { prefersReducedMotion } from '../viewer/stage.js';
 
 // onViewChange() after a person changed how the walk is shown (the session keeps it).
 export function wireAvatarControls(stage, { panel, transport, onPointJoints = () => {}, onViewChange = () => {} }) {
@@ -58,6 +59,8 @@ export function wireAvatarControls(stage, { panel, transport, onPointJoints = ()
   });
 
   const play = $('play');
+  const pausedNote = $('paused-note');
+  let playedOnce = false;
   const scrubber = $('scrubber');
   const frameLabel = $('frame-label');
   const setPlaying = (playing) => {
@@ -66,6 +69,10 @@ export function wireAvatarControls(stage, { panel, transport, onPointJoints = ()
     stage.playback.playing = playing;
     play.textContent = playing ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', String(playing));
+    if (playing) {
+      playedOnce = true;
+      pausedNote.hidden = true;
+    }
     // While playing, the stage reports frames at most 15 times a second: show where it stopped.
     if (stopping) stage.onFrame(stage.playback.frame, stage.playback);
   };
@@ -92,6 +99,8 @@ export function wireAvatarControls(stage, { panel, transport, onPointJoints = ()
       scrubber.max = String(playback.frameCount - 1);
       scrubber.disabled = false;
       play.disabled = false;
+      // Not yet played because the system asks for reduced motion: say why the walker stands still.
+      if (!playback.playing && !playedOnce) pausedNote.hidden = !prefersReducedMotion();
       setPlaying(playback.playing);
     },
     /** Nothing to play: the transport goes back to its empty state. */

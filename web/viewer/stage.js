@@ -18,6 +18,9 @@ const presets = {
   top: [0.001, 1, 0],
 };
 
+/** The visitor's system asks for reduced motion (prefers-reduced-motion: reduce). */
+export const prefersReducedMotion = () => globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+
 export class Stage {
   constructor(viewer) {
     this.viewer = viewer;
@@ -90,7 +93,9 @@ export class Stage {
     const keep = this.playback;
     this.playback = new Playback(frameCount, first.motion.frameTime);
     this.playback.speed = this.speed;
-    if (keep) this.playback.playing = keep.playing;
+    // The first clip waits for Play when the system asks for reduced motion; after that the
+    // viewer's own state (the Play button) carries over from clip to clip.
+    this.playback.playing = keep ? keep.playing : !prefersReducedMotion();
     let ground = Infinity;
     for (let i = 1; i < positions.length; i += 3) ground = Math.min(ground, positions[i]);
     this.viewer.setGround(this.height, ground);
