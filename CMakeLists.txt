@@ -132,6 +132,10 @@ else()
   target_compile_options(anechoic_test_pch PRIVATE ${ANECHOIC_TEST_OPTIONS})
   target_compile_definitions(anechoic_test_pch PRIVATE ${ANECHOIC_TEST_DEFINITIONS})
   target_precompile_headers(anechoic_test_pch PRIVATE ${CMAKE_SOURCE_DIR}/tests/cpp/support/test_pch.hpp)
+  # ctest starts the tests with the highest COST first. These programs hold the longest tests
+  # (SeparationRecovery's 32-restart signed fits alone are about 70 s of CPU): started in file
+  # order, they came last and ran alone at the end of the two-at-a-time run.
+  set(ANECHOIC_LONG_TESTS test_separation_recovery test_separation_real_walks test_validation test_emotion_agreement)
   set(ANECHOIC_TEST_STAGES io math kinematics gait separation emotion pipeline synthesis stimuli demo)
   foreach(stage ${ANECHOIC_TEST_STAGES})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cpp/${stage}/test_*.cpp)
@@ -149,7 +153,11 @@ else()
       target_compile_options(${name} PRIVATE ${ANECHOIC_TEST_OPTIONS})
       target_compile_definitions(${name} PRIVATE ${ANECHOIC_TEST_DEFINITIONS})
       target_precompile_headers(${name} REUSE_FROM anechoic_test_pch)
-      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+      if(name IN_LIST ANECHOIC_LONG_TESTS)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST 1000)
+      else()
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+      endif()
     endforeach()
   endforeach()
 
