@@ -16,7 +16,7 @@ import { createServer } from 'node:http';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser, dropFiles } from '../tests/support/browser.mjs';
-import { chromiumCpuMs } from './chromium-cpu.mjs';
+import { chromiumCpuMs } from '../tests/support/chromium-cpu.mjs';
 import { loadWasm } from '../tests/support/wasm.mjs';
 
 const root = fileURLToPath(new URL('../', import.meta.url));

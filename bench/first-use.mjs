@@ -16,7 +16,7 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser, precomputedContext, startServer } from '../tests/support/browser.mjs';
-import { chromiumCpuMs } from './chromium-cpu.mjs';
+import { chromiumCpuMs } from '../tests/support/chromium-cpu.mjs';
 import { sweepOptions } from '../web/sweep-pool.js';
 
 // CPU seconds used so far by this benchmark's Chromium (its own processes only, not other browsers on the machine).

@@ -12,17 +12,21 @@ run_one() {
   local file=$1 log start cpu
   log="$logdir/$(basename "$file" .mjs).log"
   start=$SECONDS
-  node --test "$file" > "$log" 2>&1
+  rm -f "$log.chromium"
+  ANECHOIC_CHROMIUM_CPU_FILE="$log.chromium" node --test "$file" > "$log" 2>&1
   local status=$?
   times > "$log.times"
-  cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t }' "$log.times")
-  rm -f "$log.times"
+  # Node's CPU (and what it waited for) plus Chromium's, which its browser process does not wait for.
+  local chromium=0
+  [ -f "$log.chromium" ] && chromium=$(awk '{ ms[$1] = $2 } END { for (p in ms) t += ms[p]; printf "%d", t / 1000 }' "$log.chromium")
+  cpu=$(awk -v chromium="$chromium" 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t + chromium }' "$log.times")
+  rm -f "$log.times" "$log.chromium"
   local summary
   summary=$(grep -E '^# (pass|fail|skipped) ' "$log" | tr '\n' ' ')
   if [ "$status" -eq 0 ]; then
-    printf '  ok   %-36s %4d s, CPU %4d s  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$summary"
+    printf '  ok   %-36s %4d s, CPU %4d s (Chromium %4d s)  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$chromium" "$summary"
   else
-    printf '  FAIL %-36s %4d s, CPU %4d s  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$summary"
+    printf '  FAIL %-36s %4d s, CPU %4d s (Chromium %4d s)  %s\n' "$(basename "$file")" $((SECONDS - start)) "$cpu" "$chromium" "$summary"
     touch "$log.failed"
   fi
   return "$status"

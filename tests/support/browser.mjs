@@ -2,11 +2,12 @@
 // Chromium in headless mode with WebGL through SwiftShader, driven by playwright-core.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
-import { mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { appendFileSync, mkdirSync, writeFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { chromiumProcesses } from './chromium-cpu.mjs';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 export const artifactsDir = join(root, 'test-artifacts');
@@ -79,6 +80,7 @@ const precomputedOff = ['anechoic-lab.precomputed', 'off'];
 // (firstVisitContext, precomputedContext) keep the system default, as a newcomer's browser has.
 export async function launchBrowser({ motion = false } = {}) {
   const browser = await launchChromium();
+  recordChromiumCpu(browser);
   const newContext = browser.newContext.bind(browser);
   browser.newContext = async (options) => {
     const context = await newContext({ reducedMotion: motion ? 'no-preference' : 'reduce', ...options });
@@ -107,6 +109,29 @@ export async function precomputedContext(browser, options) {
   const context = await browser.firstVisitContext(options);
   await context.addInitScript(storing, [tourDismissed]);
   return context;
+}
+
+// scripts/run-test-files.sh counts a file's Chromium CPU from this record: Chromium's renderer and
+// GPU processes are not waited for by the browser process, so the file's own CPU misses them.
+// Each line: a pid and its CPU ms so far, sampled every second (a closed page's renderer is gone
+// at the end) and just before the browser closes; the runner keeps each pid's last figure.
+function recordChromiumCpu(browser) {
+  const file = process.env.ANECHOIC_CHROMIUM_CPU_FILE;
+  if (!file) return;
+  const last = new Map();
+  const record = () => {
+    const changed = chromiumProcesses().filter(({ pid, ms }) => last.get(pid) !== ms);
+    for (const { pid, ms } of changed) last.set(pid, ms);
+    if (changed.length) appendFileSync(file, changed.map(({ pid, ms }) => `${pid} ${Math.round(ms)}\n`).join(''));
+  };
+  const timer = setInterval(record, 1000);
+  timer.unref();
+  const close = browser.close.bind(browser);
+  browser.close = async (...args) => {
+    clearInterval(timer);
+    record();
+    return close(...args);
+  };
 }
 
 function launchChromium() {

@@ -1,4 +1,5 @@
-// Shared by the browser benchmarks (bench/browser.mjs, bench/first-use.mjs).
+// Shared by the browser benchmarks (bench/browser.mjs, bench/first-use.mjs) and the e2e runner's CPU
+// figures (tests/support/browser.mjs).
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 
@@ -9,8 +10,9 @@ import { existsSync, readFileSync, readdirSync } from 'node:fs';
 const clockTicks = (() => {
   try { return Number(execFileSync('getconf', ['CLK_TCK'], { encoding: 'utf8' })); } catch { return 100; }
 })();
-export function chromiumCpuMs() {
-  if (!existsSync('/proc/self/stat')) return {};
+/** CPU time (ms) of each live Chromium process under this one: [{pid, type, ms}]. */
+export function chromiumProcesses() {
+  if (!existsSync('/proc/self/stat')) return [];
   const children = new Map();
   const stats = new Map();
   for (const entry of readdirSync('/proc')) {
@@ -24,19 +26,22 @@ export function chromiumCpuMs() {
       stats.set(Number(entry), (Number(fields[11]) + Number(fields[12])) * (1000 / clockTicks));
     } catch { /* the process ended meanwhile */ }
   }
-  const total = {};
+  const found = [];
   const visit = (pid) => {
     for (const child of children.get(pid) ?? []) {
       try {
         const commandLine = readFileSync(`/proc/${child}/cmdline`, 'utf8');
-        if (commandLine.includes('chromium')) {
-          const type = commandLine.match(/--type=([\w-]+)/)?.[1] ?? 'browser';
-          total[type] = (total[type] ?? 0) + stats.get(child);
-        }
+        if (commandLine.includes('chromium')) found.push({ pid: child, type: commandLine.match(/--type=([\w-]+)/)?.[1] ?? 'browser', ms: stats.get(child) });
       } catch { /* ended */ }
       visit(child);
     }
   };
   visit(process.pid);
+  return found;
+}
+
+export function chromiumCpuMs() {
+  const total = {};
+  for (const { type, ms } of chromiumProcesses()) total[type] = (total[type] ?? 0) + ms;
   return total;
 }
