@@ -2,7 +2,8 @@
 // and Enter; every Tab stop shows its focus; "Open BVH files…", "Open folder…" and "Load model…"
 // are Tab stops, the last within a few dozen presses (the 195-row file table is one Tab stop, a
 // WAI-ARIA grid with arrow keys inside); the workflow tabs follow the WAI-ARIA tabs pattern; and
-// axe-core finds no serious or critical violation on any tab, before and after a model is loaded.
+// axe-core finds no serious or critical violation on any tab, before and after a model is loaded;
+// with the system's reduced-motion setting the walker waits for Play.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -145,6 +146,25 @@ async function audit(page) {
     return result.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.length, target: v.nodes[0]?.target.join(' ') }));
   });
 }
+
+test('reduced motion (the system asks for it, as these pages do): the walker waits for Play and says why', async () => {
+  const { page, errors } = await openApp(app.browser, app.server.url, { width: 1280, height: 720 });
+  await page.waitForFunction(() => document.body.dataset.loaded && !document.getElementById('play').disabled);
+  assert.equal(await page.textContent('#play'), 'Play');
+  assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'false');
+  assert.equal(await page.textContent('#paused-note'), 'Paused because your system asks for reduced motion: press Play to walk.');
+  assert.equal(await page.isVisible('#paused-note'), true);
+  const frame = () => page.textContent('#frame-label');
+  const still = await frame();
+  await page.waitForTimeout(500);
+  assert.equal(await frame(), still, 'the walker moved before Play');
+  await page.click('#play');
+  assert.equal(await page.textContent('#play'), 'Pause');
+  assert.equal(await page.isVisible('#paused-note'), false);
+  await page.waitForFunction((f) => document.getElementById('frame-label').textContent !== f, still, { timeout: 5000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
 
 test('axe-core: no serious or critical violation on any tab, with and without a model', async () => {
   // The page's CSP allows only its own scripts: the audit's script is let in for this test.

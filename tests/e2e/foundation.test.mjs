@@ -22,6 +22,9 @@ test('a dropped BVH is drawn and plays; a broken one shows its error and the ani
   const drawnFraction = changedFraction(empty, drawn);
   assert.ok(drawnFraction > 0.002, `the skeleton changed only ${(drawnFraction * 100).toFixed(3)}% of the canvas`);
   assert.match(await page.textContent('#motion-info'), /walker\.bvh: 9 joints, 60 frames, 30\.00 fps/);
+  // No reduced-motion preference: the walker plays at once and no note says otherwise.
+  assert.equal(await page.textContent('#play'), 'Pause');
+  assert.equal(await page.isVisible('#paused-note'), false);
 
   const { text, line, column } = brokenBvh();
   await dropFiles(page, 'body', [{ name: 'broken.bvh', text }]);

@@ -103,6 +103,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     setRunEnabled(false);
     // Busy from the click on: waiting for a cancelled run's worker or the cache is part of this run.
     document.body.dataset.analysis = 'running';
+    document.body.dataset.analysisFiles = String(files.length);
     await winding; // a cancelled run's worker, stopping
     const key = await origin?.keyOf(inUse, settings).catch(() => null);
     const entry = !forceLive && key && key !== shownKey ? await origin.lookup(key) : null;
@@ -118,7 +119,6 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     bar.max = 1;
     bar.value = 0;
     document.body.dataset.analysis = 'running';
-    document.body.dataset.analysisFiles = String(files.length);
     // Cross-origin isolated pages share memory with the worker: cancel lands at the next iteration.
     cancelFlag = globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null;
     status.textContent = `Analysing ${files.length} files…`;
