@@ -8,7 +8,8 @@ export { demoOptions };
 const demoBatch = 39; // demo walks generated per worker request after the first
 
 export class FileStore {
-  constructor(client, { onChange, onStatus }) {
+  // onSaved(saved): false when a save starts, true when every save started so far is written.
+  constructor(client, { onChange, onStatus, onSaved = () => {} }) {
     this.client = client;
     this.files = [];
     this.demo = null; // options of the loaded demo corpus, or null
@@ -27,6 +28,8 @@ export class FileStore {
     this.demoPlan = null; // meanwhile, every demo file it will hold ({name, actor, style, take, demo, included, roleEdits})
     this.onChange = onChange;
     this.onStatus = onStatus;
+    this.onSaved = onSaved;
+    this.unsaved = 0; // saves started and not yet written
   }
 
   get usable() {
@@ -268,6 +271,7 @@ export class FileStore {
 
   /** Saved after every change. Demo files are regenerated from their options, so only their flags are kept. */
   persist() {
+    if (this.unsaved++ === 0) this.onSaved(false);
     saveSession({
       demo: this.demo,
       demoFlags: this.files.filter((f) => f.demo).map(({ name, included, actor, style, take, labelError }) => ({ name, included, actor, style, take, labelError })),
@@ -277,7 +281,8 @@ export class FileStore {
       shown: this.shown,
       results: this.results,
       view: this.view,
-    }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`));
+    }).catch((error) => this.onStatus(`Could not save the session: ${error.message}`))
+      .finally(() => --this.unsaved === 0 && this.onSaved(true));
   }
 
   /** After the worker was replaced: parse everything again in the new one (ids and flags kept). */

@@ -47,13 +47,15 @@ function showErrors(lines) {
 wirePageChrome();
 const viewer = new Viewer($('viewport'));
 const stage = new Stage(viewer);
-const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus });
+// data-session-saved: whether the session in IndexedDB holds everything so far (a reload before that loses the rest).
+const store = new FileStore(client, { onChange: renderFiles, onStatus: setStatus,
+  onSaved: (saved) => { document.body.dataset.sessionSaved = String(saved); } });
 // Cached and shipped analyses; the shipped demo analysis is fetched from the start, beside the wasm.
 const origin = new AnalysisOrigin(store, document.baseURI);
 // How the walk is shown, the camera, the slider values and the open tab are kept with the session.
 const saveView = () => store.setView({ stage: stage.viewState(), camera: viewer.cameraState() });
 const avatar = wireAvatarControls(stage, {
-  panel: $('avatar-panel'), transport: $('transport'),
+  panel: $('avatar-panel'), transport: $('transport'), pausedNote: $('paused-note'),
   onPointJoints: (names) => store.setView({ pointJoints: names }),
   onViewChange: saveView,
 });

@@ -200,10 +200,17 @@ test('a reload restores the slider values, Fig. 1 (or offers it again), the came
   await analyse(page);
   // Reloaded while Fig. 1 is computed: the results come back and Fig. 1 is offered again, built from the same files.
   await page.waitForFunction(() => document.body.dataset.sweep === 'running');
+  // The results are written to IndexedDB a moment after they are shown (about half a megabyte with the model).
+  await page.waitForFunction(() => document.body.dataset.sessionSaved === 'true');
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.session === 'restored', null, { timeout: 90_000 });
   await page.click('#tab-analysis');
-  await page.getByRole('button', { name: 'Compute Fig. 1' }).click();
+  // On 10 walks the sweep is seconds long: it may have finished (and been kept) before the reload took effect.
+  const compute = page.getByRole('button', { name: 'Compute Fig. 1' });
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done' || [...document.querySelectorAll('button')].some((b) => b.textContent === 'Compute Fig. 1'), null, { timeout: 30_000 });
+  const offered = await compute.isVisible();
+  console.log(offered ? 'reloaded while Fig. 1 was computed: offered again' : 'Fig. 1 was done before the reload: restored');
+  if (offered) await compute.click();
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 });
   assert.equal(await page.locator('#sweep-figure figure.plot').count(), 1);
   await page.getByRole('slider', { name: 'sad', exact: true }).fill('0.75');
@@ -219,6 +226,7 @@ test('a reload restores the slider values, Fig. 1 (or offers it again), the came
   await page.click('#play');
   await page.locator('#scrubber').fill('0');
   await page.waitForTimeout(500); // the view is saved a moment after the last change
+  await page.waitForFunction(() => document.body.dataset.sessionSaved === 'true');
   const before = await screenshot(page, '#viewport', 'session-6-before-reload');
 
   await page.reload();

@@ -92,7 +92,11 @@ test('dist/ from a sub-path of a header-less static host: CSP in the page, cance
   await offline.goto(server.url);
   await started(offline);
   assert.match(await offline.textContent('#file-summary'), /^195 files: 195 loaded/);
-  assert.equal(server.requests.length, requestsBefore, 'offline, the server was still asked');
+  // The browser itself checks the service worker's script for an update on each navigation (the
+  // spec's soft update); that check is not the page asking, and Playwright's offline emulation
+  // does not cover it. Every request the page makes must be answered from the worker's store.
+  const asked = server.requests.slice(requestsBefore).filter((path) => !path.endsWith('/sw.js'));
+  assert.deepEqual(asked, [], 'offline, the server was still asked');
   await screenshot(offline, 'body', 'static-deploy-offline-1280x720');
   await offline.close();
 

@@ -4,7 +4,8 @@ import { parts } from './dom.js';
 import { prefersReducedMotion } from '../viewer/stage.js';
 
 // onViewChange() after a person changed how the walk is shown (the session keeps it).
-export function wireAvatarControls(stage, { panel, transport, onPointJoints = () => {}, onViewChange = () => {} }) {
+// pausedNote: the line over the view that says the walker waits for Play (reduced motion).
+export function wireAvatarControls(stage, { panel, transport, pausedNote, onPointJoints = () => {}, onViewChange = () => {} }) {
   const $ = parts(panel, transport);
   panel.addEventListener('change', () => onViewChange());
   panel.addEventListener('click', (event) => event.target.closest('button[data-view]') && onViewChange());
@@ -59,7 +60,6 @@ export function wireAvatarControls(stage, { panel, transport, onPointJoints = ()
   });
 
   const play = $('play');
-  const pausedNote = $('paused-note');
   let playedOnce = false;
   const scrubber = $('scrubber');
   const frameLabel = $('frame-label');
