@@ -75,6 +75,12 @@ int main() {
     std::vector<double> channels(m.channelCount());
     double sink = 0;
     const int poses = 200000;
+    // A slightly different slider vector per call, so that no call repeats the previous one's work.
+    const auto nudged = [&e](int i) {
+        Eigen::VectorXd v = e;
+        v[0] = 0.001 * i;
+        return v;
+    };
     double poseCpu = 0, blendCpu = 0, cycleCpu = 0, lockedBlendCpu = 0, lockedPoseCpu = 0, lockedCycleCpu = 0;
     const double pose = microsecondsPerCall(
         poses,
@@ -84,26 +90,11 @@ int main() {
         },
         &poseCpu);
     const double blend = microsecondsPerCall(
-        200,
-        [&](int i) {
-            Eigen::VectorXd v = e;
-            v[0] = 0.001 * i;
-            sink += synthesizer.blend(v).cycleSeconds;
-        },
-        &blendCpu);
+        200, [&](int i) { sink += synthesizer.blend(nudged(i)).cycleSeconds; }, &blendCpu);
     const double cycle = microsecondsPerCall(
-        100,
-        [&](int i) {
-            Eigen::VectorXd v = e;
-            v[0] = 0.001 * i;
-            sink += synthesizer.pointPositions(v, 60)[5];
-        },
-        &cycleCpu);
-    const double reported = microsecondsPerCall(30, [&](int i) {
-        Eigen::VectorXd v = e;
-        v[0] = 0.001 * i;
-        sink += reportedCycle(synthesizer, v, 90).points[5];
-    });
+        100, [&](int i) { sink += synthesizer.pointPositions(nudged(i), 60)[5]; }, &cycleCpu);
+    const double reported =
+        microsecondsPerCall(30, [&](int i) { sink += reportedCycle(synthesizer, nudged(i), 90).points[5]; });
     const Motion walk = synthesizer.motion(e, 4, 60);
     const double report =
         microsecondsPerCall(30, [&](int) { sink += plausibilityReport(synthesizer, e, walk).stride; });
@@ -111,21 +102,9 @@ int main() {
     lockedModel.ground.lockFeet = true;
     const Synthesizer locked(lockedModel);
     const double lockedBlend = microsecondsPerCall(
-        50,
-        [&](int i) {
-            Eigen::VectorXd v = e;
-            v[0] = 0.001 * i;
-            sink += locked.blend(v).cycleSeconds;
-        },
-        &lockedBlendCpu);
+        50, [&](int i) { sink += locked.blend(nudged(i)).cycleSeconds; }, &lockedBlendCpu);
     const double lockedCycle = microsecondsPerCall(
-        30,
-        [&](int i) {
-            Eigen::VectorXd v = e;
-            v[0] = 0.001 * i;
-            sink += locked.pointPositions(v, 60)[5];
-        },
-        &lockedCycleCpu);
+        30, [&](int i) { sink += locked.pointPositions(nudged(i), 60)[5]; }, &lockedCycleCpu);
     const BlendedStyle lockedStyle = locked.blend(e);
     const double lockedPose = microsecondsPerCall(
         50000,

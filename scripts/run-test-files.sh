@@ -21,6 +21,7 @@ run_one() {
   [ -f "$log.chromium" ] && chromium=$(awk '{ ms[$1] = $2 } END { for (p in ms) t += ms[p]; printf "%d", t / 1000 }' "$log.chromium")
   cpu=$(awk -v chromium="$chromium" 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t + chromium }' "$log.times")
   rm -f "$log.times" "$log.chromium"
+  echo "$cpu $chromium" >> "$logdir/cpu"
   local summary
   summary=$(grep -E '^# (pass|fail|skipped) ' "$log" | tr '\n' ' ')
   if [ "$status" -eq 0 ]; then
@@ -32,7 +33,7 @@ run_one() {
   return "$status"
 }
 
-rm -f "$logdir"/*.failed
+rm -f "$logdir"/*.failed "$logdir/cpu"
 running=0
 for file in "$@"; do
   if [ "$running" -ge "$jobs" ]; then
@@ -43,6 +44,8 @@ for file in "$@"; do
   running=$((running + 1))
 done
 wait
+# The stage's own CPU figure cannot see Chromium's processes: the files' sum here can.
+awk '{ cpu += $1; chromium += $2 } END { printf "  %d files: CPU %d s in all, Chromium %d s of it\n", NR, cpu, chromium }' "$logdir/cpu"
 
 failed=0
 for marker in "$logdir"/*.failed; do
