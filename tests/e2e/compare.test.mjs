@@ -9,7 +9,7 @@ import { loadWasm } from '../support/wasm.mjs';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp({ motion: true })));
+before(async () => ({ server, browser } = await startApp()));
 after(() => stopApp({ server, browser }));
 
 // Fraction of the pixels in columns [from, to) of an image brighter than the background, grid and floor lines.
@@ -31,7 +31,7 @@ test('compare view: recorded, anechoic and PCA walkers of one trial side by side
   const [header, motion] = files[0].text.split(/MOTION\r?\n/);
   const [, frameTime, ...frames] = motion.trim().split(/\r?\n/);
   const short = { name: 'too_short.bvh', text: `${header}MOTION\nFrames: 12\n${frameTime}\n${frames.slice(0, 12).join('\n')}\n` };
-  const { page, errors } = await openApp(browser, server.url);
+  const { page, errors } = await openApp(browser, server.url, { motion: true }); // the walkers play side by side
   await clearApp(page);
   await dropFiles(page, 'body', [...files, short]);
   await page.waitForFunction(() => document.getElementById('file-summary').textContent.startsWith('11 files: 11 loaded'), null, { timeout: 60_000 });

@@ -14,7 +14,7 @@ import { fromTypedJson } from '../../web/typed-json.js';
 import { sweepRows } from '../../web/sweep-pool.js';
 
 let app;
-before(async () => (app = await startApp({ motion: true })));
+before(async () => (app = await startApp()));
 after(() => stopApp(app));
 
 const shipped = fromTypedJson(readFileSync(fileURLToPath(new URL('../../dist/demo-analysis.json', import.meta.url)), 'utf8'));

@@ -16,7 +16,7 @@ import { loadWasm, smallDemoModelJson } from '../support/wasm.mjs';
 let app;
 let modelText;
 before(async () => {
-  app = await startApp({ motion: true });
+  app = await startApp();
   const wasm = await loadWasm();
   modelText = smallDemoModelJson(wasm);
 });
@@ -91,12 +91,11 @@ async function assertReachable(page, size) {
 /**
  * The 1920x1080 page, then the same page at 4K (3840x2160) and at 1920x1080 with 2 device pixels per
  * CSS pixel (a 4K screen at 200%): the three columns (whose controls the 1920x1080 test reaches),
- * the Files panel as wide as its table. Playback is paused: headless Chromium draws a 4K view in
- * software, seconds a frame.
+ * the Files panel as wide as its table. The file's pages ask for reduced motion, so the walker is
+ * paused: headless Chromium draws a 4K view in software, seconds a frame.
  */
 async function largerScreens(page) {
   await assertFilesPanelFits(page, '1920x1080');
-  await page.click('#play');
   const cdp = await page.context().newCDPSession(page);
   for (const [width, height, deviceScaleFactor] of [[3840, 2160, 1], [1920, 1080, 2]]) {
     const size = `${width}x${height}${deviceScaleFactor > 1 ? `@${deviceScaleFactor}x` : ''}`;
@@ -112,7 +111,6 @@ async function largerScreens(page) {
     writeFileSync(join(artifactsDir, `layout-${size}.png`), Buffer.from(data, 'base64'));
   }
   await cdp.send('Emulation.clearDeviceMetricsOverride');
-  await page.click('#play');
 }
 
 for (const [width, height] of [[390, 844], [800, 600], [1280, 720], [1920, 1080]]) {
@@ -203,7 +201,8 @@ function brightRows(png) {
 test('touch on a phone: one finger orbits the view, two fingers spread zoom in', async () => {
   const context = await app.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const { page, errors } = await openApp(context, app.server.url, { width: 390, height: 844 });
-  await page.click('#play'); // paused: only the gestures change the picture
+  // Paused (reduced motion): only the gestures change the picture.
+  assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'false');
   const cdp = await context.newCDPSession(page);
   const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
   const box = await page.locator('#viewport').boundingBox();

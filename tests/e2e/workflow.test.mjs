@@ -9,7 +9,7 @@ import { fromTypedJson } from '../../web/typed-json.js';
 
 let server;
 let browser;
-before(async () => ({ server, browser } = await startApp({ motion: true })));
+before(async () => ({ server, browser } = await startApp()));
 after(() => stopApp({ server, browser }));
 
 test('demo corpus → analysis → emotion features, with no request to another origin', async () => {
@@ -17,7 +17,8 @@ test('demo corpus → analysis → emotion features, with no request to another 
   assert.match(response.headers.get('content-security-policy'), /default-src 'self'/);
   assert.equal(response.headers.get('cross-origin-opener-policy'), 'same-origin');
 
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, acceptDownloads: true });
+  // The walker plays (no reduced-motion preference) until it has been seen moving during the fit.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, acceptDownloads: true, reducedMotion: 'no-preference' });
   const page = await context.newPage();
   const foreign = [];
   page.on('request', (request) => {
@@ -42,6 +43,7 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.waitForTimeout(500);
   const b = await screenshot(page, '#viewport', 'workflow-2-during-fit-b');
   assert.ok(changedFraction(a, b) > 0.0005, 'the avatar froze during the fit');
+  await page.click('#play'); // pause: the rest needs no frames drawn, and only the slider may change the picture
   await page.waitForFunction(() => document.body.dataset.analysis === 'idle', null, { timeout: 300_000 });
   const summary = await page.textContent('#analysis-results .summary');
   const [, anechoic, pca] = summary.match(/anechoic ([\d.]+)% .* PCA ([\d.]+)%/).map(Number);
@@ -111,7 +113,7 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.waitForFunction(() => document.body.dataset.loaded === 'synthesis');
   const styles = await page.locator('#style-sliders input[type=range]').evaluateAll((inputs) => inputs.map((i) => i.dataset.style));
   assert.deepEqual([...styles].sort(), ['angry', 'fearful', 'happy', 'sad']);
-  await page.click('#play'); // pause, so only the slider changes the picture
+  assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'false', 'the walker plays again after the analysis');
   const neutral = await screenshot(page, '#viewport', 'workflow-6-synth-neutral');
   const angry = page.locator('#style-sliders input[data-style=angry]');
   await angry.fill('1');
@@ -119,7 +121,6 @@ test('demo corpus → analysis → emotion features, with no request to another 
   await page.waitForTimeout(100);
   const angryShot = await screenshot(page, '#viewport', 'workflow-7-synth-angry');
   assert.ok(changedFraction(neutral, angryShot) > 0.002, 'the angry slider did not change the avatar');
-  await page.click('#play');
 
   // Export the angry walk as BVH and load it back as a file.
   await page.fill('#synth-cycles', '3');

@@ -74,7 +74,8 @@ const storing = (entries) => {
 const tourDismissed = ['anechoic-lab.tour', 'dismissed'];
 const precomputedOff = ['anechoic-lab.precomputed', 'off'];
 
-// Pages ask for reduced motion unless a file needs the walker playing (startApp({ motion: true })):
+// Pages ask for reduced motion unless a file needs the walker playing (startApp({ motion: true })) or
+// a test's page does (openApp(..., { motion: true }), newContext({ reducedMotion: 'no-preference' })):
 // the app then opens with the walker paused, and a playing walker is most of what an e2e page
 // costs in software WebGL (measured 0.56-0.83 of a core playing, 0.12 paused). First visits
 // (firstVisitContext, precomputedContext) keep the system default, as a newcomer's browser has.
@@ -157,9 +158,13 @@ export async function stopApp({ server, browser } = {}) {
   server?.stop();
 }
 
-/** Opens the app (in a browser or a context) and collects page errors; fails fast if the wasm core does not start. */
-export async function openApp(browserOrContext, url, { width = 1280, height = 720 } = {}) {
-  const page = await browserOrContext.newPage({ viewport: { width, height } });
+/**
+ * Opens the app (in a browser or a context) and collects page errors; fails fast if the wasm core does not start.
+ * motion: this page plays the walker whatever the file's startApp chose (a browser's pages only; a context has its own).
+ */
+export async function openApp(browserOrContext, url, { width = 1280, height = 720, motion } = {}) {
+  const preference = motion === undefined ? {} : { reducedMotion: motion ? 'no-preference' : 'reduce' };
+  const page = await browserOrContext.newPage({ viewport: { width, height }, ...preference });
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
   page.on('console', (message) => { if (message.type() === 'error') errors.push(message.text()); });
