@@ -464,6 +464,55 @@ TEST(Synthesis, StanceFootStaysPlanted) {
     expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
 }
 
+// Stance feet are flat with the foot lock (issue #15): while a foot's ankle rests at its planted
+// height, its toe points are down too. The ankle is not a modelled DoF; following the shank that the modelled
+// hip and knee turn, the stance feet of the app's demo model (13 actors x 3 takes) stood on the
+// heel with the toes 2-8 cm up (sad), and the issue's 3 cm band saw no planted foot (slip 17.7 /
+// 274 cm/s; now 0.2 / 2). Measured here on one take per actor (about 1 s of CPU).
+TEST(Synthesis, StanceFootIsFlat) {
+    // The corpus's 13 actors, one take each (the 3-actor corpus's model keeps the feet flat without it).
+    const anechoic::testing::ParsedTrials actors = anechoic::testing::demoTrials(13, 1);
+    SynthesisModel locked =
+        buildSynthesisModel(analyse(actors.inputs, anechoic::testing::quickAnalysisOptions()), actors.inputs);
+    locked.ground.lockFeet = true;
+    const Synthesizer s(std::move(locked));
+    const SynthesisModel& m = s.model();
+    const double L = m.ground.legLength;
+    for (int style = -1; style < m.styleCount(); ++style) {
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(m.styleCount());
+        if (style >= 0) e[style] = 1;
+        const std::string name = style < 0 ? m.neutral : m.styles[style];
+        const Motion walk = s.motion(e, 3, 60);
+        const SkeletonTrack frames = sampleSkeleton(walk, PositionChannels::AddToOffset);
+        const auto clearance = [&](int f, const FootPoint& p) {
+            Eigen::Vector3d x = frames.position(f, p.joint);
+            if (p.endSite >= 0) x += frames.rotation(f, p.joint) * m.skeleton.endSites[p.endSite].offset;
+            return x[m.ground.verticalAxis] - p.plantedHeight;
+        };
+        std::vector<double> toes;
+        for (const auto& foot : m.ground.feet) {
+            ASSERT_GE(foot.size(), 2u);
+            ASSERT_EQ(foot[0].endSite, -1);  // the ankle joint first
+            for (int f = 0; f < frames.frameCount; ++f) {
+                if (std::abs(clearance(f, foot[0])) > 0.01 * L) continue;
+                double lowest = 1e300;
+                for (std::size_t p = 1; p < foot.size(); ++p) lowest = std::min(lowest, clearance(f, foot[p]));
+                toes.push_back(lowest);
+            }
+        }
+        ASSERT_GT(toes.size(), 20u) << name;
+        std::sort(toes.begin(), toes.end());
+        const double median = toes[toes.size() / 2];
+        const PlausibilityReport report = plausibilityReport(s, e, walk);
+        std::cout << "[ synthesis ] " << name << ": toes above their planted height with the ankle down: median "
+                  << median / L << " leg lengths over " << toes.size() << " frames; slip "
+                  << 100 * report.contact.slipMedian << " / " << 100 * report.contact.slip90 << " cm/s\n";
+        // Before (the lock without the flat foot): see the printed figures of the commit.
+        EXPECT_LT(median, 0.005 * L) << name;
+        if (style < 0) EXPECT_LE(report.contact.slip90, 0.30) << name;
+    }
+}
+
 // The viewer's cycle and its plausibility report (plausibility.hpp): the same points as
 // pointPositions, and the report of that cycle walked three times is the report of a three-cycle
 // walk at the same frame rate (frame k of both is at phase k / framesPerCycle).

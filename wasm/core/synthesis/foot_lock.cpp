@@ -7,9 +7,7 @@
 #include <cmath>
 
 namespace anechoic::detail {
-namespace {
 
-// Writes a joint's new local rotation into its three rotation channels, nearest the current angles.
 void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* channels) {
     EulerOrder order;
     std::array<int, 3> columns;
@@ -18,6 +16,8 @@ void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* cha
     const Eigen::Vector3d angles = quaternionToEuler(local, order, near);
     for (int i = 0; i < 3; ++i) channels[columns[i]] = angles[i];
 }
+
+namespace {
 
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
 

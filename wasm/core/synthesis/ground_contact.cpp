@@ -24,6 +24,9 @@ constexpr double kContactBand = 0.04;
 constexpr double kPlantedSpeed = 0.5;
 // The least height (fraction of the leg length) of a swing foot's lowest point above its planted height.
 constexpr double kSwingClearance = 0.025;
+// The ground speed (fraction of the walking speed) from which a foot of the base pose is in swing
+// (its stance slides up to about 0.75 of it there: the carrier moves at constant speed).
+constexpr double kFlatSpeed = 1.0;
 
 // The carrier's horizontal velocity per sample (per cycle) against the planted feet: each foot's
 // lowest point, weighted by how near the ground it is (clearance per sample and point, rows of P)
@@ -171,6 +174,69 @@ void Synthesizer::applyGroundContact(BlendedStyle& b) const {
         const Eigen::Vector3d local = parentAxes.transpose() * travel;
         for (int a = 0; a < 3; ++a)
             if (carrierChannel_[a] >= 0) b.displacement[carrierChannel_[a]] = local[a];
+    }
+}
+
+void Synthesizer::applyFootFlat(BlendedStyle& b) const {
+    const SynthesisModel& m = model_;
+    // Part of the foot lock: alone, the flat stance foot is no longer the lowest point where the
+    // modelled knee lowers the swing toes (Bandai neutral slip 90th 5 -> 205 cm/s, demo happy 36
+    // -> 570); the lock's swing clearance lifts them.
+    if (!m.ground.available || !m.ground.lockFeet || (!keepFoot_[0] && !keepFoot_[1])) return;
+    // The base pose (the blended mean cycles, no modelled flexions, the carrier at constant
+    // speed): a foot is flat where its lowest point is within half the contact band of the
+    // ground (the lower foot's) and moves over it at under half kFlatSpeed, free beyond
+    // the band and the speed; smoothstep between, so the weight is continuous in the model.
+    BlendedStyle base = b;
+    base.dofCoefficients.resize(0, 0);
+    const int M = kGroundSamples, up = m.ground.verticalAxis;
+    const int joints = static_cast<int>(m.skeleton.joints.size());
+    std::vector<double> channels(m.channelCount());
+    std::vector<Eigen::Quaterniond> rotations(joints);
+    std::vector<Eigen::Vector3d> positions(joints);
+    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
+    std::vector<std::array<double, 2>> clearance(M + 1);
+    for (int i = 0; i <= M; ++i) {
+        pose(base, static_cast<double>(i) / M, channels.data());
+        forwardKinematics(channels.data(), rotations, &positions, 0);
+        for (int side = 0; side < 2; ++side) {
+            clearance[i][side] = 1e300;
+            for (const FootPoint& point : m.ground.feet[side]) {
+                Eigen::Vector3d at = positions[point.joint];
+                if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
+                world[i][side].push_back(at);
+                clearance[i][side] = std::min(clearance[i][side], at[up] - point.plantedHeight);
+            }
+        }
+    }
+    Eigen::Vector3d stride = Eigen::Vector3d::Zero();
+    for (int c = 0; c < m.channelCount(); ++c)
+        if (rootPositionAxis_[c] >= 0) stride[rootPositionAxis_[c]] += b.displacement[c];
+    stride[up] = 0;
+    const double band = kContactBand * m.ground.legLength, slow = kFlatSpeed * std::max(stride.norm(), 1e-12) / M;
+    const auto fade = [](double t) {  // 1 up to 0.5, 0 from 1
+        const double u = std::clamp(2 * t - 1, 0.0, 1.0);
+        return 1 - u * u * (3 - 2 * u);
+    };
+    // An extrapolated blend's base pose is no recorded cycle, its foot not known to be flat: the
+    // weight fades out as the style values leave [0, 1] (and their sum 1), gone one unit beyond
+    // (Bandai angry 2, locked: slip 90th 27 -> 60 cm/s with it).
+    double beyond = std::max(0.0, b.styleValues.sum() - 1);
+    for (int k = 0; k < b.styleValues.size(); ++k) beyond = std::max({beyond, -b.styleValues[k], b.styleValues[k] - 1});
+    const double inside = fade(0.5 + 0.5 * beyond);
+    b.footFlat = Eigen::MatrixXd::Zero(M, 2);
+    if (!(inside > 0)) return;
+    for (int i = 0; i < M; ++i) {
+        const double ground = std::min(clearance[i][0], clearance[i][1]);
+        for (int side = 0; side < 2; ++side) {
+            double fastest = 0;  // of the foot's points over the ground to the next sample
+            for (std::size_t p = 0; p < world[i][side].size(); ++p) {
+                Eigen::Vector3d step = world[i + 1][side][p] - world[i][side][p];
+                step[up] = 0;
+                fastest = std::max(fastest, step.norm());
+            }
+            b.footFlat(i, side) = inside * fade((clearance[i][side] - ground) / band) * fade(fastest / slow);
+        }
     }
 }
 

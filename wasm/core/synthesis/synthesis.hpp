@@ -67,7 +67,9 @@ struct GroundContact {
     // (the sparse emotion model's legs need not step exactly the style's recorded stride).
     bool keepDataStride = false;
     // true: stance feet are locked where they were planted by a two-bone leg IK (and swing feet
-    // clear the ground), at the price of hip and knee flexions moving off the model's values. A
+    // clear the ground), a stance foot keeps the base pose's (the mean cycles') world orientation,
+    // flat, against the modelled hip and knee (BlendedStyle::footFlat), at the price of hip and
+    // knee flexions moving off the model's values. A
     // run-time option (not in the model file); off by default until the one-hot walks keep their
     // VAF with it (issue #15).
     bool lockFeet = false;
@@ -188,6 +190,9 @@ struct BlendedStyle {
     // Stance feet locked (detail/foot_lock.hpp): per sample (phases i / rows), the world offsets of
     // the left then the right ankle (6 columns); rows = 0 without ground contact or leg chains.
     Eigen::MatrixXd footLock;
+    // Per sample (phases i / rows), left and right: how far (0..1) the foot keeps its base pose's
+    // world orientation against the modelled hip and knee (1 in stance, 0 in swing; ground_contact.cpp).
+    Eigen::MatrixXd footFlat;
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;
     Eigen::MatrixXcd flexionCalibration;  // column d: DoF d's calibration (harmonics + 1 rows)
@@ -228,7 +233,9 @@ private:
                            std::vector<Eigen::Vector3d>* positions, int fromJoint) const;
     void applyGroundContact(BlendedStyle& style) const;
     void applyFootLock(BlendedStyle& style) const;
-    void setFlexions(const BlendedStyle& style, const std::complex<double>* powers, double* channels) const;
+    void setFlexions(const BlendedStyle& style, double phase, const std::complex<double>* powers,
+                     double* channels) const;
+    void applyFootFlat(BlendedStyle& style) const;
     void lockFeet(const BlendedStyle& style, double phase, double* channels) const;
     Eigen::Vector3d translationOf(int joint, const double* channels) const;
 
@@ -237,6 +244,7 @@ private:
     std::array<int, 3> carrierChannel_{{-1, -1, -1}};  // per axis: the carrier's position channel, or -1
     std::vector<int> dofOrder_;                        // applied DoFs by child joint (parents first)
     std::array<LegChain, 2> legs_;                     // hip, knee, ankle of the left and right leg
+    std::array<bool, 2> keepFoot_{{false, false}};     // the foot keeps its base-pose orientation (setFlexions)
 };
 
 // The ranges of a saved synthesised walk, the one copy that the CLI's parser and the page's inputs

@@ -104,6 +104,16 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
     if (m.ground.available)
         for (int side = 0; side < 2; ++side)
             legs_[side] = detail::legChainOf(m.skeleton.joints, m.ground.feet[side][0].joint);
+    // A foot whose own joints (or those below) are modelled DoFs follows the model instead.
+    for (int side = 0; side < 2; ++side) {
+        const int ankle = legs_[side].ankle;
+        keepFoot_[side] = legs_[side].valid() && !dofOrder_.empty();
+        for (int d : dofOrder_) {
+            const int child = m.dofs[d].frames.childJoint;
+            if (ankle >= 0 && (child == ankle || isStrictAncestor(m.skeleton.joints, ankle, child)))
+                keepFoot_[side] = false;
+        }
+    }
 }
 
 BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
@@ -163,6 +173,7 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     b.dofCoefficients.transposeInPlace();
     b.flexionCalibration.transposeInPlace();
     b.groundCorrection = Eigen::MatrixXd::Zero(0, 3);
+    applyFootFlat(b);
     applyGroundContact(b);
     applyFootLock(b);
     return b;
@@ -221,23 +232,43 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
         for (int a = 0; a < 3; ++a)
             if (carrierChannel_[a] >= 0) channels[carrierChannel_[a]] += correction[a];
     }
-    if (!dofOrder_.empty()) setFlexions(b, powers.data(), channels);
+    if (!dofOrder_.empty() && b.dofCoefficients.rows() > 0) setFlexions(b, phase, powers.data(), channels);
     if (b.footLock.rows() > 0) lockFeet(b, phase, channels);
 }
 
-void Synthesizer::setFlexions(const BlendedStyle& b, const cd* powers, double* channels) const {
+void Synthesizer::setFlexions(const BlendedStyle& b, double phase, const cd* powers, double* channels) const {
     const SynthesisModel& m = model_;
     const int H = m.harmonics;
     const int K = static_cast<int>(b.dofCoefficients.rows()) - 1;
     // Local rotations once (the trigonometry); after a joint is turned only products are redone.
     thread_local std::vector<Eigen::Quaterniond> locals, rotations;
     jointRotations(m.skeleton.joints, channels, locals, rotations);
+    std::array<Eigen::Quaterniond, 2> foot, ankle;
+    for (int side = 0; side < 2; ++side)
+        if (keepFoot_[side]) {
+            foot[side] = rotations[legs_[side].ankle];
+            ankle[side] = locals[legs_[side].ankle];
+        }
     for (int d : dofOrder_) {
         const SynthesisDof& dof = m.dofs[d];
         const double target = seriesValue(b.dofCoefficients.col(d).data(), K, powers) +
                               seriesValue(b.flexionCalibration.col(d).data(), H, powers);
         setFlexion(m.skeleton.joints, dof.dof.joint, dof.frames, target, channels, locals, rotations);
     }
+    // A stance foot keeps the base pose's world orientation (the styles' recorded mean cycles, flat
+    // on the ground), a swing foot its ankle angle: the ankle is not a modelled DoF, and following
+    // the shank that the model's hip and knee turned, the demo's stance toes were lifted 2-8 cm
+    // (sad) with the heel down; keeping the world orientation in swing too dragged the toes of
+    // walks whose modelled knee flexes less than the data's (happy).
+    if (b.footFlat.rows() == 0) return;
+    double flat[2];
+    detail::periodicCatmullRom(b.footFlat, phase, flat);
+    for (int side = 0; side < 2; ++side)
+        if (keepFoot_[side]) {
+            const Eigen::Quaterniond kept = rotations[legs_[side].knee].conjugate() * foot[side];
+            detail::writeLocal(m.skeleton.joints[legs_[side].ankle],
+                               ankle[side].slerp(std::clamp(flat[side], 0.0, 1.0), kept), channels);
+        }
 }
 
 void Synthesizer::lockFeet(const BlendedStyle& b, double phase, double* channels) const {

@@ -23,6 +23,10 @@
 
 namespace anechoic::detail {
 
+// Writes a joint's new local rotation into its three rotation channels (the joint must have
+// three distinct ones), nearest the current angles, so the channels stay continuous.
+void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* channels);
+
 LegChain legChainOf(const std::vector<Joint>& joints, int ankle);
 
 // One cycle of sampled poses, per sample i and foot: the clearance of the foot's lowest point
