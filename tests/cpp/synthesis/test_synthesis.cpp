@@ -229,38 +229,46 @@ TEST(Synthesis, ModelHoldsEveryStyleAndAppliesEveryFlexion) {
 TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
     const AnalysisResult& r = analysis();
     const int N = r.dataset.samples;
-    for (int style = -1; style < synthesizer().model().styleCount(); ++style) {
-        const BlendedStyle b = synthesizer().blend(oneHot(style));
-        const Eigen::MatrixXd expected = meanReconstructedCycle(styleName(style));
-        // The model's trajectories (a_0 + C e, mean delays, mean DoF means).
-        Eigen::MatrixXd model(expected.rows(), N);
-        for (int d = 0; d < model.rows(); ++d)
-            for (int k = 0; k < N; ++k) model(d, k) = synthesizer().dofValue(b, d, static_cast<double>(k) / N);
-        EXPECT_GE(vaf(expected, model), 0.95) << styleName(style);
-        // The walk itself, measured by the pipeline on the exported BVH.
-        const std::string name = "synth_" + styleName(style) + ".bvh";
-        const Motion walk = readBvh(synthesisBvh(synthesizer(), oneHot(style), 4, 120), name);
-        const Dataset measured = datasetOf(walk, name);
-        ASSERT_TRUE(measured.trials[0].usable) << measured.trials[0].reason;
-        // Phase 0 is where the gait stage sees the right-foot contact; on a synthesised walk it may
-        // see it a little later than in the data's average, so the cycle is compared at the best
-        // common circular shift (one lag for all DoFs).
-        double walkedVaf = -1e300;
-        int bestLag = 0;
-        for (int lag = -N / 2; lag < N / 2; ++lag) {
-            Eigen::MatrixXd walked(expected.rows(), N);
-            for (int d = 0; d < walked.rows(); ++d)
-                for (int k = 0; k < N; ++k) walked(d, k) = measured.X(measured.row(0, d), ((k + lag) % N + N) % N);
-            if (vaf(expected, walked) > walkedVaf) {
-                walkedVaf = vaf(expected, walked);
-                bestLag = lag;
+    // Also with the feet locked (issue #15, item 5: one-hot styles keep VAF >= 0.95 on the exported
+    // walk; the lock's IK moves hip and knee off the model: fearful 0.945 with the stance foot
+    // pinned at its planted height, 0.960 with the pin's quarter-band tolerance).
+    SynthesisModel lockedModel = synthesizer().model();
+    lockedModel.ground.lockFeet = true;
+    const Synthesizer locked(lockedModel);
+    for (const Synthesizer* s : {&synthesizer(), &locked})
+        for (int style = -1; style < s->model().styleCount(); ++style) {
+            const BlendedStyle b = s->blend(oneHot(style));
+            const Eigen::MatrixXd expected = meanReconstructedCycle(styleName(style));
+            // The model's trajectories (a_0 + C e, mean delays, mean DoF means).
+            Eigen::MatrixXd model(expected.rows(), N);
+            for (int d = 0; d < model.rows(); ++d)
+                for (int k = 0; k < N; ++k) model(d, k) = s->dofValue(b, d, static_cast<double>(k) / N);
+            EXPECT_GE(vaf(expected, model), 0.95) << styleName(style);
+            // The walk itself, measured by the pipeline on the exported BVH.
+            const std::string name = "synth_" + styleName(style) + ".bvh";
+            const Motion walk = readBvh(synthesisBvh(*s, oneHot(style), 4, 120), name);
+            const Dataset measured = datasetOf(walk, name);
+            ASSERT_TRUE(measured.trials[0].usable) << measured.trials[0].reason;
+            // Phase 0 is where the gait stage sees the right-foot contact; on a synthesised walk it may
+            // see it a little later than in the data's average, so the cycle is compared at the best
+            // common circular shift (one lag for all DoFs).
+            double walkedVaf = -1e300;
+            int bestLag = 0;
+            for (int lag = -N / 2; lag < N / 2; ++lag) {
+                Eigen::MatrixXd walked(expected.rows(), N);
+                for (int d = 0; d < walked.rows(); ++d)
+                    for (int k = 0; k < N; ++k) walked(d, k) = measured.X(measured.row(0, d), ((k + lag) % N + N) % N);
+                if (vaf(expected, walked) > walkedVaf) {
+                    walkedVaf = vaf(expected, walked);
+                    bestLag = lag;
+                }
             }
+            EXPECT_LE(std::abs(bestLag), N / 4) << styleName(style) << (s == &locked ? " locked" : "");
+            EXPECT_GE(walkedVaf, 0.95) << styleName(style) << (s == &locked ? " locked" : "");
+            std::cout << "[ synthesis ] " << styleName(style) << (s == &locked ? ", feet locked" : "") << ": VAF model "
+                      << vaf(expected, model) << ", walked BVH " << walkedVaf << " (phase shift " << bestLag << " of "
+                      << N << " samples)\n";
         }
-        EXPECT_LE(std::abs(bestLag), N / 4) << styleName(style);
-        EXPECT_GE(walkedVaf, 0.95) << styleName(style);
-        std::cout << "[ synthesis ] " << styleName(style) << ": VAF model " << vaf(expected, model) << ", walked BVH "
-                  << walkedVaf << " (phase shift " << bestLag << " of " << N << " samples)\n";
-    }
 }
 
 TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {

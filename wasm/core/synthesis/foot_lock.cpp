@@ -21,6 +21,12 @@ namespace {
 
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
 
+// A stance foot above the ground is pulled down only beyond this part of the contact band (0.01
+// leg lengths): pinned to the planted height, crouched stances (the demo's fearful and sad) had
+// their knees straightened, one-hot walks read back at VAF 0.945 (fearful); unpinned, a stance foot
+// floated (Bandai: 11 of 134 vectors lost the balance target).
+constexpr double kPinTolerance = 0.25;
+
 }  // namespace
 
 LegChain legChainOf(const std::vector<Joint>& joints, int ankle) {
@@ -63,7 +69,8 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             Eigen::Vector3d value = Eigen::Vector3d::Zero();
             if (on[previous] && k > 0)
                 value = d[previous] - (samples.to[previous][side] - samples.from[previous][side]);
-            value[up] = -samples.clearance[i][side];
+            const double c = samples.clearance[i][side];
+            value[up] = c < 0 ? -c : -std::max(0.0, c - kPinTolerance * band);
             d[i] = value;
         }
         // Swings: from the lift-off's offset to the next touch-down's; raised to the clearance

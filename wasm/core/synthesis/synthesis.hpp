@@ -70,8 +70,9 @@ struct GroundContact {
     // clear the ground), a stance foot keeps the base pose's (the mean cycles') world orientation,
     // flat, against the modelled hip and knee (BlendedStyle::footFlat), at the price of hip and
     // knee flexions moving off the model's values. A
-    // run-time option (not in the model file); off by default until the one-hot walks keep their
-    // VAF with it (issue #15).
+    // run-time option (not in the model file); off by default while a share link's lossily packed
+    // model moves the lock's tables (docs/synthesis.md, "The lock and share links"; one-hot walks
+    // keep VAF >= 0.96 with it, issue #15).
     bool lockFeet = false;
 };
 

@@ -6,8 +6,8 @@
 // slowly over the ground; through a
 // stance the offset D that keeps that lowest point (the pivot: heel, then toe) where it was is
 // integrated, with D = 0 at touch-down (the foot lands where the pose puts it) and the pivot at
-// its planted height; over the swing D returns smoothly to the next touch-down's value, raised
-// to a clearance while the other foot is in stance. A pose moves each ankle by D with a
+// its planted height or within a quarter of the contact band above it; over the swing D returns smoothly to the next
+// touch-down's value, raised to a clearance while the other foot is in stance. A pose moves each ankle by D with a
 // closed-form two-bone IK (hip and knee turned, the foot's world orientation kept), so every
 // foot point moves by D.
 #pragma once
