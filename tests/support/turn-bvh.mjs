@@ -3,7 +3,8 @@
 // first joint whose position channels move, e.g. Bandai's Hips under the dummy joint_Root) gets
 // its positions turned and its rotation pre-multiplied by the turn; every OFFSET and every
 // position channel is multiplied by the scale. The turned walk is the same walk in world
-// coordinates, heading elsewhere; nothing of the project's C++ is used.
+// coordinates, heading elsewhere; nothing of the project's C++ is used. retimeBvh plays a walk
+// faster or slower: another tempo of the same poses, a stand-in "style" for a corpus of one walk.
 import { Euler, Quaternion, Vector3 } from 'three';
 
 const axisOf = { X: new Vector3(1, 0, 0), Y: new Vector3(0, 1, 0), Z: new Vector3(0, 0, 1) };
@@ -62,4 +63,31 @@ export function turnAndScaleBvh(text, { degrees = 0, scale = 1 } = {}) {
     out.push(f.map((v) => Number(v.toFixed(6))).join(' '));
   }
   return out.join('\n') + '\n';
+}
+
+/**
+ * The BVH text `text` played `factor` times as fast (factor 1.3: a brisker walk of the same poses),
+ * at the same frame time: frames resampled by linear interpolation, each channel the short way
+ * round between neighbouring frames (an angle from 179 to -179 degrees passes 180, not 0).
+ */
+export function retimeBvh(text, factor) {
+  const lines = text.split(/\r?\n/);
+  const motionAt = lines.findIndex((l) => l.trim() === 'MOTION');
+  if (motionAt < 0) throw new Error('no MOTION section');
+  if (!(factor > 0)) throw new Error(`retimeBvh: factor ${factor} must be positive`);
+  const frames = lines.slice(motionAt + 3).filter((l) => l.trim()).map((l) => l.trim().split(/\s+/).map(Number));
+  const out = [];
+  for (let t = 0; t <= frames.length - 1; t += factor) {
+    const i = Math.floor(t);
+    const f = t - i;
+    if (f === 0) {
+      out.push(frames[i].join(' '));
+      continue;
+    }
+    out.push(frames[i].map((a, k) => {
+      const d = frames[i + 1][k] - a;
+      return Number((a + f * (d > 180 ? d - 360 : d < -180 ? d + 360 : d)).toFixed(6));
+    }).join(' '));
+  }
+  return [...lines.slice(0, motionAt + 1), `Frames: ${out.length}`, lines[motionAt + 2], ...out].join('\n') + '\n';
 }
