@@ -517,7 +517,9 @@ TEST(Synthesis, StanceFootIsFlat) {
                   << 100 * report.contact.slipMedian << " / " << 100 * report.contact.slip90 << " cm/s\n";
         // Before (the lock without the flat foot): see the printed figures of the commit.
         EXPECT_LT(median, 0.005 * L) << name;
-        if (style < 0) EXPECT_LE(report.contact.slip90, 0.30) << name;
+        // Issue #15, item 5's slip targets, on the demo corpus's actors with the feet locked.
+        EXPECT_LE(report.contact.slipMedian, 0.03) << name;
+        EXPECT_LE(report.contact.slip90, 0.30) << name;
     }
 }
 
@@ -561,6 +563,26 @@ TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
                                      .trials[0]
                                      .gait.unitScale;
     expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
+    // Issue #15, item 5, with the feet locked, by the issue's own measure (plausibility.hpp, the
+    // three.js measure to 0.0015 cm/s) on 6 cycles at 60 fps: the issue's vectors within [0, 1].
+    SynthesisModel lockedModel = s.model();
+    lockedModel.ground.lockFeet = true;
+    const Synthesizer locked(lockedModel);
+    const std::vector<std::vector<std::pair<std::string, double>>> vectors = {
+        {}, {{"angry", 1.0}}, {{"old", 1.0}}, {{"angry", 0.5}, {"sad", 0.5}}, {{"proud", 0.5}, {"old", 0.5}}};
+    for (const auto& v : vectors) {
+        const Eigen::VectorXd e = styleValuesFrom(locked.model(), v);
+        const GroundContactMeasure c = plausibilityReport(locked, e, locked.motion(e, 6, 60)).contact;
+        std::string name = v.empty() ? "neutral" : "";
+        for (const auto& [style, x] : v) name += style + " " + std::to_string(x) + " ";
+        std::cout << "[ synthesis ] Bandai locked " << name << ": slip " << 100 * c.slipMedian << " / "
+                  << 100 * c.slip90 << " cm/s, penetration " << 100 * c.penetration << " cm, balance " << c.balance
+                  << "\n";
+        EXPECT_LE(c.slipMedian, 0.03) << name;
+        EXPECT_LE(c.slip90, 0.30) << name;
+        EXPECT_LE(c.penetration, 0.01) << name;
+        EXPECT_GE(c.balance, 0.8) << name;
+    }
 }
 
 TEST(Synthesis, MeanSkeletonAveragesTheTrialsOffsetsAndWalks) {
