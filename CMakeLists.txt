@@ -83,6 +83,9 @@ target_link_libraries(anechoic_core INTERFACE anechoic_stimuli anechoic_demo)
 
 if(EMSCRIPTEN)
   # ---- wasm: core + thin Embind layer -> ES module + .wasm in public/wasm ----
+  # The link's optimisation level (binaryen's wasm-opt), a cache variable so that other levels can be measured.
+  set(ANECHOIC_WASM_LINK_OPT -O3 CACHE STRING "emcc optimisation level of the wasm link (Release)")
+  set(ANECHOIC_WASM_OUTPUT_DIR ${CMAKE_SOURCE_DIR}/public/wasm CACHE PATH "where anechoic.js and anechoic.wasm go")
   file(GLOB ANECHOIC_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bindings/*.cpp)
   add_executable(anechoic_wasm ${ANECHOIC_BINDING_SOURCES})
   target_link_libraries(anechoic_wasm PRIVATE anechoic_core)
@@ -91,9 +94,9 @@ if(EMSCRIPTEN)
   set_target_properties(anechoic_wasm PROPERTIES
     OUTPUT_NAME anechoic
     SUFFIX ".js"
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/public/wasm)
+    RUNTIME_OUTPUT_DIRECTORY ${ANECHOIC_WASM_OUTPUT_DIR})
   target_link_options(anechoic_wasm PRIVATE
-    --bind -fexceptions $<$<CONFIG:Release>:-O3>
+    --bind -fexceptions $<$<CONFIG:Release>:${ANECHOIC_WASM_LINK_OPT}>
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createAnechoicModule
     -sENVIRONMENT=web,worker
     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=1073741824
@@ -108,7 +111,7 @@ if(EMSCRIPTEN)
     target_link_libraries(${name}_wasm PRIVATE anechoic_core)
     target_compile_options(${name}_wasm PRIVATE -Wall -Wextra -fexceptions)
     set_target_properties(${name}_wasm PROPERTIES OUTPUT_NAME ${name} SUFFIX ".cjs")
-    target_link_options(${name}_wasm PRIVATE -fexceptions $<$<CONFIG:Release>:-O3>
+    target_link_options(${name}_wasm PRIVATE -fexceptions $<$<CONFIG:Release>:${ANECHOIC_WASM_LINK_OPT}>
       # SINGLE_FILE: Node 20 has fetch, which 3.1.6 would try on a file path.
       -sENVIRONMENT=node -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=1073741824)
   endforeach()

@@ -1,9 +1,11 @@
-// Loads the real wasm build (public/wasm) under Node: 3.1.6 cannot fetch a path, so the
-// bytes are passed as wasmBinary.
+// Loads the real wasm build (public/wasm, or the folder in ANECHOIC_WASM_DIR: another build's
+// anechoic.js + anechoic.wasm, to compare build flags on the same benchmarks) under Node: 3.1.6
+// cannot fetch a path, so the bytes are passed as wasmBinary.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-const wasmDir = fileURLToPath(new URL('../../public/wasm/', import.meta.url));
+const wasmDir = process.env.ANECHOIC_WASM_DIR ? `${process.env.ANECHOIC_WASM_DIR.replace(/\/$/, '')}/`
+  : fileURLToPath(new URL('../../public/wasm/', import.meta.url));
 
 export async function loadWasm() {
   const { default: createAnechoicModule } = await import(`${wasmDir}anechoic.js`);
