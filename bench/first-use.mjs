@@ -3,8 +3,9 @@
 //   - a first visit as a visitor has it (the demo's analysis shipped with the page): navigation
 //     start -> first walker frame, -> the style sliders working;
 //   - the live path (a page opened without the shipped analysis): "Analyse the walks" clicked ->
-//     sliders, -> Fig. 1 complete, with the sweep's pool at 2 workers and at 1 (the page takes
-//     hardwareConcurrency - 1; it is reported as workers + 1); the walker's frames per second while
+//     sliders, -> Fig. 1 complete, with the page told of 2 cores and of 1 (navigator.hardwareConcurrency):
+//     the main fit's starts on 2 workers and on 1 (web/sweep.js fitPoolSize: one per core), the sweep
+//     on 1 worker either way (sweepPoolSize: the cores but one); the walker's frames per second while
 //     the sweep runs.
 // Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
 // other load, and the load average. Then the native side of the browser's sweep: the same cells
@@ -66,12 +67,11 @@ try {
       open_to_sliders_ms: Math.round(marks.sliders), chromium_cpu_s: +cpu.toFixed(1), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
     await context.close();
   }
-  // 2. The live path, the sweep on 2 workers and on 1 (the page takes hardwareConcurrency - 1 workers:
-  // the cores it is told of are set to workers + 1).
-  for (const workers of [2, 1]) {
+  // 2. The live path on 2 cores and on 1 (what the page is told: its pools follow).
+  for (const cores of [2, 1]) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     await context.addInitScript(instrument);
-    await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), workers + 1);
+    await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
     const page = await context.newPage();
     await page.goto(server.url);
     await page.waitForFunction(() => document.body.dataset.session && window.__marks.firstFrame, null, { timeout: 120_000 });
@@ -81,7 +81,7 @@ try {
     const clicked = await page.evaluate(() => performance.now());
     await page.click('#styles-analyse');
     await page.waitForFunction(() => document.querySelectorAll('#style-sliders input').length > 0, null, { timeout: 900_000, polling: 50 });
-    const sliders = await page.evaluate(() => performance.now());
+    const [sliders, fitWorkers] = await page.evaluate(() => [performance.now(), Number(document.body.dataset.fitWorkers)]);
     const cpu1 = chromiumCpu();
     const renderer1 = rendererCpu();
     // Frames of the walker over 5 s while the sweep runs.
@@ -91,7 +91,7 @@ try {
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 1_800_000, polling: 200 });
     const done = await page.evaluate(() => ({ at: performance.now(), workers: Number(document.body.dataset.sweepWorkers), seconds: Number(document.body.dataset.sweepSeconds) }));
     const cpu2 = chromiumCpu();
-    console.log(JSON.stringify({ bench: 'first_use', path: 'live analysis', viewport: '1280x720', sweep_workers: done.workers,
+    console.log(JSON.stringify({ bench: 'first_use', path: 'live analysis', viewport: '1280x720', cores, fit_workers: fitWorkers, sweep_workers: done.workers,
       click_to_sliders_ms: Math.round(sliders - clicked), sliders_to_fig1_ms: Math.round(done.at - sliders), fig1_sweep_s: done.seconds,
       fps_during_sweep: +(((frames1[0] - frames0[0]) * 1000) / (frames1[1] - frames0[1])).toFixed(1), sweep_running_then: frames1[2] === 'running',
       chromium_cpu_analysis_s: +(cpu1 - cpu0).toFixed(1), renderer_cpu_analysis_s: +(renderer1 - renderer0).toFixed(1), chromium_cpu_fig1_s: +(cpu2 - cpu1).toFixed(1), load_average: load,

@@ -61,6 +61,12 @@ export function ratios(byBench) {
     }
   }
   const whole = (build, c) => separation.find((r) => r.build === build && r.case === c && r.threads === 1);
+  // bench/sweep.mjs: Fig. 1 with the page's options, wasm and native on the same X, one thread each.
+  const pageSweep = (build) => rows('sweep_refits').find((r) => r.options === 'page' && r.build === build);
+  const [sweepWasm, sweepNative] = [pageSweep('wasm'), pageSweep('native')];
+  if (sweepWasm && sweepNative) lines.push(`Fig. 1 sweep, the page's options (${sweepWasm.rows} rows, n = 1..8, four methods, 1 thread): ` +
+    `wasm ${f(sweepWasm.cpu_seconds)} s / native ${f(sweepNative.cpu_seconds)} s CPU = ${f(sweepWasm.cpu_seconds / sweepNative.cpu_seconds)}`);
+  else missing('Fig. 1 sweep wasm / native (bench/sweep.mjs)');
   const [fitNative, fitWasm, fitCold] = [whole('native', 'paper-scale'), whole('wasm', 'paper-scale'), whole('wasm', 'paper-scale-cold')];
   if (fitNative && fitWasm) lines.push(`Separation, paper-scale whole fit (1,950 rows, n = 3, positive, ${fitWasm.restarts} starts x ${fitWasm.iterationsPerRestart} iterations): ` +
     `wasm ${f(fitWasm.seconds)} s (target 1 s) / native ${f(fitNative.seconds)} s = ${f(fitWasm.seconds / fitNative.seconds)}` +
@@ -133,7 +139,10 @@ export function ratios(byBench) {
   const visit = uses.find((r) => r.analysis === 'shipped');
   if (visit) lines.push(`Browser first visit (shipped demo analysis, load average ${visit.load_average}): open → first walker ${visit.open_to_first_frame_ms} ms (target 2000), → sliders ${visit.open_to_sliders_ms} ms (target 3000)` +
     (visit.chromium_cpu_s !== undefined ? `; Chromium CPU ${visit.chromium_cpu_s} s meanwhile` : ''));
-  const live = uses.filter((r) => r.path === 'live analysis').sort((a, b) => b.sweep_workers - a.sweep_workers);
+  const live = uses.filter((r) => r.path === 'live analysis').sort((a, b) => (b.cores ?? b.sweep_workers) - (a.cores ?? a.sweep_workers));
+  if (live.length > 1 && live[0].fit_workers) lines.push('Browser live analysis (demo): "Analyse the walks" → sliders with the fit\'s starts on ' +
+    live.map((r) => `${r.fit_workers} worker(s) ${f(r.click_to_sliders_ms / 1000, 1)} s (Chromium CPU ${r.chromium_cpu_analysis_s} s)`).join(', ') +
+    ` = ${f(live[live.length - 1].click_to_sliders_ms / live[0].click_to_sliders_ms)}× (target 8 s; load average ${live.map((r) => r.load_average).join(', ')})`);
   if (live.length) lines.push(`Browser live analysis (demo): "Analyse the walks" → sliders ${f(live[0].click_to_sliders_ms / 1000, 1)} s (target 8; Chromium CPU ${live[0].chromium_cpu_analysis_s} s), ` +
     live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile)`).join(', ') +
     (live.length > 1 ? ` = ${f(live[live.length - 1].fig1_sweep_s / live[0].fig1_sweep_s)}× (load average ${live.map((r) => r.load_average).join(', ')})` : ''));

@@ -18,7 +18,7 @@ import { SynthesisPanel } from './panels/synthesis-panel.js';
 import { wireCompare } from './panels/compare-panel.js';
 import { DerivedViews } from './derived-views.js';
 import { askHowToAdd } from './panels/add-files-dialog.js';
-import { BackgroundSweep } from './sweep.js';
+import { BackgroundSweep, fitPoolSize, spawnSweepWorker } from './sweep.js';
 import { readShareLink } from './exports/share-link.js';
 import { wirePageChrome } from './page-chrome.js';
 import { Tour } from './panels/tour.js';
@@ -204,6 +204,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
+  fitPool: { size: () => fitPoolSize(), spawn: () => spawnSweepWorker(wasmBase) },
   origin,
   onResult: async (result, settings, { key = null, entry = null, ...data }) => {
     compare.setTrials(result, settings);

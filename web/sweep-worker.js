@@ -1,11 +1,12 @@
 // A worker of the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with and without
 // positivity, n = 1..sweepSources of the core's limits()), one of a pool (sweep-pool.js), so the
-// sliders stay live in the session worker meanwhile; and the held-out validation's worker.
+// sliders stay live in the session worker meanwhile; the main fit's restarts (fit-pool.js); and the
+// held-out validation's worker.
 import { serve, loadModule, sweepMethods } from './worker-protocol.js';
 import { sweepRows } from './sweep-pool.js';
 
 let moduleReady = null;
-let matrix = null; // X of the sweep, kept between cells
+let matrix = null; // X of the sweep or of the restarts, kept between cells
 
 serve(sweepMethods, {
   async init({ wasmBase }) {
@@ -26,6 +27,18 @@ serve(sweepMethods, {
       last = p.cell;
     });
     return { rows: sweepRows(result) };
+  },
+
+  // One restart of the main fit (fit-pool.js): X sent with the worker's first restart, as for the sweep.
+  async restart({ X = null, options, restart }, progress) {
+    const module = await moduleReady;
+    if (X) matrix = X;
+    if (!matrix) throw new Error('restart: no data matrix sent to this worker yet');
+    const fit = module.separateRestart(matrix, options, restart, (p) => {
+      progress(p);
+      return true;
+    });
+    return { fit };
   },
 
   // Leave-one-actor-out (validateAcrossActors): held-out VAF per n and method, the n it supports,

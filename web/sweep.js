@@ -17,6 +17,26 @@ export function sweepPoolSize() {
   return Math.max(1, Math.min(16, (navigator.hardwareConcurrency || 1) - 1));
 }
 
+/**
+ * Workers of the main fit's starts (fit-pool.js): one per logical core, at most one per start. The
+ * sliders wait for this fit, so it takes every core, the walker's too; the sweep comes after it.
+ */
+export function fitPoolSize(restarts = 3) {
+  return Math.max(1, Math.min(restarts, navigator.hardwareConcurrency || 1));
+}
+
+/** A sweep-worker.js client, initialised (its module loaded from wasmBase). */
+export async function spawnSweepWorker(wasmBase) {
+  const client = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
+  try {
+    await client.call('init', { wasmBase });
+  } catch (error) {
+    client.terminate();
+    throw error;
+  }
+  return client;
+}
+
 export class BackgroundSweep {
   #wasmBase;
   #clients = [];

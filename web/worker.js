@@ -230,18 +230,19 @@ const handlers = {
   },
 
   // X of the last analysis (rows x samples, row-major), for the background sweep. With {files,
-  // settings} and no analysis in this worker (results shown from the cache), X is built from them.
-  async datasetMatrix({ files = null, settings = null } = {}) {
+  // settings} and no analysis in this worker (results shown from the cache), or with fresh (the
+  // restarts of a new analysis, fit-pool.js), X is built from them.
+  async datasetMatrix({ files = null, settings = null, fresh = false } = {}) {
     if (!lastAnalysis && !files) throw new Error('no analysis yet');
     const module = await wasm();
-    const dataset = lastAnalysis ? lastAnalysis.result.dataset
+    const dataset = lastAnalysis && !fresh ? lastAnalysis.result.dataset
       : module.buildDataset(files.map((f) => motionOf(f.id)), files.map((f) => f.name), { ...settings, ...trialOptions(module, files) });
     const { X } = dataset;
     const data = X.data.slice();
     // Per sample (dofs rows each) its actor and style: what leave-one-actor-out validation needs.
     const trialOf = Array.from(dataset.sampleTrial);
     return {
-      X: { rows: X.rows, cols: X.cols, data }, dofs: dataset.dofs.length, neutral: dataset.neutralStyle,
+      X: { rows: X.rows, cols: X.cols, data }, dofs: dataset.dofs.length, neutral: dataset.neutralStyle, selection: dataset.selection,
       actors: trialOf.map((t) => dataset.trials[t].label.actor), styles: trialOf.map((t) => dataset.trials[t].label.style),
       transfer: [data.buffer],
     };

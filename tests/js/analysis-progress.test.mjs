@@ -42,3 +42,19 @@ test('no VAF before the first iteration or when it is not positive; every stage 
   const sum = Object.values(stageWeights).reduce((a, w) => a + w, 0);
   assert.ok(Math.abs(sum - 1) < 1e-12, `weights sum to ${sum}`);
 });
+
+test('starts side by side on a pool fill the fit\'s share by their iterations, whichever reports, and show the best VAF', () => {
+  const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
+  progress({ stage: 'dataset' });
+  progress({ stage: 'separation' });
+  const at = (p) => progress({ stage: 'separation', parallel: true, workers: 2, ...p });
+  at({ restart: 0, iteration: 50, vaf: 0.95 });
+  const both = at({ restart: 1, iteration: 50, vaf: 0.9 }); // two half starts of three: a third of the fit
+  assert.ok(Math.abs(both.fraction - (stageWeights.dataset + stageWeights.separation / 3)) < 1e-12, String(both.fraction));
+  assert.match(both.text, /3 starts side by side on 2 workers, 0 done; start 2 at iteration 50, VAF so far 95\.0%/);
+  const done = at({ restart: 1, iteration: 100, done: true });
+  assert.ok(done.fraction > both.fraction);
+  assert.match(done.text, /, 1 done;/);
+  // Restart 0 reporting an earlier iteration again does not take the bar back.
+  assert.equal(at({ restart: 0, iteration: 10, vaf: 0.5 }).fraction, done.fraction);
+});

@@ -40,6 +40,7 @@ test('serve answers a listed method with its result and an unknown one with an e
   serve(sweepMethods, {
     init: async () => ({ ready: true }),
     sweep: async (args, progress) => { progress({ cell: 1 }); return { rows: [args.n] }; },
+    restart: async () => ({ fit: null }),
     validate: async () => ({ validation: { done: false } }),
   }, scope);
   const reply = async (data) => {

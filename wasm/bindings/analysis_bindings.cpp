@@ -14,6 +14,7 @@
 #include "demo_corpus.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
+#include "restart_fit_js.hpp"
 #include "results_to_js.hpp"
 #include "synthesis.hpp"
 #include "trial_input.hpp"
@@ -27,6 +28,7 @@ AnalysisOptions optionsFrom(const val& o) {
     AnalysisOptions a;
     a.dataset = datasetOptionsFrom(o);
     a.separation = separationOptionsFrom(o);
+    a.restartFits = restartFitsFrom(o);
     EmotionModelOptions& e = a.emotion;
     if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();

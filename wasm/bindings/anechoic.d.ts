@@ -242,6 +242,16 @@ export interface SeparationOptions {
 
 export interface FitProgress { restart: number; iteration: number; cost: number; vaf: number }
 
+/** One restart of separate() (separateRestart), in the fit's own scaling; analyse's restartFits joins them to the bit. */
+export interface RestartFit {
+  restart: number; period: number;
+  /** sources x band-limited bins 1..bandLimit, real and imaginary parts row-major */
+  spectra: { rows: number; cols: number; re: Float64Array; im: Float64Array };
+  weights: Matrix; delays: Matrix; rowCost: Float64Array;
+  history: { iteration: number; cost: number; vaf: number; maxDelayChange: number; replacedSource: number }[];
+  stop: 'converged' | 'iteration limit' | 'exact fit' | 'cancelled'; plateau: boolean; budget: number;
+}
+
 /** The anechoic model: x_i(t) = mean_i + sum_j a_ij s_j(t - tau_ij); delays in samples. */
 export interface SeparationResult {
   /** coefficients: S_j(k) per source j as re, im pairs for k = 0..bandLimit (as in the model file); samples: count x period, unit RMS. */
@@ -279,6 +289,8 @@ export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, Separati
   synthesis?: boolean;
   /** rows x samples of X; refused (Error stating the limit) before the fit. Default browserMatrixValueLimit; 0 = none. */
   maxMatrixValues?: number;
+  /** The fit's restarts computed elsewhere (separateRestart 0..restarts-1 on this X with these options): joined, not refitted. */
+  restartFits?: RestartFit[];
 }
 
 export type AnalysisProgress =
@@ -459,6 +471,8 @@ export interface AnechoicModule {
   generateDemoFile(options: DemoCorpusOptions, index: number): { name: string; text: string };
   /** The anechoic fit. progress (or null) is called every iteration; returning false cancels (best so far is returned). */
   separate(X: Matrix, options: SeparationOptions, progress: ((p: FitProgress) => boolean | void) | null): SeparationResult;
+  /** Restart `restart` (0..options.restarts-1) of separate() alone, for a worker pool; analyse's restartFits joins them. */
+  separateRestart(X: Matrix, options: SeparationOptions, restart: number, progress: ((p: FitProgress) => boolean | void) | null): RestartFit;
   baselineSweep(X: Matrix, options: SweepOptions, progress: ((p: SweepProgress) => boolean | void) | null): SweepResult;
   /** Leave-one-actor-out validation (docs/emotion-model.md): X's rows sample-major (dataset.X of analyse or buildDataset), one group (actor) and style per sample. The same numbers as `anechoic analyze --validate`. progress({cell, cells}); false cancels. */
   validateAcrossActors(X: Matrix, dofs: number, groups: string[], styles: string[], neutralStyle: string, options: ValidationOptions, progress: ((p: { cell: number; cells: number }) => boolean | void) | null): ValidationResult;

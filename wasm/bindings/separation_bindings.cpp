@@ -4,6 +4,8 @@
 //       rowMeans, reconstruction, vaf, vafPerRow, cost, history: [{iteration, cost, vaf, maxDelayChange}], stopReason,
 //       restartUsed, restartCosts, vafDefinition}
 //   progress({restart, iteration, cost, vaf}) is called every iteration; returning false cancels.
+//   separateRestart(X, options, restart, progress or null) -> one restart of separate() (restart_fit_js.hpp),
+//       for the page's pool; analyse(..., {restartFits: [restart 0, 1, ...]}) joins them (separateRestarts).
 //   vafByLabel({data, rows, cols}, {data, rows, cols}, labels) -> Float64Array
 //   syntheticMixture(options) -> {X, clean, weights, delays}
 //   baselineSweep(X, {minSources, maxSources, methods: ["pca", "fastica", "anechoic", "anechoic-positive"],
@@ -19,26 +21,40 @@
 #include "convert.hpp"
 #include "cross_validation.hpp"
 #include "options_from_js.hpp"
+#include "restart_fit_js.hpp"
 #include "results_to_js.hpp"
 #include "separation.hpp"
 
 namespace anechoic::bindings {
 namespace {
 
+// progress({restart, iteration, cost, vaf}) after every iteration; false cancels.
+void reportTo(SeparationOptions& o, const val& progress) {
+    if (progress.isUndefined() || progress.isNull()) return;
+    o.progress = [&progress](const FitProgress& p) {
+        val report = val::object();
+        report.set("restart", p.restart);
+        report.set("iteration", p.iteration);
+        report.set("cost", p.cost);
+        report.set("vaf", p.vaf);
+        const val answer = progress(report);
+        return !(answer.isFalse());
+    };
+}
+
 val separateJs(const val& X, const val& options, const val& progress) {
     return guarded([&] {
         SeparationOptions o = separationOptionsFrom(options);
-        if (!progress.isUndefined() && !progress.isNull())
-            o.progress = [&progress](const FitProgress& p) {
-                val report = val::object();
-                report.set("restart", p.restart);
-                report.set("iteration", p.iteration);
-                report.set("cost", p.cost);
-                report.set("vaf", p.vaf);
-                const val answer = progress(report);
-                return !(answer.isFalse());
-            };
+        reportTo(o, progress);
         return separationResultToJs(separate(matrixArgument(X), o));
+    });
+}
+
+val separateRestartJs(const val& X, const val& options, int restart, const val& progress) {
+    return guarded([&] {
+        SeparationOptions o = separationOptionsFrom(options);
+        reportTo(o, progress);
+        return restartFitToJs(separateRestart(matrixArgument(X), o, restart));
     });
 }
 
@@ -171,6 +187,7 @@ EMSCRIPTEN_BINDINGS(separation) {
     emscripten::function("baselineSweep", &baselineSweepJs);
     emscripten::function("crossValidateSources", &crossValidateSourcesJs);
     emscripten::function("separate", &separateJs);
+    emscripten::function("separateRestart", &separateRestartJs);
     emscripten::function("vafByLabel", &vafByLabelJs);
     emscripten::function("syntheticMixture", &syntheticMixtureJs);
 }

@@ -5,13 +5,20 @@ import { renderEmotions } from './emotion-panel.js';
 import { showConfusion } from '../plots/confusion-plot.js';
 import { parts } from './dom.js';
 import { createAnalysisProgress } from './analysis-progress.js';
+import { restartOptions, runRestartPool } from '../fit-pool.js';
+
+// The worker fits with the separation's defaults (3 starts of at most 100 iterations).
+const fitRestarts = 3;
+const fitIterations = 100;
 
 // root: the Analyse tab; emotionsRoot: the Emotions tab (its results follow each analysis).
 // otherRunButtons: buttons elsewhere on the page that start the same analysis (disabled while it runs).
 // origin: the AnalysisOrigin (analysis-origin.js): a run whose key is cached or shipped is shown from
 // there at once, unless those very results are on screen (the run is then live), or "Re-run live" asked.
 // onResult(result, settings, data) gets data.key and, for results not computed now, data.entry.
-export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null }) {
+// fitPool: {size(), spawn()} (workers of sweep-worker.js): with size() > 1 the fit's starts run side
+// by side on that many workers (fit-pool.js), then the session worker joins them (the same results).
+export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null, fitPool = null }) {
   const $ = parts(root, emotionsRoot);
   const form = $('analysis-form');
   const run = $('run-analysis');
@@ -122,17 +129,18 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     // Cross-origin isolated pages share memory with the worker: cancel lands at the next iteration.
     cancelFlag = globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null;
     status.textContent = `Analysing ${files.length} files…`;
-    // The worker fits with the separation's defaults (3 starts of at most 100 iterations).
-    const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
-    const mine = (live = { cancelled: false, flag: cancelFlag, settled: null });
-    const call = getClient().call('analyse', { files, settings, cancel: cancelFlag?.buffer ?? null }, {
-      onProgress: (p) => {
-        if (mine.cancelled) return;
-        const { fraction, text } = progress(p);
-        bar.value = fraction;
-        status.textContent = text;
-      },
-    });
+    const progress = createAnalysisProgress({ restarts: fitRestarts, maxIterations: fitIterations });
+    const mine = (live = { cancelled: false, flag: cancelFlag, settled: null, pool: [], pooling: false });
+    const onProgress = (p) => {
+      if (mine.cancelled) return;
+      const { fraction, text } = progress(p);
+      bar.value = fraction;
+      status.textContent = text;
+    };
+    const call = (async () => {
+      const restartFits = await poolRestarts(mine, files, settings, onProgress);
+      return getClient().call('analyse', { files, settings: restartFits ? { ...settings, restartFits } : settings, cancel: cancelFlag?.buffer ?? null }, { onProgress });
+    })();
     mine.settled = call.then(() => {}, () => {});
     try {
       const result = await call;
@@ -157,6 +165,33 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     }
   });
 
+  // The fit's starts on the pool (fitPool), or null when there is one core (the session worker fits
+  // them, one after the other). The pool's workers are terminated when done or cancelled.
+  async function poolRestarts(mine, files, settings, onProgress) {
+    const size = Math.min(fitRestarts, fitPool?.size() ?? 1);
+    document.body.dataset.fitWorkers = String(size);
+    if (size < 2) return null;
+    onProgress({ stage: 'dataset' });
+    mine.pooling = true;
+    try {
+      const [{ X, selection }, ...workers] = await Promise.all([
+        getClient().call('datasetMatrix', { files, settings, fresh: true }),
+        ...Array.from({ length: size }, () => fitPool.spawn().then((w) => (mine.pool.push(w), w))),
+      ]);
+      if (mine.cancelled) throw new Error('cancelled');
+      onProgress({ stage: 'separation' });
+      const fits = await runRestartPool({
+        X, options: restartOptions(settings, selection), restarts: fitRestarts, workers,
+        onProgress: (p) => onProgress({ stage: 'separation', ...p, parallel: true, workers: size }),
+        onDone: (restart) => onProgress({ stage: 'separation', restart, iteration: fitIterations, parallel: true, workers: size, done: true }),
+      });
+      return fits;
+    } finally {
+      mine.pooling = false;
+      for (const worker of mine.pool) worker.terminate();
+    }
+  }
+
   // Cancel: the page is idle at once (buttons back, no bar). With shared memory the fit stops at its
   // next iteration and its best model so far is shown, if the worker answers within a second; a stage
   // that does not look at the flag (or a page without shared memory) gets a new worker instead.
@@ -166,6 +201,11 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     mine.cancelled = true;
     live = null;
     finish();
+    if (mine.pooling) { // the starts on the pool: stopped at once, the session worker has nothing to stop
+      for (const worker of mine.pool) worker.terminate();
+      status.textContent = 'Cancelled.';
+      return;
+    }
     const replace = () => {
       status.textContent = 'Cancelled; restarting the worker and reloading the files…';
       return restartWorker().then(() => {

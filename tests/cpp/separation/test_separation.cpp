@@ -205,6 +205,47 @@ TEST(SeparationInvariants, ThreadsGiveIdenticalResults) {
     for (std::size_t t = 0; t < one.history.size(); ++t) EXPECT_EQ(one.history[t].cost, two.history[t].cost);
 }
 
+// The page runs a fit's restarts in a pool of workers: each restart alone, then the best kept and
+// polished, must be separate() itself, whatever order the restarts were computed in.
+TEST(SeparationInvariants, RestartsRunApartGiveSeparateBitForBit) {
+    for (const bool positive : {true, false}) {
+        const SyntheticMixture m = makeSyntheticMixture(groundTruth(positive, 0.01, 9));
+        SeparationOptions o = blindFit(positive);
+        o.restarts = 3;
+        o.maxIterations = 25;
+        const SeparationResult whole = separate(m.X, o);
+        std::vector<RestartFit> parts(3);
+        for (const int r : {2, 0, 1}) parts[r] = separateRestart(m.X, o, r);
+        const SeparationResult joined = separateRestarts(m.X, o, parts);
+        EXPECT_EQ(whole.weights, joined.weights);
+        EXPECT_EQ(whole.delays, joined.delays);
+        EXPECT_EQ(whole.sources.coefficients, joined.sources.coefficients);
+        EXPECT_EQ(whole.reconstruction, joined.reconstruction);
+        EXPECT_EQ(whole.vaf, joined.vaf);
+        EXPECT_EQ(whole.restartUsed, joined.restartUsed);
+        EXPECT_EQ(whole.restartCosts, joined.restartCosts);
+        EXPECT_EQ(whole.stopReason, joined.stopReason);
+        ASSERT_EQ(whole.history.size(), joined.history.size());
+        for (std::size_t t = 0; t < whole.history.size(); ++t) EXPECT_EQ(whole.history[t].cost, joined.history[t].cost);
+        // The restarts really differ (otherwise the test would not see a wrong pick).
+        EXPECT_NE(parts[0].rowCost, parts[1].rowCost);
+    }
+}
+
+TEST(SeparationInvariants, RestartFitsAreChecked) {
+    const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.01, 9));
+    SeparationOptions o = blindFit(true);
+    o.restarts = 2;
+    o.maxIterations = 5;
+    EXPECT_THROW(separateRestart(m.X, o, 2), std::invalid_argument);
+    const RestartFit first = separateRestart(m.X, o, 0);
+    EXPECT_THROW(separateRestarts(m.X, o, {first}), std::invalid_argument);         // one of two
+    EXPECT_THROW(separateRestarts(m.X, o, {first, first}), std::invalid_argument);  // restart 0 twice
+    o.sources += 1;
+    o.restarts = 1;
+    EXPECT_THROW(separateRestarts(m.X, o, {first}), std::invalid_argument);  // another number of sources
+}
+
 TEST(SeparationInvariants, ProgressIsReportedAndCancelStops) {
     const SyntheticMixture m = makeSyntheticMixture(groundTruth(true, 0.01, 7));
     SeparationOptions o = blindFit(true);

@@ -217,7 +217,8 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
     announce(options, AnalysisStage::Separation);
     SeparationOptions separation = options.separation;
     if (d.selection == CycleSelection::WholeClip) separation.periodic = false;  // a clip does not wrap around
-    result.separation = separate(d.X, separation);
+    result.separation = options.restartFits.empty() ? separate(d.X, separation)
+                                                    : separateRestarts(d.X, separation, options.restartFits);
     const SeparationResult& s = result.separation;
     if (s.stopReason == StopReason::Cancelled) {
         result.cancelled = true;

@@ -51,6 +51,10 @@ struct AnalysisOptions {
     // Its progress callback is called every iteration (false cancels). With the whole-clip
     // selection the rows are not periodic and the fit runs with periodic = false.
     SeparationOptions separation;
+    // The separation's restarts when they were computed elsewhere (separateRestart on this X with
+    // these separation options, e.g. in the page's worker pool): the fit is then
+    // separateRestarts() of them, the same bits as fitting them here. Empty: fitted here.
+    std::vector<RestartFit> restartFits;
     EmotionModelOptions emotion;
     bool fitEmotions = true;
     // rows x samples of X; 0 = no limit (native callers with memory to spare).

@@ -241,49 +241,75 @@ State warmStart(const Problem& p, const SeparationResult& previous) {
     return replaceSources(p, state, {n});
 }
 
-// separate() and separateFrom(): the restarts (or the one warm start) run and the best kept,
-// polished and reconstructed.
-SeparationResult fitModel(const Eigen::MatrixXd& X, const SeparationOptions& options, const SeparationResult* previous,
-                          const char* who) {
-    validate(X, options, who);
-    const int N = static_cast<int>(X.cols());
-    SeparationResult result;
-    result.rowMeans = rowMeansOf(X);
-    const Eigen::MatrixXd centred = centredRows(X, result.rowMeans, options.periodic);
-    const int period = static_cast<int>(centred.cols());
-    const Problem problem = makeProblem(centred, chooseBandLimit(options.bandLimit, period, who), options);
+// What every restart of one fit shares: X's row means and the problem of its centred rows.
+struct Prepared {
+    Eigen::VectorXd rowMeans;
+    Problem problem;
+};
 
-    FitContext context{problem, options};
-    double rowIterations = 0;  // work of the restarts, for the polish's budget
-    std::optional<Fit> best;
-    const int restarts = previous ? 1 : options.restarts;
-    for (int restart = 0; restart < restarts && !context.cancelled; ++restart) {
-        Fit fit = previous ? runRestart(context, restart, warmStart(problem, *previous)) : runRestart(context, restart);
-        rowIterations += static_cast<double>(fit.history.size()) * problem.rows;
-        const double cost = fit.cost();
-        result.restartCosts.push_back(cost);
-        if (!best || cost < best->cost()) {
-            best = std::move(fit);
-            result.restartUsed = restart;
-        }
-    }
+Prepared prepare(const Eigen::MatrixXd& X, const SeparationOptions& options, const char* who) {
+    validate(X, options, who);
+    Prepared out;
+    out.rowMeans = rowMeansOf(X);
+    const Eigen::MatrixXd centred = centredRows(X, out.rowMeans, options.periodic);
+    out.problem =
+        makeProblem(centred, chooseBandLimit(options.bandLimit, static_cast<int>(centred.cols()), who), options);
+    return out;
+}
+
+// The kept fit polished (unless cancelled) and reconstructed; `rowIterations` is the work of all
+// the restarts (the polish's budget), result.restartCosts and restartUsed already set.
+SeparationResult finish(const Eigen::MatrixXd& X, const Prepared& prepared, FitContext& context, double rowIterations,
+                        Fit& best, SeparationResult result) {
+    const Problem& problem = prepared.problem;
     if (!context.cancelled) {
-        polishKept(context, rowIterations, *best);
-        result.restartCosts[result.restartUsed] = best->cost();
+        polishKept(context, rowIterations, best);
+        result.restartCosts[result.restartUsed] = best.cost();
     }
-    result.sources = toSignals(problem, best->state.S);
-    result.weights = best->state.A;
-    result.delays = best->state.T;
-    result.history = best->history;
-    result.stopReason = context.cancelled ? StopReason::Cancelled : best->stop;
+    result.rowMeans = prepared.rowMeans;
+    result.sources = toSignals(problem, best.state.S);
+    result.weights = best.state.A;
+    result.delays = best.state.T;
+    result.history = best.history;
+    result.stopReason = context.cancelled ? StopReason::Cancelled : best.stop;
     result.bandLimit = problem.bins;
-    result.period = period;
-    result.reconstruction = reconstructRows(result.sources, result.weights, result.delays, result.rowMeans, N);
+    result.period = problem.period;
+    result.reconstruction =
+        reconstructRows(result.sources, result.weights, result.delays, result.rowMeans, static_cast<int>(X.cols()));
     result.cost = squaredDistance(X, result.reconstruction);
     result.vafPerRow = vafPerRow(X, result.reconstruction);
     const double total = centredEnergy(X, result.rowMeans);
     result.vaf = total > 0 ? 1.0 - result.cost / total : 1.0;
     return result;
+}
+
+// Keeps `fit` as the best so far when it is strictly lower (the first of equal costs stays).
+void consider(Fit&& fit, std::optional<Fit>& best, SeparationResult& result, double& rowIterations,
+              const Problem& problem) {
+    rowIterations += static_cast<double>(fit.history.size()) * problem.rows;
+    const double cost = fit.cost();
+    result.restartCosts.push_back(cost);
+    if (!best || cost < best->cost()) {
+        result.restartUsed = fit.restart;
+        best = std::move(fit);
+    }
+}
+
+// separate() and separateFrom(): the restarts (or the one warm start) run and the best kept,
+// polished and reconstructed.
+SeparationResult fitModel(const Eigen::MatrixXd& X, const SeparationOptions& options, const SeparationResult* previous,
+                          const char* who) {
+    const Prepared prepared = prepare(X, options, who);
+    const Problem& problem = prepared.problem;
+    FitContext context{problem, options};
+    SeparationResult result;
+    double rowIterations = 0;  // work of the restarts, for the polish's budget
+    std::optional<Fit> best;
+    const int restarts = previous ? 1 : options.restarts;
+    for (int restart = 0; restart < restarts && !context.cancelled; ++restart)
+        consider(previous ? runRestart(context, restart, warmStart(problem, *previous)) : runRestart(context, restart),
+                 best, result, rowIterations, problem);
+    return finish(X, prepared, context, rowIterations, *best, std::move(result));
 }
 
 }  // namespace
@@ -295,6 +321,70 @@ SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& opt
 SeparationResult separateFrom(const Eigen::MatrixXd& X, const SeparationResult& previous,
                               const SeparationOptions& options) {
     return fitModel(X, options, &previous, "separateFrom");
+}
+
+RestartFit separateRestart(const Eigen::MatrixXd& X, const SeparationOptions& options, int restart) {
+    if (restart < 0 || restart >= options.restarts)
+        throw std::invalid_argument("separateRestart: restart " + std::to_string(restart) + " is not one of 0.." +
+                                    std::to_string(options.restarts - 1));
+    const Prepared prepared = prepare(X, options, "separateRestart");
+    FitContext context{prepared.problem, options};
+    Fit fit = runRestart(context, restart);
+    RestartFit out;
+    out.restart = restart;
+    out.period = prepared.problem.period;
+    out.spectra =
+        Eigen::Map<const Eigen::MatrixXcd>(fit.state.S.data(), prepared.problem.bins, prepared.problem.sources)
+            .transpose();
+    out.weights = std::move(fit.state.A);
+    out.delays = std::move(fit.state.T);
+    out.rowCost = std::move(fit.state.rowCost);
+    out.history = std::move(fit.history);
+    out.stop = context.cancelled ? StopReason::Cancelled : fit.stop;
+    out.plateau = fit.plateau;
+    out.budget = fit.budget;
+    return out;
+}
+
+SeparationResult separateRestarts(const Eigen::MatrixXd& X, const SeparationOptions& options,
+                                  const std::vector<RestartFit>& restarts) {
+    const Prepared prepared = prepare(X, options, "separateRestarts");
+    const Problem& problem = prepared.problem;
+    FitContext context{problem, options};
+    SeparationResult result;
+    double rowIterations = 0;
+    std::optional<Fit> best;
+    for (std::size_t r = 0; r < restarts.size() && !context.cancelled; ++r) {
+        const RestartFit& in = restarts[r];
+        if (in.restart != static_cast<int>(r) || in.period != problem.period || in.spectra.rows() != problem.sources ||
+            in.spectra.cols() != problem.bins || in.weights.rows() != problem.rows ||
+            in.weights.cols() != problem.sources || in.delays.rows() != problem.rows ||
+            in.delays.cols() != problem.sources || in.rowCost.size() != problem.rows || in.history.empty())
+            throw std::invalid_argument("separateRestarts: restart fit " + std::to_string(r) + " is not restart " +
+                                        std::to_string(r) + " of " + std::to_string(problem.sources) +
+                                        " sources on these " + std::to_string(problem.rows) + " rows (period " +
+                                        std::to_string(problem.period) + ", band limit " +
+                                        std::to_string(problem.bins) + ")");
+        State state;
+        state.S.resize(static_cast<std::size_t>(problem.sources * problem.bins));
+        for (int j = 0; j < problem.sources; ++j)
+            for (int k = 0; k < problem.bins; ++k) state.S[j * problem.bins + k] = in.spectra(j, k);
+        state.A = in.weights;
+        state.T = in.delays;
+        state.rowCost = in.rowCost;
+        Fit fit(context, in.restart, std::move(state));
+        fit.history = in.history;
+        fit.stop = in.stop;
+        fit.plateau = in.plateau;
+        fit.budget = in.budget;
+        // A restart cancelled in its own process ends the fit there, as it does in separate().
+        if (in.stop == StopReason::Cancelled) context.cancelled = true;
+        consider(std::move(fit), best, result, rowIterations, problem);
+    }
+    if (restarts.size() != static_cast<std::size_t>(options.restarts) && !context.cancelled)
+        throw std::invalid_argument("separateRestarts: " + std::to_string(restarts.size()) + " restart fits for " +
+                                    std::to_string(options.restarts) + " restarts");
+    return finish(X, prepared, context, rowIterations, *best, std::move(result));
 }
 
 RowFit fitRowsToSources(const Eigen::MatrixXd& X, const SourceSignals& sources, const SeparationOptions& options) {

@@ -133,6 +133,28 @@ struct SeparationResult {
 
 SeparationResult separate(const Eigen::MatrixXd& X, const SeparationOptions& options);
 
+// One restart of separate() on its own, for running one fit's restarts in parallel elsewhere (the
+// page's worker pool): its model in the fit's own scaling, its history and its state.
+// separateRestarts() keeps the best of them and polishes it as separate() does, so that
+//   separateRestarts(X, o, {separateRestart(X, o, 0), ..., separateRestart(X, o, o.restarts - 1)})
+// is separate(X, o) bit for bit, whichever process computed which restart. A restart the
+// progress callback cancelled has stop == Cancelled; separateRestarts() then ends there, as
+// separate() does (the fits after it may be left out).
+struct RestartFit {
+    int restart = 0;
+    int period = 0;            // of the fit (N, or 2N for zero-padded rows)
+    Eigen::MatrixXcd spectra;  // sources x band-limited bins 1..bandLimit, the fit's own scaling
+    Eigen::MatrixXd weights, delays;
+    Eigen::VectorXd rowCost;  // per row, over the fit's period
+    std::vector<IterationRecord> history;
+    StopReason stop = StopReason::IterationLimit;
+    bool plateau = false;  // it stopped on a plateau
+    int budget = 0;        // source-replacement iterations it had left
+};
+RestartFit separateRestart(const Eigen::MatrixXd& X, const SeparationOptions& options, int restart);
+SeparationResult separateRestarts(const Eigen::MatrixXd& X, const SeparationOptions& options,
+                                  const std::vector<RestartFit>& restarts);
+
 // A fit of one source more than `previous` (a fit of the same X with the same options but
 // previous.sources.count() sources; options.sources must be that + 1), warm-started: the
 // previous sources, weights and delays kept and the new source grown from the residual they

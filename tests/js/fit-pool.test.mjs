@@ -1,0 +1,73 @@
+// The main fit's restarts on a pool of workers (web/fit-pool.js): each restart alone
+// (separateRestart), joined by analyse's restartFits, gives the analysis of analyse alone to the bit,
+// for 1 and 2 workers finishing their restarts in any order. The workers run the sweep worker's
+// restart handler in this process (the real wasm under Node), each answering after a random delay.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { restartOptions, runRestartPool } from '../../web/fit-pool.js';
+import { loadWasm } from '../support/wasm.mjs';
+
+const wasm = await loadWasm();
+
+function demoMotions() {
+  const demo = { actors: 2, takes: 1 };
+  const layout = wasm.demoCorpusLayout(demo);
+  return { motions: layout.map((_, i) => wasm.generateDemoMotion(demo, i)), names: layout.map((t) => t.name) };
+}
+
+// A stand-in for a sweep-worker.js client: keeps the X it was sent, answers each restart later.
+function fakeWorker(log) {
+  let matrix = null;
+  return {
+    async call(method, { X, options, restart }, { onProgress }) {
+      assert.equal(method, 'restart');
+      if (X) matrix = { ...X, data: X.data.slice() };
+      assert.ok(matrix, 'a restart came before the matrix');
+      await new Promise((resolve) => setTimeout(resolve, Math.random() * 20));
+      log.push(restart);
+      return { fit: wasm.separateRestart(matrix, options, restart, onProgress) };
+    },
+  };
+}
+
+test('restarts on a pool of 1 or 2 workers, joined by analyse, are analyse alone to the bit', async () => {
+  const { motions, names } = demoMotions();
+  try {
+    for (const positive of [true, false]) {
+      const settings = { sources: 3, positive, restarts: 3, maxIterations: 15, seed: 1 };
+      const direct = wasm.analyse(motions, names, settings, null);
+      const dataset = wasm.buildDataset(motions, names, settings);
+      const X = { rows: dataset.X.rows, cols: dataset.X.cols, data: dataset.X.data.slice() };
+      assert.deepEqual(X.data, direct.dataset.X.data, 'buildDataset gives analyse\'s X');
+      for (const size of [1, 2]) {
+        const log = [];
+        let reports = 0;
+        const fits = await runRestartPool({
+          X, options: restartOptions(settings, dataset.selection), restarts: settings.restarts,
+          workers: Array.from({ length: size }, () => fakeWorker(log)), onProgress: () => reports++,
+        });
+        assert.deepEqual([...log].sort(), [0, 1, 2]);
+        assert.ok(reports > settings.restarts, 'no iteration was reported');
+        const joined = wasm.analyse(motions, names, { ...settings, restartFits: fits }, null);
+        assert.deepEqual(joined, direct, `pool of ${size}, positive ${positive}`);
+      }
+    }
+  } finally {
+    for (const m of motions) m.delete();
+  }
+});
+
+test('restart fits that are not the fit\'s restarts are refused, naming why', () => {
+  const { motions, names } = demoMotions();
+  try {
+    const settings = { sources: 2, positive: true, restarts: 2, maxIterations: 3, seed: 1 };
+    const { X } = wasm.buildDataset(motions, names, settings);
+    const first = wasm.separateRestart(X, settings, 0, null);
+    assert.throws(() => wasm.separateRestart(X, settings, 2, null), /restart 2 is not one of 0\.\.1/);
+    assert.throws(() => wasm.analyse(motions, names, { ...settings, restartFits: [first] }, null), /1 restart fits for 2 restarts/);
+    assert.throws(() => wasm.analyse(motions, names, { ...settings, restartFits: [first, first] }, null), /restart fit 1 is not restart 1/);
+    assert.throws(() => wasm.analyse(motions, names, { ...settings, sources: 3, restarts: 1, restartFits: [first] }, null), /not restart 0 of 3 sources/);
+  } finally {
+    for (const m of motions) m.delete();
+  }
+});

@@ -1,0 +1,38 @@
+// The main fit's restarts on a pool of workers (issue #18): restart r of the anechoic fit
+// (separateRestart) in whichever worker is free, the restarts then joined by the session worker's
+// analyse (options.restartFits), which keeps the best and polishes it exactly as one fit of all the
+// restarts does. Each restart is computed by the same core function on the same X with the same
+// options, so the analysis does not depend on the pool size or on which worker ran what (tested:
+// 1 and 2 workers against analyse alone, under Node with the real wasm).
+
+/**
+ * The separation options of analyse's fit of X as the dataset left it (`selection`, the dataset's
+ * cycle selection): a whole clip does not wrap around, so its fit is not periodic (analysis.cpp).
+ */
+export function restartOptions(settings, selection) {
+  return selection === 'whole clip' ? { ...settings, periodic: false } : { ...settings };
+}
+
+/**
+ * Runs restarts 0..restarts-1 of the fit of X ({rows, cols, data}) with `options` on `workers`
+ * (clients of sweep-worker.js, initialised; the caller's to terminate). onProgress({restart,
+ * iteration, vaf, worker}) relays each restart's iterations (terminating the workers cancels),
+ * onDone(restart) follows each restart's fit. Resolves the restart fits in restart order.
+ */
+export async function runRestartPool({ X, options, restarts, workers, onProgress = () => {}, onDone = () => {} }) {
+  const fits = new Array(restarts);
+  let next = 0;
+  await Promise.all(workers.slice(0, Math.max(1, Math.min(workers.length, restarts))).map(async (worker, w) => {
+    let sent = false; // each worker gets X once (a copy), then only restart numbers
+    while (next < restarts) {
+      const restart = next++;
+      const { fit } = await worker.call('restart', { X: sent ? null : X, options, restart }, {
+        onProgress: (p) => onProgress({ ...p, worker: w }),
+      });
+      sent = true;
+      fits[restart] = fit;
+      onDone(restart);
+    }
+  }));
+  return fits;
+}
