@@ -83,7 +83,9 @@ target_link_libraries(anechoic_core INTERFACE anechoic_stimuli anechoic_demo)
 
 if(EMSCRIPTEN)
   # ---- wasm: core + thin Embind layer -> ES module + .wasm in public/wasm ----
-  # The link's optimisation level (binaryen's wasm-opt), a cache variable so that other levels can be measured.
+  # -O3, no -msimd128, no LTO: measured against each (docs/separation.md, "The wasm build's flags"):
+  # neither was faster, LTO slower. The link's level and the output folder are cache variables so
+  # that other builds can be measured side by side (tests/support/wasm.mjs: ANECHOIC_WASM_DIR).
   set(ANECHOIC_WASM_LINK_OPT -O3 CACHE STRING "emcc optimisation level of the wasm link (Release)")
   set(ANECHOIC_WASM_OUTPUT_DIR ${CMAKE_SOURCE_DIR}/public/wasm CACHE PATH "where anechoic.js and anechoic.wasm go")
   file(GLOB ANECHOIC_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bindings/*.cpp)
