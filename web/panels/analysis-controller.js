@@ -138,8 +138,12 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       status.textContent = text;
     };
     const call = (async () => {
+      const started = performance.now();
       const restartFits = await poolRestarts(mine, files, settings, onProgress);
-      return getClient().call('analyse', { files, settings: restartFits ? { ...settings, restartFits } : settings, cancel: cancelFlag?.buffer ?? null }, { onProgress });
+      const result = await getClient().call('analyse', { files, settings: restartFits ? { ...settings, restartFits } : settings, cancel: cancelFlag?.buffer ?? null }, { onProgress });
+      // The time the analysis took: with the pool, its starts too (the session worker timed only the join and what follows).
+      if (restartFits) result.milliseconds = performance.now() - started;
+      return result;
     })();
     mine.settled = call.then(() => {}, () => {});
     try {
