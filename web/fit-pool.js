@@ -16,17 +16,20 @@ export function restartOptions(settings, selection) {
 /**
  * Runs restarts 0..restarts-1 of the fit of X ({rows, cols, data}) with `options` on `workers`
  * (clients of sweep-worker.js, initialised; the caller's to terminate). onProgress({restart,
- * iteration, vaf, worker}) relays each restart's iterations (terminating the workers cancels),
- * onDone(restart) follows each restart's fit. Resolves the restart fits in restart order.
+ * iteration, vaf, worker}) relays each restart's iterations, onDone(restart) follows each restart's
+ * fit. Resolves the restart fits in restart order. Cancelling: terminate the workers (nothing is
+ * answered), or set `cancel` (an Int32Array on shared memory): every restart then stops at its
+ * next iteration, so the fits answered end at a cancelled one, and separateRestarts (analyse's
+ * restartFits) gives the best model so far, as a cancelled fit in one worker does.
  */
-export async function runRestartPool({ X, options, restarts, workers, onProgress = () => {}, onDone = () => {} }) {
+export async function runRestartPool({ X, options, restarts, workers, cancel = null, onProgress = () => {}, onDone = () => {} }) {
   const fits = new Array(restarts);
   let next = 0;
   await Promise.all(workers.slice(0, Math.max(1, Math.min(workers.length, restarts))).map(async (worker, w) => {
     let sent = false; // each worker gets X once (a copy), then only restart numbers
     while (next < restarts) {
       const restart = next++;
-      const { fit } = await worker.call('restart', { X: sent ? null : X, options, restart }, {
+      const { fit } = await worker.call('restart', { X: sent ? null : X, options, restart, cancel: cancel?.buffer ?? null }, {
         onProgress: (p) => onProgress({ ...p, worker: w }),
       });
       sent = true;

@@ -30,13 +30,16 @@ serve(sweepMethods, {
   },
 
   // One restart of the main fit (fit-pool.js): X sent with the worker's first restart, as for the sweep.
-  async restart({ X = null, options, restart }, progress) {
+  // cancel: the page's shared flag (cross-origin isolated pages); once set, the restart stops at its
+  // next iteration and answers with its fit so far (stop 'cancelled').
+  async restart({ X = null, options, restart, cancel = null }, progress) {
     const module = await moduleReady;
     if (X) matrix = X;
     if (!matrix) throw new Error('restart: no data matrix sent to this worker yet');
+    const flag = cancel ? new Int32Array(cancel) : null;
     const fit = module.separateRestart(matrix, options, restart, (p) => {
       progress(p);
-      return true;
+      return !(flag && Atomics.load(flag, 0));
     });
     return { fit };
   },

@@ -71,3 +71,43 @@ test('restart fits that are not the fit\'s restarts are refused, naming why', ()
     for (const m of motions) m.delete();
   }
 });
+
+// A worker that honours the page's shared cancel flag as sweep-worker.js does: each iteration
+// reported, then the restart goes on only while the flag is clear.
+function cancellableWorker(flag, onIteration) {
+  let matrix = null;
+  return {
+    async call(method, { X, options, restart, cancel }) {
+      if (X) matrix = { ...X, data: X.data.slice() };
+      const shared = new Int32Array(cancel);
+      assert.equal(shared.buffer, flag.buffer, 'the restart was not given the cancel flag');
+      await new Promise((resolve) => setTimeout(resolve, 1));
+      return { fit: wasm.separateRestart(matrix, options, restart, (p) => (onIteration(p), !Atomics.load(shared, 0))) };
+    },
+  };
+}
+
+test('cancelled on the pool: the restarts stop at their next iteration and analyse shows the best model so far', async () => {
+  const { motions, names } = demoMotions();
+  try {
+    const settings = { sources: 3, positive: true, restarts: 3, maxIterations: 40, seed: 1 };
+    const dataset = wasm.buildDataset(motions, names, settings);
+    const X = { rows: dataset.X.rows, cols: dataset.X.cols, data: dataset.X.data.slice() };
+    const flag = new Int32Array(new SharedArrayBuffer(4));
+    let iterations = 0;
+    // Cancelled at the 5th iteration reported by any restart (restart 0's, on the first worker).
+    const onIteration = () => ++iterations === 5 && Atomics.store(flag, 0, 1);
+    const fits = await runRestartPool({
+      X, options: restartOptions(settings, dataset.selection), restarts: settings.restarts, cancel: flag,
+      workers: [cancellableWorker(flag, onIteration), cancellableWorker(flag, onIteration)],
+    });
+    const stops = fits.map((f) => f.stop);
+    assert.ok(stops.includes('cancelled'), `no restart was cancelled: ${stops}`);
+    assert.ok(fits.every((f) => f.history.length < settings.maxIterations), 'a restart ran on after the flag');
+    const joined = wasm.analyse(motions, names, { ...settings, restartFits: fits }, null);
+    assert.equal(joined.cancelled, true);
+    assert.ok(joined.separation.vaf > 0.5 && joined.separation.vaf < 1, `best model so far: VAF ${joined.separation.vaf}`);
+  } finally {
+    for (const m of motions) m.delete();
+  }
+});

@@ -161,6 +161,8 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       onResult?.(result, settings, { ...data, key: shownKey });
     } catch (error) {
       if (error.message !== 'cancelled' && live === mine) status.textContent = `Analysis failed: ${error.message}`;
+      // Cancelled before the fit had anything to show (the pool's dataset stage).
+      else if (error.message === 'cancelled' && mine.cancelled && !live && !running) status.textContent = 'Cancelled.';
     } finally {
       if (live === mine) {
         live = null;
@@ -185,7 +187,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       if (mine.cancelled) throw new Error('cancelled');
       onProgress({ stage: 'separation' });
       const fits = await runRestartPool({
-        X, options: restartOptions(settings, selection), restarts: fitRestarts, workers,
+        X, options: restartOptions(settings, selection), restarts: fitRestarts, workers, cancel: mine.flag,
         onProgress: (p) => onProgress({ stage: 'separation', ...p, parallel: true, workers: size }),
         onDone: (restart) => onProgress({ stage: 'separation', restart, iteration: fitIterations, parallel: true, workers: size, done: true }),
       });
@@ -197,15 +199,16 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
   }
 
   // Cancel: the page is idle at once (buttons back, no bar). With shared memory the fit stops at its
-  // next iteration and its best model so far is shown, if the worker answers within a second; a stage
-  // that does not look at the flag (or a page without shared memory) gets a new worker instead.
+  // next iteration and its best model so far is shown, if the worker answers within a second (the
+  // pool's starts: within 10 s, as the session worker then still joins them); a stage that does not
+  // look at the flag (or a page without shared memory) gets a new worker instead.
   cancel.addEventListener('click', () => {
     const mine = live;
     if (!mine || mine.cancelled) return;
     mine.cancelled = true;
     live = null;
     finish();
-    if (mine.pooling) { // the starts on the pool: stopped at once, the session worker has nothing to stop
+    if (mine.pooling && !mine.flag) { // the starts on the pool, without shared memory: stopped at once
       for (const worker of mine.pool) worker.terminate();
       status.textContent = 'Cancelled.';
       return;
@@ -220,7 +223,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       Atomics.store(mine.flag, 0, 1);
       status.textContent = 'Cancelled: stopping the fit at its next iteration…';
       let answered = false;
-      const timeout = new Promise((resolve) => setTimeout(resolve, 1000));
+      const timeout = new Promise((resolve) => setTimeout(resolve, mine.pooling ? 10_000 : 1000));
       winding = Promise.race([mine.settled.then(() => (answered = true)), timeout])
         .then(() => (answered ? null : replace())).finally(() => (winding = null));
     } else {
