@@ -2,7 +2,7 @@
 // `vite build` into dist/: on a fresh page (empty storage), the time from navigation start to
 // the wasm core being ready, to the built-in demo corpus's first file being shown, and to the
 // first animation frame drawn after it; then the time from dropping a demo BVH file to its first
-// drawn frame; frames per second of the avatar, idle and while an input is moved; frames per
+// drawn frame (the add-or-replace question answered "add"); frames per second of the avatar, idle and while an input is moved; frames per
 // second of the compare view (three walkers: recorded, anechoic, PCA); the first-use times
 // (click on "Analyse the walks" -> sliders -> Fig. 1 complete). Median of repeated page
 // loads, one JSON line per measurement. The render scale the viewer settled on (it lowers the
@@ -110,6 +110,8 @@ try {
       return performance.now();
     });
     await dropFiles(page, 'body', [{ name: `dropped_${demoFile.name}`, text: demoFile.text }]);
+    // Files dropped over the demo walks: the page asks whether to add them or replace the demo.
+    await page.click('#add-dialog button[value=add]');
     await page.waitForFunction((name) => document.body.dataset.loaded === name && window.__bench.marks.firstFrame,
       `dropped_${demoFile.name}`, { timeout: 60_000 });
     drop.push((await page.evaluate(() => window.__bench.marks.firstFrame)) - t0);
