@@ -7,6 +7,7 @@
 
 #include "convert.hpp"
 #include "options_from_js.hpp"
+#include "results_to_js.hpp"
 #include "separation.hpp"
 
 #include <stdexcept>
@@ -29,17 +30,7 @@ inline val restartFitToJs(const RestartFit& f) {
     out.set("weights", matrixToJs(f.weights));
     out.set("delays", matrixToJs(f.delays));
     out.set("rowCost", copyToTypedArray(f.rowCost.data(), static_cast<std::size_t>(f.rowCost.size())));
-    val history = val::array();
-    for (const IterationRecord& h : f.history) {
-        val item = val::object();
-        item.set("iteration", h.iteration);
-        item.set("cost", h.cost);
-        item.set("vaf", h.vaf);
-        item.set("maxDelayChange", h.maxDelayChange);
-        item.set("replacedSource", h.replacedSource);
-        history.call<void>("push", item);
-    }
-    out.set("history", history);
+    out.set("history", historyToJs(f.history));
     out.set("stop", std::string(stopReasonName(f.stop)));
     out.set("plateau", f.plateau);
     out.set("budget", f.budget);

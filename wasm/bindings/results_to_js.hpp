@@ -48,6 +48,21 @@ inline val sourcesToJs(const SourceSignals& s) {
     return out;
 }
 
+// A fit's iterations: [{iteration, cost, vaf, maxDelayChange, replacedSource}].
+inline val historyToJs(const std::vector<IterationRecord>& records) {
+    val history = val::array();
+    for (const IterationRecord& h : records) {
+        val item = val::object();
+        item.set("iteration", h.iteration);
+        item.set("cost", h.cost);
+        item.set("vaf", h.vaf);
+        item.set("maxDelayChange", h.maxDelayChange);
+        item.set("replacedSource", h.replacedSource);
+        history.call<void>("push", item);
+    }
+    return history;
+}
+
 inline val separationResultToJs(const SeparationResult& r) {
     val out = val::object();
     out.set("sources", sourcesToJs(r.sources));
@@ -58,17 +73,7 @@ inline val separationResultToJs(const SeparationResult& r) {
     out.set("vaf", r.vaf);
     out.set("vafPerRow", vectorToJs(r.vafPerRow));
     out.set("cost", r.cost);
-    val history = val::array();
-    for (const IterationRecord& h : r.history) {
-        val item = val::object();
-        item.set("iteration", h.iteration);
-        item.set("cost", h.cost);
-        item.set("vaf", h.vaf);
-        item.set("maxDelayChange", h.maxDelayChange);
-        item.set("replacedSource", h.replacedSource);
-        history.call<void>("push", item);
-    }
-    out.set("history", history);
+    out.set("history", historyToJs(r.history));
     out.set("stopReason", std::string(stopReasonName(r.stopReason)));
     out.set("restartUsed", r.restartUsed);
     out.set("restartCosts", copyToTypedArray(r.restartCosts));
