@@ -220,18 +220,21 @@ const analysis = wireAnalysis($('analysis-panel'), {
       if (results.validation) analysis.showValidation(results.validation);
     } else if (entry) {
       sweep.offer(analysis.results, () => startSweep(results, files));
-    } else if (!result.cancelled) {
-      startSweep(results, null);
     }
+    // A live run's Fig. 1 starts once its results are being saved: a reload from then on finds them
+    // (it used to start first, and a reload while it ran could come before the save began).
+    const sweepLive = !results.sweep && !entry && !result.cancelled;
     if (entry || result.model) {
       results.modelText ??= (await client.call('modelJson')).text;
       const model = entry ? (await modelLoaded)[1].model : result.model;
       store.setResults(results);
+      if (sweepLive) startSweep(results, null);
       if (!entry) origin.save(key, { settings, summary: result, modelText: results.modelText, data: data.data });
       await synthesis.useModel(model);
     } else {
       // The worker dropped the old model with this analysis: its sliders go too.
       store.setResults(results);
+      if (sweepLive) startSweep(results, null);
       synthesis.clear(result.cancelled ? 'The analysis was cancelled before the synthesis model.'
         : `No synthesis model: ${result.synthesisReason || result.emotionReason}`);
       if (presentation.kind === 'synthesis') await showFirstUsable();
