@@ -190,25 +190,15 @@ void Synthesizer::applyFootFlat(BlendedStyle& b) const {
     BlendedStyle base = b;
     base.dofCoefficients.resize(0, 0);
     const int M = kGroundSamples, up = m.ground.verticalAxis;
-    const int joints = static_cast<int>(m.skeleton.joints.size());
-    std::vector<double> channels(m.channelCount());
-    std::vector<Eigen::Quaterniond> rotations(joints);
-    std::vector<Eigen::Vector3d> positions(joints);
-    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
-    std::vector<std::array<double, 2>> clearance(M + 1);
-    for (int i = 0; i <= M; ++i) {
-        pose(base, static_cast<double>(i) / M, channels.data());
-        forwardKinematics(channels.data(), rotations, &positions, 0);
+    const auto world = footPointsOverCycle(base);
+    std::vector<std::array<double, 2>> clearance(M);
+    for (int i = 0; i < M; ++i)
         for (int side = 0; side < 2; ++side) {
             clearance[i][side] = 1e300;
-            for (const FootPoint& point : m.ground.feet[side]) {
-                Eigen::Vector3d at = positions[point.joint];
-                if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
-                world[i][side].push_back(at);
-                clearance[i][side] = std::min(clearance[i][side], at[up] - point.plantedHeight);
-            }
+            for (std::size_t p = 0; p < world[i][side].size(); ++p)
+                clearance[i][side] =
+                    std::min(clearance[i][side], world[i][side][p][up] - m.ground.feet[side][p].plantedHeight);
         }
-    }
     Eigen::Vector3d stride = Eigen::Vector3d::Zero();
     for (int c = 0; c < m.channelCount(); ++c)
         if (rootPositionAxis_[c] >= 0) stride[rootPositionAxis_[c]] += b.displacement[c];
@@ -244,46 +234,54 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
     const SynthesisModel& m = model_;
     if (!m.ground.available || !m.ground.lockFeet || !legs_[0].valid() || !legs_[1].valid()) return;
     const int M = kGroundSamples, up = m.ground.verticalAxis;
-    const int joints = static_cast<int>(m.skeleton.joints.size());
-    std::vector<double> channels(m.channelCount());
-    std::vector<Eigen::Quaterniond> rotations(joints);
-    std::vector<Eigen::Vector3d> positions(joints);
-    // Foot points in world space at samples 0..M (M: the next cycle's start, one stride on).
-    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
+    Eigen::Vector3d stride;
+    const auto world = footPointsOverCycle(b, &stride);
     detail::FootSamples samples;
     samples.clearance.resize(M);
     samples.from.resize(M);
     samples.to.resize(M);
-    std::array<std::vector<int>, 2> pivot{{std::vector<int>(M), std::vector<int>(M)}};
-    Eigen::Vector3d stride = Eigen::Vector3d::Zero();
-    for (int i = 0; i <= M; ++i) {
-        pose(b, static_cast<double>(i) / M, channels.data());
-        forwardKinematics(channels.data(), rotations, &positions, 0);
-        if (i == 0 || i == M) stride += (i == 0 ? -1.0 : 1.0) * positions[m.translationJoint];
-        for (int side = 0; side < 2; ++side) {
-            double lowest = 1e300;
-            for (std::size_t p = 0; p < m.ground.feet[side].size(); ++p) {
-                const FootPoint& point = m.ground.feet[side][p];
-                Eigen::Vector3d at = positions[point.joint];
-                if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
-                world[i][side].push_back(at);
-                if (i < M && at[up] - point.plantedHeight < lowest) {
-                    lowest = at[up] - point.plantedHeight;
-                    pivot[side][i] = static_cast<int>(p);
-                }
-            }
-            if (i < M) samples.clearance[i][side] = lowest;
-        }
-    }
     for (int i = 0; i < M; ++i)
         for (int side = 0; side < 2; ++side) {
-            samples.from[i][side] = world[i][side][pivot[side][i]];
-            samples.to[i][side] = world[i + 1][side][pivot[side][i]];
+            double lowest = 1e300;
+            std::size_t pivot = 0;  // the foot's lowest point (the first of equal heights)
+            for (std::size_t p = 0; p < world[i][side].size(); ++p) {
+                const double height = world[i][side][p][up] - m.ground.feet[side][p].plantedHeight;
+                if (height < lowest) {
+                    lowest = height;
+                    pivot = p;
+                }
+            }
+            samples.clearance[i][side] = lowest;
+            samples.from[i][side] = world[i][side][pivot];
+            samples.to[i][side] = world[i + 1][side][pivot];
         }
     stride[up] = 0;
     b.footLock =
         detail::footLockTable(samples, up, kContactBand * m.ground.legLength,
                               kPlantedSpeed * std::max(stride.norm(), 1e-12) / M, kSwingClearance * m.ground.legLength);
+}
+
+std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> Synthesizer::footPointsOverCycle(
+    const BlendedStyle& style, Eigen::Vector3d* carrierTravel) const {
+    const SynthesisModel& m = model_;
+    const int M = kGroundSamples, joints = static_cast<int>(m.skeleton.joints.size());
+    std::vector<double> channels(m.channelCount());
+    std::vector<Eigen::Quaterniond> rotations(joints);
+    std::vector<Eigen::Vector3d> positions(joints);
+    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
+    for (int i = 0; i <= M; ++i) {
+        pose(style, static_cast<double>(i) / M, channels.data());
+        forwardKinematics(channels.data(), rotations, &positions, 0);
+        if (carrierTravel && i == 0) *carrierTravel = -positions[m.translationJoint];
+        if (carrierTravel && i == M) *carrierTravel += positions[m.translationJoint];
+        for (int side = 0; side < 2; ++side)
+            for (const FootPoint& point : m.ground.feet[side]) {
+                Eigen::Vector3d at = positions[point.joint];
+                if (point.endSite >= 0) at += rotations[point.joint] * m.skeleton.endSites[point.endSite].offset;
+                world[i][side].push_back(at);
+            }
+    }
+    return world;
 }
 
 void detail::periodicCatmullRom(const Eigen::MatrixXd& table, double phase, double* out) {

@@ -237,6 +237,11 @@ private:
     void setFlexions(const BlendedStyle& style, double phase, const std::complex<double>* powers,
                      double* channels) const;
     void applyFootFlat(BlendedStyle& style) const;
+    // Each foot's points (ground.feet) in world space over one cycle of `style`, at phases i / M for
+    // i = 0..M (M = kGroundSamples; M is the next cycle's start, one stride on); `carrierTravel`, if
+    // given, gets the carrier's displacement from sample 0 to M.
+    std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> footPointsOverCycle(
+        const BlendedStyle& style, Eigen::Vector3d* carrierTravel = nullptr) const;
     void lockFeet(const BlendedStyle& style, double phase, double* channels) const;
     Eigen::Vector3d translationOf(int joint, const double* channels) const;
 
