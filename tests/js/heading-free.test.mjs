@@ -42,9 +42,9 @@ function cyclesOf(file) {
   return { kept: Number(head[1]), up: head[2].trim().split(/\s+/).map(Number), speed: Number(speed[1]) };
 }
 
-// Fits a model to `folder`, synthesises its neutral walk (and each of `styles` at 1) and checks each
+// Fits a model to `folder`, synthesises its neutral walk and each of `styles` at 1, and checks each
 // against the recordings.
-function checkNeutralWalk(folder, name, { fullBody = false, styles = [] } = {}) {
+function checkWalks(folder, name, { fullBody = false, styles = [] } = {}) {
   const model = join(dir, `${name}.json`);
   run(['analyze', folder, '--sources', '3', '--positive', '--no-sweep', '--restarts', '1', '--iterations', '50',
     '--quiet', '--out', model, ...(fullBody ? ['--full-body'] : [])]);
@@ -116,14 +116,14 @@ test('Bandai walks mixed with copies turned by 180 and 90 degrees on scaled bodi
     writeFileSync(join(folder, `dataset-1_walk_${style}_2${take.slice(1)}.bvh`),
       turnAndScaleBvh(text, { degrees: 90, scale: 1.15 }));
   }
-  checkNeutralWalk(folder, 'turned');
-  checkNeutralWalk(folder, 'turned-full-body', { fullBody: true });
+  checkWalks(folder, 'turned');
+  checkWalks(folder, 'turned-full-body', { fullBody: true });
 });
 
 test('the demo corpus of 13 actors gives an upright walk', { skip: noCli }, () => {
   const folder = join(dir, 'demo13');
   run(['demo', '--out', folder, '--actors', '13', '--takes', '1']);
-  checkNeutralWalk(folder, 'demo13');
+  checkWalks(folder, 'demo13');
 });
 
 test('another skeleton: the CMU walk on three bodies, three headings and three tempos gives upright walks for every style', {
@@ -138,7 +138,7 @@ test('another skeleton: the CMU walk on three bodies, three headings and three t
     writeFileSync(join(folder, `${actor}_brisk_1.bvh`), retimeBvh(body, 1.3));
     writeFileSync(join(folder, `${actor}_slow_1.bvh`), retimeBvh(body, 0.75));
   }
-  checkNeutralWalk(folder, 'cmu', { styles: ['brisk', 'slow'] });
+  checkWalks(folder, 'cmu', { styles: ['brisk', 'slow'] });
 });
 
 test('a retimed copy walks the same poses at another tempo', { skip: noData }, () => {
