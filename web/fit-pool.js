@@ -4,6 +4,7 @@
 // restarts does. Each restart is computed by the same core function on the same X with the same
 // options, so the analysis does not depend on the pool size or on which worker ran what (tested:
 // 1 and 2 workers against analyse alone, under Node with the real wasm).
+import { matrixFor } from './sweep-pool.js';
 
 /**
  * The separation options of analyse's fit of X as the dataset left it (`selection`, the dataset's
@@ -15,7 +16,7 @@ export function restartOptions(settings, selection) {
 
 /**
  * Runs restarts 0..restarts-1 of the fit of X ({rows, cols, data}) with `options` on `workers`
- * (clients of sweep-worker.js, initialised; the caller's to terminate). onProgress({restart,
+ * (clients of sweep-worker.js, initialised, perhaps holding X already: matrixFor; the caller's to terminate or keep). onProgress({restart,
  * iteration, vaf, worker}) relays each restart's iterations, onDone(restart) follows each restart's
  * fit. Resolves the restart fits in restart order. Cancelling: terminate the workers (nothing is
  * answered), or set `cancel` (an Int32Array on shared memory): every restart then stops at its
@@ -26,13 +27,12 @@ export async function runRestartPool({ X, options, restarts, workers, cancel = n
   const fits = new Array(restarts);
   let next = 0;
   await Promise.all(workers.slice(0, Math.max(1, Math.min(workers.length, restarts))).map(async (worker, w) => {
-    let sent = false; // each worker gets X once (a copy), then only restart numbers
     while (next < restarts) {
       const restart = next++;
-      const { fit } = await worker.call('restart', { X: sent ? null : X, options, restart, cancel: cancel?.buffer ?? null }, {
+      // Each worker gets X once (a copy; none if it holds it already), then only restart numbers.
+      const { fit } = await worker.call('restart', { X: matrixFor(worker, X), options, restart, cancel: cancel?.buffer ?? null }, {
         onProgress: (p) => onProgress({ ...p, worker: w }),
       });
-      sent = true;
       fits[restart] = fit;
       onDone(restart);
     }

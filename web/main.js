@@ -19,6 +19,7 @@ import { wireCompare } from './panels/compare-panel.js';
 import { DerivedViews } from './derived-views.js';
 import { askHowToAdd } from './panels/add-files-dialog.js';
 import { BackgroundSweep, fitPoolSize, spawnSweepWorker } from './sweep.js';
+import { WorkerPool } from './worker-pool.js';
 import { readShareLink } from './exports/share-link.js';
 import { wirePageChrome } from './page-chrome.js';
 import { Tour } from './panels/tour.js';
@@ -156,7 +157,10 @@ const tabs = wireTabs(document.querySelector('.tabs'), { onSelect: (tab) => {
 const tour = new Tour({ selectTab: (id) => tabs.select(id), startButton: $('tour-start') });
 const synthesis = new SynthesisPanel($('synthesis-panel'), $('model-sharing'), { getClient, presentation, setStatus, showErrors });
 const compare = wireCompare($('compare-panel'), { getClient, present: (shown) => presentation.show(shown), setStatus });
-const sweep = new BackgroundSweep({ wasmBase });
+// One pool of sweep-worker.js clients for the main fit's starts and Fig. 1: each compiles the wasm once
+// and keeps its X. Fig. 1 takes every core while the walker stands still (paused, reduced motion, hidden tab).
+const workerPool = new WorkerPool(() => spawnSweepWorker(wasmBase));
+const sweep = new BackgroundSweep({ wasmBase, pool: workerPool, walkerNeedsCore: () => Boolean(stage.playback?.playing) });
 
 // What the worker needs of each file to build X again (results not fitted in this worker).
 const filesForMatrix = (files) => files.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits }));
@@ -204,7 +208,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
-  fitPool: { size: () => fitPoolSize(), spawn: () => spawnSweepWorker(wasmBase) },
+  fitPool: { size: () => fitPoolSize(), spawn: () => workerPool.take(), keep: (workers) => workerPool.give(workers) },
   origin,
   onResult: async (result, settings, { key = null, entry = null, ...data }) => {
     compare.setTrials(result, settings);

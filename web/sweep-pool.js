@@ -50,28 +50,47 @@ const ordered = (rows) => [...rows].sort((a, b) => rank(a) - rank(b) || a.source
 
 /**
  * Runs the sweep of X ({rows, cols, data}) for n = 1..maxSources with `options` (baselineSweep's
- * options, warmStart included) on `size` workers made by spawn() (each a WasmClient of
- * sweep-worker.js, initialised). onRows(rows, {done, total, running}) after every finished cell
- * (done and total count cells; running: the tasks in progress, each {methods, minSources, maxSources,
- * current: the n being fitted}); onProgress({task, worker, p}) relays a task's progress. Resolves all
- * rows, method by method and n by n. The workers are the caller's to terminate.
+ * options, warmStart included) on up to `size` workers got from spawn() (each a WasmClient of
+ * sweep-worker.js, initialised; it may be one that already holds X: matrixFor). `allowed()` (default:
+ * all `size`) is how many may work now, read before each task is handed out, and `changes(notify)`
+ * (returns a function that unsubscribes) calls notify() when it may have changed: a worker beyond
+ * allowed() takes no new task (its task in progress runs to its end) until allowed() grows. The rows
+ * do not depend on it. onRows(rows, {done, total, running}) after every finished cell (done and total
+ * count cells; running: the tasks in progress, each {methods, minSources, maxSources, current: the n
+ * being fitted}); onProgress({task, worker, p}) relays a task's progress. Resolves all rows, method by
+ * method and n by n. The workers are the caller's to terminate (or to keep: `workers` lists them).
  */
-export async function runSweepPool({ X, options, maxSources, size, spawn, onRows = () => {}, onProgress = () => {} }) {
+export async function runSweepPool({ X, options, maxSources, size, spawn, allowed = () => size, changes = () => () => {},
+  workers = [], onRows = () => {}, onProgress = () => {} }) {
   const tasks = sweepTasks(maxSources, { warmStart: options.warmStart !== false });
-  const workers = await Promise.all(Array.from({ length: Math.max(1, Math.min(size, tasks.length)) }, () => spawn()));
+  const lanes = Math.max(1, Math.min(size, tasks.length));
   const cells = new Map(); // `${label}:${n}` -> row
   const total = methodOrder.length * maxSources;
   const running = new Set();
   const report = () => onRows(ordered([...cells.values()]), { done: cells.size, total, running: [...running] });
   const keep = (row) => cells.set(`${row.method}:${row.sources}`, row);
+  // Lanes beyond allowed() wait here; woken when it may have changed, a task is taken or one ends.
+  let wake = () => {};
+  let woken = null;
+  const notify = () => wake();
+  const unsubscribe = changes(notify);
   let next = 0;
-  await Promise.all(workers.map(async (worker, w) => {
-    let sent = false; // each worker gets X once (a copy), then only the tasks
+  const lane = async (w) => {
+    let worker = null;
     while (next < tasks.length) {
+      if (w > 0 && w >= allowed()) {
+        woken ??= new Promise((resolve) => (wake = () => { woken = null; resolve(); }));
+        await woken;
+        continue;
+      }
+      worker ??= await spawn();
+      workers[w] = worker;
+      if (next >= tasks.length) break; // the others took the last tasks while this worker started
       const cell = tasks[next++];
+      notify();
       const task = { ...cell, current: cell.minSources };
       running.add(task);
-      const { rows: taskRows } = await worker.call('sweep', { X: sent ? null : X, options: { ...options, ...cell } }, {
+      const { rows: taskRows } = await worker.call('sweep', { X: matrixFor(worker, X), options: { ...options, ...cell } }, {
         onProgress: (p) => {
           onProgress({ task, worker: w, p });
           // A chain's cell done (iteration -1): drawn now, not when the whole chain is.
@@ -82,11 +101,31 @@ export async function runSweepPool({ X, options, maxSources, size, spawn, onRows
           }
         },
       });
-      sent = true;
       running.delete(task);
       taskRows.forEach(keep);
       report();
+      notify();
     }
-  }));
+  };
+  try {
+    await Promise.all(Array.from({ length: lanes }, (_, w) => lane(w)));
+  } finally {
+    unsubscribe();
+    notify();
+  }
   return ordered([...cells.values()]);
+}
+
+/**
+ * X as a worker is to be sent it: null when the worker already holds the same matrix (the X it was
+ * last sent, e.g. by the main fit's pool: sweep-worker.js keeps it between calls), else X, noted as
+ * the worker's. Compared by value, so X built again from the same files by the session worker counts
+ * as the same.
+ */
+export function matrixFor(worker, X) {
+  const held = worker.heldMatrix;
+  if (held && (held === X || (held.rows === X.rows && held.cols === X.cols && held.data.length === X.data.length
+    && held.data.every((v, i) => Object.is(v, X.data[i]))))) return null;
+  worker.heldMatrix = X;
+  return X;
 }

@@ -1,20 +1,28 @@
 // Fig. 1 in the background after each analysis: the explained variance of PCA, FastICA and the
-// anechoic fit for 1..sweepSources sources (the core's limits()), on a pool of workers (one per
-// core but one, sweep-pool.js) so that the sliders stay live in the session worker meanwhile, drawn point
-// by point as the cells finish. A new run stops the previous one (its workers are terminated).
+// anechoic fit for 1..sweepSources sources (the core's limits()), on a pool of workers (one per core,
+// one fewer while the walker plays: sweep-pool.js) so that the sliders stay live in the session worker
+// meanwhile, drawn point by point as the cells finish. The workers come from the page's WorkerPool (the
+// main fit's, holding X already) and go back to it when done. A new run stops the previous one (its
+// workers are terminated).
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
 import { runSweepPool, sweepLabel, sweepOptions as options } from './sweep-pool.js';
 
 /**
- * Workers of the sweep: one per logical core but one (navigator.hardwareConcurrency - 1, at least 1),
- * the core left to the page, so that the walker keeps moving. Measured on the 2-core machine at load
- * ~24 (bench/RESULTS.md): 2 workers took Fig. 1 in 307 s with the walker at 5.3 fps, 1 worker in 274 s
- * at 13.9 fps; with a spare core per worker the cells, being independent, run side by side.
+ * Workers of the sweep at most: one per logical core (navigator.hardwareConcurrency, at most 16).
+ * While the walker plays in a visible tab one core is left to the page (sweepWorkersAllowed), so that it
+ * keeps its frame rate. Measured on the 2-core machine at load ~24 (bench/RESULTS.md): 2 workers took
+ * Fig. 1 in 307 s with the walker at 5.3 fps, 1 worker in 274 s at 13.9 fps.
  */
 export function sweepPoolSize() {
-  return Math.max(1, Math.min(16, (navigator.hardwareConcurrency || 1) - 1));
+  return Math.max(1, Math.min(16, navigator.hardwareConcurrency || 1));
+}
+
+/** Workers the sweep may keep busy now: every core when the walker does not need one (paused, hidden), else one core fewer. */
+export function sweepWorkersAllowed(walkerNeedsCore) {
+  const cores = sweepPoolSize();
+  return Math.max(1, walkerNeedsCore ? cores - 1 : cores);
 }
 
 /**
@@ -41,9 +49,17 @@ export class BackgroundSweep {
   #wasmBase;
   #clients = [];
   #sources = null; // the core's limits().sweepSources, set once the module is there
+  #pool;
+  #walkerNeedsCore;
 
-  constructor({ wasmBase }) {
+  /**
+   * pool: the page's WorkerPool of sweep-worker.js clients; walkerNeedsCore(): true while the walker
+   * plays in a visible tab (then the sweep leaves it a core).
+   */
+  constructor({ wasmBase, pool, walkerNeedsCore = () => true }) {
     this.#wasmBase = wasmBase;
+    this.#pool = pool;
+    this.#walkerNeedsCore = walkerNeedsCore;
   }
 
   /** The core's option ranges (the module's limits()): the sweep refits n = 1..sweepSources. */
@@ -77,27 +93,43 @@ export class BackgroundSweep {
     holder.append(figure, note);
     const size = sweepPoolSize();
     document.body.dataset.sweep = 'running';
-    document.body.dataset.sweepWorkers = String(size);
+    const busy = () => Math.min(size, sweepWorkersAllowed(!document.hidden && this.#walkerNeedsCore()));
     try {
       const { X } = await sessionClient.call('datasetMatrix', matrix ?? {});
       const started = performance.now();
+      const workers = [];
       const rows = await runSweepPool({
-        X, options, maxSources: this.#sources, size,
+        X, options, maxSources: this.#sources, size, workers,
         spawn: async () => {
           if (this.#clients !== mine) throw new Error('cancelled');
-          const client = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
+          const client = await this.#pool.take();
           mine.push(client);
-          await client.call('init', { wasmBase: this.#wasmBase });
+          if (this.#clients !== mine) throw new Error('cancelled');
           return client;
+        },
+        allowed: busy,
+        // The walker's state is read every half second (and at once when the tab is hidden or shown).
+        changes: (notify) => {
+          const timer = setInterval(notify, 500);
+          document.addEventListener('visibilitychange', notify);
+          return () => {
+            clearInterval(timer);
+            document.removeEventListener('visibilitychange', notify);
+          };
         },
         onRows: (partial, { done, total, running }) => {
           renderSweep(figure, partial, settings);
           const now = running.map((t) => `${sweepLabel[t.methods[0]]} n = ${t.current}`).join(', ');
-          note.textContent = `${what}: ${done} of ${total} cells on ${size} worker${size === 1 ? '' : 's'}${now ? ` (running: ${now})` : ''}…`;
+          note.textContent = `${what}: ${done} of ${total} cells on ${running.length || 1} worker${running.length > 1 ? 's' : ''}${now ? ` (running: ${now})` : ''}…`;
           document.body.dataset.sweepCells = String(done);
         },
       });
       document.body.dataset.sweepSeconds = ((performance.now() - started) / 1000).toFixed(1);
+      document.body.dataset.sweepWorkers = String(workers.filter(Boolean).length); // the workers that took a task
+      if (this.#clients === mine) {
+        this.#pool.give(mine); // idle now, holding X: the next analysis's starts or sweep take them
+        mine.length = 0;
+      }
       renderSweep(holder, rows, settings);
       document.body.dataset.sweep = 'done';
       this.#offerValidation(holder, sessionClient, settings, rows, onValidation, matrix);

@@ -27,6 +27,14 @@ function dropMotion(id) {
 }
 
 let lastAnalysis = null; // {result, files, settings, pcaReconstruction}: kept for the compare view and the sweep
+// The dataset built for the pool's starts (datasetMatrix fresh), {handle, key}: the analysis that joins
+// them uses it instead of building X again (same files and settings: key).
+let kept = null;
+const keptKey = (files, settings) => JSON.stringify([files, { ...settings, restartFits: undefined }]);
+function dropKept() {
+  kept?.handle.delete();
+  kept = null;
+}
 let synthesizer = null;   // the Synthesizer handle the sliders drive; replaced (and deleted) by a new model
 
 function synthesizerOrThrow() {
@@ -121,10 +129,17 @@ const handlers = {
   async analyse({ files, settings, cancel }, progress) {
     const module = await wasm();
     const flag = cancel ? new Int32Array(cancel) : null;
-    const { result, reply } = analyseMotions(module, files.map((f) => motionOf(f.id)), files, settings, (p) => {
-      progress(p);
-      return !(flag && Atomics.load(flag, 0) === 1);
-    });
+    const reuse = settings.restartFits && kept?.key === keptKey(files, settings) ? { keptDataset: kept.handle } : {};
+    let answer;
+    try {
+      answer = analyseMotions(module, files.map((f) => motionOf(f.id)), files, { ...settings, ...reuse }, (p) => {
+        progress(p);
+        return !(flag && Atomics.load(flag, 0) === 1);
+      });
+    } finally {
+      dropKept();
+    }
+    const { result, reply } = answer;
     lastAnalysis = { result, files, settings, pcaReconstruction: null };
     const model = result.synthesisModel ? useModel(module, result.synthesisModel) : null;
     if (!model) forgetModel(); // the sliders of an older model must not outlive a failed one
@@ -235,8 +250,14 @@ const handlers = {
   async datasetMatrix({ files = null, settings = null, fresh = false } = {}) {
     if (!lastAnalysis && !files) throw new Error('no analysis yet');
     const module = await wasm();
-    const dataset = lastAnalysis && !fresh ? lastAnalysis.result.dataset
-      : module.buildDataset(files.map((f) => motionOf(f.id)), files.map((f) => f.name), { ...settings, ...trialOptions(module, files) });
+    let dataset = lastAnalysis && !fresh ? lastAnalysis.result.dataset : null;
+    if (!dataset && fresh) { // kept for the analysis that joins the pool's starts
+      dropKept();
+      const handle = module.keepDataset(files.map((f) => motionOf(f.id)), files.map((f) => f.name), { ...settings, ...trialOptions(module, files) });
+      kept = { handle, key: keptKey(files, settings) };
+      dataset = handle.dataset();
+    }
+    dataset ??= module.buildDataset(files.map((f) => motionOf(f.id)), files.map((f) => f.name), { ...settings, ...trialOptions(module, files) });
     const { X } = dataset;
     const data = X.data.slice();
     // Per sample (dofs rows each) its actor and style: what leave-one-actor-out validation needs.

@@ -67,6 +67,17 @@ test('the same files and settings again: shown from the cache at once, equal to 
   // 3 cores reported: a pool of 2 sweep workers (one core is left to the page).
   const context = await app.browser.newContext({ viewport: { width: 1280, height: 720 } });
   await context.addInitScript(() => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => 3 }));
+  // Every worker the page makes, by script (the main fit's pool and Fig. 1 share theirs).
+  await context.addInitScript(() => {
+    const Original = Worker;
+    window.__workersMade = [];
+    window.Worker = class extends Original {
+      constructor(url, options) {
+        super(url, options);
+        window.__workersMade.push(String(url).split('/').pop().split('?')[0]);
+      }
+    };
+  });
   const { page, errors } = await openApp(context, app.server.url);
   await clearApp(page);
   await dropFiles(page, 'body', files);
@@ -82,11 +93,15 @@ test('the same files and settings again: shown from the cache at once, equal to 
   assert.equal(live.origin, 'live');
   assert.equal(await page.isVisible('#rerun-live'), false);
 
-  // Fig. 1 on a pool of workers (one per core but one), drawn cell by cell: the same numbers, to the bit,
-  // as one baselineSweep call over every cell under Node on the same X (item 1).
+  // Fig. 1 on a pool of workers (one per core, one fewer while the walker plays), drawn cell by cell: the
+  // same numbers, to the bit, as one baselineSweep call over every cell under Node on the same X (item 1).
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300_000 });
   const workers = Number(await page.evaluate(() => document.body.dataset.sweepWorkers));
-  assert.equal(workers, 2);
+  assert.ok(workers === 2 || workers === 3, `Fig. 1 on ${workers} workers`);
+  // The fit's 3 starts ran on 3 workers, and Fig. 1 reused them: no worker was made for it.
+  assert.equal(await page.evaluate(() => document.body.dataset.fitWorkers), '3');
+  const made = await page.evaluate(() => window.__workersMade.filter((name) => name.startsWith('sweep-worker')).length);
+  assert.equal(made, 3, `sweep workers made: ${made}`);
   console.log(`Fig. 1 of 10 walks on ${workers} workers in ${await page.evaluate(() => document.body.dataset.sweepSeconds)} s`);
   const pageRows = await page.evaluate(() => new Promise((resolve, reject) => {
     const open = indexedDB.open('keyval-store');

@@ -51,6 +51,15 @@ test('restarts on a pool of 1 or 2 workers, joined by analyse, are analyse alone
         const joined = wasm.analyse(motions, names, { ...settings, restartFits: fits }, null);
         assert.deepEqual(joined, direct, `pool of ${size}, positive ${positive}`);
       }
+      // The session worker's dataset, built once for the pool (keepDataset) and used by the join.
+      const kept = wasm.keepDataset(motions, names, settings);
+      try {
+        assert.deepEqual(kept.dataset(), direct.dataset, 'keepDataset gives analyse\'s dataset');
+        const fits = await runRestartPool({ X, options: restartOptions(settings, dataset.selection), restarts: settings.restarts, workers: [fakeWorker([])] });
+        assert.deepEqual(wasm.analyse(motions, names, { ...settings, restartFits: fits, keptDataset: kept }, null), direct, 'joined on the kept dataset');
+      } finally {
+        kept.delete();
+      }
     }
   } finally {
     for (const m of motions) m.delete();

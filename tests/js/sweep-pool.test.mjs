@@ -4,7 +4,7 @@
 // each answering after a random delay so that cells finish out of order.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { runSweepPool, sweepRows, sweepTasks } from '../../web/sweep-pool.js';
+import { matrixFor, runSweepPool, sweepRows, sweepTasks } from '../../web/sweep-pool.js';
 import { loadWasm } from '../support/wasm.mjs';
 
 const wasm = await loadWasm();
@@ -25,11 +25,12 @@ function demoMatrix() {
 }
 
 // A stand-in for a sweep-worker.js client: keeps the X it was sent, answers each cell later.
-function fakeWorker(log) {
-  let matrix = null;
+function fakeWorker(log, sent = [], holds = null) {
+  let matrix = holds;
   return {
     async call(method, { X, options: cell }) {
       assert.equal(method, 'sweep');
+      sent.push(Boolean(X));
       if (X) matrix = { ...X, data: X.data.slice() };
       assert.ok(matrix, 'a cell came before the matrix');
       await new Promise((resolve) => setTimeout(resolve, Math.random() * 20));
@@ -58,4 +59,49 @@ test('the pool gives the same Fig. 1 rows for 1, 2 and 3 workers as one baseline
   assert.equal(sweepTasks(3).length, 1 + 3 + 2 + 2);
   assert.equal(sweepTasks(3, { warmStart: false }).length, 1 + 3 * 3);
   assert.equal(sweepTasks(1).length, 1 + 1 + 2);
+});
+
+test('workers that hold X already are sent none; a lane beyond allowed() takes no task until it grows; the rows the same', async () => {
+  const X = demoMatrix();
+  const settings = { ...options, warmStart: true };
+  const direct = sweepRows(wasm.baselineSweep(X, { ...settings, minSources: 1, maxSources }, null));
+  // Two workers that hold this X (e.g. the main fit's, given the same matrix built again): no X sent.
+  const sent = [];
+  const held = [fakeWorker([], sent, X), fakeWorker([], sent, X)];
+  const again = { ...X, data: X.data.slice() };
+  for (const worker of held) assert.equal(matrixFor(worker, X), X, 'a new worker is sent X'); // as the fit's pool sent it
+  const rebuilt = await runSweepPool({ X: again, options: settings, maxSources, size: 2, spawn: async () => held.shift() });
+  assert.deepEqual(rebuilt, direct);
+  assert.ok(sent.length > 0 && sent.every((x) => !x), `X was sent to a worker holding it: ${sent}`);
+  // Another X is sent.
+  const other = { ...X, data: X.data.map((v, i) => (i === 7 ? v + 1 : v)) };
+  const worker = fakeWorker([]);
+  assert.equal(matrixFor(worker, X), X);
+  assert.equal(matrixFor(worker, again), null);
+  assert.equal(matrixFor(worker, other), other);
+
+  // One lane allowed until the third task has been taken, then two: the second worker starts only then.
+  let allowed = 1;
+  let notify = null;
+  const log = [];
+  const taken = [];
+  let spawned = 0;
+  const rows = await runSweepPool({
+    X, options: settings, maxSources, size: 2,
+    spawn: async () => {
+      ++spawned;
+      const inner = fakeWorker(log);
+      return { call: (method, args, extra) => (taken.push(spawned), taken.length === 3 && ((allowed = 2), notify()), inner.call(method, args, extra)) };
+    },
+    allowed: () => allowed,
+    changes: (callback) => ((notify = callback), () => (notify = () => {})),
+  });
+  assert.deepEqual(rows, direct);
+  assert.equal(spawned, 2, 'the second lane never started');
+  assert.deepEqual(taken.slice(0, 3), [1, 1, 1], 'a task was taken by a lane beyond allowed()');
+  // With allowed() at 1 throughout, one worker does it all.
+  let workers = 0;
+  const alone = await runSweepPool({ X, options: settings, maxSources, size: 3, spawn: async () => (++workers, fakeWorker([])), allowed: () => 1 });
+  assert.deepEqual(alone, direct);
+  assert.equal(workers, 1);
 });

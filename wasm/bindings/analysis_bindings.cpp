@@ -1,6 +1,9 @@
 // Embind: the whole analysis (wasm/core/pipeline/analysis.hpp) in one call, for the app's worker.
 // Conversion only. Motions stay owned by the caller; the result is plain JS values (copies).
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
+//   keepDataset(motions, names, options) -> KeptDataset (the caller deletes it): the dataset analyse
+//     builds, kept in the wasm heap; kept.dataset() is analyse's result.dataset, and analyse with
+//     options.keptDataset (of these motions, names and options) uses it instead of building it again.
 //   limits() -> {sources: {min, max}, sweepSources, samples: {min, max},
 //                synthesis: {cycles: {min, max, default}, fps: {min, max, default}},
 //                demo: {defaults: {seed, actors, takes, fps}, actors: {min, max}, takes: {min, max}, fps: [60, 120]}}
@@ -22,6 +25,11 @@
 #include <stdexcept>
 
 namespace anechoic::bindings {
+
+struct KeptDataset {
+    std::shared_ptr<const Dataset> dataset;
+};
+
 namespace {
 
 AnalysisOptions optionsFrom(const val& o) {
@@ -29,6 +37,7 @@ AnalysisOptions optionsFrom(const val& o) {
     a.dataset = datasetOptionsFrom(o);
     a.separation = separationOptionsFrom(o);
     a.restartFits = restartFitsFrom(o);
+    if (has(o, "keptDataset")) a.builtDataset = o["keptDataset"].as<KeptDataset*>(emscripten::allow_raw_pointers())->dataset;
     EmotionModelOptions& e = a.emotion;
     if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();
@@ -169,6 +178,15 @@ val analyseJs(const val& motions, const val& names, const val& options, const va
     });
 }
 
+KeptDataset keepDataset(const val& motions, const val& names, const val& options) {
+    return guarded([&] {
+        const std::vector<TrialInput> inputs = trialInputsFrom(motions, names, options);
+        return KeptDataset{std::make_shared<const Dataset>(buildDataset(inputs, datasetOptionsFrom(options)))};
+    });
+}
+
+val keptDatasetToJs(const KeptDataset& kept) { return guarded([&] { return datasetToJs(*kept.dataset); }); }
+
 val range(int min, int max) {
     val r = val::object();
     r.set("min", min);
@@ -215,6 +233,8 @@ val limitsJs() {
 
 EMSCRIPTEN_BINDINGS(analysis) {
     emscripten::function("analyse", &analyseJs);
+    emscripten::class_<KeptDataset>("KeptDataset").function("dataset", &keptDatasetToJs);
+    emscripten::function("keepDataset", &keepDataset);
     emscripten::function("limits", &limitsJs);
     emscripten::constant("browserMatrixValueLimit", static_cast<double>(kBrowserMatrixValueLimit));
 }

@@ -291,6 +291,15 @@ export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, Separati
   maxMatrixValues?: number;
   /** The fit's restarts computed elsewhere (separateRestart 0..restarts-1 on this X with these options): joined, not refitted. */
   restartFits?: RestartFit[];
+  /** The dataset keepDataset built of these motions, names and options: used, not built again. */
+  keptDataset?: KeptDataset;
+}
+
+/** analyse's dataset kept in the wasm heap (keepDataset). Caller deletes. */
+export interface KeptDataset {
+  /** As analyse's result.dataset. */
+  dataset(): AnalysisResult['dataset'];
+  delete(): void;
 }
 
 export type AnalysisProgress =
@@ -504,6 +513,8 @@ export interface AnechoicModule {
   generateDemoCorpus(options: DemoCorpusOptions): { name: string; text: string }[];
   /** The whole pipeline (dataset, fit, PCA, emotion model). progress: stage starts, then every iteration; false cancels. */
   analyse(motions: Motion[], names: string[], options: AnalysisOptions, progress: ((p: AnalysisProgress) => boolean | void) | null): AnalysisResult;
+  /** The dataset analyse would build (same motions, names and options), kept for analyse's keptDataset. */
+  keepDataset(motions: Motion[], names: string[], options: AnalysisOptions): KeptDataset;
   /** The largest X (rows x samples values) analyse accepts by default: 20,000 rows of 100 samples. */
   readonly browserMatrixValueLimit: number;
   /**

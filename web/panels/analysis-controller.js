@@ -16,8 +16,9 @@ const fitIterations = 100;
 // origin: the AnalysisOrigin (analysis-origin.js): a run whose key is cached or shipped is shown from
 // there at once, unless those very results are on screen (the run is then live), or "Re-run live" asked.
 // onResult(result, settings, data) gets data.key and, for results not computed now, data.entry.
-// fitPool: {size(), spawn()} (workers of sweep-worker.js): with size() > 1 the fit's starts run side
-// by side on that many workers (fit-pool.js), then the session worker joins them (the same results).
+// fitPool: {size(), spawn(), keep(workers)} (workers of sweep-worker.js): with size() > 1 the fit's
+// starts run side by side on that many workers (fit-pool.js), then the session worker joins them (the
+// same results); keep() takes the workers back when their starts are done (Fig. 1 reuses them and their X).
 export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null, fitPool = null }) {
   const $ = parts(root, emotionsRoot);
   const form = $('analysis-form');
@@ -172,13 +173,15 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
   });
 
   // The fit's starts on the pool (fitPool), or null when there is one core (the session worker fits
-  // them, one after the other). The pool's workers are terminated when done or cancelled.
+  // them, one after the other). The pool's workers go back to fitPool when done, terminated when
+  // cancelled or failed.
   async function poolRestarts(mine, files, settings, onProgress) {
     const size = Math.min(fitRestarts, fitPool?.size() ?? 1);
     document.body.dataset.fitWorkers = String(size);
     if (size < 2) return null;
     onProgress({ stage: 'dataset' });
     mine.pooling = true;
+    let fits = null;
     try {
       const [{ X, selection }, ...workers] = await Promise.all([
         getClient().call('datasetMatrix', { files, settings, fresh: true }),
@@ -186,7 +189,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       ]);
       if (mine.cancelled) throw new Error('cancelled');
       onProgress({ stage: 'separation' });
-      const fits = await runRestartPool({
+      fits = await runRestartPool({
         X, options: restartOptions(settings, selection), restarts: fitRestarts, workers, cancel: mine.flag,
         onProgress: (p) => onProgress({ stage: 'separation', ...p, parallel: true, workers: size }),
         onDone: (restart) => onProgress({ stage: 'separation', restart, iteration: fitIterations, parallel: true, workers: size, done: true }),
@@ -194,7 +197,8 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       return fits;
     } finally {
       mine.pooling = false;
-      for (const worker of mine.pool) worker.terminate();
+      if (fits && !mine.cancelled) fitPool.keep(mine.pool);
+      else for (const worker of mine.pool) worker.terminate();
     }
   }
 

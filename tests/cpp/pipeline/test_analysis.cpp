@@ -176,6 +176,28 @@ TEST(Analysis, ThreadsGiveIdenticalResults) {
     EXPECT_EQ(a.featureDescription, b.featureDescription);
 }
 
+// The page builds X once for its pool of starts and hands that dataset to the join (builtDataset).
+TEST(Analysis, ABuiltDatasetIsUsedAsItIsAndGivesTheSameAnalysis) {
+    const Corpus corpus = demoTrials(2, 1);
+    AnalysisOptions options = anechoic::testing::quickAnalysisOptions();
+    options.separation.restarts = 2;
+    options.separation.maxIterations = 8;
+    const AnalysisResult direct = analyse(corpus.inputs, options);
+    auto built = std::make_shared<Dataset>(buildDataset(corpus.inputs, options.dataset));
+    options.builtDataset = built;
+    const AnalysisResult reused = analyse(corpus.inputs, options);
+    EXPECT_EQ(reused.dataset.X, direct.dataset.X);
+    EXPECT_EQ(reused.separation.weights, direct.separation.weights);
+    EXPECT_EQ(reused.separation.delays, direct.separation.delays);
+    EXPECT_EQ(reused.separation.vaf, direct.separation.vaf);
+    ASSERT_TRUE(reused.emotionFitted && direct.emotionFitted);
+    EXPECT_EQ(reused.emotion.model.styleEffects, direct.emotion.model.styleEffects);
+    // Used as it is, not rebuilt: a changed X is what the fit sees.
+    built->X *= 2.0;
+    const AnalysisResult scaled = analyse(corpus.inputs, options);
+    EXPECT_EQ(scaled.dataset.X, 2.0 * direct.dataset.X);
+}
+
 TEST(Analysis, TooLargeInputIsRefusedBeforeAnyWorkWithTheLimitStated) {
     const Corpus& corpus = smallCorpus();
     AnalysisOptions o = anechoic::testing::quickAnalysisOptions();

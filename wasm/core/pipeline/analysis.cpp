@@ -204,7 +204,7 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
         checkMatrixSize(trials.size() * dofCount, samples, options.maxMatrixValues);
 
     announce(options, AnalysisStage::Dataset);
-    result.dataset = buildDataset(trials, options.dataset);
+    result.dataset = options.builtDataset ? *options.builtDataset : buildDataset(trials, options.dataset);
     const Dataset& d = result.dataset;
     if (d.X.rows() == 0) {
         std::string reasons;

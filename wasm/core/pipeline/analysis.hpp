@@ -26,6 +26,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +56,10 @@ struct AnalysisOptions {
     // these separation options, e.g. in the page's worker pool): the fit is then
     // separateRestarts() of them, the same bits as fitting them here. Empty: fitted here.
     std::vector<RestartFit> restartFits;
+    // The dataset built already: buildDataset(trials, dataset) of these very trials and options (e.g.
+    // the page's, built to send X to the pool's starts). analyse then uses it instead of building it
+    // again; null: built here.
+    std::shared_ptr<const Dataset> builtDataset;
     EmotionModelOptions emotion;
     bool fitEmotions = true;
     // rows x samples of X; 0 = no limit (native callers with memory to spare).
