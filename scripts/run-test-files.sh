@@ -19,7 +19,7 @@ run_one() {
   # Node's CPU (and what it waited for) plus Chromium's, which its browser process does not wait for.
   local chromium=0
   [ -f "$log.chromium" ] && chromium=$(awk '{ ms[$1] = $2 } END { for (p in ms) t += ms[p]; printf "%d", t / 1000 }' "$log.chromium")
-  cpu=$(awk -v chromium="$chromium" 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t + chromium }' "$log.times")
+  cpu=$(awk -v extra="$chromium" -f "$(dirname "$0")/children-cpu.awk" "$log.times")
   rm -f "$log.times" "$log.chromium"
   echo "$cpu $chromium" >> "$logdir/cpu"
   local summary

@@ -19,7 +19,7 @@ rm -f "$logs"/*.failed "$logs"/*.done
 # (times must run in the lane's own shell, not in a $(...) subshell, which has no children yet.)
 children_cpu() {
   times > "$logs/.times.$1"
-  cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); t += p[1] * 60 + p[2] } printf "%d", t }' "$logs/.times.$1")
+  cpu=$(awk -v extra=0 -f scripts/children-cpu.awk "$logs/.times.$1")
 }
 
 # stage LANE NAME COMMAND...: runs the command, its output to the lane's log, and records a failure.
