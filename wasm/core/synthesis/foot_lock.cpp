@@ -26,10 +26,11 @@ double smoothstep(double t) { return t * t * (3 - 2 * t); }
 // their knees straightened, one-hot walks read back at VAF 0.945 (fearful); unpinned, a stance foot
 // floated (Bandai: 11 of 134 vectors lost the balance target).
 constexpr double kPinTolerance = 0.25;
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-LegChain legChainOf(const std::vector<Joint>& joints, int ankle) {
+LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vector<SynthesisDof>& dofs) {
     LegChain leg;
     if (ankle < 0 || ankle >= static_cast<int>(joints.size())) return leg;
     const int knee = joints[ankle].parent;
@@ -42,6 +43,12 @@ LegChain legChainOf(const std::vector<Joint>& joints, int ankle) {
     leg.hip = hip;
     leg.knee = knee;
     leg.ankle = ankle;
+    for (const SynthesisDof& d : dofs) {
+        const bool kneeFlexion = (d.dof.joint == AngleJoint::KneeL || d.dof.joint == AngleJoint::KneeR) &&
+                                 d.dof.component == AngleComponent::Flexion;
+        if (kneeFlexion && d.frames.available && d.frames.parentJoint == hip && d.frames.childJoint == knee)
+            leg.hingeInHip = flexionAxis(d.dof.joint, d.frames.parentLocal, d.frames.side).normalized();
+    }
     return leg;
 }
 
@@ -104,10 +111,26 @@ void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eige
     const auto interior = [&](double c) {
         return std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0));
     };
-    const Eigen::Vector3d bend = u.cross(v);
     Eigen::Quaterniond kneeTurn = Eigen::Quaterniond::Identity();
-    if (bend.norm() > 1e-9 * a * b)
-        kneeTurn = Eigen::AngleAxisd(interior(reach) - interior((ankle - hip).norm()), bend.normalized());
+    if (leg.hingeInHip.squaredNorm() > 0) {
+        // Turning v by φ about the hinge h: u.(R v) = A + B cos φ + C sin φ, which must equal
+        // (a² + b² - reach²) / 2; of the two solutions the one nearest the current pose (φ = 0).
+        const Eigen::Vector3d h = rotations[leg.hip] * leg.hingeInHip;
+        const Eigen::Vector3d along = h.dot(v) * h, across = v - along;
+        const double A = u.dot(along), B = u.dot(across), C = u.dot(h.cross(across));
+        const double R = std::hypot(B, C);
+        if (R > 1e-9 * a * b) {
+            const double delta = std::atan2(C, B);
+            const double spread = std::acos(std::clamp(((a * a + b * b - reach * reach) / 2 - A) / R, -1.0, 1.0));
+            const auto wrapped = [](double x) { return std::remainder(x, 2 * kPi); };
+            const double plus = wrapped(delta + spread), minus = wrapped(delta - spread);
+            kneeTurn = Eigen::AngleAxisd(std::abs(plus) < std::abs(minus) ? plus : minus, h);
+        }
+    } else {
+        const Eigen::Vector3d bend = u.cross(v);
+        if (bend.norm() > 1e-9 * a * b)
+            kneeTurn = Eigen::AngleAxisd(interior(reach) - interior((ankle - hip).norm()), bend.normalized());
+    }
     // Hip: swing the leg so the ankle points at the target.
     const Eigen::Vector3d bent = knee + kneeTurn * v;
     const Eigen::Quaterniond hipTurn = Eigen::Quaterniond::FromTwoVectors(bent - hip, target - hip);

@@ -80,6 +80,10 @@ struct GroundContact {
 // of the next; valid() false when the skeleton's leg is not such a chain (no foot lock then).
 struct LegChain {
     int hip = -1, knee = -1, ankle = -1;
+    // The knee's flexion axis in the hip joint's local frame (the model's knee-flexion DoF frames),
+    // when known: the lock then bends the knee about it only, as a hinge. Zero: about the plane of
+    // thigh and shank, which on a nearly straight leg also twists the knee.
+    Eigen::Vector3d hingeInHip = Eigen::Vector3d::Zero();
     bool valid() const { return ankle >= 0; }
 };
 

@@ -103,7 +103,7 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
                      [&](int a, int b) { return m.dofs[a].frames.childJoint < m.dofs[b].frames.childJoint; });
     if (m.ground.available)
         for (int side = 0; side < 2; ++side)
-            legs_[side] = detail::legChainOf(m.skeleton.joints, m.ground.feet[side][0].joint);
+            legs_[side] = detail::legChainOf(m.skeleton.joints, m.ground.feet[side][0].joint, m.dofs);
     // A foot whose own joints (or those below) are modelled DoFs follows the model instead.
     for (int side = 0; side < 2; ++side) {
         const int ankle = legs_[side].ankle;

@@ -8,8 +8,8 @@
 // integrated, with D = 0 at touch-down (the foot lands where the pose puts it) and the pivot at
 // its planted height or within a quarter of the contact band above it; over the swing D returns smoothly to the next
 // touch-down's value, raised to a clearance while the other foot is in stance. A pose moves each ankle by D with a
-// closed-form two-bone IK (hip and knee turned, the foot's world orientation kept), so every
-// foot point moves by D.
+// closed-form two-bone IK (hip and knee turned, the knee as a hinge, the foot's world orientation
+// kept), so every foot point moves by D.
 #pragma once
 
 #include "motion.hpp"
@@ -27,7 +27,9 @@ namespace anechoic::detail {
 // three distinct ones), nearest the current angles, so the channels stay continuous.
 void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* channels);
 
-LegChain legChainOf(const std::vector<Joint>& joints, int ankle);
+// The leg above `ankle` (its parent the knee, the knee's the hip); the knee's hinge axis from the
+// knee-flexion DoF among `dofs` whose segment frames are the hip's and the knee's joints.
+LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vector<SynthesisDof>& dofs = {});
 
 // One cycle of sampled poses, per sample i and foot: the clearance of the foot's lowest point
 // (the pivot) above its planted height, the pivot's world position, and the same point's at i + 1.
@@ -40,8 +42,8 @@ struct FootSamples {
 // (a swing foot skimming the floor is not planted); a swing foot is raised to `clearance` at least.
 Eigen::MatrixXd footLockTable(const FootSamples& samples, int verticalAxis, double band, double slow, double clearance);
 
-// Moves the ankle of `leg` by `offset` (world) on the pose `channels`: hip and knee turned, foot
-// orientation kept, written back in each joint's channel order nearest the current angles.
+// Moves the ankle of `leg` by `offset` (world) on the pose `channels`: hip and knee turned (the
+// knee about its hinge axis when the leg has one), foot orientation kept, written back in each joint's channel order nearest the current angles.
 // `locals`, `rotations`, `positions` hold the pose's forward kinematics; rotations are updated
 // for the leg's joints only (the caller recomputes what it needs below them).
 void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,
