@@ -5,8 +5,8 @@
 //     bone path from the joint to a point it moves), so a wrist twist is stored coarser than a hip;
 //     root position channels get the budget in file units;
 //   - a modelled flexion's calibration and mean take the lever of the joint it turns; the sources,
-//     weights (a_0, C) and delays take the step that moves the flexion of the longest lever by the
-//     budget share, through the largest weight and the steepest source;
+//     weights (a_0, C, and each style's own) and delays take the step that moves the flexion of
+//     the longest lever by the budget share, through the largest weight and the steepest source;
 //   - style tables are differences from neutral (a channel a style leaves alone costs nothing), and
 //     each Fourier row drops the top harmonics whose RMS stays under its tail (a share of the
 //     budget too; a style difference below it is dropped whole);
@@ -194,7 +194,7 @@ function readMirrored(reader, steps, partners) {
 const wrap = (v, period) => v - period * Math.floor(v / period + 0.5);
 
 const frameKeys = ['childLocal', 'parentLocal'];
-const styleKeys = ['channelCycles', 'flexionCalibration', 'delays', 'dofMeans', 'channelDisplacement'];
+const styleKeys = ['channelCycles', 'flexionCalibration', 'delays', 'weights', 'dofMeans', 'channelDisplacement'];
 
 /** Model JSON text -> bytes (header JSON, then integer tables). */
 export function packModelV3(modelText, budget = packBudget, sections = null) {
@@ -210,6 +210,8 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
       endSites: skeleton.endSites.map((e) => ({ ...e, offset: e.offset.map(hundredths) })),
     },
     dofs: dofs.map((d) => Object.fromEntries(Object.entries(d).filter(([k]) => !frameKeys.includes(k)))),
+    // Each style's own weights (model files since they were added; older ones use a_0 + C e_k).
+    styleWeights: perStyle[0].weights !== undefined,
     perStyle: perStyle.map((s) => ({
       style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged,
       // The recorded cycles' stride and speed spread (the plausibility readout's data range).
@@ -252,6 +254,7 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
   let largestWeight = 0;
   for (let f = 0; f < emotion.neutralWeights.length; ++f) {
     largestWeight = Math.max(largestWeight, Math.abs(emotion.neutralWeights[f]) + emotion.styleEffects[f].reduce((a, v) => a + Math.abs(v), 0));
+    if (header.styleWeights) for (const style of perStyle) largestWeight = Math.max(largestWeight, Math.abs(style.weights[f]));
   }
   const largestValue = Math.max(...bounds.map((b) => b.value));
   const steepest = Math.max(...bounds.map((b) => b.slope));
@@ -280,6 +283,7 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
     mark(`${style.style}.means, delays, displacement`);
     out.values(style.dofMeans.map((v, d) => v - minus('dofMeans', null, d)), steps.means);
     out.values(style.delays.map((v, f) => (k === 0 ? v : wrap(v - neutral.delays[f], period))), delayStep);
+    if (header.styleWeights) out.values(style.weights.map((v, f) => v - minus('weights', null, f)), weightStep);
     out.values(style.channelDisplacement.map((v, c) => v - minus('channelDisplacement', null, c)), steps.position);
   });
   header.packSteps = { source: sourceStep, weight: weightStep, delay: delayStep };
@@ -293,7 +297,7 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
 /** Bytes of packModelV3 -> model JSON text for synthesizerFromJson. */
 export function unpackModelV3(bytes) {
   const [header, reader] = splitHeader(bytes);
-  const { packBudget: budget, packSteps, ...model } = header;
+  const { packBudget: budget, packSteps, styleWeights, ...model } = header;
   const { joints: names, channels, endSites, ...skeleton } = model.skeleton;
   const point = () => ({ parent: reader.read(), offset: reader.values(0.01) });
   model.skeleton = {
@@ -325,6 +329,7 @@ export function unpackModelV3(bytes) {
     full.flexionCalibration = readMirrored(reader, steps.calibration, dofPartners).map((row, d) => row.map((v, i) => v + plus('flexionCalibration', d, i)));
     full.dofMeans = reader.values(steps.means).map((v, d) => v + plus('dofMeans', null, d));
     full.delays = reader.values(packSteps.delay).map((v, f) => v + plus('delays', null, f));
+    if (styleWeights) full.weights = reader.values(packSteps.weight).map((v, f) => v + plus('weights', null, f));
     full.channelDisplacement = reader.values(steps.position).map((v, c) => v + plus('channelDisplacement', null, c));
     if (k === 0) for (const key of styleKeys) neutral[key] = full[key];
     return full;

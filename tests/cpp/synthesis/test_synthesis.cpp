@@ -52,9 +52,20 @@ std::string styleName(int style) {
     return style < 0 ? synthesizer().model().neutral : synthesizer().model().styles[style];
 }
 
+// The demo corpus's 13 actors, one take each (about 1 s of CPU): where actors differ, what the
+// 3-actor corpus does not show (flat stance feet; each style's trajectory against its mean cycle).
+struct ActorsFixture {
+    anechoic::testing::ParsedTrials trials = anechoic::testing::demoTrials(13, 1);
+    AnalysisResult analysis = analyse(trials.inputs, anechoic::testing::quickAnalysisOptions());
+    SynthesisModel model = buildSynthesisModel(analysis, trials.inputs);
+};
+const ActorsFixture& actors() {
+    static const ActorsFixture f;
+    return f;
+}
+
 // Mean over the style's samples of the separation's reconstruction of each DoF (dofs x N).
-Eigen::MatrixXd meanReconstructedCycle(const std::string& style) {
-    const AnalysisResult& r = analysis();
+Eigen::MatrixXd meanReconstructedCycle(const std::string& style, const AnalysisResult& r = analysis()) {
     const int dofs = static_cast<int>(r.dataset.dofs.size());
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(dofs, r.dataset.samples);
     int count = 0;
@@ -271,6 +282,43 @@ TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
         }
 }
 
+// Each DoF of a one-hot style follows the style's mean cycle, not only the DoFs pooled: with the
+// regression's mean weights (a_0 + C e_k) and the fitted delays, the 13 actors' knees missed it by
+// 3.4-7.0° here, and the 195-walk demo's neutral knee swung to 77° against the recordings' 64°
+// (sad's to 87°, and hyperextended by 16°), while the pooled VAF stayed above 0.99. With each
+// style's fitted weights: 0.7-2.3°.
+TEST(Synthesis, EachModelledDofFollowsTheStyleMeanCycle) {
+    const ActorsFixture& f = actors();
+    SynthesisModel regression = f.model;  // as model files written before the styles' own weights
+    for (StyleTables& t : regression.perStyle) t.weights.resize(0);
+    const Synthesizer fitted(f.model), before(std::move(regression));
+    const int N = f.analysis.dataset.samples;
+    for (int style = -1; style < fitted.model().styleCount(); ++style) {
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(fitted.model().styleCount());
+        if (style >= 0) e[style] = 1;
+        const std::string name = style < 0 ? fitted.model().neutral : fitted.model().styles[style];
+        const Eigen::MatrixXd expected = meanReconstructedCycle(name, f.analysis);
+        const auto largestDifference = [&](const Synthesizer& s, std::string& where) {
+            const BlendedStyle b = s.blend(e);
+            double worst = 0;
+            for (int d = 0; d < expected.rows(); ++d)
+                for (int k = 0; k < N; ++k) {
+                    const double error = std::abs(s.dofValue(b, d, static_cast<double>(k) / N) - expected(d, k));
+                    if (error > worst) {
+                        worst = error;
+                        where = s.model().dofs[d].dof.name();
+                    }
+                }
+            return worst;
+        };
+        std::string now, then;
+        const double worst = largestDifference(fitted, now), worstBefore = largestDifference(before, then);
+        std::cout << "[ synthesis ] 13 actors, " << name << ": largest difference from the mean cycle " << worst
+                  << " deg (" << now << "); with a_0 + C e_k " << worstBefore << " deg (" << then << ")\n";
+        EXPECT_LT(worst, 3.0) << name << ", " << now;
+    }
+}
+
 TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
     const Synthesizer& s = synthesizer();
     const SynthesisModel& m = s.model();
@@ -478,10 +526,8 @@ TEST(Synthesis, StanceFootStaysPlanted) {
 // heel with the toes 2-8 cm up (sad), and the 3 cm band saw no planted foot (slip 17.7 /
 // 274 cm/s; now 0.2 / 2). Measured here on one take per actor (about 1 s of CPU).
 TEST(Synthesis, StanceFootIsFlat) {
-    // The corpus's 13 actors, one take each (the 3-actor corpus's model keeps the feet flat without it).
-    const anechoic::testing::ParsedTrials actors = anechoic::testing::demoTrials(13, 1);
-    SynthesisModel locked =
-        buildSynthesisModel(analyse(actors.inputs, anechoic::testing::quickAnalysisOptions()), actors.inputs);
+    // The corpus's 13 actors (the 3-actor corpus's model keeps the feet flat without it).
+    SynthesisModel locked = actors().model;
     locked.ground.lockFeet = true;
     const Synthesizer s(std::move(locked));
     const SynthesisModel& m = s.model();
@@ -539,7 +585,8 @@ TEST(Synthesis, ReportedCycleIsTheViewersCycleAndItsWalksReport) {
         const Motion walk = s.motion(e, 3, framesPerCycle / s.cycleSeconds(e));
         const PlausibilityReport full = plausibilityReport(s, e, walk);
         const PlausibilityReport& r = cycle.report;
-        EXPECT_NEAR(r.contact.slipMedian, full.contact.slipMedian, 1e-6);
+        // (Medians of near-zero slips, e.g. 0.0024 against 0.0026 cm/s, differ by the sampling.)
+        EXPECT_NEAR(r.contact.slipMedian, full.contact.slipMedian, 0.01 * full.contact.slipMedian + 1e-3);
         EXPECT_NEAR(r.contact.slip90, full.contact.slip90, 0.01 * full.contact.slip90 + 1e-6);
         EXPECT_NEAR(r.contact.balance, full.contact.balance, 0.02);
         EXPECT_NEAR(r.speed, full.speed, 1e-3 * full.speed);

@@ -248,10 +248,13 @@ void appliedDofs(SynthesisModel& model, const BuildInputs& in, const AnatomicalF
     }
 }
 
-// Step 3, per style: DoF means over the style's samples, and delays that reproduce the style's
-// mean reconstructed cycle. Circular means of the samples' delays would not: where a DoF's delays
-// scatter between samples (near-sinusoidal sources trade delay for weight), mean weights with
-// mean delays miss the mean trajectory, so the delays are fitted to it (step (b) alone).
+// Step 3, per style: DoF means over the style's samples, and weights and delays that reproduce the
+// style's mean reconstructed cycle. Circular means of the samples' delays would not: where a DoF's
+// delays scatter between samples (near-sinusoidal sources trade delay for weight), mean weights
+// with mean delays miss the mean trajectory. Nor do the regression's mean weights (a_0 + C e_k)
+// with the fitted delays: their dephased parts no longer cancel (the 195-walk demo's neutral knee
+// swung to 77° against the recordings' 64°, sad's 87°; Bandai's neutral legs stepped 1.09 m
+// against 1.37), so both are fitted to the mean cycle (step (b) alone).
 void styleDelays(SynthesisModel& model, const BuildInputs& in) {
     const Dataset& data = in.data();
     const SeparationResult& separation = in.analysis.separation;
@@ -273,9 +276,12 @@ void styleDelays(SynthesisModel& model, const BuildInputs& in) {
         const int count = static_cast<int>(rows.size());
         if (count == 0) throw std::invalid_argument("synthesis: style '" + in.styles[s] + "' has no samples");
         const RowFit fit = fitRowsToSources(meanCycle / count, sources, rowFit);
-        Eigen::VectorXd delays(features);
+        Eigen::VectorXd delays(features), weights(features);
         for (int d = 0; d < dofCount; ++d)
-            for (int j = 0; j < n; ++j) delays[d * n + j] = fit.delays(d, j);
+            for (int j = 0; j < n; ++j) {
+                delays[d * n + j] = fit.delays(d, j);
+                weights[d * n + j] = fit.weights(d, j);
+            }
         // Stored relative to neutral along the shorter way round, so a linear blend moves on the circle.
         if (s > 0) {
             const Eigen::VectorXd& neutral = model.perStyle[0].delays;
@@ -283,6 +289,7 @@ void styleDelays(SynthesisModel& model, const BuildInputs& in) {
                 delays[p] = neutral[p] + wrapHalfPeriod(delays[p] - neutral[p], sources.period);
         }
         model.perStyle[s].delays = delays;
+        model.perStyle[s].weights = weights;
         model.perStyle[s].dofMeans = means / count;
     }
 }

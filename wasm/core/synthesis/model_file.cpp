@@ -100,6 +100,7 @@ void from_json(const json& j, SynthesisDof& d) {
 
 void to_json(json& j, const StyleTables& t) {
     j = {{"delays", json_read::vectorJson(t.delays)},
+         {"weights", json_read::vectorJson(t.weights)},
          {"dofMeans", json_read::vectorJson(t.dofMeans)},
          {"cycleSeconds", t.cycleSeconds},
          {"cyclesAveraged", t.cyclesAveraged},
@@ -115,6 +116,8 @@ void from_json(const json& j, StyleTables& t) {
     t.dofMeans = json_read::vector(at(j, "dofMeans"), "dofMeans");
     t.cycleSeconds = json_read::number(at(j, "cycleSeconds"), "cycleSeconds");
     t.cyclesAveraged = json_read::integer(at(j, "cyclesAveraged"), "cyclesAveraged", 0);
+    // Optional (files written before the styles' own weights: a_0 + C e_k stands for them).
+    if (json_read::hasField(j, "weights")) t.weights = json_read::vector(j["weights"], "weights");
     t.channelDisplacement = json_read::vector(at(j, "channelDisplacement"), "channelDisplacement");
     // Optional (files written before the recorded cycles' spread).
     for (const auto& [key, range] : {std::pair{"strideRange", &t.strideRange}, std::pair{"speedRange", &t.speedRange}})
@@ -138,6 +141,7 @@ void checkStyleTables(const StyleTables& t, const SynthesisModel& m, const std::
     const Eigen::Index dofs = static_cast<Eigen::Index>(m.dofs.size()), features = dofs * m.sources.count();
     const Eigen::Index columns = m.harmonics + 1;
     expectLength(where + ".delays", t.delays.size(), features, "DoFs x sources");
+    if (t.weights.size() > 0) expectLength(where + ".weights", t.weights.size(), features, "DoFs x sources");
     expectLength(where + ".dofMeans", t.dofMeans.size(), dofs, "one per DoF");
     expectLength(where + ".channelDisplacement", t.channelDisplacement.size(), m.channelCount(), "one per channel");
     expectShape(where + ".channelCycles", t.channelCycles, m.channelCount(), columns, "channels x harmonics + 1");
@@ -247,6 +251,10 @@ void from_json(const json& j, SynthesisModel& m) {
         m.perStyle.push_back(json_read::read<StyleTables>(perStyle[s], where));
         checkStyleTables(m.perStyle.back(), m, where);
     }
+    // The styles' own weights come for every style or for none (then a_0 + C e_k stands for them).
+    for (std::size_t s = 0; s < m.perStyle.size(); ++s)
+        if (m.perStyle[s].weights.size() == 0 && m.perStyle[(s + 1) % m.perStyle.size()].weights.size() > 0)
+            throw FieldError(indexPath("perStyle", s), "has no field 'weights' (the other styles have theirs)");
     // Optional (files written before the full-body model, or without it): rotations follow the mean cycles.
     if (json_read::hasField(j, "fullBody")) m.fullBody = json_read::read<FullBodySummary>(j["fullBody"], "fullBody");
     if (json_read::hasField(j, "notes")) m.notes = json_read::strings(j["notes"], "notes");

@@ -90,6 +90,11 @@ struct LegChain {
 // What the model holds for one style (neutral or a slider's); every table blends linearly in e.
 struct StyleTables {
     Eigen::VectorXd delays;    // features (dof * sources + source), in samples of sources.period
+    // features: the weights fitted together with `delays` to the style's mean reconstructed cycle,
+    // which the style's trajectories use. Empty in model files written before them: a_0 + C e_k
+    // then (the regression's mean weights, which paired with these delays missed the mean cycle:
+    // the 195-walk demo's neutral knee swung to 77° against the recordings' 64°).
+    Eigen::VectorXd weights;
     Eigen::VectorXd dofMeans;  // dofs
     // channelCount x (harmonics + 1) complex Fourier coefficients c_k of the style's mean cycle of
     // every channel: value = Re c_0 + 2 Re sum_k c_k e^{2 pi i k φ}.

@@ -135,7 +135,8 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     detail::blendRotationChannels(m, e, b.channelCoefficients);
     b.displacement = mix(&StyleTables::channelDisplacement);
     b.delays = mix(&StyleTables::delays);
-    b.weights = m.neutralWeights + m.styleEffects * e;
+    const bool styleWeights = m.perStyle[0].weights.size() > 0;
+    b.weights = styleWeights ? mix(&StyleTables::weights) : Eigen::VectorXd(m.neutralWeights + m.styleEffects * e);
     b.cycleSeconds = mix(&StyleTables::cycleSeconds);
     if (!(b.cycleSeconds > 0))
         throw std::invalid_argument("synthesis: these style values give a cycle duration of " +
@@ -144,8 +145,7 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     const int dofs = static_cast<int>(m.dofs.size()), n = m.sources.count(), K = m.sources.bandLimit();
     const double period = m.sources.period;
     b.flexionCalibration = mix(&StyleTables::flexionCalibration);
-    // Each style's modelled trajectories (its weights a_0 + C e_k and fitted delays), blended
-    // linearly. Blending the delays instead mixed the phases of sources that trade delay for
+    // Each style's modelled trajectories (its fitted weights and delays), blended linearly. Blending the delays instead mixed the phases of sources that trade delay for
     // weight between styles, and the legs of blends stepped as little as a quarter stride.
     const auto trajectories = [&](const Eigen::VectorXd& weights, const Eigen::VectorXd& delays) {
         Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(dofs, K + 1);
@@ -161,12 +161,15 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
             }
         return out;
     };
-    const Eigen::MatrixXcd neutral = trajectories(m.neutralWeights, m.perStyle[0].delays);
+    const auto styleWeightsOf = [&](int style) -> Eigen::VectorXd {
+        if (styleWeights) return m.perStyle[style].weights;
+        return style == 0 ? m.neutralWeights : Eigen::VectorXd(m.neutralWeights + m.styleEffects.col(style - 1));
+    };
+    const Eigen::MatrixXcd neutral = trajectories(styleWeightsOf(0), m.perStyle[0].delays);
     b.dofCoefficients = neutral;
     for (int k = 0; k < m.styleCount(); ++k)
         if (e[k] != 0)
-            b.dofCoefficients +=
-                e[k] * (trajectories(m.neutralWeights + m.styleEffects.col(k), m.perStyle[k + 1].delays) - neutral);
+            b.dofCoefficients += e[k] * (trajectories(styleWeightsOf(k + 1), m.perStyle[k + 1].delays) - neutral);
     b.dofCoefficients.col(0) = means.cast<cd>();
     // Row-major access in pose(): transpose once so each row's coefficients are contiguous.
     b.channelCoefficients.transposeInPlace();
