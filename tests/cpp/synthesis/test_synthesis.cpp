@@ -250,7 +250,7 @@ TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
         for (int style = -1; style < s->model().styleCount(); ++style) {
             const BlendedStyle b = s->blend(oneHot(style));
             const Eigen::MatrixXd expected = meanReconstructedCycle(styleName(style));
-            // The model's trajectories (a_0 + C e, mean delays, mean DoF means).
+            // The model's trajectories (the style's fitted weights and delays, mean DoF means).
             Eigen::MatrixXd model(expected.rows(), N);
             for (int d = 0; d < model.rows(); ++d)
                 for (int k = 0; k < N; ++k) model(d, k) = s->dofValue(b, d, static_cast<double>(k) / N);

@@ -92,11 +92,11 @@ Eigen::MatrixXd fullBodyX(const std::vector<ModelledJoint>& joints, const std::v
     return X;
 }
 
-// Each style's modelled trajectory (dofs x N): weights a_0 + C e_style (the lasso's own, as the
-// flexion model uses), delays fitted to the style's mean reconstructed cycle, the style's DoF means.
-Eigen::MatrixXd styleTrajectory(const SeparationResult& fit, const EmotionModel& emotion, const std::string& style,
-                                const std::vector<int>& rows, int dofs, int N, bool positive) {
-    const int n = fit.sources.count();
+// Each style's modelled trajectory (dofs x N): weights and delays fitted together to the style's
+// mean reconstructed cycle, the style's DoF means. (The emotion model's a_0 + C e_style with those
+// delays missed the mean cycle, as in the flexion model: build_model.cpp's styleDelays.)
+Eigen::MatrixXd styleTrajectory(const SeparationResult& fit, const std::vector<int>& rows, int dofs, int N,
+                                bool positive) {
     Eigen::MatrixXd meanCycle = Eigen::MatrixXd::Zero(dofs, N);
     Eigen::VectorXd means = Eigen::VectorXd::Zero(dofs);
     for (int r : rows) {
@@ -107,13 +107,8 @@ Eigen::MatrixXd styleTrajectory(const SeparationResult& fit, const EmotionModel&
     means /= static_cast<double>(rows.size());
     SeparationOptions rowFit;
     rowFit.positive = positive;
-    const RowFit delays = fitRowsToSources(meanCycle, fit.sources, rowFit);
-    const bool penalised = emotion.penalisedEffects.size() == emotion.styleEffects.size();
-    Eigen::VectorXd a = penalised ? emotion.penalisedNeutralWeights : emotion.neutralWeights;
-    const int column = emotion.styleIndex(style);
-    if (column >= 0) a += (penalised ? emotion.penalisedEffects : emotion.styleEffects).col(column);
-    const Eigen::MatrixXd weights = Eigen::Map<const Eigen::MatrixXd>(a.data(), n, dofs).transpose();
-    return reconstructRows(fit.sources, weights, delays.delays, means, N);
+    const RowFit style = fitRowsToSources(meanCycle, fit.sources, rowFit);
+    return reconstructRows(fit.sources, style.weights, style.delays, means, N);
 }
 
 // The trajectory as Euler angles in each modelled joint's channel order (nearest the style's mean
@@ -211,7 +206,7 @@ void fitFullBody(SynthesisModel& model, const FullBodyInputs& in, const Synthesi
             if (trials.styles[u] == name) rows.push_back(static_cast<int>(u));
         if (rows.empty() || (s > 0 && emotion.styleIndex(name) < 0))
             throw std::invalid_argument("full-body model: style '" + name + "' has no sample");
-        const Eigen::MatrixXd trajectory = styleTrajectory(fit, emotion, name, rows, dofs, N, in.positive);
+        const Eigen::MatrixXd trajectory = styleTrajectory(fit, rows, dofs, N, in.positive);
         writeRotationCycles(model.perStyle[s], joints, means, trajectory, model.harmonics);
     }
     summary.fitted = true;

@@ -2,10 +2,10 @@
 //
 // For a slider vector e (one value per non-neutral style, any real: blends and exaggerations),
 // every per-style quantity Q of the model is Q(e) = Q_neutral + sum_k e_k (Q_k - Q_neutral):
-//   - the modelled DoFs (flexions of the analysis): f_d(φ) = mean_d(e) + sum_j a_dj(e) s_j(φP - τ_dj(e))
-//     with a(e) = a_0 + C e (the emotion model), τ(e) per-style delays (fitted to the style's mean
-//     reconstructed cycle) blended, differences taken on the circle, s_j the learned sources (closed-form Fourier
-//     series);
+//   - the modelled DoFs (flexions of the analysis): each style's trajectory
+//     f_d(φ) = mean_d + sum_j a_dj s_j(φP - τ_dj), with the style's weights a and delays τ fitted
+//     together to its mean reconstructed cycle and s_j the learned sources (closed-form Fourier
+//     series), blended linearly (model files without per-style weights: a = a_0 + C e_k);
 //   - every BVH channel of the reference skeleton: a style's mean gait cycle (rotation channels
 //     unwrapped before averaging), held as a Fourier series in the phase φ in [0, 1) (0 = right-foot
 //     contact, as the gait stage cuts cycles);
@@ -118,8 +118,8 @@ struct StyleTables {
 // joint's rotation vector (degrees) relative to its mean pose, for every joint with three distinct
 // rotation channels, from the same heading-free cycles as the mean channel cycles; fitted with the
 // analysis's number of sources and sign constraint, with an emotion model of its own on its
-// weights (Eq. 8-9). Each style's rotation channel cycles are then the model's trajectory for that
-// style (weights a_0 + C e_style, the style's delays fitted to its mean reconstructed cycle).
+// weights (Eq. 8-9; its gamma is reported). Each style's rotation channel cycles are then the
+// model's trajectory for that style (weights and delays fitted to its mean reconstructed cycle).
 struct FullBodySummary {
     bool fitted = false;
     int sources = 0;
@@ -206,7 +206,7 @@ struct BlendedStyle {
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;
     Eigen::MatrixXcd flexionCalibration;  // column d: DoF d's calibration (harmonics + 1 rows)
-    Eigen::VectorXd weights;              // a_0 + C e
+    Eigen::VectorXd weights;              // the styles' weights blended (older model files: a_0 + C e)
     Eigen::VectorXd delays;               // features
     double cycleSeconds = 0;
 };
