@@ -37,7 +37,8 @@ AnalysisOptions optionsFrom(const val& o) {
     a.dataset = datasetOptionsFrom(o);
     a.separation = separationOptionsFrom(o);
     a.restartFits = restartFitsFrom(o);
-    if (has(o, "keptDataset")) a.builtDataset = o["keptDataset"].as<KeptDataset*>(emscripten::allow_raw_pointers())->dataset;
+    if (has(o, "keptDataset"))
+        a.builtDataset = o["keptDataset"].as<KeptDataset*>(emscripten::allow_raw_pointers())->dataset;
     EmotionModelOptions& e = a.emotion;
     if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();
@@ -185,7 +186,9 @@ KeptDataset keepDataset(const val& motions, const val& names, const val& options
     });
 }
 
-val keptDatasetToJs(const KeptDataset& kept) { return guarded([&] { return datasetToJs(*kept.dataset); }); }
+val keptDatasetToJs(const KeptDataset& kept) {
+    return guarded([&] { return datasetToJs(*kept.dataset); });
+}
 
 val range(int min, int max) {
     val r = val::object();

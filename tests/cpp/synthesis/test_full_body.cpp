@@ -102,8 +102,8 @@ TEST(FullBody, OneHotRotationsFollowTheStylesMeanCycles) {
                 motion += std::pow(recorded[k].angularDistance(average), 2);
             }
         }
-        std::cout << "[ full body ] " << (s == 0 ? full.neutral : full.styles[s - 1]) << ": rotation VAF against the mean cycles "
-                  << 1.0 - error / motion << "\n";
+        std::cout << "[ full body ] " << (s == 0 ? full.neutral : full.styles[s - 1])
+                  << ": rotation VAF against the mean cycles " << 1.0 - error / motion << "\n";
         EXPECT_GT(1.0 - error / motion, 0.96)  // 0.967-0.985 (0.958-0.980 with a_0 + C e_style)
             << (s == 0 ? full.neutral : full.styles[s - 1]) << ": " << 1.0 - error / motion;
     }

@@ -89,7 +89,7 @@ struct LegChain {
 
 // What the model holds for one style (neutral or a slider's); every table blends linearly in e.
 struct StyleTables {
-    Eigen::VectorXd delays;    // features (dof * sources + source), in samples of sources.period
+    Eigen::VectorXd delays;  // features (dof * sources + source), in samples of sources.period
     // features: the weights fitted together with `delays` to the style's mean reconstructed cycle,
     // which the style's trajectories use. Empty in model files written before them: a_0 + C e_k
     // then (the regression's mean weights, which paired with these delays missed the mean cycle:

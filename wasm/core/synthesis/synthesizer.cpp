@@ -145,8 +145,9 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     const int dofs = static_cast<int>(m.dofs.size()), n = m.sources.count(), K = m.sources.bandLimit();
     const double period = m.sources.period;
     b.flexionCalibration = mix(&StyleTables::flexionCalibration);
-    // Each style's modelled trajectories (its fitted weights and delays), blended linearly. Blending the delays instead mixed the phases of sources that trade delay for
-    // weight between styles, and the legs of blends stepped as little as a quarter stride.
+    // Each style's modelled trajectories (its fitted weights and delays), blended linearly. Blending the delays instead
+    // mixed the phases of sources that trade delay for weight between styles, and the legs of blends stepped as little
+    // as a quarter stride.
     const auto trajectories = [&](const Eigen::VectorXd& weights, const Eigen::VectorXd& delays) {
         Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(dofs, K + 1);
         for (int d = 0; d < dofs; ++d)

@@ -43,9 +43,9 @@ struct FootSamples {
 Eigen::MatrixXd footLockTable(const FootSamples& samples, int verticalAxis, double band, double slow, double clearance);
 
 // Moves the ankle of `leg` by `offset` (world) on the pose `channels`: hip and knee turned (the
-// knee about its hinge axis when the leg has one), foot orientation kept, written back in each joint's channel order nearest the current angles.
-// `locals`, `rotations`, `positions` hold the pose's forward kinematics; rotations are updated
-// for the leg's joints only (the caller recomputes what it needs below them).
+// knee about its hinge axis when the leg has one), foot orientation kept, written back in each joint's channel order
+// nearest the current angles. `locals`, `rotations`, `positions` hold the pose's forward kinematics; rotations are
+// updated for the leg's joints only (the caller recomputes what it needs below them).
 void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,
                const std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions);
 
