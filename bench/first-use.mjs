@@ -5,8 +5,8 @@
 //   - the live path (a page opened without the shipped analysis): "Analyse the walks" clicked ->
 //     sliders, -> Fig. 1 complete, with the page told of 2 cores and of 1 (navigator.hardwareConcurrency):
 //     the main fit's starts on 2 workers and on 1 (web/sweep.js fitPoolSize: one per core), the sweep
-//     on 1 worker either way (sweepPoolSize: the cores but one); the walker's frames per second while
-//     the sweep runs.
+//     on the cores but one while the walker plays (sweepWorkersAllowed); the walker's frames per second
+//     before the click and while the sweep runs; and on 2 cores with the walker paused (Fig. 1 on both).
 // Also Chromium's CPU time over each live run (from /proc), which hardly depends on the machine's
 // other load, and the load average. Then the native side of the browser's sweep: the same cells
 // with the page's fit options (web/sweep-pool.js sweepOptions) on the same demo X, one thread
@@ -67,14 +67,16 @@ try {
       open_to_sliders_ms: Math.round(marks.sliders), chromium_cpu_s: +cpu.toFixed(1), analysis: origin, load_average: load, note: 'targets: first walker <= 2 s, sliders <= 3 s' }));
     await context.close();
   }
-  // 2. The live path on 2 cores and on 1 (what the page is told: its pools follow).
-  for (const cores of [2, 1]) {
+  // 2. The live path on 2 cores and on 1 (what the page is told: its pools follow), the walker playing;
+  // then on 2 cores with the walker paused (Fig. 1 then takes every core: web/sweep.js sweepWorkersAllowed).
+  for (const { cores, paused } of [{ cores: 2, paused: false }, { cores: 1, paused: false }, { cores: 2, paused: true }]) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     await context.addInitScript(instrument);
     await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
     const page = await context.newPage();
     await page.goto(server.url);
     await page.waitForFunction(() => document.body.dataset.session && window.__marks.firstFrame, null, { timeout: 120_000 });
+    if (paused) await page.click('#play');
     const load = loadAverage();
     const cpu0 = chromiumCpu();
     const renderer0 = rendererCpu();
@@ -91,9 +93,17 @@ try {
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 1_800_000, polling: 200 });
     const done = await page.evaluate(() => ({ at: performance.now(), workers: Number(document.body.dataset.sweepWorkers), seconds: Number(document.body.dataset.sweepSeconds) }));
     const cpu2 = chromiumCpu();
-    console.log(JSON.stringify({ bench: 'first_use', path: 'live analysis', viewport: '1280x720', cores, fit_workers: fitWorkers, sweep_workers: done.workers,
+    // The walker's frames per second once nothing runs, beside those during the sweep.
+    let idleFps = null;
+    if (!paused) {
+      const before = await page.evaluate(() => [window.__frames, performance.now()]);
+      await page.waitForTimeout(3000);
+      const after = await page.evaluate(() => [window.__frames, performance.now()]);
+      idleFps = +(((after[0] - before[0]) * 1000) / (after[1] - before[1])).toFixed(1);
+    }
+    console.log(JSON.stringify({ bench: 'first_use', path: paused ? 'live analysis, walker paused' : 'live analysis', viewport: '1280x720', cores, fit_workers: fitWorkers, sweep_workers: done.workers,
       click_to_sliders_ms: Math.round(sliders - clicked), sliders_to_fig1_ms: Math.round(done.at - sliders), fig1_sweep_s: done.seconds,
-      fps_during_sweep: +(((frames1[0] - frames0[0]) * 1000) / (frames1[1] - frames0[1])).toFixed(1), sweep_running_then: frames1[2] === 'running',
+      fps_idle: idleFps, fps_during_sweep: paused ? null : +(((frames1[0] - frames0[0]) * 1000) / (frames1[1] - frames0[1])).toFixed(1), sweep_running_then: frames1[2] === 'running',
       chromium_cpu_analysis_s: +(cpu1 - cpu0).toFixed(1), renderer_cpu_analysis_s: +(renderer1 - renderer0).toFixed(1), chromium_cpu_fig1_s: +(cpu2 - cpu1).toFixed(1), load_average: load,
       note: 'targets: click -> sliders <= 8 s, Fig. 1 <= 30 s after' }));
     await context.close();

@@ -144,8 +144,14 @@ export function ratios(byBench) {
     live.map((r) => `${r.fit_workers} worker(s) ${f(r.click_to_sliders_ms / 1000, 1)} s (Chromium CPU ${r.chromium_cpu_analysis_s} s)`).join(', ') +
     ` = ${f(live[live.length - 1].click_to_sliders_ms / live[0].click_to_sliders_ms)}× (target 8 s; load average ${live.map((r) => r.load_average).join(', ')})`);
   if (live.length) lines.push(`Browser live analysis (demo): "Analyse the walks" → sliders ${f(live[0].click_to_sliders_ms / 1000, 1)} s (target 8; Chromium CPU ${live[0].chromium_cpu_analysis_s} s), ` +
-    live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile)`).join(', ') +
+    live.map((r) => `Fig. 1 on ${r.sweep_workers} worker(s) ${r.fig1_sweep_s} s (CPU ${r.chromium_cpu_fig1_s} s, walker ${r.fps_during_sweep} fps meanwhile${r.fps_idle ? `, ${r.fps_idle} fps after` : ''})`).join(', ') +
     (live.length > 1 ? ` = ${f(live[live.length - 1].fig1_sweep_s / live[0].fig1_sweep_s)}× (load average ${live.map((r) => r.load_average).join(', ')})` : ''));
+  const still = uses.find((r) => r.path === 'live analysis, walker paused');
+  const playing = live.find((r) => r.cores === still?.cores);
+  if (still) lines.push(`Browser live analysis, walker paused (${still.cores} cores): → sliders ${f(still.click_to_sliders_ms / 1000, 1)} s, ` +
+    `Fig. 1 on ${still.sweep_workers} worker(s) ${still.fig1_sweep_s} s (CPU ${still.chromium_cpu_fig1_s} s)` +
+    (playing ? ` against ${playing.fig1_sweep_s} s on ${playing.sweep_workers} while it plays = ${f(playing.fig1_sweep_s / still.fig1_sweep_s)}×` : '') +
+    ` (target 30 s; load average ${[still, playing].filter(Boolean).map((r) => r.load_average).join(', ')})`);
   const nativeSweep = uses.find((r) => r.build === 'native');
   const oneWorker = live.find((r) => r.sweep_workers === 1);
   if (nativeSweep && oneWorker) lines.push(`Browser Fig. 1 on 1 worker ${oneWorker.fig1_sweep_s} s / native, the same cells and options (${nativeSweep.restarts} start x ${nativeSweep.iterations} iterations, ` +

@@ -208,7 +208,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
-  fitPool: { size: () => fitPoolSize(), spawn: () => workerPool.take(), keep: (workers) => workerPool.give(workers) },
+  fitPool: { size: () => fitPoolSize(), spawn: () => workerPool.take(), keep: (workers) => workerPool.give(workers), warm: (count) => workerPool.warm(count) },
   origin,
   onResult: async (result, settings, { key = null, entry = null, ...data }) => {
     compare.setTrials(result, settings);

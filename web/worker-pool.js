@@ -4,15 +4,34 @@
 export class WorkerPool {
   #spawn;
   #idle = [];
+  #starting = []; // promises of workers started by warm(), not yet idle
 
   /** spawn(): a new client, initialised (spawnSweepWorker). */
   constructor(spawn) {
     this.#spawn = spawn;
   }
 
-  /** One worker: an idle one (the longest idle first), else a new one. */
+  /** One worker: an idle one (the longest idle first), else one being started by warm(), else a new one. */
   take() {
-    return this.#idle.length ? Promise.resolve(this.#idle.shift()) : this.#spawn();
+    if (this.#idle.length) return Promise.resolve(this.#idle.shift());
+    return this.#starting.shift() ?? this.#spawn();
+  }
+
+  /**
+   * Starts workers until `count` are idle or starting (e.g. at a click that waits for the demo walks:
+   * the wasm compiles meanwhile). A worker that fails to start is not kept.
+   */
+  warm(count) {
+    while (this.#idle.length + this.#starting.length < count) {
+      const starting = this.#spawn();
+      this.#starting.push(starting);
+      starting.catch(() => {}).finally(() => {
+        const at = this.#starting.indexOf(starting);
+        if (at < 0) return; // taken meanwhile: its taker has it
+        this.#starting.splice(at, 1);
+        starting.then((worker) => this.#idle.push(worker), () => {});
+      });
+    }
   }
 
   /** Workers done with their work (not terminated, nothing pending), kept for the next. */
@@ -24,8 +43,9 @@ export class WorkerPool {
     return this.#idle.length;
   }
 
-  /** Terminates the idle workers (e.g. when the data they hold are gone). */
+  /** Terminates the idle workers and those starting. */
   clear() {
     for (const worker of this.#idle.splice(0)) worker.terminate();
+    for (const starting of this.#starting.splice(0)) starting.then((worker) => worker.terminate(), () => {});
   }
 }

@@ -16,7 +16,7 @@ const fitIterations = 100;
 // origin: the AnalysisOrigin (analysis-origin.js): a run whose key is cached or shipped is shown from
 // there at once, unless those very results are on screen (the run is then live), or "Re-run live" asked.
 // onResult(result, settings, data) gets data.key and, for results not computed now, data.entry.
-// fitPool: {size(), spawn(), keep(workers)} (workers of sweep-worker.js): with size() > 1 the fit's
+// fitPool: {size(), spawn(), keep(workers), warm(count)} (workers of sweep-worker.js): with size() > 1 the fit's
 // starts run side by side on that many workers (fit-pool.js), then the session worker joins them (the
 // same results); keep() takes the workers back when their starts are done (Fig. 1 reuses them and their X).
 export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null, fitPool = null }) {
@@ -89,8 +89,11 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       status.textContent = problem;
       return;
     }
-    // A click while the demo walks are still being generated waits for all of them (not the few so far).
+    // A click while the demo walks are still being generated waits for all of them (not the few so far);
+    // the fit's workers start meanwhile.
     if (store.loading) {
+      const size = Math.min(fitRestarts, fitPool?.size() ?? 1);
+      if (size > 1) fitPool.warm?.(size);
       running = true;
       setRunEnabled(false);
       document.body.dataset.analysis = 'waiting';
