@@ -101,3 +101,49 @@ TEST(FootLock, TheKneeBendsAboutItsHingeAxis) {
         }
     }
 }
+
+// A target out of reach straightens the knee only as far as the styles' straightest knee
+// (LegChain::straightest): without it, reaching for a planted foot bent Bandai's knees backwards by
+// up to 27° (proud 1: 21°).
+TEST(FootLock, TheKneeStraightensNoFurtherThanTheStraightest) {
+    const Motion& motion = *corpus().inputs[0].motion;
+    const JointRoles roles = findJointRoles(motion);
+    const SkeletonTrack track = sampleSkeleton(motion, PositionChannels::AddToOffset);
+    const AnatomicalFrames frames = anatomicalFrames(motion, track, roles);
+    const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL))];
+    SynthesisDof dof;
+    dof.dof = {AngleJoint::KneeL, AngleComponent::Flexion};
+    dof.frames = frames.joints[static_cast<int>(AngleJoint::KneeL)];
+    dof.applied = true;
+    LegChain leg = detail::legChainOf(motion.joints, ankle, {dof});
+    ASSERT_EQ(leg.kneeDof, 0);
+    const auto flexionOf = [&](const SkeletonTrack& t) {
+        return anglesBetweenFrames(
+            AngleJoint::KneeL, t.rotation(0, leg.hip).toRotationMatrix() * dof.frames.parentLocal,
+            t.rotation(0, leg.knee).toRotationMatrix() * dof.frames.childLocal, dof.frames.side)[0];
+    };
+    int tried = 0;
+    for (int frame = 0; frame < motion.frameCount; frame += 5) {
+        const std::vector<double> start(motion.frame(frame), motion.frame(frame) + motion.channelCount);
+        const SkeletonTrack before = trackOf(motion, start);
+        const double flexion = flexionOf(before);
+        if (flexion < 20) continue;  // a bent knee, so that straightening it shows
+        ++tried;
+        std::vector<Eigen::Quaterniond> rotations(before.jointCount);
+        std::vector<Eigen::Vector3d> positions(before.jointCount);
+        for (int j = 0; j < before.jointCount; ++j) {
+            rotations[j] = before.rotation(0, j);
+            positions[j] = before.position(0, j);
+        }
+        // Far beyond the straight leg's reach, away from the hip.
+        const Eigen::Vector3d offset = 0.5 * (positions[ankle] - positions[leg.hip]);
+        std::vector<double> free = start, floored = start;
+        leg.straightest = -360;
+        detail::moveAnkle(motion.joints, leg, offset, free.data(), rotations, positions);
+        leg.straightest = flexion - 10;
+        detail::moveAnkle(motion.joints, leg, offset, floored.data(), rotations, positions);
+        EXPECT_LT(flexionOf(trackOf(motion, free)), flexion - 15) << "frame " << frame << ": the free knee straightens";
+        EXPECT_NEAR(flexionOf(trackOf(motion, floored)), flexion - 10, 1e-6) << "frame " << frame;
+    }
+    EXPECT_GT(tried, 3);
+}

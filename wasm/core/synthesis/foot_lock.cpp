@@ -2,6 +2,7 @@
 
 #include "euler.hpp"
 #include "flexion_setting.hpp"
+#include "portable_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,8 @@ void writeLocal(const Joint& joint, const Eigen::Quaterniond& local, double* cha
     for (int i = 0; i < 3; ++i) channels[columns[i]] = angles[i];
 }
 
+using portable::kPi;
+
 namespace {
 
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
@@ -26,7 +29,6 @@ double smoothstep(double t) { return t * t * (3 - 2 * t); }
 // their knees straightened, one-hot walks read back at VAF 0.945 (fearful); unpinned, a stance foot
 // floated (Bandai: 11 of 134 vectors lost the balance target).
 constexpr double kPinTolerance = 0.25;
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -43,11 +45,16 @@ LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vect
     leg.hip = hip;
     leg.knee = knee;
     leg.ankle = ankle;
-    for (const SynthesisDof& d : dofs) {
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+        const SynthesisDof& d = dofs[i];
         const bool kneeFlexion = (d.dof.joint == AngleJoint::KneeL || d.dof.joint == AngleJoint::KneeR) &&
                                  d.dof.component == AngleComponent::Flexion;
-        if (kneeFlexion && d.frames.available && d.frames.parentJoint == hip && d.frames.childJoint == knee)
+        if (kneeFlexion && d.frames.available && d.frames.parentJoint == hip && d.frames.childJoint == knee) {
             leg.hingeInHip = flexionAxis(d.dof.joint, d.frames.parentLocal, d.frames.side).normalized();
+            leg.kneeDof = static_cast<int>(i);
+            leg.kneeAngle = d.dof.joint;
+            leg.kneeFrames = d.frames;
+        }
     }
     return leg;
 }
@@ -124,7 +131,14 @@ void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eige
             const double spread = std::acos(std::clamp(((a * a + b * b - reach * reach) / 2 - A) / R, -1.0, 1.0));
             const auto wrapped = [](double x) { return std::remainder(x, 2 * kPi); };
             const double plus = wrapped(delta + spread), minus = wrapped(delta - spread);
-            kneeTurn = Eigen::AngleAxisd(std::abs(plus) < std::abs(minus) ? plus : minus, h);
+            double turn = std::abs(plus) < std::abs(minus) ? plus : minus;
+            // Turning the shank by φ about the flexion axis raises the flexion by φ: never below the
+            // straightest knee of the styles (nor straighter than the pose already is).
+            const double flexion = anglesBetweenFrames(
+                leg.kneeAngle, rotations[leg.hip].toRotationMatrix() * leg.kneeFrames.parentLocal,
+                rotations[leg.knee].toRotationMatrix() * leg.kneeFrames.childLocal, leg.kneeFrames.side)[0];
+            turn = std::max(turn, std::min(0.0, (leg.straightest - flexion) * kPi / 180));
+            kneeTurn = Eigen::AngleAxisd(turn, h);
         }
     } else {
         const Eigen::Vector3d bend = u.cross(v);

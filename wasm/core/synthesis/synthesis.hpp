@@ -84,6 +84,13 @@ struct LegChain {
     // when known: the lock then bends the knee about it only, as a hinge. Zero: about the plane of
     // thigh and shank, which on a nearly straight leg also twists the knee.
     Eigen::Vector3d hingeInHip = Eigen::Vector3d::Zero();
+    // With a hinge: the knee-flexion DoF (index into the model's dofs) and the straightest knee the
+    // lock may make (degrees of that DoF; the lowest of the styles' trajectories): reaching for a
+    // planted foot, the lock otherwise bent Bandai's knees backwards by up to 27°.
+    int kneeDof = -1;
+    AngleJoint kneeAngle = AngleJoint::KneeL;
+    AngleJointFrames kneeFrames;
+    double straightest = -360;
     bool valid() const { return ankle >= 0; }
 };
 
@@ -252,6 +259,9 @@ private:
     std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> footPointsOverCycle(
         const BlendedStyle& style, Eigen::Vector3d* carrierTravel = nullptr) const;
     void lockFeet(const BlendedStyle& style, double phase, double* channels) const;
+    // Style `style`'s (0 = neutral) modelled trajectories: dofs x (bandLimit + 1) coefficients, its
+    // DoF means in column 0.
+    Eigen::MatrixXcd styleTrajectories(int style) const;
     Eigen::Vector3d translationOf(int joint, const double* channels) const;
 
     SynthesisModel model_;

@@ -104,6 +104,24 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
     if (m.ground.available)
         for (int side = 0; side < 2; ++side)
             legs_[side] = detail::legChainOf(m.skeleton.joints, m.ground.feet[side][0].joint, m.dofs);
+    // The lock's straightest knee: the lowest knee flexion of the styles' trajectories (as poses set it).
+    std::vector<Eigen::MatrixXcd> trajectories;
+    for (LegChain& leg : legs_) {
+        if (leg.kneeDof < 0 || !m.dofs[leg.kneeDof].applied) continue;
+        if (trajectories.empty())
+            for (int s = 0; s <= m.styleCount(); ++s) trajectories.push_back(styleTrajectories(s));
+        leg.straightest = 360;
+        for (int s = 0; s <= m.styleCount(); ++s) {
+            const Eigen::MatrixXcd calibration = m.perStyle[s].flexionCalibration.transpose();
+            const Eigen::MatrixXcd trajectory = trajectories[s].transpose();
+            constexpr int kPhases = 256;
+            for (int k = 0; k < kPhases; ++k) {
+                const double phase = static_cast<double>(k) / kPhases;
+                leg.straightest = std::min(leg.straightest, columnSeries(trajectory, leg.kneeDof, phase) +
+                                                                columnSeries(calibration, leg.kneeDof, phase));
+            }
+        }
+    }
     // A foot whose own joints (or those below) are modelled DoFs follows the model instead.
     for (int side = 0; side < 2; ++side) {
         const int ankle = legs_[side].ankle;
@@ -141,37 +159,14 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     if (!(b.cycleSeconds > 0))
         throw std::invalid_argument("synthesis: these style values give a cycle duration of " +
                                     std::to_string(b.cycleSeconds) + " s (the blend is extrapolated too far)");
-    const Eigen::VectorXd means = mix(&StyleTables::dofMeans);
-    const int dofs = static_cast<int>(m.dofs.size()), n = m.sources.count(), K = m.sources.bandLimit();
-    const double period = m.sources.period;
     b.flexionCalibration = mix(&StyleTables::flexionCalibration);
     // Each style's modelled trajectories (its fitted weights and delays), blended linearly. Blending the delays instead
     // mixed the phases of sources that trade delay for weight between styles, and the legs of blends stepped as little
-    // as a quarter stride.
-    const auto trajectories = [&](const Eigen::VectorXd& weights, const Eigen::VectorXd& delays) {
-        Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(dofs, K + 1);
-        for (int d = 0; d < dofs; ++d)
-            for (int j = 0; j < n; ++j) {
-                const int p = d * n + j;
-                const cd step = std::polar(1.0, -2.0 * kPi * delays[p] / period);
-                cd ramp = step;
-                for (int k = 1; k <= K; ++k) {
-                    out(d, k) += weights[p] / period * m.sources.coefficients(j, k) * ramp;
-                    ramp *= step;
-                }
-            }
-        return out;
-    };
-    const auto styleWeightsOf = [&](int style) -> Eigen::VectorXd {
-        if (styleWeights) return m.perStyle[style].weights;
-        return style == 0 ? m.neutralWeights : Eigen::VectorXd(m.neutralWeights + m.styleEffects.col(style - 1));
-    };
-    const Eigen::MatrixXcd neutral = trajectories(styleWeightsOf(0), m.perStyle[0].delays);
+    // as a quarter stride. (Column 0, the DoF means, blends with them.)
+    const Eigen::MatrixXcd neutral = styleTrajectories(0);
     b.dofCoefficients = neutral;
     for (int k = 0; k < m.styleCount(); ++k)
-        if (e[k] != 0)
-            b.dofCoefficients += e[k] * (trajectories(styleWeightsOf(k + 1), m.perStyle[k + 1].delays) - neutral);
-    b.dofCoefficients.col(0) = means.cast<cd>();
+        if (e[k] != 0) b.dofCoefficients += e[k] * (styleTrajectories(k + 1) - neutral);
     // Row-major access in pose(): transpose once so each row's coefficients are contiguous.
     b.channelCoefficients.transposeInPlace();
     b.dofCoefficients.transposeInPlace();
@@ -181,6 +176,30 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     applyGroundContact(b);
     applyFootLock(b);
     return b;
+}
+
+Eigen::MatrixXcd Synthesizer::styleTrajectories(int style) const {
+    const SynthesisModel& m = model_;
+    const StyleTables& t = m.perStyle[style];
+    const int dofs = static_cast<int>(m.dofs.size()), n = m.sources.count(), K = m.sources.bandLimit();
+    const double period = m.sources.period;
+    Eigen::VectorXd weights = t.weights;
+    if (weights.size() == 0)  // model files written before the styles' own weights
+        weights = style == 0 ? m.neutralWeights : Eigen::VectorXd(m.neutralWeights + m.styleEffects.col(style - 1));
+    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(dofs, K + 1);
+    for (int d = 0; d < dofs; ++d) {
+        out(d, 0) = t.dofMeans[d];
+        for (int j = 0; j < n; ++j) {
+            const int p = d * n + j;
+            const cd step = std::polar(1.0, -2.0 * kPi * t.delays[p] / period);
+            cd ramp = step;
+            for (int k = 1; k <= K; ++k) {
+                out(d, k) += weights[p] / period * m.sources.coefficients(j, k) * ramp;
+                ramp *= step;
+            }
+        }
+    }
+    return out;
 }
 
 double Synthesizer::dofValue(const BlendedStyle& b, int dof, double phase) const {
