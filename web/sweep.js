@@ -103,8 +103,11 @@ export class BackgroundSweep {
         spawn: async () => {
           if (this.#clients !== mine) throw new Error('cancelled');
           const client = await this.#pool.take();
+          if (this.#clients !== mine) { // cancelled while it started: not one of the terminated
+            client.terminate();
+            throw new Error('cancelled');
+          }
           mine.push(client);
-          if (this.#clients !== mine) throw new Error('cancelled');
           return client;
         },
         allowed: busy,
