@@ -208,6 +208,7 @@ const analysis = wireAnalysis($('analysis-panel'), {
   emotionsRoot: $('emotions-panel'),
   getClient,
   store,
+  onLiveRun: () => sweep.cancel(), // an earlier Fig. 1 would take the cores the new fit needs
   fitPool: { size: () => fitPoolSize(), spawn: () => workerPool.take(), keep: (workers) => workerPool.give(workers), warm: (count) => workerPool.warm(count) },
   origin,
   onResult: async (result, settings, { key = null, entry = null, ...data }) => {

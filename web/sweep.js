@@ -138,7 +138,7 @@ export class BackgroundSweep {
       this.#offerValidation(holder, sessionClient, settings, rows, onValidation, matrix);
       return rows;
     } catch (error) {
-      if (error.message !== 'cancelled') note.textContent = `The sweep failed: ${error.message}`;
+      note.textContent = error.message === 'cancelled' ? `${what}: stopped.` : `The sweep failed: ${error.message}`;
       return null;
     } finally {
       if (this.#clients === mine) this.cancel();

@@ -19,7 +19,8 @@ const fitIterations = 100;
 // fitPool: {size(), spawn(), keep(workers), warm(count)} (workers of sweep-worker.js): with size() > 1 the fit's
 // starts run side by side on that many workers (fit-pool.js), then the session worker joins them (the
 // same results); keep() takes the workers back when their starts are done (Fig. 1 reuses them and their X).
-export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null, fitPool = null }) {
+// onLiveRun(): a live fit starts (the page stops an earlier Fig. 1 then: the fit the sliders wait for first).
+export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWorker, onResult, otherRunButtons = [], origin = null, fitPool = null, onLiveRun = () => {} }) {
   const $ = parts(root, emotionsRoot);
   const form = $('analysis-form');
   const run = $('run-analysis');
@@ -125,6 +126,7 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
       return;
     }
     rerunLive.hidden = true;
+    onLiveRun();
     cancel.disabled = false;
     bar.hidden = false;
     bar.max = 1;
