@@ -65,8 +65,10 @@ int main() {
     const AnalysisResult analysis = analyse(inputs, options);
     const double analysisSeconds = std::chrono::duration<double>(Clock::now() - buildStart).count();
     const auto modelStart = Clock::now();
-    const Synthesizer synthesizer(buildSynthesisModel(analysis, inputs));
+    SynthesisModel built = buildSynthesisModel(analysis, inputs);
     const double modelSeconds = std::chrono::duration<double>(Clock::now() - modelStart).count();
+    built.ground.lockFeet = false;  // the free-feet rows; the locked ones (the default) below
+    const Synthesizer synthesizer(std::move(built));
     const SynthesisModel& m = synthesizer.model();
     Eigen::VectorXd e = Eigen::VectorXd::Zero(m.styleCount());
     e[1] = 1.2;

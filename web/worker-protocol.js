@@ -7,7 +7,7 @@
 /** The session worker (worker.js): files, analysis, synthesis model. */
 export const sessionMethods = Object.freeze([
   'init', 'addFile', 'loadDemo', 'analyse', 'loadModel', 'synthCycle', 'synthBvh', 'synthCsv', 'synthMotion', 'compareTrial',
-  'gaitSummary', 'datasetMatrix', 'modelJson', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer', 'labelFiles',
+  'gaitSummary', 'datasetMatrix', 'modelJson', 'lockEffect', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer', 'labelFiles',
 ]);
 
 /** The stimulus studio's worker (studio/stimulus-worker.js): one StimulusStudio per model. */

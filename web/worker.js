@@ -147,8 +147,18 @@ const handlers = {
   },
 
   // A saved model (anechoic-lab-model JSON): the sliders run on it without any data loaded.
-  async loadModel({ text }) {
-    return { model: useModel(await wasm(), text) };
+  // A share link's model also brings the sender's foot lock for its slider values (`lock`, the
+  // sender's lockEffect; `styles`: {name: value}), used in place of this model's own for them.
+  async loadModel({ text, styles = null, lock = null }) {
+    const model = useModel(await wasm(), text);
+    if (lock) synthesizer.shareLock(model.styles.map((s) => styles?.[s] ?? 0), lock);
+    return { model };
+  },
+
+  // What the foot lock changes in the walk of these values (Synthesizer.lockEffect), for share links.
+  async lockEffect({ styleValues }) {
+    const effect = synthesizerOrThrow().lockEffect(styleValues);
+    return { ...effect, transfer: [effect.data.buffer] };
   },
 
   // One synthesised cycle for the viewer (framesPerCycle x points x 3) and its plausibility report (same poses).

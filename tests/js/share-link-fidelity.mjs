@@ -13,11 +13,17 @@ export function styleVectors(styles) {
 }
 
 /** Worst differences of `shared` from `original` (two Synthesizer handles) over the style vectors;
- *  pelvis: the point of the joint that carries the body (the model's skeleton.translationJoint). */
-export function stimulusDifference(original, shared, pelvisPoint = 0) {
+ *  pelvis: the point of the joint that carries the body (the model's skeleton.translationJoint).
+ *  The feet are locked by default, and the lock's stance decisions are thresholds of the model
+ *  that a lossy packing moves: a share link carries the sender's lock for its walk, so `shared`
+ *  is given `lock(e)` (the sender's lockEffect for e, by default straight from `original`) before
+ *  each vector e is compared; lock = null compares each model's own lock. */
+export function stimulusDifference(original, shared, { pelvisPoint = 0, vectors = styleVectors(original.styles()), lock = (e) => original.lockEffect(e) } = {}) {
   const points = original.pointCount();
   const worst = { poseCm: 0, rootPath: 0, stride: 0, cycleSeconds: 0, where: '' };
-  for (const { name, e } of styleVectors(original.styles())) {
+  for (const { name, e } of vectors) {
+    const effect = lock?.(e);
+    if (effect?.rows > 0) shared.shareLock(e, effect);
     const a = original.pointPositions(e, framesPerCycle), b = shared.pointPositions(e, framesPerCycle);
     let low = Infinity, high = -Infinity, pose = 0, root = 0;
     for (let f = 0; f < framesPerCycle; ++f) {

@@ -58,8 +58,9 @@ for (const [name, text] of models) {
   for (const [section, bytes] of cost) console.log(`  ${section.padEnd(40)} ${String(bytes).padStart(6)} B deflated`);
   const original = wasm.synthesizerFromJson(text);
   const shared = wasm.synthesizerFromJson(readShareLink(link.slice(9)).model);
-  const d = stimulusDifference(original, shared, JSON.parse(text).skeleton.translationJoint);
-  console.log(`  poses within ${d.poseCm.toFixed(3)} cm of a 1.7 m body (worst: ${d.where}), root path within ${(100 * d.rootPath).toFixed(2)}% of the stride (stride vector ${(100 * d.stride).toFixed(2)}%), cycle duration within ${(100 * d.cycleSeconds).toFixed(4)}%`);
+  const d = stimulusDifference(original, shared, { pelvisPoint: JSON.parse(text).skeleton.translationJoint });
+  const own = stimulusDifference(original, shared, { pelvisPoint: JSON.parse(text).skeleton.translationJoint, lock: null });
+  console.log(`  poses within ${d.poseCm.toFixed(3)} cm of a 1.7 m body (worst: ${d.where}), root path within ${(100 * d.rootPath).toFixed(2)}% of the stride (stride vector ${(100 * d.stride).toFixed(2)}%), cycle duration within ${(100 * d.cycleSeconds).toFixed(4)}%; with the receiver's own foot lock ${own.poseCm.toFixed(3)} cm (worst: ${own.where})`);
   original.delete();
   shared.delete();
 }

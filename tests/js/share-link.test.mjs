@@ -1,7 +1,8 @@
 // Share links (web/exports/share-link.js, model-pack.js) under Node with the real wasm module:
-// the version 3 link opens the same stimulus (styles, view; poses within 1 cm of a 1.7 m body
-// relative to the pelvis for neutral, each style and a blend, cycle duration within 1%), its size
-// stays under the measured 8.3 k characters with margin (tests/js/share-link-measure.mjs prints
+// the version 4 link opens the same stimulus (styles, view; poses within 1 cm of a 1.7 m body
+// relative to the pelvis for neutral, each style and a blend, each from its own link, which
+// carries the sender's foot lock for it; cycle duration within 1%), its size stays under the
+// measured characters with margin (tests/js/share-link-measure.mjs prints
 // the figures), version 1 and 2 links still open, and a damaged link says so.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -9,7 +10,8 @@ import { deflateSync, strToU8 } from 'fflate';
 import { loadWasm } from '../support/wasm.mjs';
 import { makeShareLink, readShareLink } from '../../web/exports/share-link.js';
 import { packModel } from '../../web/exports/model-pack.js';
-import { stimulusDifference } from './share-link-fidelity.mjs';
+import { packModelV3 } from '../../web/exports/model-pack-v3.js';
+import { stimulusDifference, styleVectors } from './share-link-fidelity.mjs';
 
 let wasm;
 let synthesizer;
@@ -28,22 +30,39 @@ before(async () => {
 
 test('a packed share link opens the same stimulus and is a few per cent of the deflated model', () => {
   const view = { mode: 'points', view: '45', inPlace: false, speed: 1.5, dotSize: 2, lines: true, pointJoints: ['Head', 'LeftHand'] };
-  const link = makeShareLink({ model, styles: { angry: 0.5, sad: -0.25 }, view }, `${base}#old`);
+  const styles = synthesizer.styles();
+  const vectorOf = (named) => styles.map((s) => named[s] ?? 0);
+  const linkOf = (named) => makeShareLink({ model, styles: named, view, lock: synthesizer.lockEffect(vectorOf(named)) }, `${base}#old`);
+  const link = linkOf({ angry: 0.5, sad: -0.25 });
   assert.ok(link.startsWith(`${base}#share=`));
   const state = readShareLink(link.slice(base.length));
   assert.deepEqual(state.styles, { angry: 0.5, sad: -0.25 });
   assert.deepEqual(state.view, view);
+  // The feet are locked by default: the link carries the lock's effect on its walk, 256 samples of
+  // the legs' hip, knee and ankle rotation channels.
+  assert.equal(state.lock.rows, 256);
+  assert.equal(state.lock.cols, 18);
 
   const chars = link.length - base.length;
-  assert.ok(chars < 9_500, `link ${chars} chars`);
+  assert.ok(chars < 11_500, `link ${chars} chars`);  // measured 10.3-11.1 k (8.5 k of it the model)
 
   const shared = wasm.synthesizerFromJson(state.model);
   assert.deepEqual(shared.styles(), synthesizer.styles());
   assert.deepEqual(Array.from(shared.pointParents()), Array.from(synthesizer.pointParents()));
-  const difference = stimulusDifference(synthesizer, shared);
+  // Each vector's own link (neutral, each style, a blend), then this link's vector.
+  const named = (e) => Object.fromEntries(styles.map((s, i) => [s, e[i]]));
+  const lockOfLink = (e) => readShareLink(linkOf(named(e)).slice(base.length)).lock;
+  const vectors = [...styleVectors(styles), { name: 'the link\'s', e: vectorOf(state.styles) }];
+  const difference = stimulusDifference(synthesizer, shared, { vectors, lock: lockOfLink });
   assert.ok(difference.poseCm < 1, `poses differ by ${difference.poseCm} cm (${difference.where})`);
   assert.ok(difference.cycleSeconds < 0.01, `cycle duration differs by ${difference.cycleSeconds}`);
   assert.ok(difference.rootPath < 0.025, `root path differs by ${difference.rootPath} of the stride`);
+  // Why the lock travels: the receiver's own lock on the packed model plants feet elsewhere
+  // (measured 1.7-6.1 cm on this model before the lock travelled).
+  const reopened = wasm.synthesizerFromJson(state.model);
+  const own = stimulusDifference(synthesizer, reopened, { vectors, lock: null });
+  assert.ok(own.poseCm > 1, `the receiver's own lock: ${own.poseCm} cm`);
+  reopened.delete();
   // The plausibility readout's data range (the recorded cycles' spread) travels with the link.
   const neutral = synthesizer.styles().map(() => 0);
   const [before, after] = [synthesizer, shared].map((s) => JSON.parse(s.reportedCycle(neutral, 40).report).data);
@@ -53,7 +72,7 @@ test('a packed share link opens the same stimulus and is a few per cent of the d
   shared.delete();
 });
 
-test('version 1 and 2 links still open; a damaged link says so', () => {
+test('version 1 to 3 links still open; a damaged link says so', () => {
   const state = { v: 1, model, styles: { happy: 1 }, view: { mode: 'mannequin' } };
   const packed = Buffer.from(deflateSync(strToU8(JSON.stringify(state)), { level: 9 })).toString('base64url');
   assert.deepEqual(readShareLink(`#share=${packed}`), state);
@@ -70,6 +89,16 @@ test('version 1 and 2 links still open; a damaged link says so', () => {
   const reopened = wasm.synthesizerFromJson(opened.model);
   assert.ok(stimulusDifference(synthesizer, reopened).poseCm < 1);
   reopened.delete();
+  // Version 3: the same layout with model-pack-v3.js bytes and no lock.
+  const v3 = packModelV3(model);
+  const bytes3 = new Uint8Array(5 + head.length + v3.length);
+  bytes3.set(bytes.subarray(0, 5 + head.length));
+  bytes3[0] = 3;
+  bytes3.set(v3, 5 + head.length);
+  const opened3 = readShareLink(`#share=${Buffer.from(deflateSync(bytes3, { level: 9 })).toString('base64url')}`);
+  assert.deepEqual(opened3.styles, { sad: 1 });
+  assert.equal(opened3.lock, undefined);
+  assert.ok(JSON.parse(opened3.model).perStyle.length > 1);
   const link = makeShareLink({ model, styles: {}, view: {} }, base);
   assert.throws(() => readShareLink(link.slice(base.length, -200)), /damaged/);
   assert.equal(readShareLink('#other'), null);

@@ -363,6 +363,10 @@ export interface Synthesizer {
   reportedCycle(styleValues: ArrayLike<number>, framesPerCycle: number): { positions: Float64Array; report: string };
   /** The plausibility report (JSON text) of the walk toBvh(styleValues, cycles, fps) writes. */
   report(styleValues: ArrayLike<number>, cycles: number, fps: number): string;
+  /** What the foot lock changes in the walk of these values: samples (rows) x the legs' hip, knee and ankle rotation channels (cols), degrees, row-major; 0 rows with free feet. For share links. */
+  lockEffect(styleValues: ArrayLike<number>): { rows: number; cols: number; data: Float64Array };
+  /** From now on the walk of exactly these values uses `effect` (the sender's lockEffect) in place of this model's own lock. */
+  shareLock(styleValues: ArrayLike<number>, effect: { rows: number; cols: number; data: ArrayLike<number> }): void;
   /** The model as an anechoic-lab-model version 1 JSON document. */
   toJson(): string;
   notes(): string[];
@@ -535,8 +539,8 @@ export interface AnechoicModule {
   reconstructCycle(motion: Motion, name: string, options: Partial<Pick<DatasetOptions, 'dofs' | 'samples' | 'selection'>> & { unitScale?: number; useLoopingClips?: boolean; roles?: Record<string, string | null> | null }, sampleOfTrial: number, reconstructions: Matrix[]): CycleReconstruction;
   /** A saved model; refuses other formats and newer versions. Caller deletes the result. */
   synthesizerFromJson(text: string): Synthesizer;
-  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics; meanSkeleton: bone offsets averaged over the trials; keepDataStride: a cycle travels the data's stride instead of the legs' own). Caller deletes. */
-  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number; meanSkeleton?: boolean; keepDataStride?: boolean }): Synthesizer;
+  /** Runs the analysis (dofs, samples, labelPattern, neutralStyle, sources, positive, restarts, maxIterations, seed, gamma) and builds the model (referenceTrial, harmonics; meanSkeleton: bone offsets averaged over the trials; keepDataStride: a cycle travels the data's stride instead of the legs' own; freeFeet: no foot lock, which is on by default). Caller deletes. */
+  buildSynthesizer(motions: Motion[], names: string[], options: Partial<AnalysisOptions> & { referenceTrial?: number; harmonics?: number; meanSkeleton?: boolean; keepDataStride?: boolean; freeFeet?: boolean }): Synthesizer;
 }
 
 export default function createAnechoicModule(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<AnechoicModule>;

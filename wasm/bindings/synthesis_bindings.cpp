@@ -85,6 +85,18 @@ public:
             return plausibilityJson(plausibilityReport(synthesizer_, e, synthesizer_.motion(e, cycles, fps)));
         });
     }
+    // What the foot lock changes in the walk of these style values: {rows: samples, cols: leg
+    // channels, data} (degrees), for a share link; shareLock(e, that) puts it in place of this
+    // model's own lock for exactly those values (the link's receiver).
+    val lockEffect(const val& styleValues) const {
+        return guarded([&] { return matrixToJs(synthesizer_.lockEffect(synthesizer_.blend(values(styleValues)))); });
+    }
+    void shareLock(const val& styleValues, const val& effect) {
+        guarded([&] {
+            synthesizer_.shareLock(values(styleValues),
+                                   matrixFromJs(effect["data"], effect["rows"].as<int>(), effect["cols"].as<int>()));
+        });
+    }
     std::string toJson() const {
         return guarded([&] { return synthesisModelToJson(synthesizer_.model()); });
     }
@@ -107,8 +119,9 @@ SynthesizerHandle* synthesizerFromJson(const std::string& text) {
 }
 
 // options: the analysis' dataset and separation options (options_from_js.hpp) and gamma; plus referenceTrial,
-// harmonics, meanSkeleton (bone offsets averaged over the trials) and keepDataStride (a cycle travels the data's
-// stride) of the synthesis. Roles and labels are found automatically (labels from the names).
+// harmonics, meanSkeleton (bone offsets averaged over the trials), keepDataStride (a cycle travels the data's
+// stride) and freeFeet (no foot lock) of the synthesis. Roles and labels are found automatically (labels from the
+// names).
 SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const val& o) {
     return guarded([&] {
         AnalysisOptions a;
@@ -129,6 +142,7 @@ SynthesizerHandle* buildSynthesizer(const val& motions, const val& names, const 
                                         std::nullopt, ""});
         SynthesisModel model = buildSynthesisModel(analyse(inputs, a), inputs, s);
         if (has(o, "keepDataStride")) model.ground.keepDataStride = o["keepDataStride"].as<bool>();
+        if (has(o, "freeFeet")) model.ground.lockFeet = !o["freeFeet"].as<bool>();
         return new SynthesizerHandle(std::move(model));
     });
 }
@@ -150,6 +164,8 @@ EMSCRIPTEN_BINDINGS(synthesis) {
         .function("motion", &SynthesizerHandle::motion)
         .function("reportedCycle", &SynthesizerHandle::reportedCycle)
         .function("report", &SynthesizerHandle::report)
+        .function("lockEffect", &SynthesizerHandle::lockEffect)
+        .function("shareLock", &SynthesizerHandle::shareLock)
         .function("toJson", &SynthesizerHandle::toJson)
         .function("notes", &SynthesizerHandle::notes);
     emscripten::function("synthesizerFromJson", &synthesizerFromJson, emscripten::allow_raw_pointers());

@@ -81,7 +81,7 @@ struct Settings {
     std::string out, points, modelOut;
     std::vector<std::pair<std::string, double>> styles;
     double cycles = synthesisLimits().defaultCycles, fps = synthesisLimits().defaultFps;
-    bool fitting = false, keepDataStride = false, lockFeet = false, report = false, json = false;
+    bool fitting = false, keepDataStride = false, lockFeet = false, freeFeet = false, report = false, json = false;
     AnalysisOptions analysis;
     SynthesisOptions synthesis;
     LabelSource labels;
@@ -92,7 +92,7 @@ OptionParser synthOptions(Settings& s) {
     OptionParser parser(
         "synth",
         "usage: anechoic synth MODEL.json [--style NAME=VALUE]... [--cycles C] [--fps F] [--keep-data-stride]\n"
-        "                      [--lock-feet] [--report] [--json] --out WALK.bvh\n"
+        "                      [--free-feet] [--report] [--json] --out WALK.bvh\n"
         "                      [--points WALK.csv]\n"
         "       anechoic synth --fit FILES... --model-out MODEL.json [--sources N] [--seed S] [--reference I] "
         "[--mean-skeleton]",
@@ -123,8 +123,11 @@ OptionParser synthOptions(Settings& s) {
         .flag("--keep-data-stride", s.keepDataStride,
               "a cycle travels the data's mean stride (default: the stride the legs make, feet planted)")
         .flag("--lock-feet", s.lockFeet,
-              "stance feet locked by a leg IK, swing feet clear the ground (hip and knee flexions\n"
-              "then leave the model's values)")
+              "the default: stance feet locked by a leg IK, flat on the ground, swing feet clear it\n"
+              "(hip and knee flexions then leave the model's values a little)")
+        .flag("--free-feet", s.freeFeet,
+              "no foot lock: hip and knee follow the model's values exactly and the feet may slide\n"
+              "(the ground contact still carries the body with the planted foot)")
         .flag("--report", s.report,
               "print the walk's plausibility report: foot slip, penetration, swing clearance, step\n"
               "symmetry, stride and speed against the data, joints outside the styles' range\n"
@@ -198,6 +201,7 @@ int synth(const std::vector<std::string>& args) {
                 throw UsageError("--fit needs FILES and --model-out MODEL.json");
         } else {
             if (positionals.empty()) throw UsageError("no model file given");
+            if (s.lockFeet && s.freeFeet) throw UsageError("--lock-feet and --free-feet contradict each other");
             if (positionals.size() > 1)
                 throw UsageError("one model file only (got '" + positionals[0] + "' and '" + positionals[1] + "')");
             if (s.out.empty() && s.points.empty())
@@ -216,7 +220,7 @@ int synth(const std::vector<std::string>& args) {
         }
         SynthesisModel model = synthesisModelFromJson(text, modelPath);
         if (s.keepDataStride) model.ground.keepDataStride = true;
-        if (s.lockFeet) model.ground.lockFeet = true;
+        model.ground.lockFeet = !s.freeFeet;
         const Synthesizer synthesizer(std::move(model));
         const Eigen::VectorXd e = styleValuesFrom(synthesizer.model(), s.styles);
         const Motion walk = synthesizer.motion(e, s.cycles, s.fps);

@@ -94,7 +94,7 @@ export class SynthesisPanel extends EventTarget {
 
   /** Opens a share link's state ({model, styles, view}): the model, its slider values and the view. */
   async openShared(state) {
-    const { model } = await this.#getClient().call('loadModel', { text: state.model });
+    const { model } = await this.#getClient().call('loadModel', { text: state.model, styles: state.styles, lock: state.lock });
     await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0), { kind: 'link', text: state.model });
     this.#presentation.applyViewState(state.view ?? {});
   }
@@ -165,7 +165,9 @@ export class SynthesisPanel extends EventTarget {
 
   async #copyShareLink() {
     const { text } = await this.#getClient().call('modelJson');
-    const link = makeShareLink({ model: text, styles: this.sliders.named, view: this.#presentation.viewState() });
+    // The walk's foot lock travels with it: the receiver's model (packed, lossy) would plant feet differently.
+    const lock = await this.#getClient().call('lockEffect', { styleValues: this.sliders.values });
+    const link = makeShareLink({ model: text, styles: this.sliders.named, view: this.#presentation.viewState(), lock });
     await navigator.clipboard?.writeText(link).catch(() => {});
     const output = this.#$('share-output');
     output.textContent = `Link of ${(link.length / 1024).toFixed(1)} kB copied: ${link.slice(0, 80)}…`;

@@ -37,8 +37,19 @@ const AnalysisResult& analysis() {
     return result;
 }
 
+// The default: feet locked (GroundContact::lockFeet).
 const Synthesizer& synthesizer() {
     static const Synthesizer s(buildSynthesisModel(analysis(), corpus().inputs));
+    return s;
+}
+
+// Free feet: hip and knee carry the model's values exactly (the foot lock moves them).
+SynthesisModel freeFeet(SynthesisModel m) {
+    m.ground.lockFeet = false;
+    return m;
+}
+const Synthesizer& freeSynthesizer() {
+    static const Synthesizer s(freeFeet(synthesizer().model()));
     return s;
 }
 
@@ -165,7 +176,10 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
     const SynthesisModel& m = s.model();
     ASSERT_TRUE(m.ground.available);
     ASSERT_FALSE(m.ground.keepDataStride);
-    SynthesisModel variant = m;
+    ASSERT_TRUE(m.ground.lockFeet);  // the default
+    // The ground contact alone (free feet), then with the data's stride, then without it.
+    SynthesisModel variant = freeFeet(m);
+    const Synthesizer free(variant);
     variant.ground.keepDataStride = true;
     const Synthesizer dataStride(variant);
     variant.ground.available = false;
@@ -174,9 +188,9 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
         const FootSlip before =
             stanceFootSlip(constantSpeed.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
         const FootSlip kept = stanceFootSlip(dataStride.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
-        const Motion walk = s.motion(e, 3, 120);
+        const Motion walk = free.motion(e, 3, 120);
         const FootSlip after = stanceFootSlip(walk, m.positionsReplaceOffsets, metresPerUnit);
-        const Eigen::Vector3d legs = s.stride(e), data = constantSpeed.stride(e);
+        const Eigen::Vector3d legs = free.stride(e), data = constantSpeed.stride(e);
         std::cout << "[ synthesis ] " << name << ": stance-foot slip median " << 100 * after.median << " cm/s (90% "
                   << 100 * after.p90 << "); keeping the data's stride " << 100 * kept.median << " cm/s (90% "
                   << 100 * kept.p90 << "); constant root speed " << 100 * before.median << " cm/s (90% "
@@ -184,8 +198,9 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
                   << std::hypot(legs.x(), legs.z()) / std::hypot(data.x(), data.z()) << "\n";
         EXPECT_LT(after.median, bound) << name;
         // A whole cycle travels exactly stride(e): the legs' stride, or the data's when kept.
-        const Eigen::Vector3d travel = travelPerCycle(s, e), keptTravel = travelPerCycle(dataStride, e);
+        const Eigen::Vector3d travel = travelPerCycle(free, e), keptTravel = travelPerCycle(dataStride, e);
         EXPECT_NEAR((travel - legs).norm(), 0.0, 1e-9 * (1 + legs.norm())) << name;
+        EXPECT_NEAR((travelPerCycle(s, e) - s.stride(e)).norm(), 0.0, 1e-9 * (1 + legs.norm())) << name;
         EXPECT_NEAR(keptTravel.x(), data.x(), 1e-9 * (1 + data.norm())) << name;
         EXPECT_NEAR(keptTravel.z(), data.z(), 1e-9 * (1 + data.norm())) << name;
         EXPECT_GT(std::hypot(legs.x(), legs.z()), 0.2 * m.ground.legLength) << name;
@@ -204,11 +219,8 @@ void expectPlantedFeet(const Synthesizer& s, const std::vector<std::pair<std::st
             worst = std::max(worst, std::abs(lowest));
         }
         EXPECT_LT(worst, 0.01 * m.ground.legLength) << name;
-        // Feet locked by the leg IK: the stance foot's short slips (the 90th percentile) shrink.
-        SynthesisModel lockedModel = m;
-        lockedModel.ground.lockFeet = true;
-        const Synthesizer locked(lockedModel);
-        const FootSlip lockedSlip = stanceFootSlip(locked.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
+        // Feet locked by the leg IK (the default): the stance foot's short slips (the 90th percentile) shrink.
+        const FootSlip lockedSlip = stanceFootSlip(s.motion(e, 3, 120), m.positionsReplaceOffsets, metresPerUnit);
         std::cout << "[ synthesis ] " << name << ": feet locked: slip median " << 100 * lockedSlip.median
                   << " cm/s (90% " << 100 * lockedSlip.p90 << ")\n";
         EXPECT_LT(lockedSlip.median, bound) << name;
@@ -240,13 +252,11 @@ TEST(Synthesis, ModelHoldsEveryStyleAndAppliesEveryFlexion) {
 TEST(Synthesis, OneHotReproducesTheStyleMeanReconstructedCycle) {
     const AnalysisResult& r = analysis();
     const int N = r.dataset.samples;
-    // Also with the feet locked (issue #15, item 5: one-hot styles keep VAF >= 0.95 on the exported
-    // walk; the lock's IK moves hip and knee off the model: fearful 0.945 with the stance foot
-    // pinned at its planted height, 0.960 with the pin's quarter-band tolerance).
-    SynthesisModel lockedModel = synthesizer().model();
-    lockedModel.ground.lockFeet = true;
-    const Synthesizer locked(lockedModel);
-    for (const Synthesizer* s : {&synthesizer(), &locked})
+    // With free feet and with the feet locked, the default (issue #15, item 5: one-hot styles keep
+    // VAF >= 0.95 on the exported walk; the lock's IK moves hip and knee off the model: fearful
+    // 0.945 with the stance foot pinned at its planted height, 0.960 with the pin's quarter-band tolerance).
+    const Synthesizer& locked = synthesizer();
+    for (const Synthesizer* s : {&freeSynthesizer(), &locked})
         for (int style = -1; style < s->model().styleCount(); ++style) {
             const BlendedStyle b = s->blend(oneHot(style));
             const Eigen::MatrixXd expected = meanReconstructedCycle(styleName(style));
@@ -320,7 +330,7 @@ TEST(Synthesis, EachModelledDofFollowsTheStyleMeanCycle) {
 }
 
 TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
-    const Synthesizer& s = synthesizer();
+    const Synthesizer& s = freeSynthesizer();
     const SynthesisModel& m = s.model();
     const BlendedStyle b = s.blend(oneHot(1) * 1.5 - oneHot(3) * 0.5);
     Motion walk = s.motion(b.styleValues, 1, 60);
@@ -340,7 +350,7 @@ TEST(Synthesis, PosesCarryTheModelledFlexionsExactly) {
 }
 
 TEST(Synthesis, SynthesisedWalkGivesBackItsWeights) {
-    const Synthesizer& s = synthesizer();
+    const Synthesizer& s = freeSynthesizer();
     const AnalysisResult& r = analysis();
     SeparationOptions fit = anechoic::testing::quickAnalysisOptions().separation;
     for (int style : {-1, 1, 2}) {  // neutral, and two emotions
@@ -527,9 +537,8 @@ TEST(Synthesis, StanceFootStaysPlanted) {
 // 274 cm/s; now 0.2 / 2). Measured here on one take per actor (about 1 s of CPU).
 TEST(Synthesis, StanceFootIsFlat) {
     // The corpus's 13 actors (the 3-actor corpus's model keeps the feet flat without it).
-    SynthesisModel locked = actors().model;
-    locked.ground.lockFeet = true;
-    const Synthesizer s(std::move(locked));
+    const Synthesizer s(actors().model);
+    ASSERT_TRUE(s.model().ground.lockFeet);  // the default
     const SynthesisModel& m = s.model();
     const double L = m.ground.legLength;
     for (int style = -1; style < m.styleCount(); ++style) {
@@ -610,11 +619,9 @@ TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
                                      .trials[0]
                                      .gait.unitScale;
     expectPlantedFeet(s, slipWalks(s.model(), "angry", "sad"), metresPerUnit, 0.05);
-    // Issue #15, item 5, with the feet locked, by the issue's own measure (plausibility.hpp, the
+    // Issue #15, item 5, by default (feet locked), by the issue's own measure (plausibility.hpp, the
     // three.js measure to 0.0015 cm/s) on 6 cycles at 60 fps: the issue's vectors within [0, 1].
-    SynthesisModel lockedModel = s.model();
-    lockedModel.ground.lockFeet = true;
-    const Synthesizer locked(lockedModel);
+    const Synthesizer& locked = s;
     const std::vector<std::vector<std::pair<std::string, double>>> vectors = {
         {}, {{"angry", 1.0}}, {{"old", 1.0}}, {{"angry", 0.5}, {"sad", 0.5}}, {{"proud", 0.5}, {"old", 0.5}}};
     for (const auto& v : vectors) {

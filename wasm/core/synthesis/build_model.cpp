@@ -607,6 +607,7 @@ void flexionCalibration(SynthesisModel& model, const BuildInputs& in) {
         tables.flexionCalibration = Eigen::MatrixXcd::Zero(dofCount, model.harmonics + 1);
     SynthesisModel baseOnly = model;
     for (SynthesisDof& dof : baseOnly.dofs) dof.applied = false;
+    baseOnly.ground.lockFeet = false;  // the mean cycles as they are: the lock would move hip and knee
     const Synthesizer base(std::move(baseOnly));
     for (int s = 0; s < in.styleCount(); ++s) {
         Eigen::VectorXd e = Eigen::VectorXd::Zero(model.styleCount());

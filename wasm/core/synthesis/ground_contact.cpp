@@ -261,6 +261,36 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
                               kPlantedSpeed * std::max(stride.norm(), 1e-12) / M, kSwingClearance * m.ground.legLength);
 }
 
+Eigen::MatrixXd Synthesizer::lockEffect(const BlendedStyle& style) const {
+    return style.lockEffect.rows() > 0 ? style.lockEffect : Eigen::MatrixXd(0, lockChannels_.size());
+}
+
+void Synthesizer::applyLockEffect(BlendedStyle& b) const {
+    if (b.footLock.rows() == 0 && b.footFlat.rows() == 0) return;
+    const int M = kGroundSamples, C = static_cast<int>(lockChannels_.size());
+    std::vector<double> channels(model_.channelCount()), free(C);
+    Eigen::MatrixXd effect(M, C);
+    for (int i = 0; i < M; ++i) {
+        pose(b, static_cast<double>(i) / M, channels.data(), free.data());
+        for (int c = 0; c < C; ++c) effect(i, c) = std::remainder(channels[lockChannels_[c]] - free[c], 360.0);
+    }
+    b.lockEffect = std::move(effect);
+    b.footLock.resize(0, 6);
+    b.footFlat.resize(0, 2);
+}
+
+void Synthesizer::shareLock(const Eigen::VectorXd& e, const Eigen::MatrixXd& effect) {
+    if (e.size() != model_.styleCount() || !e.allFinite())
+        throw std::invalid_argument("shareLock: " + std::to_string(e.size()) + " style values, the model has " +
+                                    std::to_string(model_.styleCount()) + " styles");
+    if (effect.cols() != static_cast<Eigen::Index>(lockChannels_.size()) || effect.rows() < 4 || !effect.allFinite())
+        throw std::invalid_argument("shareLock: a lock effect of " + std::to_string(effect.rows()) + " x " +
+                                    std::to_string(effect.cols()) + " values, expected 4 or more samples x " +
+                                    std::to_string(lockChannels_.size()) + " leg channels");
+    sharedStyle_ = e;
+    sharedEffect_ = effect;
+}
+
 std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> Synthesizer::footPointsOverCycle(
     const BlendedStyle& style, Eigen::Vector3d* carrierTravel) const {
     const SynthesisModel& m = model_;

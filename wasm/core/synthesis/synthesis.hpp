@@ -66,14 +66,14 @@ struct GroundContact {
     // stays put. true: it travels the data's mean stride, and the feet slide by the difference
     // (the sparse emotion model's legs need not step exactly the style's recorded stride).
     bool keepDataStride = false;
-    // true: stance feet are locked where they were planted by a two-bone leg IK (and swing feet
-    // clear the ground), a stance foot keeps the base pose's (the mean cycles') world orientation,
-    // flat, against the modelled hip and knee (BlendedStyle::footFlat), at the price of hip and
-    // knee flexions moving off the model's values. A
-    // run-time option (not in the model file); off by default while a share link's lossily packed
-    // model moves the lock's tables (docs/synthesis.md, "The lock and share links"; one-hot walks
-    // keep VAF >= 0.96 with it, issue #15).
-    bool lockFeet = false;
+    // true (default): stance feet are locked where they were planted by a two-bone leg IK (and
+    // swing feet clear the ground), a stance foot keeps the base pose's (the mean cycles') world
+    // orientation, flat, against the modelled hip and knee (BlendedStyle::footFlat), at the price of
+    // hip and knee flexions moving off the model's values (one-hot walks keep VAF >= 0.96, issue
+    // #15). false: free feet (CLI --free-feet). A run-time option, not in the model file. A share
+    // link carries the lock's effect on its walk (Synthesizer::lockEffect, shareLock): the lock's
+    // stance decisions are thresholds of the model and move under the link's lossy packing.
+    bool lockFeet = true;
 };
 
 // Hip, knee and ankle joints of one leg, each with three distinct rotation channels and the parent
@@ -210,6 +210,12 @@ struct BlendedStyle {
     // Per sample (phases i / rows), left and right: how far (0..1) the foot keeps its base pose's
     // world orientation against the modelled hip and knee (1 in stance, 0 in swing; ground_contact.cpp).
     Eigen::MatrixXd footFlat;
+    // What footFlat and footLock change, per sample (phases i / rows), in each of
+    // Synthesizer::lockChannels() (degrees): a blend computes them at the samples, keeps this and
+    // drops them, so a pose adds the interpolated change to its free legs. Interpolating the leg IK's
+    // input instead (the offsets) made a near-straight knee snap between samples (6.4 cm within
+    // 1/512 of the demo's neutral cycle). Another model's (shareLock) may stand in for it.
+    Eigen::MatrixXd lockEffect;
     // Column d = coefficients of DoF d's modelled trajectory (bandLimit + 1 rows, mean in row 0).
     Eigen::MatrixXcd dofCoefficients;
     Eigen::MatrixXcd flexionCalibration;  // column d: DoF d's calibration (harmonics + 1 rows)
@@ -225,6 +231,21 @@ public:
 
     // Throws std::invalid_argument when e has the wrong length or is not finite.
     BlendedStyle blend(const Eigen::VectorXd& styleValues) const;
+
+    // The rotation channels of each leg's hip, knee and ankle (left, then right): what the foot lock
+    // and the flat stance foot change.
+    const std::vector<int>& lockChannels() const { return lockChannels_; }
+    // What the flat stance foot and the foot lock change in `style`'s poses (its lockEffect: per
+    // sample, phases i / kGroundSamples, the change of each of lockChannels(), degrees); 0 rows
+    // without a lock.
+    Eigen::MatrixXd lockEffect(const BlendedStyle& style) const;
+    // From now on blend(e) for exactly these style values uses `effect` (another model's
+    // lockEffect for them, e.g. a share link's sender's, on the same skeleton) as its own: the
+    // lock's stance decisions are thresholds, so a slightly different model (the link's lossy
+    // packing) can plant a foot one sample later, which the leg IK turns into centimetres; the
+    // effect adds to the free legs linearly. Throws std::invalid_argument for a table of the
+    // wrong shape or values that are not finite.
+    void shareLock(const Eigen::VectorXd& styleValues, const Eigen::MatrixXd& effect);
 
     // Channel values of the frame at `cycles` cycles from the start (any real >= 0; the
     // fractional part is the phase): writes channelCount values.
@@ -250,8 +271,12 @@ private:
                            std::vector<Eigen::Vector3d>* positions, int fromJoint) const;
     void applyGroundContact(BlendedStyle& style) const;
     void applyFootLock(BlendedStyle& style) const;
-    void setFlexions(const BlendedStyle& style, double phase, const std::complex<double>* powers,
-                     double* channels) const;
+    // freeLegs (optional): receives lockChannels() before the flat stance foot and the lock.
+    void setFlexions(const BlendedStyle& style, double phase, const std::complex<double>* powers, double* channels,
+                     double* freeLegs) const;
+    void pose(const BlendedStyle& style, double cycles, double* channels, double* freeLegs) const;
+    // footFlat and footLock sampled into lockEffect (at the kGroundSamples phases), then dropped.
+    void applyLockEffect(BlendedStyle& style) const;
     void applyFootFlat(BlendedStyle& style) const;
     // Each foot's points (ground.feet) in world space over one cycle of `style`, at phases i / M for
     // i = 0..M (M = kGroundSamples; M is the next cycle's start, one stride on); `carrierTravel`, if
@@ -270,6 +295,9 @@ private:
     std::vector<int> dofOrder_;                        // applied DoFs by child joint (parents first)
     std::array<LegChain, 2> legs_;                     // hip, knee, ankle of the left and right leg
     std::array<bool, 2> keepFoot_{{false, false}};     // the foot keeps its base-pose orientation (setFlexions)
+    std::vector<int> lockChannels_;
+    Eigen::VectorXd sharedStyle_;  // shareLock's style values (size 0: none) and effect
+    Eigen::MatrixXd sharedEffect_;
 };
 
 // The ranges of a saved synthesised walk, the one copy that the CLI's parser and the page's inputs

@@ -122,6 +122,13 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
             }
         }
     }
+    for (const LegChain& leg : legs_)
+        if (leg.valid())
+            for (int joint : {leg.hip, leg.knee, leg.ankle}) {
+                const Joint& j = m.skeleton.joints[joint];
+                for (std::size_t c = 0; c < j.channels.size(); ++c)
+                    if (isRotation(j.channels[c])) lockChannels_.push_back(j.firstChannel + static_cast<int>(c));
+            }
     // A foot whose own joints (or those below) are modelled DoFs follows the model instead.
     for (int side = 0; side < 2; ++side) {
         const int ankle = legs_[side].ankle;
@@ -174,7 +181,13 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
     b.groundCorrection = Eigen::MatrixXd::Zero(0, 3);
     applyFootFlat(b);
     applyGroundContact(b);
-    applyFootLock(b);
+    if (sharedStyle_.size() == e.size() && sharedStyle_ == e) {
+        b.footFlat.resize(0, 2);
+        b.lockEffect = sharedEffect_;
+    } else {
+        applyFootLock(b);
+        applyLockEffect(b);
+    }
     return b;
 }
 
@@ -236,6 +249,10 @@ void Synthesizer::forwardKinematics(const double* channels, std::vector<Eigen::Q
 }
 
 void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) const {
+    pose(b, cycles, channels, nullptr);
+}
+
+void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels, double* freeLegs) const {
     const SynthesisModel& m = model_;
     const double whole = std::floor(cycles), phase = cycles - whole;
     const int H = m.harmonics;
@@ -255,11 +272,21 @@ void Synthesizer::pose(const BlendedStyle& b, double cycles, double* channels) c
         for (int a = 0; a < 3; ++a)
             if (carrierChannel_[a] >= 0) channels[carrierChannel_[a]] += correction[a];
     }
-    if (!dofOrder_.empty() && b.dofCoefficients.rows() > 0) setFlexions(b, phase, powers.data(), channels);
+    if (!dofOrder_.empty() && b.dofCoefficients.rows() > 0)
+        setFlexions(b, phase, powers.data(), channels, freeLegs);
+    else if (freeLegs)
+        for (std::size_t c = 0; c < lockChannels_.size(); ++c) freeLegs[c] = channels[lockChannels_[c]];
     if (b.footLock.rows() > 0) lockFeet(b, phase, channels);
+    if (b.lockEffect.rows() > 0) {
+        thread_local std::vector<double> change;
+        change.resize(lockChannels_.size());
+        detail::periodicCatmullRom(b.lockEffect, phase, change.data());
+        for (std::size_t c = 0; c < lockChannels_.size(); ++c) channels[lockChannels_[c]] += change[c];
+    }
 }
 
-void Synthesizer::setFlexions(const BlendedStyle& b, double phase, const cd* powers, double* channels) const {
+void Synthesizer::setFlexions(const BlendedStyle& b, double phase, const cd* powers, double* channels,
+                              double* freeLegs) const {
     const SynthesisModel& m = model_;
     const int H = m.harmonics;
     const int K = static_cast<int>(b.dofCoefficients.rows()) - 1;
@@ -283,6 +310,8 @@ void Synthesizer::setFlexions(const BlendedStyle& b, double phase, const cd* pow
     // the shank that the model's hip and knee turned, the demo's stance toes were lifted 2-8 cm
     // (sad) with the heel down; keeping the world orientation in swing too dragged the toes of
     // walks whose modelled knee flexes less than the data's (happy).
+    if (freeLegs)
+        for (std::size_t c = 0; c < lockChannels_.size(); ++c) freeLegs[c] = channels[lockChannels_[c]];
     if (b.footFlat.rows() == 0) return;
     double flat[2];
     detail::periodicCatmullRom(b.footFlat, phase, flat);
