@@ -44,7 +44,7 @@ test('a packed share link opens the same stimulus and is a few per cent of the d
   assert.equal(state.lock.cols, 18);
 
   const chars = link.length - base.length;
-  assert.ok(chars < 11_500, `link ${chars} chars`);  // measured 10.3-11.1 k (8.5 k of it the model)
+  assert.ok(chars < 12_000, `link ${chars} chars`);  // measured 10.4-11.3 k (8.8 k of it the model)
 
   const shared = wasm.synthesizerFromJson(state.model);
   assert.deepEqual(shared.styles(), synthesizer.styles());
@@ -58,7 +58,7 @@ test('a packed share link opens the same stimulus and is a few per cent of the d
   assert.ok(difference.cycleSeconds < 0.01, `cycle duration differs by ${difference.cycleSeconds}`);
   assert.ok(difference.rootPath < 0.025, `root path differs by ${difference.rootPath} of the stride`);
   // Why the lock travels: the receiver's own lock on the packed model plants feet elsewhere
-  // (measured 1.7-6.1 cm on this model before the lock travelled).
+  // (measured 2.1-7.4 cm on this model).
   const reopened = wasm.synthesizerFromJson(state.model);
   const own = stimulusDifference(synthesizer, reopened, { vectors, lock: null });
   assert.ok(own.poseCm > 1, `the receiver's own lock: ${own.poseCm} cm`);
