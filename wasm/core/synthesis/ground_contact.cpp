@@ -235,7 +235,8 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
     if (!m.ground.available || !m.ground.lockFeet || !legs_[0].valid() || !legs_[1].valid()) return;
     const int M = kGroundSamples, up = m.ground.verticalAxis;
     Eigen::Vector3d stride;
-    const auto world = footPointsOverCycle(b, &stride);
+    std::vector<double> poses, freeLegs;
+    const auto world = footPointsOverCycle(b, &stride, &poses, &freeLegs);
     detail::FootSamples samples;
     samples.clearance.resize(M);
     samples.from.resize(M);
@@ -259,20 +260,33 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
     b.footLock =
         detail::footLockTable(samples, up, kContactBand * m.ground.legLength,
                               kPlantedSpeed * std::max(stride.norm(), 1e-12) / M, kSwingClearance * m.ground.legLength);
+    applyLockEffect(b, &poses, &freeLegs);
 }
 
 Eigen::MatrixXd Synthesizer::lockEffect(const BlendedStyle& style) const {
     return style.lockEffect.rows() > 0 ? style.lockEffect : Eigen::MatrixXd(0, lockChannels_.size());
 }
 
-void Synthesizer::applyLockEffect(BlendedStyle& b) const {
+void Synthesizer::applyLockEffect(BlendedStyle& b, std::vector<double>* poses,
+                                  const std::vector<double>* freeLegs) const {
     if (b.footLock.rows() == 0 && b.footFlat.rows() == 0) return;
-    const int M = kGroundSamples, C = static_cast<int>(lockChannels_.size());
-    std::vector<double> channels(model_.channelCount()), free(C);
+    const int M = kGroundSamples, C = static_cast<int>(lockChannels_.size()), channelCount = model_.channelCount();
+    std::vector<double> sampled, free;
+    if (!poses) {  // the flat stance foot without the lock: sample the poses here
+        sampled.resize(static_cast<std::size_t>(M) * channelCount);
+        free.resize(static_cast<std::size_t>(M) * C);
+        for (int i = 0; i < M; ++i)
+            pose(b, static_cast<double>(i) / M, sampled.data() + i * channelCount, free.data() + i * C);
+        poses = &sampled;
+        freeLegs = &free;
+    }
     Eigen::MatrixXd effect(M, C);
     for (int i = 0; i < M; ++i) {
-        pose(b, static_cast<double>(i) / M, channels.data(), free.data());
-        for (int c = 0; c < C; ++c) effect(i, c) = std::remainder(channels[lockChannels_[c]] - free[c], 360.0);
+        double* channels = poses->data() + static_cast<std::size_t>(i) * channelCount;
+        // The pose at i / M: the table's row i exactly (M is a power of 2).
+        if (b.footLock.rows() > 0) lockFeet(b, static_cast<double>(i) / M, channels);
+        for (int c = 0; c < C; ++c)
+            effect(i, c) = std::remainder(channels[lockChannels_[c]] - (*freeLegs)[i * C + c], 360.0);
     }
     b.lockEffect = std::move(effect);
     b.footLock.resize(0, 6);
@@ -292,15 +306,22 @@ void Synthesizer::shareLock(const Eigen::VectorXd& e, const Eigen::MatrixXd& eff
 }
 
 std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> Synthesizer::footPointsOverCycle(
-    const BlendedStyle& style, Eigen::Vector3d* carrierTravel) const {
+    const BlendedStyle& style, Eigen::Vector3d* carrierTravel, std::vector<double>* poses,
+    std::vector<double>* freeLegs) const {
     const SynthesisModel& m = model_;
     const int M = kGroundSamples, joints = static_cast<int>(m.skeleton.joints.size());
     std::vector<double> channels(m.channelCount());
     std::vector<Eigen::Quaterniond> rotations(joints);
     std::vector<Eigen::Vector3d> positions(joints);
     std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> world(M + 1);
+    const std::size_t C = lockChannels_.size();
+    std::vector<double> legs(C);
+    if (poses) poses->reserve(static_cast<std::size_t>(M) * channels.size());
+    if (freeLegs) freeLegs->reserve(static_cast<std::size_t>(M) * C);
     for (int i = 0; i <= M; ++i) {
-        pose(style, static_cast<double>(i) / M, channels.data());
+        pose(style, static_cast<double>(i) / M, channels.data(), legs.data());
+        if (poses && i < M) poses->insert(poses->end(), channels.begin(), channels.end());
+        if (freeLegs && i < M) freeLegs->insert(freeLegs->end(), legs.begin(), legs.end());
         forwardKinematics(channels.data(), rotations, &positions, 0);
         if (carrierTravel && i == 0) *carrierTravel = -positions[m.translationJoint];
         if (carrierTravel && i == M) *carrierTravel += positions[m.translationJoint];

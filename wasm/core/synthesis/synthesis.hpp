@@ -275,14 +275,19 @@ private:
     void setFlexions(const BlendedStyle& style, double phase, const std::complex<double>* powers, double* channels,
                      double* freeLegs) const;
     void pose(const BlendedStyle& style, double cycles, double* channels, double* freeLegs) const;
-    // footFlat and footLock sampled into lockEffect (at the kGroundSamples phases), then dropped.
-    void applyLockEffect(BlendedStyle& style) const;
+    // footFlat and footLock sampled into lockEffect (at the kGroundSamples phases), then dropped;
+    // `poses`, `freeLegs`: footPointsOverCycle's of the style without the lock, if at hand.
+    void applyLockEffect(BlendedStyle& style, std::vector<double>* poses = nullptr,
+                         const std::vector<double>* freeLegs = nullptr) const;
     void applyFootFlat(BlendedStyle& style) const;
     // Each foot's points (ground.feet) in world space over one cycle of `style`, at phases i / M for
     // i = 0..M (M = kGroundSamples; M is the next cycle's start, one stride on); `carrierTravel`, if
     // given, gets the carrier's displacement from sample 0 to M.
+    // `poses` (optional): the channels of samples 0..M-1 (row-major); `freeLegs`: their
+    // lockChannels() before the flat stance foot.
     std::vector<std::array<std::vector<Eigen::Vector3d>, 2>> footPointsOverCycle(
-        const BlendedStyle& style, Eigen::Vector3d* carrierTravel = nullptr) const;
+        const BlendedStyle& style, Eigen::Vector3d* carrierTravel = nullptr, std::vector<double>* poses = nullptr,
+        std::vector<double>* freeLegs = nullptr) const;
     void lockFeet(const BlendedStyle& style, double phase, double* channels) const;
     // Style `style`'s (0 = neutral) modelled trajectories: dofs x (bandLimit + 1) coefficients, its
     // DoF means in column 0.

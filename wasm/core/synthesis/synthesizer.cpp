@@ -185,8 +185,8 @@ BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {
         b.footFlat.resize(0, 2);
         b.lockEffect = sharedEffect_;
     } else {
-        applyFootLock(b);
-        applyLockEffect(b);
+        applyFootLock(b);    // and its effect
+        applyLockEffect(b);  // the flat stance foot's alone, where there is no lock
     }
     return b;
 }
