@@ -70,6 +70,9 @@ export class Preview {
 
   stop() {
     this.#running = false;
+    // No frame is playing: a test (or anyone) waiting for the next playback's first frame must not
+    // see this one's (the next stimulus may take a while to make: the feet locked by default).
+    delete this.#canvas.dataset.frame;
     this.#painter?.dispose();
     this.#painter = null;
   }
