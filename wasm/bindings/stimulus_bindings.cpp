@@ -17,6 +17,7 @@
 #include "stimulus_set.hpp"
 
 #include <map>
+#include <memory>
 
 #ifndef ANECHOIC_APP_VERSION
 #define ANECHOIC_APP_VERSION "unknown"
@@ -52,7 +53,7 @@ val bodyToJs(const StimulusBody& body) {
 
 class StimulusStudio {
 public:
-    explicit StimulusStudio(SynthesisModel model) : synthesizer_(std::move(model)) {}
+    explicit StimulusStudio(SynthesisModel model) : model_(std::move(model)) {}
 
     double designCount(const std::string& design) const {
         return readerGuarded(
@@ -76,7 +77,8 @@ public:
             if (index < 0 || index >= static_cast<int>(all.size()))
                 throw std::invalid_argument("no stimulus " + std::to_string(index));
             Stimulus st;
-            StimulusRecord r = makeStimulusRecord(synthesizer_, all[index], bvh, {}, &st);
+            StimulusRecord r =
+                makeStimulusRecord(synthesizerFor(designFromJson(design, "design.json")), all[index], bvh, {}, &st);
             val out = val::object();
             out.set("id", r.stimulus.id);
             out.set("csv", r.csv);
@@ -142,7 +144,19 @@ public:
     void reset() { made_.clear(); }
 
 private:
-    Synthesizer synthesizer_;
+    // The model with the design's feet (locked or free), made once each.
+    const Synthesizer& synthesizerFor(const StimulusDesign& design) {
+        std::unique_ptr<Synthesizer>& s = design.lockFeet ? locked_ : free_;
+        if (!s) {
+            SynthesisModel model = model_;
+            model.ground.lockFeet = design.lockFeet;
+            s = std::make_unique<Synthesizer>(std::move(model));
+        }
+        return *s;
+    }
+
+    SynthesisModel model_;
+    std::unique_ptr<Synthesizer> locked_, free_;
     std::map<int, StimulusRecord> made_;
 };
 

@@ -47,7 +47,9 @@ int run(const std::string& designPath, const std::string& modelPath, const std::
                   << promise.modelSha256 << " (a different model file)\n";
         return kInputError;
     }
-    const Synthesizer synthesizer(synthesisModelFromJson(modelText, modelPath));
+    SynthesisModel model = synthesisModelFromJson(modelText, modelPath);
+    model.ground.lockFeet = design.lockFeet;
+    const Synthesizer synthesizer(std::move(model));
     const std::vector<DesignedStimulus> stimuli = expandDesign(design);
     std::filesystem::create_directories(outDir);
     std::vector<StimulusRecord> records;

@@ -102,6 +102,36 @@ TEST(StimulusDesign, RefusesBadDocumentsWithAMessage) {
     EXPECT_THROW(expandDesign(invalid), std::invalid_argument) << "fps 0 refused at expansion";
 }
 
+// The feet a set was made with travel in its manifest: regenerating it uses them, whatever
+// synthesis's default. A manifest without the field was made before the lock was the default, so
+// free feet; a design without it gets the default (locked).
+TEST(StimulusManifest, KeepsTheFeetItWasMadeWith) {
+    const auto synthesizerWith = [](bool lockFeet) {
+        SynthesisModel model = synthesizer().model();
+        model.ground.lockFeet = lockFeet;
+        return Synthesizer(std::move(model));
+    };
+    const Synthesizer locked = synthesizerWith(true), free = synthesizerWith(false);
+    EXPECT_TRUE(designFromJson(kDesign, "design.json").lockFeet);
+    nlohmann::json freeDesign = nlohmann::json::parse(kDesign);
+    freeDesign["feet"] = "free";
+    const StimulusDesign design = designFromJson(freeDesign.dump(), "design.json");
+    ASSERT_FALSE(design.lockFeet);
+    const std::vector<DesignedStimulus> stimuli = expandDesign(design);
+    std::vector<StimulusRecord> records;
+    for (const DesignedStimulus& s : stimuli) records.push_back(makeStimulusRecord(free, s, false));
+    EXPECT_NE(makeStimulusRecord(locked, stimuli[2], false).csvSha256, records[2].csvSha256)
+        << "angry 1 in place: locked and free feet give other dots";
+    const std::string manifest = stimulusManifestJson(design, records, {"0.1.0", "model.json", "x", false});
+    EXPECT_EQ(nlohmann::json::parse(manifest)["design"]["feet"], "free");
+    EXPECT_FALSE(designFromJson(manifest, "manifest.json").lockFeet);
+    nlohmann::json old = nlohmann::json::parse(manifest);
+    old["design"].erase("feet");
+    EXPECT_FALSE(designFromJson(old.dump(), "manifest.json").lockFeet) << "a manifest from before the field";
+    freeDesign["feet"] = "flying";
+    EXPECT_NE(refusal(freeDesign.dump()).find("feet: 'flying' is not locked or free"), std::string::npos);
+}
+
 TEST(StimulusManifest, RegeneratesEqualHashesAndRefusesTampering) {
     const StimulusDesign design = designFromJson(kDesign, "design.json");
     std::vector<StimulusRecord> records;

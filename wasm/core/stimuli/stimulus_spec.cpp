@@ -303,6 +303,9 @@ StimulusDesign designFromJson(const std::string& source, const std::string& file
         (void)specFromJson(base.dump(), {}, "base");  // refuse a bad base before expanding
         design.baseJson = base.dump();
         design.repetitions = integer(body.value("repetitions", json(1)), "repetitions", 1, limits.maxStimuli);
+        const std::string feet = text(body.value("feet", json(design.fromManifest ? "free" : "locked")), "feet");
+        if (feet != "locked" && feet != "free") fail("feet", "'" + feet + "' is not locked or free");
+        design.lockFeet = feet == "locked";
         const json factors = body.value("factors", json::array());
         if (!factors.is_array()) fail("factors", "must be an array");
         if (static_cast<int>(factors.size()) > limits.maxFactors)
@@ -349,7 +352,8 @@ std::string designToJson(const StimulusDesign& design) {
                  {"version", kStimulusFormatVersion},
                  {"base", json::parse(design.baseJson)},
                  {"factors", factors},
-                 {"repetitions", design.repetitions}})
+                 {"repetitions", design.repetitions},
+                 {"feet", design.lockFeet ? "locked" : "free"}})
         .dump(2);
 }
 

@@ -70,6 +70,10 @@ struct StimulusDesign {
     std::vector<DesignFactor> factors;
     int repetitions = 1;        // each combination this many times, seed + repetition index
     bool fromManifest = false;  // read from a manifest (which carries its design)
+    // "feet": "locked" (the stance feet on the ground, synthesis's default) or "free". Absent: locked
+    // in a design, free in a manifest (made before the lock was the default: its walks had free feet,
+    // and regenerating them locked would break the manifest's hashes).
+    bool lockFeet = true;
 };
 
 struct DesignedStimulus {
