@@ -255,7 +255,8 @@ const analysis = wireAnalysis($('analysis-panel'), {
     const ready = client.call('init', { wasmBase });
     const source = synthesis.source;
     const modelText = source?.text ?? (source?.kind === 'analysis' ? store.results?.modelText : null);
-    const model = modelText ? client.call('loadModel', { text: modelText }) : null;
+    // A share link's model keeps the sender's foot lock for the link's slider values.
+    const model = modelText ? client.call('loadModel', { text: modelText, styles: source?.styles, lock: source?.lock }) : null;
     await ready;
     await model;
     await store.reattach(client);

@@ -33,7 +33,7 @@ export class SynthesisPanel extends EventTarget {
     this.#setStatus = setStatus;
     this.#showErrors = showErrors;
     this.model = null; // {styles, skeleton, ...} of the current model
-    this.source = null; // {kind: 'analysis'} | {kind: 'file', name, text} | {kind: 'link', text} (text: the model file)
+    this.source = null; // {kind: 'analysis'} | {kind: 'file', name, text} | {kind: 'link', text, styles, lock} (text: the model file)
     this.analyseButton = $('styles-analyse');
     this.#readout = new PlausibilityReadout($('plausibility'));
     this.sliders = new StyleSliders({
@@ -95,7 +95,8 @@ export class SynthesisPanel extends EventTarget {
   /** Opens a share link's state ({model, styles, view}): the model, its slider values and the view. */
   async openShared(state) {
     const { model } = await this.#getClient().call('loadModel', { text: state.model, styles: state.styles, lock: state.lock });
-    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0), { kind: 'link', text: state.model });
+    await this.useModel(model, model.styles.map((s) => state.styles?.[s] ?? 0),
+      { kind: 'link', text: state.model, styles: state.styles, lock: state.lock });
     this.#presentation.applyViewState(state.view ?? {});
   }
 
