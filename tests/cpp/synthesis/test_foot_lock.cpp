@@ -26,80 +26,68 @@ SkeletonTrack trackOf(const Motion& skeleton, const std::vector<double>& channel
     return sampleSkeleton(m, PositionChannels::AddToOffset);
 }
 
+// The world rotations and positions of a one-frame track, as moveAnkle takes them.
+struct Pose {
+    std::vector<Eigen::Quaterniond> rotations;
+    std::vector<Eigen::Vector3d> positions;
+};
+Pose poseOf(const SkeletonTrack& track) {
+    Pose p{std::vector<Eigen::Quaterniond>(track.jointCount), std::vector<Eigen::Vector3d>(track.jointCount)};
+    for (int j = 0; j < track.jointCount; ++j) {
+        p.rotations[j] = track.rotation(0, j);
+        p.positions[j] = track.position(0, j);
+    }
+    return p;
+}
+
 }  // namespace
 
+// Both IKs: about the plane of thigh and shank (a skeleton without knee-flexion frames), and with
+// the knee-flexion DoF's segment frames, about its flexion axis only, as a hinge: then the knee's new
+// local rotation is the old one turned about that axis (in the hip's frame). (About the plane
+// instead, the lock gave the demo's hinge knees 1-2° of twist and abduction, outside the recorded
+// range.)
 TEST(FootLock, TwoBoneIkPutsTheAnkleAtTheTargetAndKeepsTheFoot) {
     const Motion& motion = *corpus().inputs[0].motion;
     const JointRoles roles = findJointRoles(motion);
-    for (int side = 0; side < 2; ++side) {
-        const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + side)];
-        const LegChain leg = detail::legChainOf(motion.joints, ankle);
-        ASSERT_TRUE(leg.valid());
-        for (int frame : {0, 7, 19}) {
-            std::vector<double> channels(motion.frame(frame), motion.frame(frame) + motion.channelCount);
-            const SkeletonTrack before = trackOf(motion, channels);
-            std::vector<Eigen::Quaterniond> rotations(before.jointCount);
-            std::vector<Eigen::Vector3d> positions(before.jointCount);
-            for (int j = 0; j < before.jointCount; ++j) {
-                rotations[j] = before.rotation(0, j);
-                positions[j] = before.position(0, j);
+    const AnatomicalFrames frames =
+        anatomicalFrames(motion, sampleSkeleton(motion, PositionChannels::AddToOffset), roles);
+    for (int side = 0; side < 2; ++side)
+        for (bool hinged : {false, true}) {
+            const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + side)];
+            const AngleJoint knee = side == 0 ? AngleJoint::KneeL : AngleJoint::KneeR;
+            SynthesisDof dof;
+            dof.dof = {knee, AngleComponent::Flexion};
+            dof.frames = frames.joints[static_cast<int>(knee)];
+            dof.applied = true;
+            const LegChain leg =
+                hinged ? detail::legChainOf(motion.joints, ankle, {dof}) : detail::legChainOf(motion.joints, ankle);
+            ASSERT_TRUE(leg.valid());
+            ASSERT_NEAR(leg.hingeInHip.norm(), hinged ? 1.0 : 0.0, 1e-12)
+                << "the demo's knee frames are the hip's and the knee's joints";
+            for (int frame : {0, 7, 19}) {
+                std::vector<double> channels(motion.frame(frame), motion.frame(frame) + motion.channelCount);
+                const SkeletonTrack before = trackOf(motion, channels);
+                const auto [rotations, positions] = poseOf(before);
+                // Within reach: a little towards the hip and sideways (a stretched leg cannot go further).
+                const Eigen::Vector3d offset =
+                    0.05 * (positions[leg.hip] - positions[ankle]) + Eigen::Vector3d(2.0, 0.0, -1.5);
+                detail::moveAnkle(motion.joints, leg, offset, channels.data(), rotations, positions);
+                const SkeletonTrack after = trackOf(motion, channels);
+                EXPECT_LT((after.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
+                EXPECT_LT(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), 1e-9) << frame;
+                EXPECT_LT((after.position(0, leg.hip) - before.position(0, leg.hip)).norm(), 1e-9);
+                const int otherAnkle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + 1 - side)];
+                EXPECT_LT((after.position(0, otherAnkle) - before.position(0, otherAnkle)).norm(), 1e-9);
+                if (!hinged) continue;
+                const auto localKnee = [&](const SkeletonTrack& t) {
+                    return t.rotation(0, leg.hip).conjugate() * t.rotation(0, leg.knee);
+                };
+                const Eigen::AngleAxisd turn(localKnee(after) * localKnee(before).conjugate());
+                EXPECT_GT(std::abs(turn.angle()), 1e-3) << "the offset needs the knee to bend, frame " << frame;
+                EXPECT_GT(std::abs(turn.axis().dot(leg.hingeInHip)), 1 - 1e-9) << frame;
             }
-            // Within reach: a little towards the hip and sideways (a stretched leg cannot go further).
-            const Eigen::Vector3d offset =
-                0.05 * (positions[leg.hip] - positions[ankle]) + Eigen::Vector3d(2.0, 0.0, -1.5);
-            detail::moveAnkle(motion.joints, leg, offset, channels.data(), rotations, positions);
-            const SkeletonTrack after = trackOf(motion, channels);
-            EXPECT_LT((after.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
-            EXPECT_LT(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), 1e-9) << frame;
-            EXPECT_LT((after.position(0, leg.hip) - before.position(0, leg.hip)).norm(), 1e-9);
-            const int otherAnkle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + 1 - side)];
-            EXPECT_LT((after.position(0, otherAnkle) - before.position(0, otherAnkle)).norm(), 1e-9);
         }
-    }
-}
-
-// With the knee-flexion DoF's segment frames the knee bends about its flexion axis only, as a
-// hinge: the knee's new local rotation is the old one turned about that axis (in the hip's
-// frame), and the ankle still reaches the target. (About the plane of thigh and shank instead,
-// the lock gave the demo's hinge knees 1-2° of twist and abduction, outside the recorded range.)
-TEST(FootLock, TheKneeBendsAboutItsHingeAxis) {
-    const Motion& motion = *corpus().inputs[0].motion;
-    const JointRoles roles = findJointRoles(motion);
-    const SkeletonTrack track = sampleSkeleton(motion, PositionChannels::AddToOffset);
-    const AnatomicalFrames frames = anatomicalFrames(motion, track, roles);
-    for (int side = 0; side < 2; ++side) {
-        const int ankle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + side)];
-        const AngleJoint knee = side == 0 ? AngleJoint::KneeL : AngleJoint::KneeR;
-        SynthesisDof dof;
-        dof.dof = {knee, AngleComponent::Flexion};
-        dof.frames = frames.joints[static_cast<int>(knee)];
-        dof.applied = true;
-        const LegChain leg = detail::legChainOf(motion.joints, ankle, {dof});
-        ASSERT_TRUE(leg.valid());
-        ASSERT_NEAR(leg.hingeInHip.norm(), 1.0, 1e-12) << "the demo's knee frames are the hip's and the knee's joints";
-        for (int frame : {0, 7, 19}) {
-            std::vector<double> channels(motion.frame(frame), motion.frame(frame) + motion.channelCount);
-            const SkeletonTrack before = trackOf(motion, channels);
-            std::vector<Eigen::Quaterniond> rotations(before.jointCount);
-            std::vector<Eigen::Vector3d> positions(before.jointCount);
-            for (int j = 0; j < before.jointCount; ++j) {
-                rotations[j] = before.rotation(0, j);
-                positions[j] = before.position(0, j);
-            }
-            const Eigen::Vector3d offset =
-                0.05 * (positions[leg.hip] - positions[ankle]) + Eigen::Vector3d(2.0, 0.0, -1.5);
-            detail::moveAnkle(motion.joints, leg, offset, channels.data(), rotations, positions);
-            const SkeletonTrack after = trackOf(motion, channels);
-            EXPECT_LT((after.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
-            EXPECT_LT(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), 1e-9) << frame;
-            const auto localKnee = [&](const SkeletonTrack& t) {
-                return t.rotation(0, leg.hip).conjugate() * t.rotation(0, leg.knee);
-            };
-            const Eigen::AngleAxisd turn(localKnee(after) * localKnee(before).conjugate());
-            EXPECT_GT(std::abs(turn.angle()), 1e-3) << "the offset needs the knee to bend, frame " << frame;
-            EXPECT_GT(std::abs(turn.axis().dot(leg.hingeInHip)), 1 - 1e-9) << frame;
-        }
-    }
 }
 
 // A target out of reach straightens the knee only as far as the styles' straightest knee
@@ -129,12 +117,7 @@ TEST(FootLock, TheKneeStraightensNoFurtherThanTheStraightest) {
         const double flexion = flexionOf(before);
         if (flexion < 20) continue;  // a bent knee, so that straightening it shows
         ++tried;
-        std::vector<Eigen::Quaterniond> rotations(before.jointCount);
-        std::vector<Eigen::Vector3d> positions(before.jointCount);
-        for (int j = 0; j < before.jointCount; ++j) {
-            rotations[j] = before.rotation(0, j);
-            positions[j] = before.position(0, j);
-        }
+        const auto [rotations, positions] = poseOf(before);
         // Far beyond the straight leg's reach, away from the hip.
         const Eigen::Vector3d offset = 0.5 * (positions[ankle] - positions[leg.hip]);
         std::vector<double> free = start, floored = start;
