@@ -91,8 +91,21 @@ export default defineConfig({
   publicDir: '../public',
   base: './',
   plugins: [staticDeployHead, shippedDemoAnalysis, precacheManifest],
-  // three.js alone is about 550 kB minified.
-  build: { outDir: '../dist', emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 900 },
+  // three.js alone is about 550 kB minified: it and the plots' libraries (Observable Plot, d3) are
+  // chunks of their own, loaded beside the app's code and cached across its updates.
+  build: {
+    outDir: '../dist', emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 900,
+    rolldownOptions: {
+      output: {
+        codeSplitting: {
+          groups: [
+            { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ },
+            { name: 'plot', test: /node_modules[\\/](@observablehq|d3-[a-z-]+|isoformat|interval-tree-1d|binary-search-bounds)[\\/]/ },
+          ],
+        },
+      },
+    },
+  },
   worker: { format: 'es' },
   server: { headers },
   preview: { headers },
