@@ -241,7 +241,8 @@ function expectReportAgrees(model, vectors) {
     assert.equal(r.status, 0, r.stderr);
     const doc = JSON.parse(r.stdout);
     assert.equal(doc.schema, 'anechoic-synth');
-    assert.equal(doc.version, 1);
+    assert.equal(doc.version, 2);
+    assert.equal(doc.plausibility.rangeOf, 'recordings');
     const p = doc.plausibility;
     assert.match(p.grade, /^(green|amber|red)$/);
     assert.deepEqual(p.checks.map((c) => c.name),

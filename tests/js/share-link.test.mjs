@@ -69,6 +69,11 @@ test('a packed share link opens the same stimulus and is a few per cent of the d
   assert.ok(before.stride[0] < before.stride[1] && before.speed[0] < before.speed[1], JSON.stringify(before));
   for (const key of ['stride', 'speed'])
     before[key].forEach((v, i) => assert.ok(Math.abs(after[key][i] / v - 1) < 1e-3, `${key}: ${after[key]} vs ${before[key]}`));
+  // So does the recorded range of motion, to its 0.1 step.
+  const [ranges, sharedRanges] = [model, state.model].map((text) => JSON.parse(text).jointRange);
+  assert.equal(sharedRanges.length, ranges.length);
+  ranges.flat().forEach((v, i) => assert.ok(Math.abs(sharedRanges.flat()[i] - v) <= 0.05 + 1e-9, `jointRange: ${sharedRanges.flat()[i]} vs ${v}`));
+  assert.equal(JSON.parse(shared.reportedCycle(neutral, 40).report).rangeOf, 'recordings');
   shared.delete();
 });
 

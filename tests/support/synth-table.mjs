@@ -47,14 +47,14 @@ export function measureVector(cli, model, vector, dir, extra = []) {
 
 // The issue's targets (item 5) on one measured vector: the failing ones in words, '' when all are met.
 // Joint range counts only at weights within [0, 1] (extrapolation is allowed, and told), against
-// the range of the styles' mean cycles (the model holds no more), which is stricter than the recordings'.
+// the recorded range (model files without it: the styles' mean cycles, which span less).
 export function missedTargets(m) {
   const missed = [];
   if (!(m.slipMedian <= 3)) missed.push('median');
   if (!(m.slip90 <= 30)) missed.push('90th');
   if (!(m.penetration <= 1)) missed.push('penetration');
   if (!(m.balance >= 0.8)) missed.push('balance');
-  if (!m.report.extrapolating && m.report.outsideRange.some((x) => x.beyond > 0.1)) missed.push('range (means)');
+  if (!m.report.extrapolating && m.report.outsideRange.some((x) => x.beyond > 0.1)) missed.push(m.report.rangeOf === 'recordings' ? 'range' : 'range (means)');
   return missed.join(', ');
 }
 

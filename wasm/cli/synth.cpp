@@ -159,7 +159,8 @@ void printReport(const PlausibilityReport& report) {
     for (const PlausibilityCheck& c : report.checks)
         std::cout << "  " << gradeName(c.grade) << "\t" << c.name << ": " << c.reason << '\n';
     for (const RangeExcursion& x : report.outsideRange)
-        std::cout << "  outside the styles' range: " << x.joint << ' ' << x.channel << ' ' << x.value << " deg (range "
+        std::cout << "  outside the " << (report.rangeOfRecordings ? "recorded" : "styles' means'")
+                  << " range: " << x.joint << " about " << x.axis << ' ' << x.value << " deg from its mean pose (range "
                   << x.low << ".." << x.high << ")\n";
 }
 
@@ -171,7 +172,7 @@ Json synthJson(const Settings& s, const Synthesizer& synthesizer, const Eigen::V
     for (int k = 0; k < e.size(); ++k) styles[synthesizer.model().styles[k]] = e[k];
     Json out;
     out["schema"] = "anechoic-synth";
-    out["version"] = 1;
+    out["version"] = 2;
     out["out"] = s.out.empty() ? Json() : Json(s.out);
     out["points"] = s.points.empty() ? Json() : Json(s.points);
     out["cycles"] = s.cycles;

@@ -193,6 +193,10 @@ function readMirrored(reader, steps, partners) {
 // Circular difference of delays (samples of `period`), in [-period/2, period/2).
 const wrap = (v, period) => v - period * Math.floor(v / period + 0.5);
 
+// The recorded range of motion's step (degrees of rotation vectors): the range check's slack is at
+// least 1 degree.
+const rangeStep = 0.1;
+
 const frameKeys = ['childLocal', 'parentLocal'];
 const styleKeys = ['channelCycles', 'flexionCalibration', 'delays', 'weights', 'dofMeans', 'channelDisplacement'];
 
@@ -200,7 +204,7 @@ const styleKeys = ['channelCycles', 'flexionCalibration', 'delays', 'weights', '
 export function packModelV3(modelText, budget = packBudget, sections = null) {
   const mark = (name) => sections?.push([name, out.bytes.length]);
   const model = JSON.parse(modelText);
-  const { perStyle, sources, emotion, dofs, skeleton, ...rest } = model;
+  const { perStyle, sources, emotion, dofs, skeleton, jointRange, ...rest } = model;
   const header = {
     ...rest,
     ground: JSON.parse(JSON.stringify(model.ground, (k, v) => (typeof v === 'number' ? round(v, 5) : v))),
@@ -212,6 +216,8 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
     dofs: dofs.map((d) => Object.fromEntries(Object.entries(d).filter(([k]) => !frameKeys.includes(k)))),
     // Each style's own weights (model files since they were added; older ones use a_0 + C e_k).
     styleWeights: perStyle[0].weights !== undefined,
+    // The recorded range of motion (model files since it was added; the readout's range check).
+    jointRange: jointRange !== undefined,
     perStyle: perStyle.map((s) => ({
       style: s.style, cycleSeconds: round(s.cycleSeconds, 7), cyclesAveraged: s.cyclesAveraged,
       // The recorded cycles' stride and speed spread (the plausibility readout's data range).
@@ -286,6 +292,10 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
     if (header.styleWeights) out.values(style.weights.map((v, f) => v - minus('weights', null, f)), weightStep);
     out.values(style.channelDisplacement.map((v, c) => v - minus('channelDisplacement', null, c)), steps.position);
   });
+  if (header.jointRange) {
+    mark('jointRange');
+    out.values(jointRange.flat(), rangeStep);
+  }
   header.packSteps = { source: sourceStep, weight: weightStep, delay: delayStep };
   const result = concatBytes(header, out.bytes);
   // sections (for the size report): [name, offset in the result], the header first.
@@ -297,7 +307,7 @@ export function packModelV3(modelText, budget = packBudget, sections = null) {
 /** Bytes of packModelV3 -> model JSON text for synthesizerFromJson. */
 export function unpackModelV3(bytes) {
   const [header, reader] = splitHeader(bytes);
-  const { packBudget: budget, packSteps, styleWeights, ...model } = header;
+  const { packBudget: budget, packSteps, styleWeights, jointRange, ...model } = header;
   const { joints: names, channels, endSites, ...skeleton } = model.skeleton;
   const point = () => ({ parent: reader.read(), offset: reader.values(0.01) });
   model.skeleton = {
@@ -334,6 +344,10 @@ export function unpackModelV3(bytes) {
     if (k === 0) for (const key of styleKeys) neutral[key] = full[key];
     return full;
   });
+  if (jointRange) {
+    const flat = reader.values(rangeStep);
+    model.jointRange = Array.from({ length: flat.length / 6 }, (_, j) => flat.slice(6 * j, 6 * j + 6));
+  }
   if (!reader.done()) throw new Error('the packed model has bytes left over');
   return JSON.stringify(model);
 }

@@ -171,8 +171,12 @@ TEST(ModelFile, EveryMissingFieldIsNamedOrOptional) {
     std::vector<std::pair<std::string, json::json_pointer>> places;
     placesOf(doc, "", json::json_pointer(), places);
     // Fields that files written before them lack (docs/synthesis.md).
-    const std::vector<std::string> optional{"skeleton.translationJoint", "skeleton.skeletonTrials", "ground",
-                                            "ground.keepDataStride", "notes"};
+    const std::vector<std::string> optional{"skeleton.translationJoint",
+                                            "skeleton.skeletonTrials",
+                                            "ground",
+                                            "ground.keepDataStride",
+                                            "jointRange",
+                                            "notes"};
     int tried = 0;
     for (const auto& [path, pointer] : places) {
         if (pointer.back().find_first_not_of("0123456789") == std::string::npos) continue;  // array elements
@@ -272,6 +276,12 @@ TEST(ModelFile, OutOfRangeIndicesAndMismatchedSizesSayWhatAndWhere) {
     json source = doc;
     source["sources"]["coefficients"][1].push_back(0.0);
     EXPECT_PRED2(contains, loadMessage(source), "sources.coefficients[1] has ");
+    json range = doc;
+    range["jointRange"][5] = {0.0, 10.0, 0.0, 1.0, -10.0, 1.0};
+    EXPECT_PRED2(contains, loadMessage(range),
+                 "jointRange[5] must be [lowest x, y, z, highest x, y, z] with each lowest <= its highest");
+    range["jointRange"].erase(0);
+    EXPECT_PRED2(contains, loadMessage(range), "jointRange has ");
     // A number beyond double is malformed JSON, not an exception of the JSON library.
     std::string huge = doc.dump();
     huge.replace(huge.find("\"legLength\":") + 12, 1, "1e400,\"x\":");
@@ -280,9 +290,11 @@ TEST(ModelFile, OutOfRangeIndicesAndMismatchedSizesSayWhatAndWhere) {
 
 TEST(ModelFile, AFileWithoutEveryOptionalFieldLoads) {
     // A version-1 file as the first writers made it: no ground contact, carrier, skeleton trial
-    // count, stride option, recorded cycles' spread or notes. It loads as a root-carried, constant-speed model.
+    // count, stride option, recorded cycles' spread, recorded range or notes. It loads as a
+    // root-carried, constant-speed model.
     json doc = json::parse(synthesisModelToJson(fittedModel()));
     doc.erase("ground");
+    doc.erase("jointRange");
     doc.erase("notes");
     doc["skeleton"].erase("translationJoint");
     doc["skeleton"].erase("skeletonTrials");
@@ -300,4 +312,6 @@ TEST(ModelFile, AFileWithoutEveryOptionalFieldLoads) {
     EXPECT_EQ(loaded.perStyle[1].strideRange[1], 0);  // unknown: the report takes the style's mean
     EXPECT_GT(fittedModel().perStyle[1].strideRange[0], 0);
     EXPECT_GT(fittedModel().perStyle[1].speedRange[1], fittedModel().perStyle[1].speedRange[0]);
+    EXPECT_EQ(loaded.jointRange.rows(), 0);  // the report's range is then the styles' mean cycles'
+    EXPECT_EQ(fittedModel().jointRange.rows(), static_cast<Eigen::Index>(fittedModel().skeleton.joints.size()));
 }

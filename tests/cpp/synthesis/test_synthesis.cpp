@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -57,6 +58,14 @@ Eigen::VectorXd oneHot(int style) {  // -1 = neutral
     Eigen::VectorXd e = Eigen::VectorXd::Zero(synthesizer().model().styleCount());
     if (style >= 0) e[style] = 1.0;
     return e;
+}
+
+// Re c_0 + 2 Re sum_k c_k e^{2 pi i k phase}: row `row` of a table of Fourier coefficients.
+double seriesValue(const Eigen::MatrixXcd& coefficients, int row, double phase) {
+    std::complex<double> sum = 0;
+    for (Eigen::Index k = 1; k < coefficients.cols(); ++k)
+        sum += coefficients(row, k) * std::polar(1.0, 2 * portable::kPi * static_cast<double>(k) * phase);
+    return coefficients(row, 0).real() + 2 * sum.real();
 }
 
 std::string styleName(int style) {
@@ -727,4 +736,86 @@ TEST(Synthesis, DataRangeIsTheRecordedCyclesSpread) {
         std::cout << "[ synthesis ] " << styleName(style) << ": recorded stride " << strideLow << "-" << strideHigh
                   << " m, speed " << speedLow << "-" << speedHigh << " m/s\n";
     }
+}
+
+// The readout's range of motion (issue #15, item 4) is the recordings', not the styles' means:
+// each joint's rotation vector about its mean pose over the kept cycles' frames of the BVH files,
+// computed here from the frames directly, is SynthesisModel::jointRange. It is wider than the
+// means', and at weights within [0, 1] (every one-hot style and 50/50 pair) no joint leaves it;
+// a joint turned beyond it is named.
+TEST(Synthesis, JointRangeIsTheRecordedFrames) {
+    const SynthesisModel& m = synthesizer().model();
+    const std::vector<Joint>& joints = m.skeleton.joints;
+    ASSERT_EQ(m.jointRange.rows(), static_cast<Eigen::Index>(joints.size()));
+    // The reference: the mean rotation of the neutral mean cycle, as the model defines it.
+    std::vector<Eigen::Quaterniond> reference(joints.size());
+    std::vector<std::vector<double>> phases(64, std::vector<double>(m.channelCount()));
+    for (int i = 0; i < 64; ++i)
+        for (int c = 0; c < m.channelCount(); ++c) phases[i][c] = seriesValue(m.perStyle[0].channelCycles, c, i / 64.0);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+        for (const std::vector<double>& frame : phases) {
+            const Eigen::Quaterniond q = localRotation(joints[j], frame.data());
+            sum += (q.dot(localRotation(joints[j], phases[0].data())) < 0 ? -1.0 : 1.0) * q.coeffs();
+        }
+        reference[j].coeffs() = sum.normalized();
+    }
+    const auto about = [&](std::size_t j, const double* frame) {
+        Eigen::Quaterniond q = reference[j].conjugate() * localRotation(joints[j], frame);
+        if (q.w() < 0) q.coeffs() = -q.coeffs();
+        const Eigen::AngleAxisd aa(q);
+        return Eigen::Vector3d(aa.axis() * aa.angle() * 180 / portable::kPi);
+    };
+    Eigen::MatrixXd range(joints.size(), 6);
+    range.leftCols(3).setConstant(1e300);
+    range.rightCols(3).setConstant(-1e300);
+    for (std::size_t t = 0; t < analysis().dataset.trials.size(); ++t) {
+        const TrialSummary& trial = analysis().dataset.trials[t];
+        if (!trial.usable) continue;
+        const Motion& motion = *corpus().inputs[t].motion;
+        for (int ci : trial.gait.keptCycleIndices())
+            for (int f = trial.gait.cycles[ci].startFrame; f <= trial.gait.cycles[ci].endFrame; ++f) {
+                const double* frame = motion.frame(trial.gait.loopPeriod > 0 ? f % trial.gait.loopPeriod : f);
+                for (std::size_t j = 1; j < joints.size(); ++j) {
+                    range.row(j).head(3) = range.row(j).head(3).cwiseMin(about(j, frame).transpose());
+                    range.row(j).tail(3) = range.row(j).tail(3).cwiseMax(about(j, frame).transpose());
+                }
+            }
+    }
+    int checked = 0, widerThanMeans = 0;
+    for (std::size_t j = 1; j < joints.size(); ++j) {  // below the root, which carries the heading
+        if (joints[j].channels.empty()) continue;
+        for (int k = 0; k < 6; ++k) EXPECT_NEAR(m.jointRange(j, k), range(j, k), 1e-6) << joints[j].name << " " << k;
+        for (int a = 0; a < 3; ++a) {
+            double meanLow = 1e300, meanHigh = -1e300;
+            for (const StyleTables& style : m.perStyle)
+                for (int i = 0; i < 64; ++i) {
+                    std::vector<double> frame(m.channelCount());
+                    for (int c = 0; c < m.channelCount(); ++c) frame[c] = seriesValue(style.channelCycles, c, i / 64.0);
+                    meanLow = std::min(meanLow, about(j, frame.data())[a]);
+                    meanHigh = std::max(meanHigh, about(j, frame.data())[a]);
+                }
+            if (m.jointRange(j, 3 + a) - m.jointRange(j, a) > meanHigh - meanLow + 1) ++widerThanMeans;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 20);
+    EXPECT_GT(widerThanMeans, checked / 4);  // 3 actors: their peaks differ from the means'
+    for (int a = -1; a < m.styleCount(); ++a)
+        for (int b = a; b < m.styleCount(); ++b) {
+            const Eigen::VectorXd e = b == a ? oneHot(a) : Eigen::VectorXd(0.5 * (oneHot(a) + oneHot(b)));
+            const PlausibilityReport r = reportedCycle(synthesizer(), e, 60).report;
+            EXPECT_TRUE(r.rangeOfRecordings);
+            for (const RangeExcursion& x : r.outsideRange)
+                ADD_FAILURE() << e.transpose() << ": " << x.joint << " about " << x.axis << " reaches " << x.value
+                              << " deg against " << x.low << ".." << x.high;
+        }
+    // A joint turned far beyond the recordings is named, with its axis.
+    SynthesisModel narrow = m;
+    const int knee = analysis().dataset.trials[0].roles[roleAt(static_cast<int>(BodyRole::KneeL))];
+    narrow.jointRange.row(knee) << -0.5, -0.5, -0.5, 0.5, 0.5, 0.5;
+    const PlausibilityReport r = reportedCycle(Synthesizer(narrow), oneHot(-1), 60).report;
+    ASSERT_FALSE(r.outsideRange.empty());
+    EXPECT_EQ(r.outsideRange.front().joint, joints[knee].name);
+    EXPECT_GT(r.outsideRange.front().beyond, 10);
 }

@@ -5,6 +5,7 @@
 
 #include "detail/full_body.hpp"
 #include "detail/heading.hpp"
+#include "detail/joint_range.hpp"
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
@@ -597,6 +598,18 @@ std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const Buil
     return sampleCycles;
 }
 
+// Step 5b: the recorded range of motion (SynthesisModel::jointRange) of the trials in the mean cycles.
+void recordJointRange(SynthesisModel& model, const BuildInputs& in) {
+    std::vector<detail::RecordedTrial> trials;
+    for (std::size_t t = 0; t < in.trials.size(); ++t) {
+        const TrialSummary& summary = in.data().trials[t];
+        if (summary.usable && in.trials[t].motion && in.styleOf(summary.label.style) >= 0 &&
+            sameLayout(*in.trials[t].motion, in.reference()))
+            trials.push_back({in.trials[t].motion, &summary.gait});
+    }
+    model.jointRange = detail::recordedJointRange(model, trials);
+}
+
 // Step 6: calibration of the reference frames against the data's per-trial frames (see
 // StyleTables::flexionCalibration): each one-hot style's base pose (no flexion set) measured in the
 // reference's segment frames, minus the style's mean measured flexion cycle.
@@ -673,6 +686,7 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
                             {sampleCycles, analysis.emotionTrials, !emotion.actors.empty(),
                              analysis.separation.sources.count(), (analysis.separation.weights.array() >= 0).all()},
                             options);
+    recordJointRange(model, in);
     flexionCalibration(model, in);
     return model;
 }

@@ -208,6 +208,7 @@ void to_json(json& j, const SynthesisModel& m) {
     j["preprocessing"] = {
         {"samples", m.samples}, {"cycleSelection", m.cycleSelection}, {"harmonics", m.harmonics}, {"vaf", m.vaf}};
     if (m.fullBody.fitted) j["fullBody"] = m.fullBody;
+    if (m.jointRange.rows() > 0) j["jointRange"] = json_read::matrixJson(m.jointRange);
     j["notes"] = m.notes;
 }
 
@@ -257,6 +258,15 @@ void from_json(const json& j, SynthesisModel& m) {
             throw FieldError(indexPath("perStyle", s), "has no field 'weights' (the other styles have theirs)");
     // Optional (files written before the full-body model, or without it): rotations follow the mean cycles.
     if (json_read::hasField(j, "fullBody")) m.fullBody = json_read::read<FullBodySummary>(j["fullBody"], "fullBody");
+    // Optional (files written before it): the range check uses the styles' mean cycles.
+    if (json_read::hasField(j, "jointRange")) {
+        const Eigen::Index joints = static_cast<Eigen::Index>(m.skeleton.joints.size());
+        m.jointRange = json_read::matrix(j["jointRange"], "jointRange", joints, 6);
+        for (Eigen::Index r = 0; r < joints; ++r)
+            if (!(m.jointRange.row(r).head(3).array() <= m.jointRange.row(r).tail(3).array()).all())
+                throw FieldError(indexPath("jointRange", static_cast<std::size_t>(r)),
+                                 "must be [lowest x, y, z, highest x, y, z] with each lowest <= its highest");
+    }
     if (json_read::hasField(j, "notes")) m.notes = json_read::strings(j["notes"], "notes");
 }
 

@@ -1,6 +1,8 @@
 // The plausibility report of a synthesised walk (plausibility.hpp).
 #include "plausibility.hpp"
 
+#include "detail/joint_range.hpp"
+
 #include "anatomy.hpp"
 #include "gait_cycles.hpp"
 #include "joint_roles.hpp"
@@ -272,41 +274,59 @@ std::vector<int> nearestStyles(const Eigen::VectorXd& e) {
     return out;
 }
 
-// Joints whose rotation channels leave the range of every style's mean cycle by more than 10% of
-// the span (at least 1 degree). The carrier and the joints above it (the body's heading) are not
-// joint angles and are skipped.
-std::vector<RangeExcursion> rangeExcursions(const SynthesisModel& m, const std::vector<const double*>& frames) {
-    std::vector<bool> skip(m.skeleton.joints.size(), false);
-    for (int j = m.translationJoint; j >= 0; j = m.skeleton.joints[j].parent) skip[j] = true;
+// Per joint, the lowest (columns 0-2) and highest (3-5) rotation vector component about the
+// joint's reference: SynthesisModel::jointRange, or in model files without it the range of every
+// style's mean cycle (64 phases).
+Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
+                                   const std::vector<Eigen::Quaterniond>& reference) {
+    const std::size_t joints = m.skeleton.joints.size();
+    if (m.jointRange.rows() == static_cast<Eigen::Index>(joints)) return m.jointRange;
     constexpr int kPhases = 64;
+    Eigen::MatrixXd range(joints, 6);
+    range.leftCols(3).setConstant(std::numeric_limits<double>::infinity());
+    range.rightCols(3).setConstant(-std::numeric_limits<double>::infinity());
+    std::vector<double> frame(m.channelCount());
+    for (const StyleTables& t : m.perStyle)
+        for (int i = 0; i < kPhases; ++i) {
+            for (int c = 0; c < m.channelCount(); ++c)
+                frame[c] = evaluateSeries(t.channelCycles, c, static_cast<double>(i) / kPhases);
+            for (std::size_t j = 0; j < joints; ++j) {
+                if (!checked[j]) continue;
+                const Eigen::Vector3d v =
+                    detail::rotationAboutReference(m.skeleton.joints[j], reference[j], frame.data());
+                range.row(j).head(3) = range.row(j).head(3).cwiseMin(v.transpose());
+                range.row(j).tail(3) = range.row(j).tail(3).cwiseMax(v.transpose());
+            }
+        }
+    return range;
+}
+
+// Joints whose rotation leaves the recorded range by more than 10% of its span (at least 1 degree)
+// in a component of its rotation vector about the joint's reference (detail/joint_range.hpp).
+std::vector<RangeExcursion> rangeExcursions(const SynthesisModel& m, const std::vector<const double*>& frames) {
+    const std::vector<bool> checked = detail::rangeJoints(m);
+    const std::vector<Eigen::Quaterniond> reference = detail::referenceRotations(m);
+    const Eigen::MatrixXd range = recordedJointRange(m, checked, reference);
     std::vector<RangeExcursion> out;
     for (std::size_t j = 0; j < m.skeleton.joints.size(); ++j) {
-        if (skip[j]) continue;
+        if (!checked[j]) continue;
         const Joint& joint = m.skeleton.joints[j];
-        for (std::size_t k = 0; k < joint.channels.size(); ++k) {
-            if (!isRotation(joint.channels[k])) continue;
-            const int c = joint.firstChannel + static_cast<int>(k);
-            double low = std::numeric_limits<double>::infinity(), high = -low;
-            for (const StyleTables& t : m.perStyle)
-                for (int i = 0; i < kPhases; ++i) {
-                    const double v = evaluateSeries(t.channelCycles, c, static_cast<double>(i) / kPhases);
-                    low = std::min(low, v);
-                    high = std::max(high, v);
-                }
-            const double mid = 0.5 * (low + high), span = high - low, slack = std::max(0.1 * span, 1.0);
-            RangeExcursion worst{joint.name, channelName(joint.channels[k]), mid, low, high, 0};
-            double furthest = 0;
-            for (const double* frame : frames) {
-                const double v = mid + std::remainder(frame[c] - mid, 360.0);
-                const double outside = std::max(v - high, low - v);
-                if (outside > furthest) {
-                    furthest = outside;
-                    worst.value = v;
+        std::array<double, 3> furthest{{0, 0, 0}}, value{{0, 0, 0}};
+        for (const double* frame : frames) {
+            const Eigen::Vector3d v = detail::rotationAboutReference(joint, reference[j], frame);
+            for (int a = 0; a < 3; ++a) {
+                const double outside = std::max(v[a] - range(j, 3 + a), range(j, a) - v[a]);
+                if (outside > furthest[a]) {
+                    furthest[a] = outside;
+                    value[a] = v[a];
                 }
             }
-            if (furthest <= slack) continue;
-            worst.beyond = furthest / std::max(span, 1.0);
-            out.push_back(worst);
+        }
+        for (int a = 0; a < 3; ++a) {
+            const double low = range(j, a), high = range(j, 3 + a), span = high - low;
+            if (furthest[a] <= std::max(0.1 * span, 1.0)) continue;
+            out.push_back(
+                {joint.name, std::string(1, "xyz"[a]), value[a], low, high, furthest[a] / std::max(span, 1.0)});
         }
     }
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.beyond > b.beyond; });
@@ -356,19 +376,20 @@ void dataChecks(PlausibilityReport& r) {
                         format("stride %.2f m against %.2f-%.2f m", r.stride, r.dataStrideLow, r.dataStrideHigh) + of});
     r.checks.push_back({"speed", withinRange(r.speed, r.dataSpeedLow, r.dataSpeedHigh),
                         format("speed %.2f m/s against %.2f-%.2f m/s", r.speed, r.dataSpeedLow, r.dataSpeedHigh) + of});
+    // Model files written before SynthesisModel::jointRange have only the styles' mean cycles.
+    const std::string range = r.rangeOfRecordings ? "the recorded range" : "the range of the styles' mean cycles";
     if (r.outsideRange.empty()) {
-        r.checks.push_back({"range", Grade::Green, "every joint within the range of the styles' mean cycles (+10%)"});
+        r.checks.push_back({"range", Grade::Green, "every joint within " + range + " (+10%)"});
         return;
     }
     const RangeExcursion& w = r.outsideRange.front();
-    std::string reason = std::to_string(r.outsideRange.size()) + " joint channel" +
-                         (r.outsideRange.size() > 1 ? "s" : "") +
-                         " outside the range of the styles' mean cycles (+10%); most: " + w.joint + " " + w.channel +
-                         format(" reaches %.0f deg, the means %.0f..%.0f deg (%.0f%% of the span beyond)", w.value,
-                                w.low, w.high, 100 * w.beyond);
+    std::string reason = std::to_string(r.outsideRange.size()) + " joint rotation" +
+                         (r.outsideRange.size() > 1 ? "s" : "") + " outside " + range + " (+10%); most: " + w.joint +
+                         format(" turns %.0f deg about ", w.value) + w.axis +
+                         format(" from its mean pose, against %.0f..%.0f deg (%.0f%% of the span beyond)", w.low,
+                                w.high, 100 * w.beyond);
     reason += r.extrapolating ? " - the sliders extrapolate beyond the data" : " with every weight within [0, 1]";
-    // The styles' mean cycles span less than the recorded frames (each actor's peaks differ), so
-    // leaving them is told, not called implausible.
+    // Leaving the data is allowed (issue #15, item 4): told, not called implausible.
     r.checks.push_back({"range", Grade::Amber, reason});
 }
 
@@ -414,6 +435,7 @@ PlausibilityReport report(const Synthesizer& synthesizer, const Eigen::VectorXd&
     }
     r.extrapolating = e.sum() > 1 + 1e-9 || (e.array() < -1e-9).any() || (e.array() > 1 + 1e-9).any();
     r.outsideRange = rangeExcursions(m, walk.frames);
+    r.rangeOfRecordings = m.jointRange.rows() == static_cast<Eigen::Index>(m.skeleton.joints.size());
     contactChecks(r);
     dataChecks(r);
     for (const PlausibilityCheck& c : r.checks) r.grade = worse(r.grade, c.grade);
@@ -511,10 +533,11 @@ std::string plausibilityJson(const PlausibilityReport& r) {
                  {"stride", {number(r.dataStrideLow), number(r.dataStrideHigh)}},
                  {"speed", {number(r.dataSpeedLow), number(r.dataSpeedHigh)}}};
     j["extrapolating"] = r.extrapolating;
+    j["rangeOf"] = r.rangeOfRecordings ? "recordings" : "mean cycles";
     j["outsideRange"] = nlohmann::ordered_json::array();
     for (const RangeExcursion& x : r.outsideRange)
         j["outsideRange"].push_back({{"joint", x.joint},
-                                     {"channel", x.channel},
+                                     {"axis", x.axis},
                                      {"value", x.value},
                                      {"low", x.low},
                                      {"high", x.high},

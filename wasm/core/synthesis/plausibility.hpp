@@ -79,10 +79,12 @@ struct PlausibilityCheck {
     std::string reason;  // in words, with the figures
 };
 
-// A joint's rotation channel outside the range of the styles' mean cycles by more than 10% of its span.
+// A joint's rotation outside the recorded range by more than 10% of its span, in one component
+// (axis x, y or z of the joint's frame) of its rotation vector about its mean pose
+// (detail/joint_range.hpp).
 struct RangeExcursion {
-    std::string joint, channel;
-    double value = 0, low = 0, high = 0;  // degrees: the walk's extreme, the range of the means
+    std::string joint, axis;
+    double value = 0, low = 0, high = 0;  // degrees: the walk's extreme, the recorded range
     double beyond = 0;                    // how far outside the range, as a fraction of its span
 };
 
@@ -99,6 +101,9 @@ struct PlausibilityReport {
     std::vector<std::string> nearestStyles;
     bool extrapolating = false;  // some blend weight outside [0, 1]
     std::vector<RangeExcursion> outsideRange;
+    // The range is the recordings' (SynthesisModel::jointRange); false in model files written
+    // before it, where the styles' mean cycles stand for it.
+    bool rangeOfRecordings = false;
     std::vector<PlausibilityCheck> checks;
     Grade grade = Grade::Green;  // the worst check
     std::string summary;         // the worst checks' reasons, one line
@@ -108,11 +113,9 @@ struct PlausibilityReport {
 // green, up to twice that amber; penetration <= 1 cm green, <= 2 cm amber; stance time and step
 // length symmetry (min / max of the two sides) >= 0.8 green, >= 0.6 amber; the smallest swing peak
 // >= 0.03 leg lengths green, >= 0.015 amber; stride and speed within the nearest styles' recorded range
-// widened by 10% green, by 25% amber; no joint channel beyond the range of every style's mean
-// cycle by more than 10% of its span (at least 1 degree) green, else amber with the joint named
-// (the model file holds the styles' mean cycles, not every recorded frame, and the means span
-// less than the recordings: on the demo corpus the knee's mean cycles reach 66 degrees, its
-// recorded frames 74.5, so leaving the means is told, not called implausible).
+// widened by 10% green, by 25% amber; no joint rotation beyond the recorded range (every kept gait
+// cycle of every style, SynthesisModel::jointRange) by more than 10% of its span (at least 1
+// degree) green, else amber with the joint named (extrapolation is allowed, and told).
 PlausibilityReport plausibilityReport(const Synthesizer& synthesizer, const Eigen::VectorXd& styleValues,
                                       const Motion& walk);
 
@@ -127,7 +130,8 @@ ReportedCycle reportedCycle(const Synthesizer& synthesizer, const Eigen::VectorX
 // {grade, summary, checks: [{name, grade, reason}], slip: {median, p90} cm/s, slipLegs: {median,
 // p90} leg lengths/s, penetration cm, balance, stanceFrames, stepLength cm [left, right], stride m,
 // speed m/s, data: {styles, stride: [low, high], speed: [low, high]}, swingPeak cm, extrapolating,
-// outsideRange: [{joint, channel, value, low, high, beyond}]} as JSON text (NaN as null).
+// rangeOf ("recordings", or "mean cycles" for model files without SynthesisModel::jointRange),
+// outsideRange: [{joint, axis, value, low, high, beyond}]} as JSON text (NaN as null).
 std::string plausibilityJson(const PlausibilityReport& report);
 
 }  // namespace anechoic

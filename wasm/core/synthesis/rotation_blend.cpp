@@ -1,6 +1,8 @@
 // Rotations blended as rotations (issue #15, item 1): see detail/rotation_blend.hpp.
 #include "detail/rotation_blend.hpp"
 
+#include "detail/joint_range.hpp"
+
 #include "euler.hpp"
 #include "flexion_setting.hpp"
 #include "fourier.hpp"
@@ -14,20 +16,6 @@ namespace {
 
 using cd = std::complex<double>;
 using portable::kPi;
-
-// Rotation vector (axis x angle, angle in [0, pi]) of a unit quaternion, and back.
-Eigen::Vector3d logMap(Eigen::Quaterniond q) {
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
-    const double s = q.vec().norm();
-    if (s < 1e-12) return 2.0 * q.vec();
-    return 2.0 * std::atan2(s, q.w()) / s * q.vec();
-}
-
-Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
-    const double angle = v.norm();
-    if (angle < 1e-12) return Eigen::Quaterniond(1.0, v.x() / 2, v.y() / 2, v.z() / 2).normalized();
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
-}
 
 // Re c_0 + 2 Re sum_k c_k e^{2 pi i k phase} of row `row` (coefficients: channels x (H + 1)).
 double rowValue(const Eigen::MatrixXcd& coefficients, int row, const std::vector<cd>& powers) {

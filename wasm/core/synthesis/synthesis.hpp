@@ -161,6 +161,13 @@ struct SynthesisModel {
     std::string cycleSelection;
     double vaf = 0;
     FullBodySummary fullBody;
+    // The recorded range of motion, joints x 6: the lowest (columns 0-2) and the highest (3-5)
+    // component of each joint's rotation vector (degrees) about its reference rotation
+    // (detail/joint_range.hpp) over the frames of every kept gait cycle of every style that went
+    // into the mean cycles; zero rows for the joints not checked (the carrier, those above it, and
+    // joints without rotation channels). The plausibility report's range; empty in model files
+    // written before it (the styles' mean cycles, which span less, stand for it).
+    Eigen::MatrixXd jointRange;
     std::vector<std::string> notes;
 
     int styleCount() const { return static_cast<int>(styles.size()); }
