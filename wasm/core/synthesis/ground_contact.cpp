@@ -208,14 +208,9 @@ void Synthesizer::applyFootFlat(BlendedStyle& b) const {
         const double u = std::clamp(2 * t - 1, 0.0, 1.0);
         return 1 - u * u * (3 - 2 * u);
     };
-    // An extrapolated blend's base pose is no recorded cycle, its foot not known to be flat: the
-    // weight fades out as the style values leave [0, 1] (and their sum 1), gone one unit beyond
-    // (Bandai angry 2, locked: slip 90th 27 -> 60 cm/s with it).
-    double beyond = std::max(0.0, b.styleValues.sum() - 1);
-    for (int k = 0; k < b.styleValues.size(); ++k) beyond = std::max({beyond, -b.styleValues[k], b.styleValues[k] - 1});
-    const double inside = fade(0.5 + 0.5 * beyond);
+    // Extrapolated blends too: with the lock as it is now, a flat stance foot at 1.5 and 2 slips
+    // less (of the Bandai model's 28 exaggerations 19 -> 23 meet every target; docs/synthesis.md).
     b.footFlat = Eigen::MatrixXd::Zero(M, 2);
-    if (!(inside > 0)) return;
     for (int i = 0; i < M; ++i) {
         const double ground = std::min(clearance[i][0], clearance[i][1]);
         for (int side = 0; side < 2; ++side) {
@@ -225,7 +220,7 @@ void Synthesizer::applyFootFlat(BlendedStyle& b) const {
                 step[up] = 0;
                 fastest = std::max(fastest, step.norm());
             }
-            b.footFlat(i, side) = inside * fade((clearance[i][side] - ground) / band) * fade(fastest / slow);
+            b.footFlat(i, side) = fade((clearance[i][side] - ground) / band) * fade(fastest / slow);
         }
     }
 }
