@@ -818,4 +818,11 @@ TEST(Synthesis, JointRangeIsTheRecordedFrames) {
     ASSERT_FALSE(r.outsideRange.empty());
     EXPECT_EQ(r.outsideRange.front().joint, joints[knee].name);
     EXPECT_GT(r.outsideRange.front().beyond, 10);
+    // A model file written before the range: the styles' mean cycles stand for it, and the report says so.
+    SynthesisModel old = m;
+    old.jointRange.resize(0, 6);
+    const PlausibilityReport fromMeans = reportedCycle(Synthesizer(old), oneHot(0), 60).report;
+    EXPECT_FALSE(fromMeans.rangeOfRecordings);
+    EXPECT_NE(fromMeans.checks.back().reason.find("the range of the styles' mean cycles"), std::string::npos)
+        << fromMeans.checks.back().reason;
 }
