@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 using namespace anechoic;
 
 namespace {
@@ -129,4 +131,41 @@ TEST(FootLock, TheKneeStraightensNoFurtherThanTheStraightest) {
         EXPECT_NEAR(flexionOf(trackOf(motion, floored)), flexion - 10, 1e-6) << "frame " << frame;
     }
     EXPECT_GT(tried, 3);
+}
+
+// A walk has no flight: where neither foot would be planted (both lifted, as in doubled slow
+// styles), the foot that touched down last stays locked, held where it stood and pulled down,
+// until the other lands.
+TEST(FootLock, TheLastFootDownHoldsUntilTheOtherLands) {
+    constexpr int M = 64, up = 1;
+    constexpr double band = 0.04, slow = 0.01;
+    detail::FootSamples samples;
+    samples.clearance.resize(M);
+    samples.from.resize(M);
+    samples.to.resize(M);
+    // Left: stance 0..23, lifted from 24 (a gap until the right lands at 32). Right: swing until
+    // 31, stance 32..55, lifted from 56 (a gap until the left lands at 0 again).
+    const auto inStance = [](int side, int i) { return side == 0 ? i < 24 : (i >= 32 && i < 56); };
+    for (int side = 0; side < 2; ++side) {
+        Eigen::Vector3d at(0.1 * side, 0, 0);
+        for (int i = 0; i < M; ++i) {
+            const Eigen::Vector3d step(inStance(side, i) ? -0.001 : 0.05, 0, 0);
+            samples.clearance[i][side] = inStance(side, i) ? 0.0 : 0.1;
+            samples.from[i][side] = at;
+            samples.to[i][side] = at + step;
+            at += step;
+        }
+    }
+    const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, 0.02);
+    for (const auto& [side, last, gap] : {std::tuple{0, 23, 24}, std::tuple{1, 55, 56}}) {
+        const Eigen::Vector3d planted = samples.from[last][side] + table.block<1, 3>(last, 3 * side).transpose();
+        for (int i = gap; i < gap + 8; ++i) {
+            const Eigen::Vector3d held = samples.from[i][side] + table.block<1, 3>(i, 3 * side).transpose();
+            EXPECT_NEAR(held.x(), planted.x(), 1e-9) << "side " << side << ", sample " << i;
+            EXPECT_LE(samples.clearance[i][side] + table(i, 3 * side + up), 0.25 * band + 1e-12) << side << " " << i;
+        }
+    }
+    // Where the other foot carries the body, a lifted foot swings: the left at 40 is not held.
+    const Eigen::Vector3d swinging = samples.from[40][0] + table.block<1, 3>(40, 0).transpose();
+    EXPECT_GT(std::abs(swinging.x() - (samples.from[23][0] + table.block<1, 3>(23, 0).transpose()).x()), 0.1);
 }

@@ -69,6 +69,21 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             step[up] = 0;
             stance[side][i] = samples.clearance[i][side] < band && step.norm() < slow;
         }
+    // A walk has no flight: where neither foot would be planted, the one that touched down last
+    // stays planted until the other lands (doubled slow styles, e.g. Bandai old 2, had both feet
+    // up for a fifth of the cycle, the grounded one sliding at 130 cm/s).
+    int start = -1;
+    for (int i = 0; i < M && start < 0; ++i)
+        if (stance[0][i] != stance[1][i]) start = i;
+    if (start >= 0) {
+        int newest = stance[0][start] ? 0 : 1;
+        for (int k = 0; k < M; ++k) {
+            const int i = (start + k) % M, previous = (i + M - 1) % M;
+            for (int side = 0; side < 2; ++side)
+                if (stance[side][i] && !stance[side][previous]) newest = side;
+            if (!stance[0][i] && !stance[1][i]) stance[newest][i] = true;
+        }
+    }
     for (int side = 0; side < 2; ++side) {
         const std::vector<bool>& on = stance[side];
         int first = -1;  // a touch-down: stance after swing
