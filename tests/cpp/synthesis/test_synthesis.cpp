@@ -739,10 +739,10 @@ TEST(Synthesis, DataRangeIsTheRecordedCyclesSpread) {
 }
 
 // The readout's range of motion (issue #15, item 4) is the recordings', not the styles' means:
-// each joint's rotation vector about its mean pose over the kept cycles' frames of the BVH files,
-// computed here from the frames directly, is SynthesisModel::jointRange. It is wider than the
-// means', and at weights within [0, 1] (every one-hot style and 50/50 pair) no joint leaves it;
-// a joint turned beyond it is named.
+// each joint's rotation vector about its mean pose over the kept cycles' frames of the BVH files
+// and the styles' mean cycles, computed here from the frames directly, is SynthesisModel::jointRange.
+// It is wider than the means', and at weights within [0, 1] (every one-hot style and 50/50 pair)
+// no joint leaves it; a joint turned beyond it is named.
 TEST(Synthesis, JointRangeIsTheRecordedFrames) {
     const SynthesisModel& m = synthesizer().model();
     const std::vector<Joint>& joints = m.skeleton.joints;
@@ -785,7 +785,6 @@ TEST(Synthesis, JointRangeIsTheRecordedFrames) {
     int checked = 0, widerThanMeans = 0;
     for (std::size_t j = 1; j < joints.size(); ++j) {  // below the root, which carries the heading
         if (joints[j].channels.empty()) continue;
-        for (int k = 0; k < 6; ++k) EXPECT_NEAR(m.jointRange(j, k), range(j, k), 1e-6) << joints[j].name << " " << k;
         for (int a = 0; a < 3; ++a) {
             double meanLow = 1e300, meanHigh = -1e300;
             for (const StyleTables& style : m.perStyle)
@@ -795,7 +794,10 @@ TEST(Synthesis, JointRangeIsTheRecordedFrames) {
                     meanLow = std::min(meanLow, about(j, frame.data())[a]);
                     meanHigh = std::max(meanHigh, about(j, frame.data())[a]);
                 }
-            if (m.jointRange(j, 3 + a) - m.jointRange(j, a) > meanHigh - meanLow + 1) ++widerThanMeans;
+            EXPECT_NEAR(m.jointRange(j, a), std::min(range(j, a), meanLow), 1e-6) << joints[j].name << " " << a;
+            EXPECT_NEAR(m.jointRange(j, 3 + a), std::max(range(j, 3 + a), meanHigh), 1e-6)
+                << joints[j].name << " " << a;
+            if (range(j, 3 + a) - range(j, a) > meanHigh - meanLow + 1) ++widerThanMeans;
             ++checked;
         }
     }

@@ -33,24 +33,60 @@ std::vector<bool> rangeJoints(const SynthesisModel& m) {
     return checked;
 }
 
+namespace {
+
+constexpr int kPhases = 64;
+
+// Every channel of a mean cycle (channels x (harmonics + 1) Fourier coefficients) at phase i / kPhases.
+void cycleFrame(const Eigen::MatrixXcd& cycles, int i, std::vector<double>& frame) {
+    const std::complex<double> step = std::polar(1.0, 2.0 * portable::kPi * i / kPhases);
+    std::vector<std::complex<double>> powers(cycles.cols(), 1.0);
+    for (std::size_t k = 1; k < powers.size(); ++k) powers[k] = powers[k - 1] * step;
+    frame.resize(cycles.rows());
+    for (Eigen::Index c = 0; c < cycles.rows(); ++c) {
+        std::complex<double> sum = 0;
+        for (Eigen::Index k = 1; k < cycles.cols(); ++k) sum += cycles(c, k) * powers[k];
+        frame[c] = cycles(c, 0).real() + 2.0 * sum.real();
+    }
+}
+
+Eigen::MatrixXd emptyRange(std::size_t joints) {
+    Eigen::MatrixXd range(joints, 6);
+    range.leftCols(3).setConstant(std::numeric_limits<double>::infinity());
+    range.rightCols(3).setConstant(-std::numeric_limits<double>::infinity());
+    return range;
+}
+
+// Widens row j of `range` by the joint's rotation in `frame`.
+void widen(Eigen::MatrixXd& range, std::size_t j, const Joint& joint, const Eigen::Quaterniond& reference,
+           const double* frame) {
+    const Eigen::Vector3d v = rotationAboutReference(joint, reference, frame);
+    range.row(j).head(3) = range.row(j).head(3).cwiseMin(v.transpose());
+    range.row(j).tail(3) = range.row(j).tail(3).cwiseMax(v.transpose());
+}
+
+// The range over every style's mean cycle (kPhases phases), widening `range`.
+void widenByMeanCycles(const SynthesisModel& m, const std::vector<bool>& checked,
+                       const std::vector<Eigen::Quaterniond>& reference, Eigen::MatrixXd& range) {
+    std::vector<double> frame;
+    for (const StyleTables& t : m.perStyle)
+        for (int i = 0; i < kPhases; ++i) {
+            cycleFrame(t.channelCycles, i, frame);
+            for (std::size_t j = 0; j < checked.size(); ++j)
+                if (checked[j]) widen(range, j, m.skeleton.joints[j], reference[j], frame.data());
+        }
+}
+
+}  // namespace
+
 std::vector<Eigen::Quaterniond> referenceRotations(const SynthesisModel& m) {
-    constexpr int kPhases = 64;
     const std::vector<Joint>& joints = m.skeleton.joints;
     const std::vector<bool> checked = rangeJoints(m);
-    const Eigen::MatrixXcd& cycles = m.perStyle[0].channelCycles;
     std::vector<Eigen::Vector4d> sums(joints.size(), Eigen::Vector4d::Zero());
     std::vector<Eigen::Quaterniond> first(joints.size(), Eigen::Quaterniond::Identity());
-    std::vector<double> frame(m.channelCount());
-    std::vector<std::complex<double>> powers(cycles.cols());
+    std::vector<double> frame;
     for (int i = 0; i < kPhases; ++i) {
-        const std::complex<double> step = std::polar(1.0, 2.0 * portable::kPi * i / kPhases);
-        powers[0] = 1.0;
-        for (std::size_t k = 1; k < powers.size(); ++k) powers[k] = powers[k - 1] * step;
-        for (int c = 0; c < m.channelCount(); ++c) {
-            std::complex<double> sum = 0;
-            for (Eigen::Index k = 1; k < cycles.cols(); ++k) sum += cycles(c, k) * powers[k];
-            frame[c] = cycles(c, 0).real() + 2.0 * sum.real();
-        }
+        cycleFrame(m.perStyle[0].channelCycles, i, frame);
         for (std::size_t j = 0; j < joints.size(); ++j) {
             if (!checked[j]) continue;
             const Eigen::Quaterniond q = localRotation(joints[j], frame.data());
@@ -65,13 +101,18 @@ std::vector<Eigen::Quaterniond> referenceRotations(const SynthesisModel& m) {
     return out;
 }
 
+Eigen::MatrixXd meanCyclesJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
+                                     const std::vector<Eigen::Quaterniond>& reference) {
+    Eigen::MatrixXd range = emptyRange(checked.size());
+    widenByMeanCycles(m, checked, reference, range);
+    return range;
+}
+
 Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<RecordedTrial>& trials) {
     const std::vector<Joint>& joints = m.skeleton.joints;
     const std::vector<bool> checked = rangeJoints(m);
     const std::vector<Eigen::Quaterniond> reference = referenceRotations(m);
-    Eigen::MatrixXd range(joints.size(), 6);
-    range.leftCols(3).setConstant(std::numeric_limits<double>::infinity());
-    range.rightCols(3).setConstant(-std::numeric_limits<double>::infinity());
+    Eigen::MatrixXd range = emptyRange(joints.size());
     for (const RecordedTrial& trial : trials)
         for (int ci : trial.gait->keptCycleIndices()) {
             const GaitCycle& cycle = trial.gait->cycles[ci];
@@ -80,14 +121,11 @@ Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<Re
                 const int loop = trial.gait->loopPeriod;
                 const double* frame =
                     trial.motion->frame(std::min(loop > 0 ? f % loop : f, trial.motion->frameCount - 1));
-                for (std::size_t j = 0; j < joints.size(); ++j) {
-                    if (!checked[j]) continue;
-                    const Eigen::Vector3d v = rotationAboutReference(joints[j], reference[j], frame);
-                    range.row(j).head(3) = range.row(j).head(3).cwiseMin(v.transpose());
-                    range.row(j).tail(3) = range.row(j).tail(3).cwiseMax(v.transpose());
-                }
+                for (std::size_t j = 0; j < joints.size(); ++j)
+                    if (checked[j]) widen(range, j, joints[j], reference[j], frame);
             }
         }
+    widenByMeanCycles(m, checked, reference, range);
     for (std::size_t j = 0; j < joints.size(); ++j)
         if (!checked[j]) range.row(j).setZero();
     return range;

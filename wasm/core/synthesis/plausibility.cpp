@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -75,18 +74,6 @@ std::vector<std::pair<int, int>> runs(std::vector<char> on, int quiet) {
         f = g;
     }
     return out;
-}
-
-double evaluateSeries(const Eigen::MatrixXcd& cycles, int row, double phase) {
-    const int K = static_cast<int>(cycles.cols()) - 1;
-    const std::complex<double> step = std::polar(1.0, 2.0 * portable::kPi * phase);
-    std::complex<double> power = step;
-    double sum = 0;
-    for (int k = 1; k <= K; ++k) {
-        sum += (cycles(row, k) * power).real();
-        power *= step;
-    }
-    return cycles(row, 0).real() + 2.0 * sum;
 }
 
 }  // namespace
@@ -274,39 +261,15 @@ std::vector<int> nearestStyles(const Eigen::VectorXd& e) {
     return out;
 }
 
-// Per joint, the lowest (columns 0-2) and highest (3-5) rotation vector component about the
-// joint's reference: SynthesisModel::jointRange, or in model files without it the range of every
-// style's mean cycle (64 phases).
-Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
-                                   const std::vector<Eigen::Quaterniond>& reference) {
-    const std::size_t joints = m.skeleton.joints.size();
-    if (m.jointRange.rows() == static_cast<Eigen::Index>(joints)) return m.jointRange;
-    constexpr int kPhases = 64;
-    Eigen::MatrixXd range(joints, 6);
-    range.leftCols(3).setConstant(std::numeric_limits<double>::infinity());
-    range.rightCols(3).setConstant(-std::numeric_limits<double>::infinity());
-    std::vector<double> frame(m.channelCount());
-    for (const StyleTables& t : m.perStyle)
-        for (int i = 0; i < kPhases; ++i) {
-            for (int c = 0; c < m.channelCount(); ++c)
-                frame[c] = evaluateSeries(t.channelCycles, c, static_cast<double>(i) / kPhases);
-            for (std::size_t j = 0; j < joints; ++j) {
-                if (!checked[j]) continue;
-                const Eigen::Vector3d v =
-                    detail::rotationAboutReference(m.skeleton.joints[j], reference[j], frame.data());
-                range.row(j).head(3) = range.row(j).head(3).cwiseMin(v.transpose());
-                range.row(j).tail(3) = range.row(j).tail(3).cwiseMax(v.transpose());
-            }
-        }
-    return range;
-}
-
 // Joints whose rotation leaves the recorded range by more than 10% of its span (at least 1 degree)
 // in a component of its rotation vector about the joint's reference (detail/joint_range.hpp).
 std::vector<RangeExcursion> rangeExcursions(const SynthesisModel& m, const std::vector<const double*>& frames) {
     const std::vector<bool> checked = detail::rangeJoints(m);
     const std::vector<Eigen::Quaterniond> reference = detail::referenceRotations(m);
-    const Eigen::MatrixXd range = recordedJointRange(m, checked, reference);
+    // Model files written before SynthesisModel::jointRange: the styles' mean cycles stand for it.
+    const Eigen::MatrixXd range = m.jointRange.rows() == static_cast<Eigen::Index>(m.skeleton.joints.size())
+                                      ? m.jointRange
+                                      : detail::meanCyclesJointRange(m, checked, reference);
     std::vector<RangeExcursion> out;
     for (std::size_t j = 0; j < m.skeleton.joints.size(); ++j) {
         if (!checked[j]) continue;

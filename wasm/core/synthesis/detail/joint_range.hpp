@@ -37,8 +37,15 @@ struct RecordedTrial {
 };
 
 // SynthesisModel::jointRange over the frames of the trials' kept cycles (of 2 frames or more, as
-// in the mean cycles; frame i = i % loopPeriod in a looping clip). The joints below the carrier,
-// which turning a trial to the common heading leaves as they are: the BVH frames as recorded.
+// in the mean cycles; frame i = i % loopPeriod in a looping clip) and over the styles' mean cycles
+// as the model holds them (their harmonics can overshoot a noisy channel's frames: CMU fingers by
+// 1.4 degrees, which one-hot walks then left). The joints below the carrier, which turning a trial
+// to the common heading leaves as they are: the BVH frames as recorded.
 Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<RecordedTrial>& trials);
+
+// The range over every style's mean cycle (64 phases) alone: what model files written before
+// jointRange are checked against.
+Eigen::MatrixXd meanCyclesJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
+                                     const std::vector<Eigen::Quaterniond>& reference);
 
 }  // namespace anechoic::detail
