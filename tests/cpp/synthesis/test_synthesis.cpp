@@ -470,11 +470,8 @@ TEST(Synthesis, RotationsBlendAsRotations) {
     const SynthesisModel& m = s.model();
     const BlendedStyle full = s.blend(oneHot(1)), half = s.blend(oneHot(1) * 0.5), neutral = s.blend(oneHot(-1));
     EXPECT_LT((full.channelCoefficients - m.perStyle[2].channelCycles.transpose()).norm(), 1e-9);
-    const auto value = [&](const BlendedStyle& blended, int column, double phase) {
-        double sum = 0;
-        for (int k = 1; k <= m.harmonics; ++k)
-            sum += (blended.channelCoefficients(k, column) * std::polar(1.0, 2.0 * portable::kPi * k * phase)).real();
-        return blended.channelCoefficients(0, column).real() + 2.0 * sum;
+    const auto value = [](const BlendedStyle& blended, int column, double phase) {
+        return seriesValue(blended.channelCoefficients.transpose(), column, phase);  // blends hold them transposed
     };
     double worst = 0;
     for (const Joint& joint : m.skeleton.joints) {

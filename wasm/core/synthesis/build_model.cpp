@@ -517,9 +517,10 @@ void addTrialCycles(CycleSums& sums, const TrialFrames& trial, const CommonHeadi
 // each cycle turned to the reference's heading and scaled to the model's body (issue #15, item 6:
 // walks in opposite directions and on different bodies average to a walk).
 // Returns each dataset sample's cycle of every channel as averaged here (channels x samples; the
-// mean of the trial's kept cycles for a mean-cycle sample; empty for a trial left out).
+// mean of the trial's kept cycles for a mean-cycle sample; empty for a trial left out), and the
+// trials averaged in `averaged`.
 std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const BuildInputs& in, const ChannelKinds& kinds,
-                                               const Body& body) {
+                                               const Body& body, std::vector<detail::RecordedTrial>& averaged) {
     const Dataset& data = in.data();
     const int N = data.samples, channels = in.reference().channelCount;
     std::vector<CycleSums> sums(
@@ -543,6 +544,7 @@ std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const Buil
             ++skippedLayout;
             continue;
         }
+        averaged.push_back({in.trials[t].motion, &summary.gait});
         std::vector<Eigen::MatrixXd> cycles(summary.gait.cycles.size());
         addTrialCycles(sums[s], trialFrames(*in.trials[t].motion, summary, model.translationJoint, kinds.vertical),
                        heading, kinds, body, N, branch, branchSet, cycles);
@@ -596,18 +598,6 @@ std::vector<Eigen::MatrixXd> meanChannelCycles(SynthesisModel& model, const Buil
         tables.speedRange = range(sum.speeds);
     }
     return sampleCycles;
-}
-
-// Step 5b: the recorded range of motion (SynthesisModel::jointRange) of the trials in the mean cycles.
-void recordJointRange(SynthesisModel& model, const BuildInputs& in) {
-    std::vector<detail::RecordedTrial> trials;
-    for (std::size_t t = 0; t < in.trials.size(); ++t) {
-        const TrialSummary& summary = in.data().trials[t];
-        if (summary.usable && in.trials[t].motion && in.styleOf(summary.label.style) >= 0 &&
-            sameLayout(*in.trials[t].motion, in.reference()))
-            trials.push_back({in.trials[t].motion, &summary.gait});
-    }
-    model.jointRange = detail::recordedJointRange(model, trials);
 }
 
 // Step 6: calibration of the reference frames against the data's per-trial frames (see
@@ -679,14 +669,16 @@ SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::ve
     model.ground = groundContactOf(reference, track, summary.roles, vertical, referenceLeg);
     const Body body =
         options.meanSkeleton ? meanSkeleton(model, in, referenceLeg) : Body{referenceLeg, offsetChannels(model)};
+    std::vector<detail::RecordedTrial> averaged;  // the trials in the mean cycles
     const std::vector<Eigen::MatrixXd> sampleCycles =
-        meanChannelCycles(model, in, channelKinds(reference, model.translationJoint, vertical), body);
+        meanChannelCycles(model, in, channelKinds(reference, model.translationJoint, vertical), body, averaged);
     if (options.fullBody)
         detail::fitFullBody(model,
                             {sampleCycles, analysis.emotionTrials, !emotion.actors.empty(),
                              analysis.separation.sources.count(), (analysis.separation.weights.array() >= 0).all()},
                             options);
-    recordJointRange(model, in);
+    // After the full-body fit, which may rewrite the mean cycles the range is widened to.
+    model.jointRange = detail::recordedJointRange(model, averaged);
     flexionCalibration(model, in);
     return model;
 }

@@ -101,11 +101,18 @@ std::vector<Eigen::Quaterniond> referenceRotations(const SynthesisModel& m) {
     return out;
 }
 
-Eigen::MatrixXd meanCyclesJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
-                                     const std::vector<Eigen::Quaterniond>& reference) {
-    Eigen::MatrixXd range = emptyRange(checked.size());
-    widenByMeanCycles(m, checked, reference, range);
-    return range;
+RangeOfMotion rangeOfMotion(const SynthesisModel& m) {
+    RangeOfMotion out;
+    out.checked = rangeJoints(m);
+    out.reference = referenceRotations(m);
+    out.recorded = m.jointRange.rows() == static_cast<Eigen::Index>(m.skeleton.joints.size());
+    if (out.recorded) {
+        out.range = m.jointRange;
+    } else {
+        out.range = emptyRange(out.checked.size());
+        widenByMeanCycles(m, out.checked, out.reference, out.range);
+    }
+    return out;
 }
 
 Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<RecordedTrial>& trials) {

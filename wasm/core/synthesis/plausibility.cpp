@@ -263,13 +263,11 @@ std::vector<int> nearestStyles(const Eigen::VectorXd& e) {
 
 // Joints whose rotation leaves the recorded range by more than 10% of its span (at least 1 degree)
 // in a component of its rotation vector about the joint's reference (detail/joint_range.hpp).
-std::vector<RangeExcursion> rangeExcursions(const SynthesisModel& m, const std::vector<const double*>& frames) {
-    const std::vector<bool> checked = detail::rangeJoints(m);
-    const std::vector<Eigen::Quaterniond> reference = detail::referenceRotations(m);
-    // Model files written before SynthesisModel::jointRange: the styles' mean cycles stand for it.
-    const Eigen::MatrixXd range = m.jointRange.rows() == static_cast<Eigen::Index>(m.skeleton.joints.size())
-                                      ? m.jointRange
-                                      : detail::meanCyclesJointRange(m, checked, reference);
+std::vector<RangeExcursion> rangeExcursions(const SynthesisModel& m, const RangeOfMotion& motion,
+                                            const std::vector<const double*>& frames) {
+    const std::vector<bool>& checked = motion.checked;
+    const std::vector<Eigen::Quaterniond>& reference = motion.reference;
+    const Eigen::MatrixXd& range = motion.range;
     std::vector<RangeExcursion> out;
     for (std::size_t j = 0; j < m.skeleton.joints.size(); ++j) {
         if (!checked[j]) continue;
@@ -397,8 +395,8 @@ PlausibilityReport report(const Synthesizer& synthesizer, const Eigen::VectorXd&
         r.dataSpeedHigh = std::max(r.dataSpeedHigh, data[s].speedHigh);
     }
     r.extrapolating = e.sum() > 1 + 1e-9 || (e.array() < -1e-9).any() || (e.array() > 1 + 1e-9).any();
-    r.outsideRange = rangeExcursions(m, walk.frames);
-    r.rangeOfRecordings = m.jointRange.rows() == static_cast<Eigen::Index>(m.skeleton.joints.size());
+    r.outsideRange = rangeExcursions(m, synthesizer.rangeOfMotion(), walk.frames);
+    r.rangeOfRecordings = synthesizer.rangeOfMotion().recorded;
     contactChecks(r);
     dataChecks(r);
     for (const PlausibilityCheck& c : r.checks) r.grade = worse(r.grade, c.grade);

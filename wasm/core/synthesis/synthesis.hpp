@@ -33,6 +33,7 @@
 #include "separation.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <complex>
@@ -202,6 +203,16 @@ struct SynthesisOptions {
 SynthesisModel buildSynthesisModel(const AnalysisResult& analysis, const std::vector<TrialInput>& trials,
                                    const SynthesisOptions& options = {});
 
+// The plausibility report's range of motion, fixed by the model (detail/joint_range.hpp): per
+// joint whether it is checked, its reference rotation (its mean pose) and the range of its rotation
+// vector about it (joints x 6: lowest x, y, z, highest x, y, z; degrees).
+struct RangeOfMotion {
+    std::vector<bool> checked;
+    std::vector<Eigen::Quaterniond> reference;
+    Eigen::MatrixXd range;
+    bool recorded = false;  // the model's jointRange; false: the styles' mean cycles' (older files)
+};
+
 // Everything that depends on e, blended once; poses at any phase are then cheap.
 struct BlendedStyle {
     Eigen::VectorXd styleValues;
@@ -242,6 +253,8 @@ public:
     // The rotation channels of each leg's hip, knee and ankle (left, then right): what the foot lock
     // and the flat stance foot change.
     const std::vector<int>& lockChannels() const { return lockChannels_; }
+    // What the plausibility report checks the joints against (computed once per model).
+    const RangeOfMotion& rangeOfMotion() const { return rangeOfMotion_; }
     // What the flat stance foot and the foot lock change in `style`'s poses (its lockEffect: per
     // sample, phases i / kGroundSamples, the change of each of lockChannels(), degrees); 0 rows
     // without a lock.
@@ -308,6 +321,7 @@ private:
     std::array<LegChain, 2> legs_;                     // hip, knee, ankle of the left and right leg
     std::array<bool, 2> keepFoot_{{false, false}};     // the foot keeps its base-pose orientation (setFlexions)
     std::vector<int> lockChannels_;
+    RangeOfMotion rangeOfMotion_;
     Eigen::VectorXd sharedStyle_;  // shareLock's style values (size 0: none) and effect
     Eigen::MatrixXd sharedEffect_;
 };

@@ -3,6 +3,7 @@
 #include "synthesis.hpp"
 
 #include "detail/foot_lock.hpp"
+#include "detail/joint_range.hpp"
 #include "detail/rotation_blend.hpp"
 #include "euler.hpp"
 #include "flexion_setting.hpp"
@@ -139,6 +140,7 @@ Synthesizer::Synthesizer(SynthesisModel model) : model_(std::move(model)) {
                 keepFoot_[side] = false;
         }
     }
+    rangeOfMotion_ = detail::rangeOfMotion(m);
 }
 
 BlendedStyle Synthesizer::blend(const Eigen::VectorXd& e) const {

@@ -43,9 +43,8 @@ struct RecordedTrial {
 // to the common heading leaves as they are: the BVH frames as recorded.
 Eigen::MatrixXd recordedJointRange(const SynthesisModel& m, const std::vector<RecordedTrial>& trials);
 
-// The range over every style's mean cycle (64 phases) alone: what model files written before
-// jointRange are checked against.
-Eigen::MatrixXd meanCyclesJointRange(const SynthesisModel& m, const std::vector<bool>& checked,
-                                     const std::vector<Eigen::Quaterniond>& reference);
+// What the report checks against: the model's jointRange, or in model files written before it the
+// range over every style's mean cycle (64 phases).
+RangeOfMotion rangeOfMotion(const SynthesisModel& m);
 
 }  // namespace anechoic::detail
