@@ -160,7 +160,7 @@ const compare = wireCompare($('compare-panel'), { getClient, present: (shown) =>
 // One pool of sweep-worker.js clients for the main fit's starts and Fig. 1: each compiles the wasm once
 // and keeps its X. Fig. 1 takes every core while the walker stands still (paused, reduced motion, hidden tab).
 const workerPool = new WorkerPool(() => spawnSweepWorker(wasmBase));
-const sweep = new BackgroundSweep({ wasmBase, pool: workerPool, walkerNeedsCore: () => Boolean(stage.playback?.playing) });
+const sweep = new BackgroundSweep({ pool: workerPool, walkerNeedsCore: () => Boolean(stage.playback?.playing) });
 
 // What the worker needs of each file to build X again (results not fitted in this worker).
 const filesForMatrix = (files) => files.map(({ id, name, actor, style, take, roleEdits }) => ({ id, name, actor, style, take, roleEdits }));

@@ -6,6 +6,7 @@
 // function on the same X, so the rows do not depend on the pool size or on which worker ran what
 // (tested: 1, 2 and 3 workers, and against one baselineSweep call under Node). Rows arrive cell by
 // cell (onRows): a chain's cells as its worker reports them done.
+import { runOnLanes } from './worker-pool.js';
 
 /**
  * The page's fit options of every Fig. 1 cell (baselineSweep's): one start of at most 30 iterations
@@ -51,43 +52,24 @@ const ordered = (rows) => [...rows].sort((a, b) => rank(a) - rank(b) || a.source
 /**
  * Runs the sweep of X ({rows, cols, data}) for n = 1..maxSources with `options` (baselineSweep's
  * options, warmStart included) on up to `size` workers got from spawn() (each a WasmClient of
- * sweep-worker.js, initialised; it may be one that already holds X: matrixFor). `allowed()` (default:
- * all `size`) is how many may work now, read before each task is handed out, and `changes(notify)`
- * (returns a function that unsubscribes) calls notify() when it may have changed: a worker beyond
- * allowed() takes no new task (its task in progress runs to its end) until allowed() grows. The rows
- * do not depend on it. onRows(rows, {done, total, running}) after every finished cell (done and total
+ * sweep-worker.js, initialised; it may be one that already holds X: matrixFor); `allowed` and
+ * `changes` as runOnLanes (worker-pool.js) takes them: how many may work now. The rows do not depend
+ * on it. onRows(rows, {done, total, running}) after every finished cell (done and total
  * count cells; running: the tasks in progress, each {methods, minSources, maxSources, current: the n
  * being fitted}); onProgress({task, worker, p}) relays a task's progress. Resolves all rows, method by
  * method and n by n. The workers are the caller's to terminate (or to keep: `workers` lists them).
  */
-export async function runSweepPool({ X, options, maxSources, size, spawn, allowed = () => size, changes = () => () => {},
-  workers = [], onRows = () => {}, onProgress = () => {} }) {
+export async function runSweepPool({ X, options, maxSources, size, spawn, allowed, changes, workers = [], onRows = () => {}, onProgress = () => {} }) {
   const tasks = sweepTasks(maxSources, { warmStart: options.warmStart !== false });
-  const lanes = Math.max(1, Math.min(size, tasks.length));
   const cells = new Map(); // `${label}:${n}` -> row
   const total = methodOrder.length * maxSources;
   const running = new Set();
   const report = () => onRows(ordered([...cells.values()]), { done: cells.size, total, running: [...running] });
   const keep = (row) => cells.set(`${row.method}:${row.sources}`, row);
-  // Lanes beyond allowed() wait here; woken when it may have changed, a task is taken or one ends.
-  let wake = () => {};
-  let woken = null;
-  const notify = () => wake();
-  const unsubscribe = changes(notify);
-  let next = 0;
-  const lane = async (w) => {
-    let worker = null;
-    while (next < tasks.length) {
-      if (w > 0 && w >= allowed()) {
-        woken ??= new Promise((resolve) => (wake = () => { woken = null; resolve(); }));
-        await woken;
-        continue;
-      }
-      worker ??= await spawn();
-      workers[w] = worker;
-      if (next >= tasks.length) break; // the others took the last tasks while this worker started
-      const cell = tasks[next++];
-      notify();
+  await runOnLanes({
+    count: tasks.length, size, spawn, allowed, changes, workers,
+    run: async (worker, index, w) => {
+      const cell = tasks[index];
       const task = { ...cell, current: cell.minSources };
       running.add(task);
       const { rows: taskRows } = await worker.call('sweep', { X: matrixFor(worker, X), options: { ...options, ...cell } }, {
@@ -104,15 +86,8 @@ export async function runSweepPool({ X, options, maxSources, size, spawn, allowe
       running.delete(task);
       taskRows.forEach(keep);
       report();
-      notify();
-    }
-  };
-  try {
-    await Promise.all(Array.from({ length: lanes }, (_, w) => lane(w)));
-  } finally {
-    unsubscribe();
-    notify();
-  }
+    },
+  });
   return ordered([...cells.values()]);
 }
 

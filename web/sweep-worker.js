@@ -6,7 +6,14 @@ import { serve, loadModule, sweepMethods } from './worker-protocol.js';
 import { sweepRows } from './sweep-pool.js';
 
 let moduleReady = null;
-let matrix = null; // X of the sweep or of the restarts, kept between cells
+let matrix = null; // X of the sweep, the restarts or the validation, kept between calls
+
+// X is sent with a worker's first call and kept for the next ones (X: null).
+function held(X, method) {
+  if (X) matrix = X;
+  if (!matrix) throw new Error(`${method}: no data matrix sent to this worker yet`);
+  return matrix;
+}
 
 serve(sweepMethods, {
   async init({ wasmBase }) {
@@ -16,13 +23,10 @@ serve(sweepMethods, {
   },
 
   // One or more cells of Fig. 1 (options: baselineSweep's, e.g. one method and one n: sweep-pool.js).
-  // X is sent with a worker's first cell and kept for the next ones (X: null).
   async sweep({ X = null, options }, progress) {
     const module = await moduleReady;
-    if (X) matrix = X;
-    if (!matrix) throw new Error('sweep: no data matrix sent to this worker yet');
     let last = 0;
-    const result = module.baselineSweep(matrix, options, (p) => {
+    const result = module.baselineSweep(held(X, 'sweep'), options, (p) => {
       if (p.cell !== last) progress(p);
       last = p.cell;
     });
@@ -34,10 +38,8 @@ serve(sweepMethods, {
   // next iteration and answers with its fit so far (stop 'cancelled').
   async restart({ X = null, options, restart, cancel = null }, progress) {
     const module = await moduleReady;
-    if (X) matrix = X;
-    if (!matrix) throw new Error('restart: no data matrix sent to this worker yet');
     const flag = cancel ? new Int32Array(cancel) : null;
-    const fit = module.separateRestart(matrix, options, restart, (p) => {
+    const fit = module.separateRestart(held(X, 'restart'), options, restart, (p) => {
       progress(p);
       return !(flag && Atomics.load(flag, 0));
     });
@@ -46,13 +48,18 @@ serve(sweepMethods, {
 
   // Leave-one-actor-out (validateAcrossActors): held-out VAF per n and method, the n it supports,
   // and the styles classified on new actors. {done: false, reason} when the data cannot answer.
-  async validate({ X, dofs, actors, styles, neutral, options }, progress) {
+  // With options.cells (validation-pool.js) the cells computed apart are joined. X as for the sweep.
+  async validate({ X = null, dofs, actors, styles, neutral, options }, progress) {
     const module = await moduleReady;
-    let last = 0;
-    const validation = module.validateAcrossActors(X, dofs, actors, styles, neutral, options, (p) => {
-      if (p.cell !== last) progress(p);
-      last = p.cell;
-    });
+    const validation = module.validateAcrossActors(held(X, 'validate'), dofs, actors, styles, neutral, options, progress);
     return { validation };
+  },
+
+  // The validation's cells for the pool (validation-pool.js): how many, and one of them.
+  async validationCells({ X = null, dofs, groups, styles, options }) {
+    return (await moduleReady).validationCells(held(X, 'validationCells'), dofs, groups, styles, options);
+  },
+  async validationCell({ X = null, dofs, groups, styles, options, index }) {
+    return { cell: (await moduleReady).validationCell(held(X, 'validationCell'), dofs, groups, styles, options, index) };
   },
 });

@@ -2,12 +2,13 @@
 // anechoic fit for 1..sweepSources sources (the core's limits()), on a pool of workers (one per core,
 // one fewer while the walker plays: sweep-pool.js) so that the sliders stay live in the session worker
 // meanwhile, drawn point by point as the cells finish. The workers come from the page's WorkerPool (the
-// main fit's, holding X already) and go back to it when done. A new run stops the previous one (its
-// workers are terminated).
+// main fit's, holding X already) and go back to it when done; the held-out validation under it uses
+// the same pool (validation-pool.js). A new run stops the previous one (its workers are terminated).
 import { WasmClient } from './wasm-client.js';
 import { sweepMethods } from './worker-protocol.js';
 import { renderSweep } from './panels/analysis-panel.js';
 import { runSweepPool, sweepLabel, sweepOptions as options } from './sweep-pool.js';
+import { runValidationPool } from './validation-pool.js';
 
 /**
  * Workers of the sweep at most: one per logical core (navigator.hardwareConcurrency, at most 16).
@@ -46,7 +47,6 @@ export async function spawnSweepWorker(wasmBase) {
 }
 
 export class BackgroundSweep {
-  #wasmBase;
   #clients = [];
   #sources = null; // the core's limits().sweepSources, set once the module is there
   #pool;
@@ -56,8 +56,7 @@ export class BackgroundSweep {
    * pool: the page's WorkerPool of sweep-worker.js clients; walkerNeedsCore(): true while the walker
    * plays in a visible tab (then the sweep leaves it a core).
    */
-  constructor({ wasmBase, pool, walkerNeedsCore = () => true }) {
-    this.#wasmBase = wasmBase;
+  constructor({ pool, walkerNeedsCore = () => true }) {
     this.#pool = pool;
     this.#walkerNeedsCore = walkerNeedsCore;
   }
@@ -91,35 +90,13 @@ export class BackgroundSweep {
     const what = `Explained variance for 1–${this.#sources} sources`;
     const note = Object.assign(document.createElement('p'), { className: 'help one-line', textContent: `${what}: computing in the background…` });
     holder.append(figure, note);
-    const size = sweepPoolSize();
     document.body.dataset.sweep = 'running';
-    const busy = () => Math.min(size, sweepWorkersAllowed(!document.hidden && this.#walkerNeedsCore()));
     try {
       const { X } = await sessionClient.call('datasetMatrix', matrix ?? {});
       const started = performance.now();
       const workers = [];
       const rows = await runSweepPool({
-        X, options, maxSources: this.#sources, size, workers,
-        spawn: async () => {
-          if (this.#clients !== mine) throw new Error('cancelled');
-          const client = await this.#pool.take();
-          if (this.#clients !== mine) { // cancelled while it started: not one of the terminated
-            client.terminate();
-            throw new Error('cancelled');
-          }
-          mine.push(client);
-          return client;
-        },
-        allowed: busy,
-        // The walker's state is read every half second (and at once when the tab is hidden or shown).
-        changes: (notify) => {
-          const timer = setInterval(notify, 500);
-          document.addEventListener('visibilitychange', notify);
-          return () => {
-            clearInterval(timer);
-            document.removeEventListener('visibilitychange', notify);
-          };
-        },
+        X, options, maxSources: this.#sources, workers, ...this.#lanes(mine),
         onRows: (partial, { done, total, running }) => {
           renderSweep(figure, partial, settings);
           const now = running.map((t) => `${sweepLabel[t.methods[0]]} n = ${t.current}`).join(', ');
@@ -155,6 +132,38 @@ export class BackgroundSweep {
     holder.append(note, button);
   }
 
+  /**
+   * The pool's lanes for a run whose clients are `mine` (runOnLanes's size, spawn, allowed, changes):
+   * one worker per core from the page's pool, one core left to the walker while it plays in a visible
+   * tab; a worker that starts after the run was cancelled is terminated.
+   */
+  #lanes(mine) {
+    const size = sweepPoolSize();
+    return {
+      size,
+      spawn: async () => {
+        if (this.#clients !== mine) throw new Error('cancelled');
+        const client = await this.#pool.take();
+        if (this.#clients !== mine) { // cancelled while it started: not one of the terminated
+          client.terminate();
+          throw new Error('cancelled');
+        }
+        mine.push(client);
+        return client;
+      },
+      allowed: () => Math.min(size, sweepWorkersAllowed(!document.hidden && this.#walkerNeedsCore())),
+      // The walker's state is read every half second (and at once when the tab is hidden or shown).
+      changes: (notify) => {
+        const timer = setInterval(notify, 500);
+        document.addEventListener('visibilitychange', notify);
+        return () => {
+          clearInterval(timer);
+          document.removeEventListener('visibilitychange', notify);
+        };
+      },
+    };
+  }
+
   #offerValidation(holder, sessionClient, settings, rows, onValidation, matrix) {
     const button = Object.assign(document.createElement('button'), { type: 'button', id: 'validate-actors', textContent: 'Held-out VAF on new actors' });
     const note = Object.assign(document.createElement('p'), { className: 'help', id: 'validation-note',
@@ -163,20 +172,29 @@ export class BackgroundSweep {
     holder.append(button, note);
     button.addEventListener('click', async () => {
       button.disabled = true;
-      const mine = new WasmClient(new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' }), sweepMethods);
       this.cancel();
-      this.#clients = [mine];
+      const mine = [];
+      this.#clients = mine;
       document.body.dataset.validation = 'running';
+      const what = 'Held-out VAF (each actor left out in turn)';
       try {
-        await mine.call('init', { wasmBase: this.#wasmBase });
         const { X, dofs, actors, styles, neutral } = await sessionClient.call('datasetMatrix', matrix ?? {});
-        note.textContent = 'Held-out VAF (each actor left out in turn): starting…';
-        const { validation } = await mine.call('validate', {
-          X, dofs, actors, styles, neutral, options: { ...options, minSources: 1, classifySources: settings.sources, positive: settings.positive },
-        }, {
-          onProgress: (p) => { note.textContent = `Held-out VAF (each actor left out in turn): ${p.cell} of ${p.cells} fits…`; },
-          transfer: [X.data.buffer],
+        note.textContent = `${what}: starting…`;
+        const started = performance.now();
+        const workers = [];
+        const validation = await runValidationPool({
+          X, dofs, groups: actors, styles, neutral, workers, ...this.#lanes(mine),
+          options: { ...options, minSources: 1, classifySources: settings.sources, positive: settings.positive },
+          onCells: ({ done, total, running }) => {
+            note.textContent = `${what}: ${done} of ${total} fits on ${Math.max(1, running + 1)} worker${running ? 's' : ''}…`;
+          },
         });
+        document.body.dataset.validationSeconds = ((performance.now() - started) / 1000).toFixed(1);
+        document.body.dataset.validationWorkers = String(workers.filter(Boolean).length);
+        if (this.#clients === mine) {
+          this.#pool.give(mine);
+          mine.length = 0;
+        }
         renderSweep(holder, rows, settings, validation);
         document.body.dataset.validation = validation.done ? 'done' : 'not possible';
         onValidation?.(validation);
@@ -187,7 +205,7 @@ export class BackgroundSweep {
         }
         document.body.dataset.validation = 'failed';
       } finally {
-        if (this.#clients[0] === mine) this.cancel();
+        if (this.#clients === mine) this.cancel();
       }
     });
   }

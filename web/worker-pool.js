@@ -49,3 +49,44 @@ export class WorkerPool {
     for (const starting of this.#starting.splice(0)) starting.then((worker) => worker.terminate(), () => {});
   }
 }
+
+/**
+ * Runs tasks 0..count-1 on up to `size` lanes, each lane with a worker of its own from spawn() (got
+ * when the lane takes its first task, kept for its next ones, listed in `workers`), run(worker, task,
+ * lane) resolving when the task is done. `allowed()` (default: all `size`) is how many lanes may work
+ * now, read before each task is handed out, and `changes(notify)` (returns a function that
+ * unsubscribes) calls notify() when it may have changed: a lane beyond allowed() takes no new task
+ * (its task in progress runs to its end) until allowed() grows. Lane 0 always works.
+ */
+export async function runOnLanes({ count, size, spawn, run, allowed = () => size, changes = () => () => {}, workers = [] }) {
+  const lanes = Math.max(1, Math.min(size, count));
+  // Lanes beyond allowed() wait here; woken when it may have changed, a task is taken or one ends.
+  let wake = () => {};
+  let woken = null;
+  const notify = () => wake();
+  const unsubscribe = changes(notify);
+  let next = 0;
+  const lane = async (w) => {
+    let worker = null;
+    while (next < count) {
+      if (w > 0 && w >= allowed()) {
+        woken ??= new Promise((resolve) => (wake = () => { woken = null; resolve(); }));
+        await woken;
+        continue;
+      }
+      worker ??= await spawn();
+      workers[w] = worker;
+      if (next >= count) break; // the others took the last tasks while this worker started
+      const task = next++;
+      notify();
+      await run(worker, task, w);
+      notify();
+    }
+  };
+  try {
+    await Promise.all(Array.from({ length: lanes }, (_, w) => lane(w)));
+  } finally {
+    unsubscribe();
+    notify();
+  }
+}

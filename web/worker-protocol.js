@@ -14,7 +14,7 @@ export const sessionMethods = Object.freeze([
 export const stimulusMethods = Object.freeze(['init', 'setModel', 'count', 'expand', 'make', 'reset', 'manifest', 'openManifest']);
 
 /** The background sweep worker (sweep-worker.js). */
-export const sweepMethods = Object.freeze(['init', 'sweep', 'restart', 'validate']);
+export const sweepMethods = Object.freeze(['init', 'sweep', 'restart', 'validate', 'validationCells', 'validationCell']);
 
 /** Throws unless `handlers` has exactly the methods of `methods` (names the missing and the extra ones). */
 export function checkHandlers(methods, handlers) {

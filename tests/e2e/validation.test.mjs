@@ -1,5 +1,6 @@
 // Validation on new actors in the page (issue 17 item 5), on 15 demo walks (3 actors x 5 styles):
-// under Fig. 1 a button has a worker leave each actor out in turn; Fig. 1 then carries the held-out
+// under Fig. 1 a button has the worker pool (a worker per core while the walker is paused) leave
+// each actor out in turn, cell by cell; Fig. 1 then carries the held-out
 // VAF per n beside the in-sample curves and states the chosen n; the Emotions tab shows how well
 // the styles are told apart on new actors (confusion matrix, accuracy, chance).
 import { test, before, after } from 'node:test';
@@ -25,9 +26,15 @@ test('held-out VAF per n in Fig. 1, the chosen n on the plot, the style confusio
   await page.click('#tab-analysis');
   await page.click('#run-analysis');
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 600_000 });
+  // With the walker paused (it needs no core) the validation's cells go to a worker per core.
+  if ((await page.textContent('#play')) === 'Pause') await page.click('#play');
   await page.getByRole('button', { name: 'Held-out VAF on new actors' }).click();
+  await page.waitForFunction(() => /Held-out VAF \(each actor left out in turn\): \d+ of 68 fits on [12] workers?…/.test(document.getElementById('validation-note').textContent),
+    null, { timeout: 120_000 });
   await page.waitForFunction(() => !['running', undefined].includes(document.body.dataset.validation), null, { timeout: 900_000 });
   assert.equal(await page.evaluate(() => document.body.dataset.validation), 'done', await page.textContent('#sweep-figure'));
+  assert.equal(Number(await page.evaluate(() => document.body.dataset.validationWorkers)),
+    await page.evaluate(() => Math.min(16, navigator.hardwareConcurrency)), 'a worker per core took cells');
 
   const figure = '#sweep-figure figure.plot';
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'CSV of Explained variance vs number of sources (Fig. 1)' }).click()]);

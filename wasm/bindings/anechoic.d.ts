@@ -429,6 +429,16 @@ export interface ValidationOptions extends SeparationOptions {
   /** The chosen n is the smallest within this of the best held-out VAF (0.005 = half a percentage point). */
   tolerance?: number;
   fastIcaSeed?: number;
+  /** Every cell computed apart (validationCell with the same arguments, in any order): joined instead of computed, to the same result bit for bit. */
+  cells?: ValidationCell[];
+}
+
+/** One (method, n, fold) cell of the validation: PCA's values are one per n (one SVD), the others' one; an anechoic fold at classifySources keeps its weights. */
+export interface ValidationCell {
+  index: number;
+  values: Float64Array;
+  trainWeights: Matrix | null;
+  testWeights: Matrix | null;
 }
 
 /** Leave-one-group-out validation: per method, VAF per n in-sample (fit on all rows) and held out (sources learned without the group, only its weights and delays fitted). */
@@ -489,6 +499,10 @@ export interface AnechoicModule {
   baselineSweep(X: Matrix, options: SweepOptions, progress: ((p: SweepProgress) => boolean | void) | null): SweepResult;
   /** Leave-one-actor-out validation (docs/emotion-model.md): X's rows sample-major (dataset.X of analyse or buildDataset), one group (actor) and style per sample. The same numbers as `anechoic analyze --validate`. progress({cell, cells}); false cancels. */
   validateAcrossActors(X: Matrix, dofs: number, groups: string[], styles: string[], neutralStyle: string, options: ValidationOptions, progress: ((p: { cell: number; cells: number }) => boolean | void) | null): ValidationResult;
+  /** The validation's cells, to compute apart (a worker pool): how many, or 0 and the reason validateAcrossActors would give. */
+  validationCells(X: Matrix, dofs: number, groups: string[], styles: string[], options: ValidationOptions): { count: number; reason: string };
+  /** Cell `index` (0..count-1) of the validation alone; validateAcrossActors's options.cells joins them. */
+  validationCell(X: Matrix, dofs: number, groups: string[], styles: string[], options: ValidationOptions, index: number): ValidationCell;
   crossValidateSources(X: Matrix, trialOfRow: ArrayLike<number>, options: CrossValidationOptions, progress: ((p: CrossValidationProgress) => boolean | void) | null): CrossValidationResult;
   /** VAF of each group of rows (labels[i] = group of row i). */
   vafByLabel(X: Matrix, Xhat: Matrix, labels: Int32Array | number[]): Float64Array;

@@ -29,6 +29,19 @@ GroupValidationOptions quickGroupOptions(int threads) {
     return o;
 }
 
+// An exact positive mixture of 2 delayed sources with 1% noise.
+SyntheticMixture twoSourceMixture(int rows, int samples, double maxDelay, std::uint64_t seed) {
+    SyntheticMixtureOptions m;
+    m.rows = rows;
+    m.samples = samples;
+    m.sources = 2;
+    m.positive = true;
+    m.maxDelay = maxDelay;
+    m.noise = 0.01;
+    m.seed = seed;
+    return makeSyntheticMixture(m);
+}
+
 }  // namespace
 
 TEST(GroupValidation, SmallestSufficientSources) {
@@ -39,18 +52,9 @@ TEST(GroupValidation, SmallestSufficientSources) {
 }
 
 TEST(GroupValidation, ExactMixtureIsRecoveredOnHeldOutGroupsAtTheTrueOrder) {
-    SyntheticMixtureOptions m;
-    m.rows = 120;
-    m.samples = 64;
-    m.sources = 2;
-    m.positive = true;
-    m.maxDelay = 12;
-    m.noise = 0.01;
-    m.seed = 3;
-    const SyntheticMixture mix = makeSyntheticMixture(m);
-    std::vector<int> group(static_cast<std::size_t>(m.rows));
-    for (int i = 0; i < m.rows; ++i)
-        group[static_cast<std::size_t>(i)] = 10 + i % 6;  // 6 groups, ids need not start at 0
+    const SyntheticMixture mix = twoSourceMixture(120, 64, 12, 3);
+    std::vector<int> group(120);
+    for (int i = 0; i < 120; ++i) group[static_cast<std::size_t>(i)] = 10 + i % 6;  // 6 groups, ids need not start at 0
 
     const GroupValidationResult r = leaveOneGroupOut(mix.X, group, quickGroupOptions(1));
     ASSERT_EQ(r.groups.size(), 6u);
@@ -86,12 +90,72 @@ TEST(GroupValidation, ExactMixtureIsRecoveredOnHeldOutGroupsAtTheTrueOrder) {
     EXPECT_THROW(leaveOneGroupOut(mix.X, std::vector<int>(7, 0), quickGroupOptions(1)), std::invalid_argument);
 }
 
+// The page's pool computes the cells one by one in its workers, in whatever order they finish,
+// and joins them: the result must be leaveOneGroupOut's, bit for bit, and a join of cells that
+// are not this validation's must be refused, saying which.
+TEST(GroupValidation, CellsComputedApartAndJoinedAreTheValidationToTheBit) {
+    const SyntheticMixture mix = twoSourceMixture(60, 48, 8, 4);
+    std::vector<int> group(60);
+    for (int i = 0; i < 60; ++i) group[static_cast<std::size_t>(i)] = i % 4;
+    GroupValidationOptions o = quickGroupOptions(1);
+    o.separation.maxIterations = 20;
+    const GroupValidationResult direct = leaveOneGroupOut(mix.X, group, o);
+
+    const int count = groupValidationCellCount(mix.X, group, o);
+    // (3 n x (4 folds + the in-sample fit)) for FastICA and the anechoic model, 5 PCA cells.
+    ASSERT_EQ(count, 2 * 3 * 5 + 5);
+    GroupValidationOptions join = o;
+    for (int index = count; index-- > 0;) join.cells.push_back(groupValidationCell(mix.X, group, o, index));
+    const GroupValidationResult joined = leaveOneGroupOut(mix.X, group, join);
+    EXPECT_EQ(joined.sources, direct.sources);
+    EXPECT_EQ(joined.groups, direct.groups);
+    EXPECT_EQ(joined.heldOutVaf, direct.heldOutVaf);
+    EXPECT_EQ(joined.inSampleVaf, direct.inSampleVaf);
+    ASSERT_EQ(joined.folds.size(), direct.folds.size());
+    for (std::size_t k = 0; k < direct.folds.size(); ++k) {
+        EXPECT_EQ(joined.folds[k].trainRows, direct.folds[k].trainRows);
+        EXPECT_EQ(joined.folds[k].trainWeights, direct.folds[k].trainWeights);
+        EXPECT_EQ(joined.folds[k].testWeights, direct.folds[k].testWeights);
+    }
+    for (double v : joined.heldOutVaf[2]) EXPECT_TRUE(std::isfinite(v));
+
+    const auto refusal = [&](GroupValidationOptions bad) {
+        try {
+            leaveOneGroupOut(mix.X, group, bad);
+        } catch (const std::invalid_argument& error) {
+            return std::string(error.what());
+        }
+        return std::string("accepted");
+    };
+    GroupValidationOptions missing = join;
+    missing.cells.pop_back();
+    EXPECT_EQ(refusal(missing), "leaveOneGroupOut: 34 cells given to join, the validation has 35");
+    GroupValidationOptions twice = join;
+    twice.cells.back() = twice.cells.front();
+    EXPECT_EQ(refusal(twice), "leaveOneGroupOut: cell 34 is given twice");
+    GroupValidationOptions other = join;
+    other.cells.front().index = 35;
+    EXPECT_EQ(refusal(other), "leaveOneGroupOut: cell 35 is not one of 0..34");
+    GroupValidationOptions fewerN = join;
+    fewerN.maxSources = 2;  // the PCA cells (indices 30..34) then carry one value too many
+    EXPECT_NE(refusal(fewerN).find("cells given to join, the validation has"), std::string::npos);
+    GroupValidationOptions shape = join;
+    for (GroupValidationCell& c : shape.cells)
+        if (c.index == 30) c.values.pop_back();
+    EXPECT_EQ(refusal(shape), "leaveOneGroupOut: cell 30 has 2 values, not 3: it was computed with other options");
+    EXPECT_THROW(groupValidationCell(mix.X, group, o, count), std::invalid_argument);
+}
+
 TEST(ActorValidation, SaysWhyItCannotRun) {
     const Eigen::MatrixXd X = Eigen::MatrixXd::Random(6, 20);
     ActorValidationOptions o;
     const ActorValidation one = validateAcrossActors(X, 2, {"a", "a", "a"}, {"neutral", "sad", "sad"}, "neutral", o);
     EXPECT_FALSE(one.done);
     EXPECT_EQ(one.reason, "leave-one-actor-out needs at least 2 actors; the files name 1 (\"a\")");
+    const ActorValidationCells none = actorValidationCells(X, 2, {"a", "a", "a"}, {"neutral", "sad", "sad"}, o);
+    EXPECT_EQ(none.count, 0);
+    EXPECT_EQ(none.reason, one.reason);  // the pool is told why, as the validation would say
+    EXPECT_THROW(actorValidationCell(X, 2, {"a", "a", "a"}, {"neutral", "sad", "sad"}, o, 0), std::invalid_argument);
     const ActorValidation unnamed = validateAcrossActors(X, 2, {"a", "", "b"}, {"neutral", "sad", "sad"}, "neutral", o);
     EXPECT_FALSE(unnamed.done);
     EXPECT_NE(unnamed.reason.find("1 of 3 samples come from files whose label names no actor"), std::string::npos)

@@ -86,18 +86,24 @@ void classifyFold(const FoldWeights& fold, int dofs, int rows, const std::vector
     }
 }
 
-}  // namespace
+// The checks, the groups of the rows and the group validation's options of validateAcrossActors;
+// `out.reason` says why the data cannot be validated (then nothing else is set).
+struct Prepared {
+    ActorValidation out;
+    std::vector<int> groupOfRow;
+    GroupValidationOptions options;
+};
 
-ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const std::vector<std::string>& actorOfSample,
-                                     const std::vector<std::string>& styleOfSample, const std::string& neutralStyle,
-                                     const ActorValidationOptions& options) {
+Prepared prepare(const Eigen::MatrixXd& X, int dofs, const std::vector<std::string>& actorOfSample,
+                 const std::vector<std::string>& styleOfSample, const ActorValidationOptions& options) {
     if (dofs < 1 || X.rows() % dofs != 0 || static_cast<std::size_t>(X.rows() / dofs) != actorOfSample.size() ||
         actorOfSample.size() != styleOfSample.size())
         throw std::invalid_argument("validateAcrossActors: X has " + std::to_string(X.rows()) + " rows, " +
                                     std::to_string(dofs) + " DoFs, " + std::to_string(actorOfSample.size()) +
                                     " actors and " + std::to_string(styleOfSample.size()) + " styles per sample");
     if (options.classifySources < 1) throw std::invalid_argument("validateAcrossActors: classifySources must be >= 1");
-    ActorValidation out;
+    Prepared p;
+    ActorValidation& out = p.out;
     out.groupBy = options.groupBy;
     const std::string& by = options.groupBy;
     const std::size_t samples = actorOfSample.size();
@@ -106,7 +112,7 @@ ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const s
         out.reason = std::to_string(unnamed) + " of " + std::to_string(samples) +
                      " samples come from files whose label names no " + by + ": leave-one-" + by +
                      "-out needs every file's " + by + " (--labels)";
-        return out;
+        return p;
     }
     out.actors = actorOfSample;
     std::sort(out.actors.begin(), out.actors.end());
@@ -115,15 +121,16 @@ ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const s
         out.reason = "leave-one-" + by + "-out needs at least 2 " + by + "s; the files name " +
                      std::to_string(out.actors.size()) +
                      (out.actors.empty() ? "" : " (\"" + out.actors.front() + "\")");
-        return out;
+        return p;
     }
-    std::vector<int> groupOfRow(static_cast<std::size_t>(X.rows()));
+    p.groupOfRow.resize(static_cast<std::size_t>(X.rows()));
     for (std::size_t s = 0; s < samples; ++s) {
         const int g = static_cast<int>(std::lower_bound(out.actors.begin(), out.actors.end(), actorOfSample[s]) -
                                        out.actors.begin());
-        for (int d = 0; d < dofs; ++d) groupOfRow[s * static_cast<std::size_t>(dofs) + static_cast<std::size_t>(d)] = g;
+        for (int d = 0; d < dofs; ++d)
+            p.groupOfRow[s * static_cast<std::size_t>(dofs) + static_cast<std::size_t>(d)] = g;
     }
-    GroupValidationOptions o;
+    GroupValidationOptions& o = p.options;
     o.minSources = std::min(options.minSources, options.classifySources);
     o.maxSources = std::max(options.maxSources, options.classifySources);
     o.methods = {BaselineMethod::Pca, BaselineMethod::FastIca,
@@ -132,9 +139,48 @@ ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const s
     o.fastIcaSeed = options.fastIcaSeed;
     o.keepWeightsAt = options.classifySources;
     o.progress = options.progress;
+    o.cells = options.cells;
+    return p;
+}
+
+}  // namespace
+
+ActorValidationCells actorValidationCells(const Eigen::MatrixXd& X, int dofs,
+                                          const std::vector<std::string>& actorOfSample,
+                                          const std::vector<std::string>& styleOfSample,
+                                          const ActorValidationOptions& options) {
+    const Prepared p = prepare(X, dofs, actorOfSample, styleOfSample, options);
+    ActorValidationCells cells;
+    cells.reason = p.out.reason;
+    if (!cells.reason.empty()) return cells;
     try {
-        out.curves = leaveOneGroupOut(X, groupOfRow, o);
+        cells.count = groupValidationCellCount(X, p.groupOfRow, p.options);
     } catch (const std::invalid_argument& error) {
+        cells.reason = error.what();
+    }
+    return cells;
+}
+
+GroupValidationCell actorValidationCell(const Eigen::MatrixXd& X, int dofs,
+                                        const std::vector<std::string>& actorOfSample,
+                                        const std::vector<std::string>& styleOfSample,
+                                        const ActorValidationOptions& options, int index) {
+    const Prepared p = prepare(X, dofs, actorOfSample, styleOfSample, options);
+    if (!p.out.reason.empty()) throw std::invalid_argument("validateAcrossActors: " + p.out.reason);
+    return groupValidationCell(X, p.groupOfRow, p.options, index);
+}
+
+ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const std::vector<std::string>& actorOfSample,
+                                     const std::vector<std::string>& styleOfSample, const std::string& neutralStyle,
+                                     const ActorValidationOptions& options) {
+    Prepared p = prepare(X, dofs, actorOfSample, styleOfSample, options);
+    ActorValidation& out = p.out;
+    if (!out.reason.empty()) return out;
+    const std::size_t samples = actorOfSample.size();
+    try {
+        out.curves = leaveOneGroupOut(X, p.groupOfRow, p.options);
+    } catch (const std::invalid_argument& error) {
+        if (!options.cells.empty()) throw;  // cells that are not this validation's: the caller's mistake
         out.reason = error.what();
         return out;
     }

@@ -34,6 +34,9 @@ struct ActorValidationOptions {
     std::uint64_t fastIcaSeed = 1;
     double tolerance = 0.005;  // (b): within half a percentage point of the best
     std::function<bool(const GroupValidationProgress&)> progress;
+    // Every cell computed apart (actorValidationCell with these options, e.g. by the page's
+    // workers): joined instead of computed, to the same result bit for bit.
+    std::vector<GroupValidationCell> cells;
 };
 
 struct StyleConfusion {
@@ -61,10 +64,27 @@ struct ActorValidation {
 // On the rows of X: sample s has rows s * dofs .. s * dofs + dofs - 1 (dataset.hpp's layout),
 // actorOfSample (the group: actor, take or file, as options.groupBy names it) and styleOfSample
 // one per sample. Never throws for data that cannot be
-// validated (done = false with the reason); throws std::invalid_argument for bad arguments.
+// validated (done = false with the reason); throws std::invalid_argument for bad arguments (and for
+// options.cells that are not this validation's).
 ActorValidation validateAcrossActors(const Eigen::MatrixXd& X, int dofs, const std::vector<std::string>& actorOfSample,
                                      const std::vector<std::string>& styleOfSample, const std::string& neutralStyle,
                                      const ActorValidationOptions& options);
+
+// The validation as cells to compute apart (e.g. one per worker, in any order, then joined by
+// validateAcrossActors with options.cells): how many, or none with the reason validateAcrossActors
+// would give; and cell `index` alone (throws std::invalid_argument when there are none).
+struct ActorValidationCells {
+    int count = 0;
+    std::string reason;
+};
+ActorValidationCells actorValidationCells(const Eigen::MatrixXd& X, int dofs,
+                                          const std::vector<std::string>& actorOfSample,
+                                          const std::vector<std::string>& styleOfSample,
+                                          const ActorValidationOptions& options);
+GroupValidationCell actorValidationCell(const Eigen::MatrixXd& X, int dofs,
+                                        const std::vector<std::string>& actorOfSample,
+                                        const std::vector<std::string>& styleOfSample,
+                                        const ActorValidationOptions& options, int index);
 
 // The same on a dataset: groups (options.groupBy: the label's actor or take, or the file name)
 // and styles from its trials' labels. Throws std::invalid_argument for an unknown groupBy.

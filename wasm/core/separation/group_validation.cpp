@@ -38,32 +38,6 @@ struct Fold {
     double testTotal = 0;
 };
 
-// PCA for every n from one SVD of the training rows: in-sample VAF (fold < 0, the share of the
-// singular values) or the held-out rows' residual after projection on the first n principal
-// time courses, into residual[n][fold].
-void pcaCell(const Eigen::MatrixXd& train, const Eigen::MatrixXd* test, const GroupValidationOptions& options,
-             std::vector<double>& inSample, std::vector<std::vector<double>>& residual, int fold) {
-    const PcaResult p = pca(train, options.maxSources);
-    const Eigen::MatrixXd centred =
-        test ? Eigen::MatrixXd(test->colwise() - test->rowwise().mean()) : Eigen::MatrixXd();
-    const double total = p.singularValues.squaredNorm();
-    double kept = 0;
-    for (int j = 0; j < options.maxSources; ++j) {
-        kept += p.singularValues[j] * p.singularValues[j];
-        if (j + 1 < options.minSources) continue;
-        const std::size_t c = static_cast<std::size_t>(j + 1 - options.minSources);
-        if (!test) {
-            inSample[c] = total > 0 ? kept / total : 1.0;
-            continue;
-        }
-        // The rows of p.sources are orthogonal (singular values times V^T): normalised, a basis.
-        Eigen::MatrixXd basis = p.sources.topRows(j + 1);
-        for (int r = 0; r <= j; ++r)
-            if (p.singularValues[r] > 0) basis.row(r) /= p.singularValues[r];
-        residual[c][static_cast<std::size_t>(fold)] = (centred - centred * basis.transpose() * basis).squaredNorm();
-    }
-}
-
 // Fold k holds out the rows of groups[k].
 std::vector<Fold> makeFolds(const Eigen::MatrixXd& X, const std::vector<int>& groupOfRow,
                             const std::vector<int>& groups) {
@@ -79,6 +53,151 @@ std::vector<Fold> makeFolds(const Eigen::MatrixXd& X, const std::vector<int>& gr
     return folds;
 }
 
+// What every cell of a validation shares: the folds, the n range and the cell queue.
+struct Plan {
+    std::vector<int> groups;  // the distinct group ids, ascending: fold k holds out groups[k]
+    std::vector<Fold> folds;
+    std::vector<int> sources;  // minSources..maxSources
+    std::vector<Cell> queue;
+    bool keep = false;  // the anechoic folds' weights at keepWeightsAt are kept
+};
+
+Plan makePlan(const Eigen::MatrixXd& X, const std::vector<int>& groupOfRow, const GroupValidationOptions& options) {
+    if (groupOfRow.size() != static_cast<std::size_t>(X.rows()))
+        throw std::invalid_argument("leaveOneGroupOut: " + std::to_string(groupOfRow.size()) + " group labels for " +
+                                    std::to_string(X.rows()) + " rows");
+    if (options.minSources < 1 || options.maxSources < options.minSources)
+        throw std::invalid_argument("leaveOneGroupOut: need 1 <= minSources <= maxSources, got " +
+                                    std::to_string(options.minSources) + ".." + std::to_string(options.maxSources));
+    if (options.methods.empty()) throw std::invalid_argument("leaveOneGroupOut: no methods");
+    Plan plan;
+    plan.groups = groupOfRow;
+    std::sort(plan.groups.begin(), plan.groups.end());
+    plan.groups.erase(std::unique(plan.groups.begin(), plan.groups.end()), plan.groups.end());
+    if (plan.groups.size() < 2)
+        throw std::invalid_argument("leaveOneGroupOut: needs at least 2 groups, the rows have " +
+                                    std::to_string(plan.groups.size()));
+    plan.folds = makeFolds(X, groupOfRow, plan.groups);
+    int smallestTraining = static_cast<int>(X.rows());
+    for (const Fold& f : plan.folds) smallestTraining = std::min(smallestTraining, static_cast<int>(f.train.size()));
+    const int rank = std::min<int>(smallestTraining, static_cast<int>(X.cols()) - 1);
+    if (options.maxSources > rank)
+        throw std::invalid_argument("leaveOneGroupOut: maxSources = " + std::to_string(options.maxSources) +
+                                    " is more than the smallest training set supports (" + std::to_string(rank) + ")");
+    for (int n = options.minSources; n <= options.maxSources; ++n) plan.sources.push_back(n);
+    plan.keep = options.keepWeightsAt >= options.minSources && options.keepWeightsAt <= options.maxSources;
+    // The anechoic cells first, the largest n first (the slowest), then FastICA, then PCA.
+    const int K = static_cast<int>(plan.groups.size());
+    for (int pass = 0; pass < 3; ++pass)
+        for (std::size_t c = plan.sources.size(); c-- > 0;)
+            for (std::size_t m = 0; m < options.methods.size(); ++m) {
+                const BaselineMethod method = options.methods[m];
+                const int kind = method == BaselineMethod::Pca ? 2 : method == BaselineMethod::FastIca ? 1 : 0;
+                if (kind != pass || (kind == 2 && c != 0)) continue;
+                for (int k = -1; k < K; ++k) plan.queue.push_back({m, c, k});
+            }
+    return plan;
+}
+
+// PCA for every n from one SVD of the training rows: per n, the in-sample VAF (the share of the
+// singular values) or the held-out rows' residual after projection on the first n principal time
+// courses.
+std::vector<double> pcaValues(const Eigen::MatrixXd& train, const Eigen::MatrixXd* test,
+                              const GroupValidationOptions& options) {
+    const PcaResult p = pca(train, options.maxSources);
+    const Eigen::MatrixXd centred =
+        test ? Eigen::MatrixXd(test->colwise() - test->rowwise().mean()) : Eigen::MatrixXd();
+    const double total = p.singularValues.squaredNorm();
+    std::vector<double> values;
+    double kept = 0;
+    for (int j = 0; j < options.maxSources; ++j) {
+        kept += p.singularValues[j] * p.singularValues[j];
+        if (j + 1 < options.minSources) continue;
+        if (!test) {
+            values.push_back(total > 0 ? kept / total : 1.0);
+            continue;
+        }
+        // The rows of p.sources are orthogonal (singular values times V^T): normalised, a basis.
+        Eigen::MatrixXd basis = p.sources.topRows(j + 1);
+        for (int r = 0; r <= j; ++r)
+            if (p.singularValues[r] > 0) basis.row(r) /= p.singularValues[r];
+        values.push_back((centred - centred * basis.transpose() * basis).squaredNorm());
+    }
+    return values;
+}
+
+// Cell `index` of the plan; keepGoing() false stops an anechoic fit early (the cell is then void).
+GroupValidationCell runCell(const Plan& plan, const Eigen::MatrixXd& X, const GroupValidationOptions& options,
+                            int index, const std::function<bool()>& keepGoing) {
+    const Cell& cell = plan.queue[static_cast<std::size_t>(index)];
+    const Fold* fold = cell.fold < 0 ? nullptr : &plan.folds[static_cast<std::size_t>(cell.fold)];
+    const Eigen::MatrixXd& train = fold ? fold->Xtrain : X;
+    const Eigen::MatrixXd* test = fold ? &fold->Xtest : nullptr;
+    const BaselineMethod method = options.methods[cell.method];
+    GroupValidationCell out;
+    out.index = index;
+    if (method == BaselineMethod::Pca) {
+        out.values = pcaValues(train, test, options);
+        return out;
+    }
+    const int n = plan.sources[cell.n];
+    if (method == BaselineMethod::FastIca) {
+        FastIcaOptions ica;
+        ica.components = n;
+        ica.seed = options.fastIcaSeed;
+        const FastIcaResult f = fastIca(train, ica);
+        if (!test) {
+            out.values = {f.vaf};
+            return out;
+        }
+        const Eigen::MatrixXd centred = test->colwise() - test->rowwise().mean();
+        const Eigen::MatrixXd gram = f.sources * f.sources.transpose();
+        const Eigen::MatrixXd weights = gram.ldlt().solve(f.sources * centred.transpose()).transpose();
+        out.values = {(centred - weights * f.sources).squaredNorm()};
+        return out;
+    }
+    SeparationOptions fit = options.separation;
+    fit.sources = n;
+    fit.positive = method == BaselineMethod::AnechoicPositive;
+    fit.threads = 1;
+    fit.progress = [&](const FitProgress&) { return keepGoing(); };
+    const SeparationResult learned = separate(train, fit);
+    if (!test) {
+        out.values = {learned.vaf};
+        return out;
+    }
+    const RowFit held = fitRowsToSources(*test, learned.sources, fit);
+    out.values = {(*test - held.reconstruction).squaredNorm()};
+    if (plan.keep && n == options.keepWeightsAt) {
+        out.trainWeights = learned.weights;
+        out.testWeights = held.weights;
+    }
+    return out;
+}
+
+// The cells given to be joined (options.cells) in the plan's order; throws naming the first that
+// is not one of the plan's.
+std::vector<const GroupValidationCell*> givenCells(const Plan& plan, const GroupValidationOptions& options) {
+    const std::size_t count = plan.queue.size();
+    if (options.cells.size() != count)
+        throw std::invalid_argument("leaveOneGroupOut: " + std::to_string(options.cells.size()) +
+                                    " cells given to join, the validation has " + std::to_string(count));
+    std::vector<const GroupValidationCell*> byIndex(count, nullptr);
+    for (const GroupValidationCell& cell : options.cells) {
+        const std::string which = "leaveOneGroupOut: cell " + std::to_string(cell.index);
+        if (cell.index < 0 || static_cast<std::size_t>(cell.index) >= count)
+            throw std::invalid_argument(which + " is not one of 0.." + std::to_string(count - 1));
+        if (byIndex[static_cast<std::size_t>(cell.index)]) throw std::invalid_argument(which + " is given twice");
+        const Cell& at = plan.queue[static_cast<std::size_t>(cell.index)];
+        const std::size_t values = options.methods[at.method] == BaselineMethod::Pca ? plan.sources.size() : 1;
+        if (cell.values.size() != values)
+            throw std::invalid_argument(which + " has " + std::to_string(cell.values.size()) + " values, not " +
+                                        std::to_string(values) + ": it was computed with other options");
+        byIndex[static_cast<std::size_t>(cell.index)] = &cell;
+    }
+    return byIndex;
+}
+
 }  // namespace
 
 int smallestSufficientSources(const std::vector<int>& sources, const std::vector<double>& heldOutVaf,
@@ -92,118 +211,81 @@ int smallestSufficientSources(const std::vector<int>& sources, const std::vector
     return -1;
 }
 
+int groupValidationCellCount(const Eigen::MatrixXd& X, const std::vector<int>& groupOfRow,
+                             const GroupValidationOptions& options) {
+    return static_cast<int>(makePlan(X, groupOfRow, options).queue.size());
+}
+
+GroupValidationCell groupValidationCell(const Eigen::MatrixXd& X, const std::vector<int>& groupOfRow,
+                                        const GroupValidationOptions& options, int index) {
+    const Plan plan = makePlan(X, groupOfRow, options);
+    if (index < 0 || static_cast<std::size_t>(index) >= plan.queue.size())
+        throw std::invalid_argument("groupValidationCell: cell " + std::to_string(index) + " is not one of 0.." +
+                                    std::to_string(plan.queue.size() - 1));
+    return runCell(plan, X, options, index, [] { return true; });
+}
+
 GroupValidationResult leaveOneGroupOut(const Eigen::MatrixXd& X, const std::vector<int>& groupOfRow,
                                        const GroupValidationOptions& options) {
-    if (groupOfRow.size() != static_cast<std::size_t>(X.rows()))
-        throw std::invalid_argument("leaveOneGroupOut: " + std::to_string(groupOfRow.size()) + " group labels for " +
-                                    std::to_string(X.rows()) + " rows");
-    if (options.minSources < 1 || options.maxSources < options.minSources)
-        throw std::invalid_argument("leaveOneGroupOut: need 1 <= minSources <= maxSources, got " +
-                                    std::to_string(options.minSources) + ".." + std::to_string(options.maxSources));
-    if (options.methods.empty()) throw std::invalid_argument("leaveOneGroupOut: no methods");
+    const Plan plan = makePlan(X, groupOfRow, options);
     GroupValidationResult result;
     result.methods = options.methods;
-    result.groups = groupOfRow;
-    std::sort(result.groups.begin(), result.groups.end());
-    result.groups.erase(std::unique(result.groups.begin(), result.groups.end()), result.groups.end());
-    if (result.groups.size() < 2)
-        throw std::invalid_argument("leaveOneGroupOut: needs at least 2 groups, the rows have " +
-                                    std::to_string(result.groups.size()));
-    const int K = static_cast<int>(result.groups.size());
-    const std::vector<Fold> folds = makeFolds(X, groupOfRow, result.groups);
-    int smallestTraining = static_cast<int>(X.rows());
-    for (const Fold& f : folds) smallestTraining = std::min(smallestTraining, static_cast<int>(f.train.size()));
-    const int rank = std::min<int>(smallestTraining, static_cast<int>(X.cols()) - 1);
-    if (options.maxSources > rank)
-        throw std::invalid_argument("leaveOneGroupOut: maxSources = " + std::to_string(options.maxSources) +
-                                    " is more than the smallest training set supports (" + std::to_string(rank) + ")");
-    for (int n = options.minSources; n <= options.maxSources; ++n) result.sources.push_back(n);
-    const std::size_t N = result.sources.size(), M = options.methods.size();
+    result.groups = plan.groups;
+    result.sources = plan.sources;
+    const std::size_t N = plan.sources.size(), M = options.methods.size(), K = plan.groups.size();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     result.inSampleVaf.assign(M, std::vector<double>(N, nan));
     result.heldOutVaf.assign(M, std::vector<double>(N, nan));
+
+    std::vector<const GroupValidationCell*> cells;
+    std::vector<GroupValidationCell> computed;
+    if (!options.cells.empty()) {
+        cells = givenCells(plan, options);
+    } else {
+        computed.resize(plan.queue.size());
+        std::mutex lock;
+        std::atomic<bool> stop{false};
+        std::atomic<std::size_t> next{0};
+        int finished = 0;
+        parallelFor(options.separation.threads, options.separation.threads, [&](int, int, int) {
+            for (std::size_t q = next++; q < plan.queue.size() && !stop; q = next++) {
+                computed[q] = runCell(plan, X, options, static_cast<int>(q), [&] { return !stop.load(); });
+                const std::lock_guard<std::mutex> guard(lock);
+                ++finished;
+                if (options.progress && !stop && !options.progress({finished, static_cast<int>(plan.queue.size())}))
+                    stop = true;
+            }
+        });
+        if (stop) {
+            result.cancelled = true;
+            return result;
+        }
+        for (const GroupValidationCell& cell : computed) cells.push_back(&cell);
+    }
+
     // residual[m][n][k]: ||X_k - X^_k||^2 of fold k.
     std::vector<std::vector<std::vector<double>>> residual(
-        M, std::vector<std::vector<double>>(N, std::vector<double>(static_cast<std::size_t>(K), nan)));
-    const bool keep = options.keepWeightsAt >= options.minSources && options.keepWeightsAt <= options.maxSources;
-    if (keep) result.folds.resize(static_cast<std::size_t>(K));
-
-    // The anechoic cells first, the largest n first (the slowest), then FastICA, then PCA.
-    std::vector<Cell> queue;
-    for (int pass = 0; pass < 3; ++pass)
-        for (std::size_t c = N; c-- > 0;)
-            for (std::size_t m = 0; m < M; ++m) {
-                const BaselineMethod method = options.methods[m];
-                const int kind = method == BaselineMethod::Pca ? 2 : method == BaselineMethod::FastIca ? 1 : 0;
-                if (kind != pass || (kind == 2 && c != 0)) continue;
-                for (int k = -1; k < K; ++k) queue.push_back({m, c, k});
-            }
-
-    std::mutex lock;
-    std::atomic<bool> stop{false};
-    std::atomic<std::size_t> next{0};
-    int finished = 0;
-    const auto runCell = [&](const Cell& cell) {
-        const BaselineMethod method = options.methods[cell.method];
-        const Eigen::MatrixXd& train = cell.fold < 0 ? X : folds[static_cast<std::size_t>(cell.fold)].Xtrain;
-        const Eigen::MatrixXd* test = cell.fold < 0 ? nullptr : &folds[static_cast<std::size_t>(cell.fold)].Xtest;
-        if (method == BaselineMethod::Pca) {
-            pcaCell(train, test, options, result.inSampleVaf[cell.method], residual[cell.method], cell.fold);
-            return;
+        M, std::vector<std::vector<double>>(N, std::vector<double>(K, nan)));
+    if (plan.keep) result.folds.resize(K);
+    for (std::size_t q = 0; q < plan.queue.size(); ++q) {
+        const Cell& at = plan.queue[q];
+        const GroupValidationCell& cell = *cells[q];
+        const bool everyN = options.methods[at.method] == BaselineMethod::Pca;  // one SVD gives every n
+        for (std::size_t v = 0; v < cell.values.size(); ++v) {
+            const std::size_t c = everyN ? v : at.n;
+            if (at.fold < 0)
+                result.inSampleVaf[at.method][c] = cell.values[v];
+            else
+                residual[at.method][c][static_cast<std::size_t>(at.fold)] = cell.values[v];
         }
-        const int n = result.sources[cell.n];
-        if (method == BaselineMethod::FastIca) {
-            FastIcaOptions ica;
-            ica.components = n;
-            ica.seed = options.fastIcaSeed;
-            const FastIcaResult f = fastIca(train, ica);
-            if (!test) {
-                result.inSampleVaf[cell.method][cell.n] = f.vaf;
-                return;
-            }
-            const Eigen::MatrixXd centred = test->colwise() - test->rowwise().mean();
-            const Eigen::MatrixXd gram = f.sources * f.sources.transpose();
-            const Eigen::MatrixXd weights = gram.ldlt().solve(f.sources * centred.transpose()).transpose();
-            residual[cell.method][cell.n][static_cast<std::size_t>(cell.fold)] =
-                (centred - weights * f.sources).squaredNorm();
-            return;
+        if (at.fold >= 0 && cell.trainWeights.size() > 0) {
+            const std::size_t k = static_cast<std::size_t>(at.fold);
+            const Fold& f = plan.folds[k];
+            result.folds[k] = {plan.groups[k], f.train, f.test, cell.trainWeights, cell.testWeights};
         }
-        SeparationOptions fit = options.separation;
-        fit.sources = n;
-        fit.positive = method == BaselineMethod::AnechoicPositive;
-        fit.threads = 1;
-        fit.progress = [&](const FitProgress&) { return !stop.load(); };
-        const SeparationResult learned = separate(train, fit);
-        if (!test) {
-            result.inSampleVaf[cell.method][cell.n] = learned.vaf;
-            return;
-        }
-        const RowFit held = fitRowsToSources(*test, learned.sources, fit);
-        residual[cell.method][cell.n][static_cast<std::size_t>(cell.fold)] =
-            (*test - held.reconstruction).squaredNorm();
-        if (keep && n == options.keepWeightsAt &&
-            (method == BaselineMethod::Anechoic || method == BaselineMethod::AnechoicPositive)) {
-            const Fold& f = folds[static_cast<std::size_t>(cell.fold)];
-            result.folds[static_cast<std::size_t>(cell.fold)] = {result.groups[cell.fold], f.train, f.test,
-                                                                 learned.weights, held.weights};
-        }
-    };
-    parallelFor(options.separation.threads, options.separation.threads, [&](int, int, int) {
-        for (std::size_t q = next++; q < queue.size() && !stop; q = next++) {
-            runCell(queue[q]);
-            const std::lock_guard<std::mutex> guard(lock);
-            ++finished;
-            if (options.progress && !stop && !options.progress({finished, static_cast<int>(queue.size())})) stop = true;
-        }
-    });
-    result.cancelled = stop;
-    if (result.cancelled) {
-        result.inSampleVaf.assign(M, std::vector<double>(N, nan));
-        result.folds.clear();
-        return result;
     }
     double total = 0;
-    for (const Fold& f : folds) total += f.testTotal;
+    for (const Fold& f : plan.folds) total += f.testTotal;
     for (std::size_t m = 0; m < M; ++m)
         for (std::size_t c = 0; c < N; ++c) {
             double sum = 0;
