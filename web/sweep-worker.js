@@ -1,7 +1,7 @@
 // A worker of the background sweep of the paper's Fig. 1 (PCA, FastICA, anechoic with and without
 // positivity, n = 1..sweepSources of the core's limits()), one of a pool (sweep-pool.js), so the
-// sliders stay live in the session worker meanwhile; the main fit's restarts (fit-pool.js); and the
-// held-out validation's worker.
+// sliders stay live in the session worker meanwhile; the main fit's restarts (fit-pool.js), the
+// emotion model's cross-validation folds (emotion-cv-pool.js) and the held-out validation's cells.
 import { serve, loadModule, sweepMethods } from './worker-protocol.js';
 import { sweepRows } from './sweep-pool.js';
 
@@ -44,6 +44,12 @@ serve(sweepMethods, {
       return !(flag && Atomics.load(flag, 0));
     });
     return { fit };
+  },
+
+  // Folds first..first + count - 1 of the emotion model's cross-validation (emotion-cv-pool.js), of the
+  // trials the session worker built for the analysis that joins them.
+  async emotionCvFolds({ trials, first, count }) {
+    return { folds: (await moduleReady).emotionCvFolds(trials, first, count) };
   },
 
   // Leave-one-actor-out (validateAcrossActors): held-out VAF per n and method, the n it supports,

@@ -27,11 +27,16 @@ export function sweepWorkersAllowed(walkerNeedsCore) {
 }
 
 /**
- * Workers of the main fit's starts (fit-pool.js): one per logical core, at most one per start. The
- * sliders wait for this fit, so it takes every core, the walker's too; the sweep comes after it.
+ * Workers of the main fit's starts (fit-pool.js). The sliders wait for this fit, so it takes every
+ * core, the walker's too; the sweep comes after it. One per core, and one more when the starts do not
+ * share out evenly over the cores: 3 starts on 2 cores then run side by side, time-shared, in about
+ * 1.5 starts' time, where 2 workers take 2 starts' time (the second start of one worker runs alone).
+ * The fit is the same for any pool size (fit-pool.js). With one core the session worker fits them.
  */
 export function fitPoolSize(restarts = 3) {
-  return Math.max(1, Math.min(restarts, navigator.hardwareConcurrency || 1));
+  const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 1));
+  if (cores === 1) return 1;
+  return Math.max(1, Math.min(restarts, cores + (restarts % cores ? 1 : 0)));
 }
 
 /** A sweep-worker.js client, initialised (its module loaded from wasmBase). */

@@ -7,14 +7,14 @@
 /** The session worker (worker.js): files, analysis, synthesis model. */
 export const sessionMethods = Object.freeze([
   'init', 'addFile', 'loadDemo', 'analyse', 'loadModel', 'synthCycle', 'synthBvh', 'synthCsv', 'synthMotion', 'compareTrial',
-  'gaitSummary', 'datasetMatrix', 'modelJson', 'lockEffect', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer', 'labelFiles',
+  'gaitSummary', 'datasetMatrix', 'emotionTrials', 'modelJson', 'lockEffect', 'forgetResults', 'removeFile', 'clearFiles', 'motionForViewer', 'labelFiles',
 ]);
 
 /** The stimulus studio's worker (studio/stimulus-worker.js): one StimulusStudio per model. */
 export const stimulusMethods = Object.freeze(['init', 'setModel', 'count', 'expand', 'make', 'reset', 'manifest', 'openManifest']);
 
 /** The background sweep worker (sweep-worker.js). */
-export const sweepMethods = Object.freeze(['init', 'sweep', 'restart', 'validate', 'validationCells', 'validationCell']);
+export const sweepMethods = Object.freeze(['init', 'sweep', 'restart', 'emotionCvFolds', 'validate', 'validationCells', 'validationCell']);
 
 /** Throws unless `handlers` has exactly the methods of `methods` (names the missing and the extra ones). */
 export function checkHandlers(methods, handlers) {

@@ -279,6 +279,22 @@ const handlers = {
     };
   },
 
+  // The emotion model's input of the analysis that will join the pool's starts (restartFits, on the
+  // dataset kept for them), for its cross-validation folds on the pool (emotion-cv-pool.js), and the
+  // number of folds; null (the analysis then cross-validates here) without a kept dataset of these
+  // files and settings, when the model cannot be fitted, or when gamma is set (no cross-validation).
+  async emotionTrials({ files, settings }) {
+    const module = await wasm();
+    if (kept?.key !== keptKey(files, settings) || (settings.gamma ?? -1) >= 0) return { trials: null };
+    const { trials, reason } = kept.handle.emotionTrials(settings);
+    if (reason) return { trials: null };
+    try {
+      return { trials, folds: module.emotionCvFoldCount(trials) };
+    } catch {
+      return { trials: null }; // e.g. too few trials: the analysis says why
+    }
+  },
+
   async modelJson() {
     return { text: synthesizerOrThrow().toJson() };
   },

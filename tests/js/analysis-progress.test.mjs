@@ -58,3 +58,16 @@ test('starts side by side on a pool fill the fit\'s share by their iterations, w
   // Restart 0 reporting an earlier iteration again does not take the bar back.
   assert.equal(at({ restart: 0, iteration: 10, vaf: 0.5 }).fraction, done.fraction);
 });
+
+test('the emotion model\'s folds on the pool fill its share fold by fold, and the join\'s stages do not take the bar back', () => {
+  const progress = createAnalysisProgress({ restarts: 3, maxIterations: 100 });
+  const before = stageWeights.dataset + stageWeights.separation + stageWeights.comparison;
+  const none = progress({ stage: 'emotion model', done: 0, total: 195, workers: 3 });
+  assert.ok(Math.abs(none.fraction - before) < 1e-12, String(none.fraction));
+  const half = progress({ stage: 'emotion model', done: 98, total: 195, workers: 3 });
+  assert.ok(Math.abs(half.fraction - (before + (stageWeights['emotion model'] * 98) / 195)) < 1e-12, String(half.fraction));
+  assert.equal(half.text, 'Fitting the emotion model: cross-validation, 98 of 195 folds on 3 workers…');
+  // The session worker's analyse then announces its stages from the dataset on: the bar stays.
+  assert.equal(progress({ stage: 'dataset' }).fraction, half.fraction);
+  assert.ok(progress({ stage: 'synthesis model' }).fraction > half.fraction);
+});

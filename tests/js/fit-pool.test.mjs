@@ -1,10 +1,12 @@
 // The main fit's restarts on a pool of workers (web/fit-pool.js): each restart alone
 // (separateRestart), joined by analyse's restartFits, gives the analysis of analyse alone to the bit,
-// for 1 and 2 workers finishing their restarts in any order. The workers run the sweep worker's
+// for 1 and 2 workers finishing their restarts in any order; so do the emotion model's
+// cross-validation folds on the pool (web/emotion-cv-pool.js), joined by analyse's emotionCvFolds. The workers run the sweep worker's
 // restart handler in this process (the real wasm under Node), each answering after a random delay.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { restartOptions, runRestartPool } from '../../web/fit-pool.js';
+import { cvPieces, runEmotionCvPool } from '../../web/emotion-cv-pool.js';
 import { loadWasm } from '../support/wasm.mjs';
 
 const wasm = await loadWasm();
@@ -116,6 +118,66 @@ test('cancelled on the pool: the restarts stop at their next iteration and analy
     const joined = wasm.analyse(motions, names, { ...settings, restartFits: fits }, null);
     assert.equal(joined.cancelled, true);
     assert.ok(joined.separation.vaf > 0.5 && joined.separation.vaf < 1, `best model so far: VAF ${joined.separation.vaf}`);
+  } finally {
+    for (const m of motions) m.delete();
+  }
+});
+
+test('the pieces of the folds tile them once, two per worker', () => {
+  for (const [folds, size] of [[195, 2], [195, 3], [7, 8], [1, 4]]) {
+    const pieces = cvPieces(folds, size);
+    assert.equal(pieces.length, Math.min(folds, 2 * size));
+    assert.deepEqual(pieces.flatMap((p) => Array.from({ length: p.count }, (_, i) => p.first + i)), Array.from({ length: folds }, (_, i) => i));
+    assert.ok(pieces.every((p) => p.count >= 1));
+  }
+});
+
+// A stand-in for a sweep-worker.js client answering the emotion model's folds later, in any order.
+function foldWorker(log) {
+  return {
+    async call(method, { trials, first, count }) {
+      assert.equal(method, 'emotionCvFolds');
+      await new Promise((resolve) => setTimeout(resolve, Math.random() * 20));
+      log.push(first);
+      return { folds: wasm.emotionCvFolds(trials, first, count) };
+    },
+  };
+}
+
+test('the emotion model\'s cross-validation folds on a pool of 1, 2 or 3 workers, joined by analyse, are analyse alone to the bit', async () => {
+  const { motions, names } = demoMotions();
+  try {
+    for (const actorOffsets of [false, true]) {
+      const settings = { sources: 3, positive: true, restarts: 2, maxIterations: 10, seed: 1, actorOffsets, synthesis: true };
+      const direct = wasm.analyse(motions, names, settings, null);
+      assert.equal(direct.emotionFitted, true, direct.emotionReason);
+      const kept = wasm.keepDataset(motions, names, settings);
+      try {
+        const dataset = kept.dataset();
+        const X = { rows: dataset.X.rows, cols: dataset.X.cols, data: dataset.X.data.slice() };
+        const restartFits = await runRestartPool({ X, options: restartOptions(settings, dataset.selection), restarts: settings.restarts, workers: [fakeWorker([])] });
+        const { trials, reason } = kept.emotionTrials({ ...settings, restartFits });
+        assert.equal(reason, '');
+        assert.deepEqual(Array.from(trials.weights), Array.from(direct.emotionTrials.weights.data), 'the trials are analyse\'s');
+        assert.deepEqual(trials.folds, direct.emotionTrials.folds);
+        const folds = wasm.emotionCvFoldCount(trials);
+        assert.equal(folds, 10, 'one fold per walk');
+        for (const size of [1, 2, 3]) {
+          const log = [];
+          const emotionCvFolds = await runEmotionCvPool({ trials, folds, size, spawn: async () => foldWorker(log) });
+          assert.equal(log.length, Math.min(folds, 2 * size));
+          const joined = wasm.analyse(motions, names, { ...settings, restartFits, keptDataset: kept, emotionCvFolds }, null);
+          assert.deepEqual(joined, direct, `pool of ${size}, actor offsets ${actorOffsets}`);
+        }
+        // Pieces that do not tile the folds are refused, naming the fold.
+        const pieces = await runEmotionCvPool({ trials, folds, size: 2, spawn: async () => foldWorker([]) });
+        assert.throws(() => wasm.analyse(motions, names, { ...settings, restartFits, emotionCvFolds: pieces.slice(1) }, null),
+          /cross-validation fold 0 is given 0 times, not once/);
+        assert.deepEqual(wasm.fitEmotionModel({ ...trials, cvFolds: pieces }).model, wasm.fitEmotionModel(trials).model, 'fitEmotionModel joins them too');
+      } finally {
+        kept.delete();
+      }
+    }
   } finally {
     for (const m of motions) m.delete();
   }

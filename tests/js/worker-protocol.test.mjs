@@ -41,7 +41,10 @@ test('serve answers a listed method with its result and an unknown one with an e
     init: async () => ({ ready: true }),
     sweep: async (args, progress) => { progress({ cell: 1 }); return { rows: [args.n] }; },
     restart: async () => ({ fit: null }),
+    emotionCvFolds: async () => ({ folds: null }),
     validate: async () => ({ validation: { done: false } }),
+    validationCells: async () => ({ count: 0, reason: '' }),
+    validationCell: async () => ({ cell: null }),
   }, scope);
   const reply = async (data) => {
     scope.posted.length = 0;

@@ -3,7 +3,9 @@
 //   analyse(motions, names, options, progress | null) -> AnalysisResult (anechoic.d.ts)
 //   keepDataset(motions, names, options) -> KeptDataset (the caller deletes it): the dataset analyse
 //     builds, kept in the wasm heap; kept.dataset() is analyse's result.dataset, and analyse with
-//     options.keptDataset (of these motions, names and options) uses it instead of building it again.
+//     options.keptDataset (of these motions, names and options) uses it instead of building it again;
+//     kept.emotionTrials(options) is the emotion model's input of analyse's fit of it (restartFits), for
+//     its cross-validation folds computed apart (emotionCvFolds) and joined by options.emotionCvFolds.
 //   limits() -> {sources: {min, max}, sweepSources, samples: {min, max},
 //                synthesis: {cycles: {min, max, default}, fps: {min, max, default}},
 //                demo: {defaults: {seed, actors, takes, fps}, actors: {min, max}, takes: {min, max}, fps: [60, 120]}}
@@ -15,6 +17,7 @@
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
 #include "demo_corpus.hpp"
+#include "emotion_cv_js.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
 #include "restart_fit_js.hpp"
@@ -52,6 +55,7 @@ AnalysisOptions optionsFrom(const val& o) {
             throw std::invalid_argument("analyse: gammaSelection must be 'minimum' or 'oneStandardError', got '" + g +
                                         "'");
     }
+    e.cvFolds = emotionCvFoldsFrom(o, "emotionCvFolds");
     if (has(o, "fitEmotions")) a.fitEmotions = o["fitEmotions"].as<bool>();
     if (has(o, "maxMatrixValues")) a.maxMatrixValues = static_cast<std::size_t>(o["maxMatrixValues"].as<double>());
     return a;
@@ -190,6 +194,31 @@ val keptDatasetToJs(const KeptDataset& kept) {
     return guarded([&] { return datasetToJs(*kept.dataset); });
 }
 
+// The emotion model's input of analyse's fit of the kept dataset with these options (restartFits:
+// the pool's starts), as fitEmotionModel and emotionCvFolds take it, with why it cannot be fitted.
+val keptEmotionTrialsToJs(const KeptDataset& kept, const val& options) {
+    return guarded([&] {
+        const AnalysisOptions o = optionsFrom(options);
+        const FitEmotionTrials e =
+            emotionTrialsOf(*kept.dataset, separationOf(*kept.dataset, o), o.emotion.actorOffsets);
+        val trials = val::object();
+        trials.set("weights", matrixToJs(e.trials.weights)["data"]);
+        trials.set("trials", static_cast<int>(e.trials.weights.rows()));
+        trials.set("dofs", e.trials.dofs);
+        trials.set("sources", e.trials.sources);
+        trials.set("styles", stringsToJs(e.trials.styles));
+        trials.set("neutral", e.trials.neutral);
+        if (!e.trials.actors.empty()) trials.set("actors", stringsToJs(e.trials.actors));
+        trials.set("folds", stringsToJs(e.trials.folds));
+        trials.set("actorOffsets", o.emotion.actorOffsets);
+        trials.set("gamma", o.emotion.gamma);
+        val out = val::object();
+        out.set("trials", trials);
+        out.set("reason", e.blocker);
+        return out;
+    });
+}
+
 val range(int min, int max) {
     val r = val::object();
     r.set("min", min);
@@ -236,7 +265,9 @@ val limitsJs() {
 
 EMSCRIPTEN_BINDINGS(analysis) {
     emscripten::function("analyse", &analyseJs);
-    emscripten::class_<KeptDataset>("KeptDataset").function("dataset", &keptDatasetToJs);
+    emscripten::class_<KeptDataset>("KeptDataset")
+        .function("dataset", &keptDatasetToJs)
+        .function("emotionTrials", &keptEmotionTrialsToJs);
     emscripten::function("keepDataset", &keepDataset);
     emscripten::function("limits", &limitsJs);
     emscripten::constant("browserMatrixValueLimit", static_cast<double>(kBrowserMatrixValueLimit));

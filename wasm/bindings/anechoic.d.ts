@@ -88,6 +88,16 @@ export interface EmotionFitOptions {
   pathMinRatio?: number; // 1e-3
   tolerance?: number;
   maxSweeps?: number;
+  /** Every cross-validation fold computed apart (emotionCvFolds with the same trials and options), each once: joined, to the same model bit for bit. */
+  cvFolds?: EmotionCvFolds[];
+}
+
+/** Cross-validation folds first..first + count - 1 of the emotion model: squaredError is gammas x trials (0 for the other folds' trials). */
+export interface EmotionCvFolds {
+  first: number;
+  count: number;
+  squaredError: Matrix;
+  unconvergedSolves: number;
 }
 
 export interface EmotionModel {
@@ -293,12 +303,16 @@ export interface AnalysisOptions extends Omit<DatasetOptions, 'roles'>, Separati
   restartFits?: RestartFit[];
   /** The dataset keepDataset built of these motions, names and options: used, not built again. */
   keptDataset?: KeptDataset;
+  /** The emotion model's cross-validation folds computed apart (emotionCvFolds on kept.emotionTrials(options)): joined, not computed. */
+  emotionCvFolds?: EmotionCvFolds[];
 }
 
 /** analyse's dataset kept in the wasm heap (keepDataset). Caller deletes. */
 export interface KeptDataset {
   /** As analyse's result.dataset. */
   dataset(): AnalysisResult['dataset'];
+  /** The emotion model's input of analyse's fit of it with these options (restartFits), as emotionCvFolds takes it, and why the model cannot be fitted ('' when it can). */
+  emotionTrials(options: AnalysisOptions): { trials: EmotionFitOptions; reason: string };
   delete(): void;
 }
 
@@ -481,6 +495,10 @@ export interface AnechoicModule {
   fastIca(X: Matrix, options: { components?: number; seed?: number; maxIterations?: number; tolerance?: number }): FastIcaResult;
   /** Sparse emotion model (Eq. 8-9) with the whole gamma path; throws an Error naming bad input. */
   fitEmotionModel(options: EmotionFitOptions): EmotionFit;
+  /** The number of cross-validation folds of fitEmotionModel(options). */
+  emotionCvFoldCount(options: EmotionFitOptions): number;
+  /** Folds first..first + count - 1 of fitEmotionModel(options)'s cross-validation alone (a worker pool); cvFolds joins them. */
+  emotionCvFolds(options: EmotionFitOptions, first: number, count: number): EmotionCvFolds;
   /** Amplitude changes per style and DoF, and their description in words. gram: dofs x sources x sources (all styles), that per style (neutral first), or per style with (sources + 1) square blocks (analyse's emotion.gram). */
   emotionFeatures(model: EmotionModel, options: { dofNames: string[]; gram?: Float64Array | number[] }): EmotionFeatures;
   /** Circular delay statistics per style and whether delays are style-independent. */

@@ -1,6 +1,9 @@
 // Embind: the emotion model (Eq. 8-9), its readable features and the delay statistics.
 // Plain JS values in and out (copies); nothing to delete.
+//   emotionCvFoldCount(options), emotionCvFolds(options, first, count): the cross-validation in pieces
+//   for the page's worker pool, joined by fitEmotionModel({..., cvFolds}) or analyse({emotionCvFolds}).
 #include "convert.hpp"
+#include "emotion_cv_js.hpp"
 #include "emotion_model.hpp"
 #include "results_to_js.hpp"
 
@@ -41,37 +44,50 @@ EmotionModel modelFromJs(const val& js) {
     return m;
 }
 
-// options: {weights, trials, dofs, sources, styles, neutral, actors?, folds?, actorOffsets?, gamma?,
-// selection?: 'minimum' | 'oneStandardError', pathLength?, pathMinRatio?, tolerance?, maxSweeps?}
+// options: {weights, trials, dofs, sources, styles, neutral, actors?, folds?} (`function` names the caller in errors)
+EmotionTrials trialsFrom(const val& options, const char* function) {
+    EmotionTrials trials;
+    trials.dofs = field(options, "dofs", function).as<int>();
+    trials.sources = field(options, "sources", function).as<int>();
+    trials.weights = matrixFromJs(field(options, "weights", function), field(options, "trials", function).as<int>(),
+                                  trials.dofs * trials.sources);
+    trials.styles = strings(field(options, "styles", function));
+    trials.neutral = field(options, "neutral", function).as<std::string>();
+    if (!options["actors"].isUndefined()) trials.actors = strings(options["actors"]);
+    if (!options["folds"].isUndefined()) trials.folds = strings(options["folds"]);
+    return trials;
+}
+
+// options: {actorOffsets?, gamma?, selection?: 'minimum' | 'oneStandardError', pathLength?, pathMinRatio?,
+// tolerance?, maxSweeps?, cvFolds?: folds computed apart (emotionCvFolds)}
+EmotionModelOptions modelOptionsFrom(const val& options, const char* function) {
+    EmotionModelOptions o;
+    if (!options["gamma"].isUndefined()) o.gamma = options["gamma"].as<double>();
+    if (!options["actorOffsets"].isUndefined()) o.actorOffsets = options["actorOffsets"].as<bool>();
+    if (!options["pathLength"].isUndefined()) o.pathLength = options["pathLength"].as<int>();
+    if (!options["pathMinRatio"].isUndefined()) o.pathMinRatio = options["pathMinRatio"].as<double>();
+    if (!options["tolerance"].isUndefined()) o.tolerance = options["tolerance"].as<double>();
+    if (!options["maxSweeps"].isUndefined()) o.maxSweeps = options["maxSweeps"].as<int>();
+    if (!options["selection"].isUndefined()) {
+        const std::string selection = options["selection"].as<std::string>();
+        if (selection == "minimum")
+            o.selection = GammaSelection::MinimumError;
+        else if (selection == "oneStandardError")
+            o.selection = GammaSelection::OneStandardError;
+        else
+            throw std::invalid_argument(std::string(function) +
+                                        ": selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
+    }
+    o.cvFolds = emotionCvFoldsFrom(options, "cvFolds");
+    return o;
+}
+
+// options: trialsFrom's and modelOptionsFrom's fields in one object.
 val fitEmotion(const val& options) {
     return guarded([&] {
         const char* function = "fitEmotionModel";
-        EmotionTrials trials;
-        trials.dofs = field(options, "dofs", function).as<int>();
-        trials.sources = field(options, "sources", function).as<int>();
-        trials.weights = matrixFromJs(field(options, "weights", function), field(options, "trials", function).as<int>(),
-                                      trials.dofs * trials.sources);
-        trials.styles = strings(field(options, "styles", function));
-        trials.neutral = field(options, "neutral", function).as<std::string>();
-        if (!options["actors"].isUndefined()) trials.actors = strings(options["actors"]);
-        if (!options["folds"].isUndefined()) trials.folds = strings(options["folds"]);
-        EmotionModelOptions o;
-        if (!options["gamma"].isUndefined()) o.gamma = options["gamma"].as<double>();
-        if (!options["actorOffsets"].isUndefined()) o.actorOffsets = options["actorOffsets"].as<bool>();
-        if (!options["pathLength"].isUndefined()) o.pathLength = options["pathLength"].as<int>();
-        if (!options["pathMinRatio"].isUndefined()) o.pathMinRatio = options["pathMinRatio"].as<double>();
-        if (!options["tolerance"].isUndefined()) o.tolerance = options["tolerance"].as<double>();
-        if (!options["maxSweeps"].isUndefined()) o.maxSweeps = options["maxSweeps"].as<int>();
-        if (!options["selection"].isUndefined()) {
-            const std::string selection = options["selection"].as<std::string>();
-            if (selection == "minimum")
-                o.selection = GammaSelection::MinimumError;
-            else if (selection == "oneStandardError")
-                o.selection = GammaSelection::OneStandardError;
-            else
-                throw std::invalid_argument(
-                    "fitEmotionModel: selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
-        }
+        const EmotionTrials trials = trialsFrom(options, function);
+        const EmotionModelOptions o = modelOptionsFrom(options, function);
         const EmotionFit fit = fitEmotionModel(trials, o);
 
         val solver = val::object();
@@ -161,9 +177,27 @@ val delays(const val& options) {
     });
 }
 
+// (options as fitEmotionModel's) -> the number of cross-validation folds.
+int cvFoldCount(const val& options) {
+    return guarded([&] {
+        return emotionCvFoldCount(trialsFrom(options, "emotionCvFoldCount"),
+                                  modelOptionsFrom(options, "emotionCvFoldCount"));
+    });
+}
+
+// (options as fitEmotionModel's, first, count) -> folds first..first + count - 1 (emotion_cv_js.hpp).
+val cvFolds(const val& options, int first, int count) {
+    return guarded([&] {
+        return emotionCvFoldsToJs(emotionCvFolds(trialsFrom(options, "emotionCvFolds"),
+                                                 modelOptionsFrom(options, "emotionCvFolds"), first, count));
+    });
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(emotion) {
+    emscripten::function("emotionCvFoldCount", &cvFoldCount);
+    emscripten::function("emotionCvFolds", &cvFolds);
     emscripten::function("fitEmotionModel", &fitEmotion);
     emscripten::function("emotionFeatures", &features);
     emscripten::function("emotionDelayStatistics", &delays);

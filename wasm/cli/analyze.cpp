@@ -650,6 +650,7 @@ std::unique_ptr<AnalysisResult> runAnalysis(const std::vector<TrialInput>& input
         failure = "no file could be read and parsed";
     } else {
         try {
+            s.analysis.emotion.threads = s.analysis.separation.threads;  // the CV folds too
             result = std::make_unique<AnalysisResult>(analyse(inputs, s.analysis));
         } catch (const AnalysisTooLarge& error) {
             failure = error.what();

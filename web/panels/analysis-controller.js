@@ -6,6 +6,7 @@ import { showConfusion } from '../plots/confusion-plot.js';
 import { parts } from './dom.js';
 import { createAnalysisProgress } from './analysis-progress.js';
 import { restartOptions, runRestartPool } from '../fit-pool.js';
+import { runEmotionCvPool } from '../emotion-cv-pool.js';
 
 // The worker fits with the separation's defaults (3 starts of at most 100 iterations).
 const fitRestarts = 3;
@@ -146,7 +147,9 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     const call = (async () => {
       const started = performance.now();
       const restartFits = await poolRestarts(mine, files, settings, onProgress);
-      const result = await getClient().call('analyse', { files, settings: restartFits ? { ...settings, restartFits } : settings, cancel: cancelFlag?.buffer ?? null }, { onProgress });
+      const emotionCvFolds = restartFits && await poolEmotionCv(mine, files, settings, restartFits, onProgress);
+      const joined = restartFits ? { ...settings, restartFits, ...(emotionCvFolds ? { emotionCvFolds } : {}) } : settings;
+      const result = await getClient().call('analyse', { files, settings: joined, cancel: cancelFlag?.buffer ?? null }, { onProgress });
       // The time the analysis took: with the pool, its starts too (the session worker timed only the join and what follows).
       if (restartFits) result.milliseconds = performance.now() - started;
       return result;
@@ -203,6 +206,32 @@ export function wireAnalysis(root, { emotionsRoot, getClient, store, restartWork
     } finally {
       mine.pooling = false;
       if (fits && !mine.cancelled) fitPool.keep(mine.pool);
+      else for (const worker of mine.pool) worker.terminate();
+    }
+  }
+
+  // The emotion model's cross-validation folds on the pool (emotion-cv-pool.js), once the starts are in:
+  // the pieces for analyse's emotionCvFolds, or null (analyse then cross-validates in the session
+  // worker) when γ is set, the model cannot be fitted or the run was cancelled. Same workers as the starts.
+  async function poolEmotionCv(mine, files, settings, restartFits, onProgress) {
+    const size = fitPool?.size() ?? 1;
+    if (size < 2 || mine.cancelled) return null;
+    const { trials, folds } = await getClient().call('emotionTrials', { files, settings: { ...settings, restartFits } });
+    if (!trials || mine.cancelled) return null;
+    onProgress({ stage: 'emotion model', done: 0, total: folds, workers: size });
+    mine.pooling = true;
+    mine.pool = [];
+    let pieces = null;
+    try {
+      pieces = await runEmotionCvPool({
+        trials, folds, size,
+        spawn: () => fitPool.spawn().then((w) => (mine.pool.push(w), w)),
+        onPieces: ({ folds: done }) => onProgress({ stage: 'emotion model', done, total: folds, workers: size }),
+      });
+      return mine.cancelled ? null : pieces;
+    } finally {
+      mine.pooling = false;
+      if (pieces && !mine.cancelled) fitPool.keep(mine.pool);
       else for (const worker of mine.pool) worker.terminate();
     }
   }

@@ -19,7 +19,8 @@ const stages = Object.keys(stageWeights);
 const weightBefore = (stage) => stages.slice(0, Math.max(0, stages.indexOf(stage))).reduce((a, s) => a + stageWeights[s], 0);
 
 /**
- * progress({stage} | {stage: 'separation', restart, iteration, vaf, parallel?, done?}) -> {fraction, text};
+ * progress({stage} | {stage: 'separation', restart, iteration, vaf, parallel?, done?} |
+ * {stage: 'emotion model', done, total, workers}: folds of the pool's cross-validation) -> {fraction, text};
  * fraction never decreases. The VAF of the fit so far is shown only once an iteration has run and it
  * is above 0 (the initialisation's VAF can be negative: it says nothing about the model). Starts run
  * one after the other in the session worker, or side by side on a pool (parallel: true, fit-pool.js):
@@ -50,6 +51,10 @@ export function createAnalysisProgress({ restarts = 3, maxIterations = 100 } = {
         const start = restarts > 1 ? `start ${Math.min(p.restart + 1, restarts)} of ${restarts}, ` : '';
         text = `Fitting the sources: ${start}iteration ${p.iteration}${vaf}`;
       }
+    }
+    if (p.stage === 'emotion model' && p.total) { // its cross-validation folds on the pool (emotion-cv-pool.js)
+      fraction += stageWeights['emotion model'] * (p.done / p.total);
+      text = `Fitting the emotion model: cross-validation, ${p.done} of ${p.total} folds on ${p.workers} workers…`;
     }
     shown = Math.max(shown, Math.min(1, fraction));
     return { fraction: shown, text };

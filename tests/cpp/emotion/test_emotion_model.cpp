@@ -346,6 +346,55 @@ TEST(EmotionModel, FoldsOfOneTrialEqualLeaveOneTrialOut) {
     EXPECT_THROW(fitEmotionModel(truth.trials, {}), std::invalid_argument);
 }
 
+// The page's pool computes the cross-validation's folds apart, in pieces of any size and order,
+// and the CLI on threads: the model must be the one fit's to the bit, and pieces that do not tile
+// the folds once must be refused, saying which.
+TEST(EmotionModel, CrossValidationFoldsComputedApartOrOnThreadsGiveTheSameModel) {
+    const GroundTruth truth = makeGroundTruth(0.05, 7, 5);
+    EmotionModelOptions options;
+    options.actorOffsets = true;
+    const EmotionFit direct = fitEmotionModel(truth.trials, options);
+    const int F = emotionCvFoldCount(truth.trials, options);
+    ASSERT_EQ(F, 47);  // one fold per trial
+    const auto same = [&](const EmotionFit& fit, const char* how) {
+        EXPECT_EQ(fit.path.cvError, direct.path.cvError) << how;
+        EXPECT_EQ(fit.path.cvStandardError, direct.path.cvStandardError) << how;
+        EXPECT_EQ(fit.path.selectedIndex, direct.path.selectedIndex) << how;
+        EXPECT_EQ(fit.path.cvUnconvergedSolves, direct.path.cvUnconvergedSolves) << how;
+        EXPECT_EQ(fit.model.styleEffects, direct.model.styleEffects) << how;
+        EXPECT_EQ(fit.model.neutralWeights, direct.model.neutralWeights) << how;
+    };
+    EmotionModelOptions threaded = options;
+    threaded.threads = 3;
+    same(fitEmotionModel(truth.trials, threaded), "3 threads");
+    EmotionModelOptions joined = options;
+    for (const auto& [first, count] : std::vector<std::pair<int, int>>{{40, 7}, {0, 1}, {1, 20}, {21, 19}})
+        joined.cvFolds.push_back(emotionCvFolds(truth.trials, options, first, count));
+    same(fitEmotionModel(truth.trials, joined), "4 pieces joined out of order");
+
+    const auto refusal = [&](EmotionModelOptions bad) {
+        try {
+            fitEmotionModel(truth.trials, bad);
+        } catch (const std::invalid_argument& error) {
+            return std::string(error.what());
+        }
+        return std::string("accepted");
+    };
+    EmotionModelOptions gap = joined;
+    gap.cvFolds.erase(gap.cvFolds.begin() + 1);
+    EXPECT_EQ(refusal(gap), "emotion model: cross-validation fold 0 is given 0 times, not once");
+    EmotionModelOptions twice = joined;
+    twice.cvFolds.push_back(twice.cvFolds[1]);
+    EXPECT_EQ(refusal(twice), "emotion model: cross-validation fold 0 is given 2 times, not once");
+    EmotionModelOptions beyond = joined;
+    beyond.cvFolds[0].count = 8;
+    EXPECT_EQ(refusal(beyond), "emotion model: cross-validation folds 40..47 are not among the 47 folds 0..46");
+    EmotionModelOptions shorter = joined;
+    shorter.pathLength = 20;  // the pieces hold 40 gammas
+    EXPECT_EQ(refusal(shorter), "emotion model: the errors of folds 40..46 are 40 x 47, not gammas x trials = 20 x 47");
+    EXPECT_THROW(emotionCvFolds(truth.trials, options, 46, 2), std::invalid_argument);
+}
+
 TEST(EmotionModel, LeavingOutWholeClipsIsHonestAboutCorrelatedCycles) {
     // Several gait cycles per clip share the clip's deviation: leaving out one cycle keeps its
     // siblings in the fit (optimistic error, small gamma); leaving out the clip does not.

@@ -1,6 +1,7 @@
 #include "emotion_model.hpp"
 
 #include "lasso.hpp"
+#include "parallel_for.hpp"
 #include "portable_math.hpp"
 
 #include <algorithm>
@@ -242,25 +243,156 @@ int EmotionModel::styleIndex(const std::string& style) const {
     return found == styles.end() ? -1 : static_cast<int>(found - styles.begin());
 }
 
+namespace {
+
+// The gammas of the path, descending: gammaMax (C = 0) down to pathMinRatio * gammaMax, log-spaced.
+std::vector<double> gammaPath(const Design& design, const EmotionModelOptions& options, double& gammaMax) {
+    gammaMax = 0;
+    for (const OneHotCells& c : design.cells) gammaMax = std::max(gammaMax, anechoic::gammaMax(c));
+    std::vector<double> gammas;
+    if (gammaMax > 0)
+        for (int i = 0; i < options.pathLength; ++i)
+            gammas.push_back(gammaMax *
+                             (options.pathLength == 1
+                                  ? 1.0
+                                  : std::pow(options.pathMinRatio, static_cast<double>(i) / (options.pathLength - 1))));
+    else
+        gammas.push_back(0.0);  // every style mean equals the pooled mean: C = 0 at any gamma
+    return gammas;
+}
+
+// The cross-validation's folds: one trial each, or the trials sharing a fold label.
+std::vector<std::vector<int>> cvFoldsOf(const Design& design, const EmotionTrials& trials) {
+    if (design.trials < 3)
+        throw std::invalid_argument("emotion model: cross-validation needs at least 3 trials, got " +
+                                    std::to_string(design.trials));
+    std::vector<std::vector<int>> folds;
+    if (trials.folds.empty()) {
+        for (int r = 0; r < design.trials; ++r) folds.push_back({r});
+    } else {
+        std::vector<std::string> names;
+        const std::vector<int> fold = numberLabels(trials.folds, nullptr, names);
+        folds.resize(names.size());
+        for (int r = 0; r < design.trials; ++r) folds[fold[r]].push_back(r);
+    }
+    if (folds.size() < 2) throw std::invalid_argument("emotion model: cross-validation needs at least 2 folds");
+    return folds;
+}
+
+// Folds first..first + count - 1 left out in turn: each fold's trials removed from the design's
+// cells (a fresh copy per fold, so a fold's result does not depend on which folds ran before it),
+// the path fitted, the left-out trials predicted at every gamma.
+EmotionCvFolds foldErrors(const Design& design, const EmotionTrials& trials, const EmotionModelOptions& options,
+                          const std::vector<double>& gammas, const std::vector<std::vector<int>>& folds, int first,
+                          int count) {
+    EmotionCvFolds out;
+    out.first = first;
+    out.count = count;
+    const int L = static_cast<int>(gammas.size());
+    out.squaredError = Eigen::MatrixXd::Zero(L, design.trials);
+    for (int f = first; f < first + count; ++f) {
+        const std::vector<int>& fold = folds[static_cast<std::size_t>(f)];
+        std::vector<OneHotCells> cells = design.cells;
+        for (int r : fold)
+            for (int p = 0; p < design.features; ++p) {
+                cells[p].count(design.group[r], design.style[r]) -= 1;
+                cells[p].sum(design.group[r], design.style[r]) -= trials.weights(r, p);
+            }
+        FeatureFits previousFit;
+        for (int i = 0; i < L; ++i) {
+            FeatureFits fits = solveAll(design, cells, gammas[i], options, i > 0 ? &previousFit : nullptr);
+            for (int p = 0; p < design.features; ++p)
+                if (!fits.solutions[p].converged) ++out.unconvergedSolves;
+            for (int r : fold) {
+                double error = 0;
+                for (int p = 0; p < design.features; ++p) {
+                    const OneHotLassoSolution& x = fits.solutions[p];
+                    const double e = trials.weights(r, p) - x.intercepts[design.group[r]] - x.effects[design.style[r]];
+                    error += e * e;
+                }
+                out.squaredError(i, r) = error;
+            }
+            previousFit = std::move(fits);
+        }
+    }
+    return out;
+}
+
+// The folds' results joined: options.cvFolds (computed apart, checked to tile the folds once) or,
+// without them, every fold computed here on options.threads threads. Each trial's errors come from
+// its one fold (the others hold 0 there), so the sum is the same whatever the grouping.
+EmotionCvFolds allFoldErrors(const Design& design, const EmotionTrials& trials, const EmotionModelOptions& options,
+                             const std::vector<double>& gammas, const std::vector<std::vector<int>>& folds) {
+    const int F = static_cast<int>(folds.size()), L = static_cast<int>(gammas.size());
+    std::vector<EmotionCvFolds> parts;
+    const std::vector<EmotionCvFolds>* given = &options.cvFolds;
+    if (options.cvFolds.empty()) {
+        const int chunks = std::max(1, std::min(F, options.threads));
+        parts.resize(static_cast<std::size_t>(chunks));
+        parallelFor(chunks, options.threads, [&](int begin, int end, int) {
+            for (int c = begin; c < end; ++c) {
+                const int from = static_cast<int>(static_cast<long long>(F) * c / chunks);
+                const int to = static_cast<int>(static_cast<long long>(F) * (c + 1) / chunks);
+                parts[static_cast<std::size_t>(c)] =
+                    foldErrors(design, trials, options, gammas, folds, from, to - from);
+            }
+        });
+        given = &parts;
+    }
+    std::vector<int> covered(static_cast<std::size_t>(F), 0);
+    EmotionCvFolds all;
+    all.count = F;
+    all.squaredError = Eigen::MatrixXd::Zero(L, design.trials);
+    for (const EmotionCvFolds& part : *given) {
+        if (part.first < 0 || part.count < 1 || part.first + part.count > F)
+            throw std::invalid_argument("emotion model: cross-validation folds " + std::to_string(part.first) + ".." +
+                                        std::to_string(part.first + part.count - 1) + " are not among the " +
+                                        std::to_string(F) + " folds 0.." + std::to_string(F - 1));
+        if (part.squaredError.rows() != L || part.squaredError.cols() != design.trials)
+            throw std::invalid_argument(
+                "emotion model: the errors of folds " + std::to_string(part.first) + ".." +
+                std::to_string(part.first + part.count - 1) + " are " + std::to_string(part.squaredError.rows()) +
+                " x " + std::to_string(part.squaredError.cols()) + ", not gammas x trials = " + std::to_string(L) +
+                " x " + std::to_string(design.trials));
+        for (int f = part.first; f < part.first + part.count; ++f) ++covered[static_cast<std::size_t>(f)];
+        all.squaredError += part.squaredError;
+        all.unconvergedSolves += part.unconvergedSolves;
+    }
+    for (int f = 0; f < F; ++f)
+        if (covered[static_cast<std::size_t>(f)] != 1)
+            throw std::invalid_argument("emotion model: cross-validation fold " + std::to_string(f) + " is given " +
+                                        std::to_string(covered[static_cast<std::size_t>(f)]) + " times, not once");
+    return all;
+}
+
+}  // namespace
+
+int emotionCvFoldCount(const EmotionTrials& trials, const EmotionModelOptions& options) {
+    return static_cast<int>(cvFoldsOf(makeDesign(trials, options), trials).size());
+}
+
+EmotionCvFolds emotionCvFolds(const EmotionTrials& trials, const EmotionModelOptions& options, int first, int count) {
+    const Design design = makeDesign(trials, options);
+    const std::vector<std::vector<int>> folds = cvFoldsOf(design, trials);
+    const int F = static_cast<int>(folds.size());
+    if (first < 0 || count < 1 || first + count > F)
+        throw std::invalid_argument("emotionCvFolds: folds " + std::to_string(first) + ".." +
+                                    std::to_string(first + count - 1) + " are not among the " + std::to_string(F) +
+                                    " folds 0.." + std::to_string(F - 1));
+    double gammaMax = 0;
+    return foldErrors(design, trials, options, gammaPath(design, options, gammaMax), folds, first, count);
+}
+
 EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOptions& options) {
     const Design design = makeDesign(trials, options);
     const bool crossValidate = options.gamma < 0;
-    if (crossValidate && design.trials < 3)
-        throw std::invalid_argument("emotion model: cross-validation needs at least 3 trials, got " +
-                                    std::to_string(design.trials));
+    const std::vector<std::vector<int>> folds =
+        crossValidate ? cvFoldsOf(design, trials) : std::vector<std::vector<int>>();
 
     EmotionFit fit;
     fit.crossValidated = crossValidate;
     EmotionPath& path = fit.path;
-    for (const OneHotCells& c : design.cells) path.gammaMax = std::max(path.gammaMax, gammaMax(c));
-    if (path.gammaMax > 0)
-        for (int i = 0; i < options.pathLength; ++i)
-            path.gammas.push_back(path.gammaMax * (options.pathLength == 1
-                                                       ? 1.0
-                                                       : std::pow(options.pathMinRatio,
-                                                                  static_cast<double>(i) / (options.pathLength - 1))));
-    else
-        path.gammas.push_back(0.0);  // every style mean equals the pooled mean: C = 0 at any gamma
+    path.gammas = gammaPath(design, options, path.gammaMax);
     const int L = static_cast<int>(path.gammas.size());
 
     // The path on all trials, each gamma warm-started from the previous (larger) one.
@@ -280,47 +412,9 @@ EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOption
     }
 
     if (crossValidate) {
-        // Leave one fold out: remove its trials from their cells, fit the path, predict them.
-        std::vector<std::vector<int>> folds;
-        if (trials.folds.empty()) {
-            for (int r = 0; r < design.trials; ++r) folds.push_back({r});
-        } else {
-            std::vector<std::string> names;
-            const std::vector<int> fold = numberLabels(trials.folds, nullptr, names);
-            folds.resize(names.size());
-            for (int r = 0; r < design.trials; ++r) folds[fold[r]].push_back(r);
-        }
-        if (folds.size() < 2) throw std::invalid_argument("emotion model: cross-validation needs at least 2 folds");
-        Eigen::MatrixXd squaredError = Eigen::MatrixXd::Zero(L, design.trials);
-        std::vector<OneHotCells> cells = design.cells;
-        auto move = [&](const std::vector<int>& fold, double sign) {
-            for (int r : fold)
-                for (int p = 0; p < design.features; ++p) {
-                    cells[p].count(design.group[r], design.style[r]) += sign;
-                    cells[p].sum(design.group[r], design.style[r]) += sign * trials.weights(r, p);
-                }
-        };
-        for (const std::vector<int>& fold : folds) {
-            move(fold, -1);
-            FeatureFits previousFit;
-            for (int i = 0; i < L; ++i) {
-                FeatureFits fits = solveAll(design, cells, path.gammas[i], options, i > 0 ? &previousFit : nullptr);
-                for (int p = 0; p < design.features; ++p)
-                    if (!fits.solutions[p].converged) ++path.cvUnconvergedSolves;
-                for (int r : fold) {
-                    double error = 0;
-                    for (int p = 0; p < design.features; ++p) {
-                        const OneHotLassoSolution& x = fits.solutions[p];
-                        const double e =
-                            trials.weights(r, p) - x.intercepts[design.group[r]] - x.effects[design.style[r]];
-                        error += e * e;
-                    }
-                    squaredError(i, r) = error;
-                }
-                previousFit = std::move(fits);
-            }
-            move(fold, +1);
-        }
+        const EmotionCvFolds cv = allFoldErrors(design, trials, options, path.gammas, folds);
+        const Eigen::MatrixXd& squaredError = cv.squaredError;
+        path.cvUnconvergedSolves = cv.unconvergedSolves;
         for (int i = 0; i < L; ++i) {
             const double mean = squaredError.row(i).mean();
             const double variance = (squaredError.row(i).array() - mean).square().sum() / (design.trials - 1);

@@ -48,6 +48,14 @@ struct EmotionTrials {
 // (sparser, for reading the features).
 enum class GammaSelection { MinimumError, OneStandardError };
 
+// Folds first..first + count - 1 of the cross-validation, computed apart (emotionCvFolds below).
+struct EmotionCvFolds {
+    int first = 0, count = 0;
+    Eigen::MatrixXd
+        squaredError;           // gammas x trials: ||a_r - prediction without r's fold||^2; 0 for other folds' trials
+    int unconvergedSolves = 0;  // fold fits (feature x gamma) that hit maxSweeps
+};
+
 struct EmotionModelOptions {
     double gamma = -1;  // >= 0: use it; < 0: leave-one-trial-out cross-validation
     GammaSelection selection = GammaSelection::MinimumError;
@@ -60,6 +68,10 @@ struct EmotionModelOptions {
     // a_0, b) are then refitted without it, so effects are not shrunk towards 0. false: the
     // penalised (shrunk) lasso values.
     bool relaxed = true;
+    int threads = 1;  // native: cross-validation folds in parallel; the result is the same for any value
+    // Every cross-validation fold computed apart (emotionCvFolds with these trials and options, e.g.
+    // by the page's workers), each fold once: joined instead of computed, to the same model bit for bit.
+    std::vector<EmotionCvFolds> cvFolds;
 };
 
 struct EmotionModel {
@@ -123,6 +135,13 @@ struct EmotionFit {
 
 // Throws std::invalid_argument naming the problem (shape, missing neutral, trial index).
 EmotionFit fitEmotionModel(const EmotionTrials& trials, const EmotionModelOptions& options);
+
+// The cross-validation as pieces to compute apart (a worker pool): folds first..first + count - 1
+// of the emotionCvFoldCount() folds (one per trial, or per fold label; EmotionCvFolds above), each
+// left out in turn and predicted along the path. fitEmotionModel joins them (options.cvFolds).
+// Both throw as it does.
+int emotionCvFoldCount(const EmotionTrials& trials, const EmotionModelOptions& options);
+EmotionCvFolds emotionCvFolds(const EmotionTrials& trials, const EmotionModelOptions& options, int first, int count);
 
 // ---- readable features (the paper's Fig. 3) ---------------------------------------------------
 //

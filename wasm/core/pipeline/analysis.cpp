@@ -195,6 +195,46 @@ Eigen::MatrixXd delayedSourceGram(const SourceSignals& sources, const Eigen::Vec
     return values * values.transpose() / P;
 }
 
+SeparationResult separationOf(const Dataset& data, const AnalysisOptions& options) {
+    SeparationOptions separation = options.separation;
+    if (data.selection == CycleSelection::WholeClip) separation.periodic = false;  // a clip does not wrap around
+    return options.restartFits.empty() ? separate(data.X, separation)
+                                       : separateRestarts(data.X, separation, options.restartFits);
+}
+
+FitEmotionTrials emotionTrialsOf(const Dataset& d, const SeparationResult& s, bool actorOffsets) {
+    FitEmotionTrials out;
+    // Per sample: the DoFs x sources block of weights and delays, flattened row-major.
+    EmotionTrials& e = out.trials;
+    const int n = s.sources.count(), dofs = static_cast<int>(d.dofs.size());
+    const int sampleCount = d.sampleCount(), features = dofs * n;
+    e.dofs = dofs;
+    e.sources = n;
+    e.weights.resize(sampleCount, features);
+    out.delays.resize(sampleCount, features);
+    for (int sample = 0; sample < sampleCount; ++sample) {
+        for (int dof = 0; dof < dofs; ++dof)
+            for (int j = 0; j < n; ++j) {
+                e.weights(sample, dof * n + j) = s.weights(d.row(sample, dof), j);
+                out.delays(sample, dof * n + j) = s.delays(d.row(sample, dof), j);
+            }
+        const TrialSummary& t = d.trials[static_cast<std::size_t>(d.sampleTrial[static_cast<std::size_t>(sample)])];
+        e.styles.push_back(t.label.style);
+        e.actors.push_back(t.label.actor);
+        e.folds.push_back(t.name);
+    }
+    // The neutral label as the files spell it (the dataset finds "normal"/"neutral" in any case).
+    for (const std::string& style : e.styles)
+        if (!d.neutralStyle.empty() && lower(style) == lower(d.neutralStyle)) {
+            e.neutral = style;
+            break;
+        }
+    if (e.neutral.empty()) e.neutral = d.neutralStyle;
+    if (!actorOffsets) e.actors.clear();
+    out.blocker = emotionBlocker(e, actorOffsets);
+    return out;
+}
+
 AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOptions& options) {
     AnalysisResult result;
     const std::size_t dofCount = options.dataset.dofs.size(),
@@ -215,10 +255,7 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
                     options.maxMatrixValues);
 
     announce(options, AnalysisStage::Separation);
-    SeparationOptions separation = options.separation;
-    if (d.selection == CycleSelection::WholeClip) separation.periodic = false;  // a clip does not wrap around
-    result.separation = options.restartFits.empty() ? separate(d.X, separation)
-                                                    : separateRestarts(d.X, separation, options.restartFits);
+    result.separation = separationOf(d, options);
     const SeparationResult& s = result.separation;
     if (s.stopReason == StopReason::Cancelled) {
         result.cancelled = true;
@@ -241,45 +278,22 @@ AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOpti
     result.pcaVafPerDof = withNaNForEmpty(vafByLabel(d.X, pcaReconstruction, dofLabel), dofLabel, dofs);
     result.pcaVafPerTrial = withNaNForEmpty(vafByLabel(d.X, pcaReconstruction, trialLabel), trialLabel, trialCount);
 
-    // Per sample: the DoFs x sources block of weights and delays, flattened row-major.
-    EmotionTrials& e = result.emotionTrials;
-    const int sampleCount = d.sampleCount(), features = dofs * n;
-    e.dofs = dofs;
-    e.sources = n;
-    e.weights.resize(sampleCount, features);
-    result.sampleDelays.resize(sampleCount, features);
-    for (int sample = 0; sample < sampleCount; ++sample) {
-        for (int dof = 0; dof < dofs; ++dof)
-            for (int j = 0; j < n; ++j) {
-                e.weights(sample, dof * n + j) = s.weights(d.row(sample, dof), j);
-                result.sampleDelays(sample, dof * n + j) = s.delays(d.row(sample, dof), j);
-            }
-        const TrialSummary& t = d.trials[static_cast<std::size_t>(d.sampleTrial[static_cast<std::size_t>(sample)])];
-        e.styles.push_back(t.label.style);
-        e.actors.push_back(t.label.actor);
-        e.folds.push_back(t.name);
-    }
-    // The neutral label as the files spell it (the dataset finds "normal"/"neutral" in any case).
-    for (const std::string& style : e.styles)
-        if (!d.neutralStyle.empty() && lower(style) == lower(d.neutralStyle)) {
-            e.neutral = style;
-            break;
-        }
-    if (e.neutral.empty()) e.neutral = d.neutralStyle;
-    if (!options.emotion.actorOffsets) e.actors.clear();
-
+    FitEmotionTrials e = emotionTrialsOf(d, s, options.emotion.actorOffsets);
+    result.emotionTrials = std::move(e.trials);
+    result.sampleDelays = std::move(e.delays);
     if (!options.fitEmotions) {
         result.emotionReason = "the emotion model was not requested";
         return result;
     }
-    result.emotionReason = emotionBlocker(e, options.emotion.actorOffsets);
+    result.emotionReason = e.blocker;
     if (!result.emotionReason.empty()) return result;
 
     announce(options, AnalysisStage::EmotionModel);
-    result.emotion = fitEmotionModel(e, options.emotion);
+    const EmotionTrials& fitted = result.emotionTrials;
+    result.emotion = fitEmotionModel(fitted, options.emotion);
     result.emotionFitted = true;
-    result.delays =
-        delayStatistics(result.sampleDelays, s.period, e.styles, e.neutral, n, e.weights, options.delayWeightFraction);
+    result.delays = delayStatistics(result.sampleDelays, s.period, fitted.styles, fitted.neutral, n, fitted.weights,
+                                    options.delayWeightFraction);
     styleAmplitudes(result);
     return result;
 }

@@ -120,6 +120,21 @@ struct AnalysisResult {
 // Deterministic for a given separation seed, for any number of threads.
 AnalysisResult analyse(const std::vector<TrialInput>& trials, const AnalysisOptions& options);
 
+// analyse's fit of the dataset: separate(), or separateRestarts() of options.restartFits; not
+// periodic for whole clips.
+SeparationResult separationOf(const Dataset& data, const AnalysisOptions& options);
+
+// The emotion model's input as analyse builds it from a fit of the dataset (one row of weights and
+// delays per sample, its style, actor (with actor offsets) and fold = trial name), and why the
+// model cannot be fitted to it ("" when it can). For the cross-validation's folds computed apart
+// (emotionCvFolds, the page's worker pool) before analyse joins them (options.emotion.cvFolds).
+struct FitEmotionTrials {
+    EmotionTrials trials;
+    Eigen::MatrixXd delays;  // samples x features
+    std::string blocker;
+};
+FitEmotionTrials emotionTrialsOf(const Dataset& data, const SeparationResult& fit, bool actorOffsets);
+
 // The size check alone: throws AnalysisTooLarge when rows x samples > limit (limit 0 = none).
 void checkMatrixSize(std::size_t rows, std::size_t samples, std::size_t limit);
 
