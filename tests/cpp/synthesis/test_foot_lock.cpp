@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <tuple>
 
 using namespace anechoic;
@@ -79,6 +80,15 @@ TEST(FootLock, TwoBoneIkPutsTheAnkleAtTheTargetAndKeepsTheFoot) {
                 EXPECT_LT((after.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
                 EXPECT_LT(after.rotation(0, ankle).angularDistance(before.rotation(0, ankle)), 1e-9) << frame;
                 EXPECT_LT((after.position(0, leg.hip) - before.position(0, leg.hip)).norm(), 1e-9);
+                // With a turn of the foot: the ankle where it was asked, the foot's world orientation turned.
+                std::vector<double> turned(motion.frame(frame), motion.frame(frame) + motion.channelCount);
+                const Eigen::AngleAxisd footTurn(0.3, Eigen::Vector3d(0.6, 0.0, 0.8));
+                detail::moveAnkle(motion.joints, leg, offset, turned.data(), rotations, positions,
+                                  footTurn.angle() * footTurn.axis());
+                const SkeletonTrack footTurned = trackOf(motion, turned);
+                EXPECT_LT((footTurned.position(0, ankle) - (before.position(0, ankle) + offset)).norm(), 1e-6) << frame;
+                EXPECT_LT(footTurned.rotation(0, ankle).angularDistance(footTurn * before.rotation(0, ankle)), 1e-9)
+                    << frame;
                 const int otherAnkle = roles[roleAt(static_cast<int>(BodyRole::AnkleL) + 1 - side)];
                 EXPECT_LT((after.position(0, otherAnkle) - before.position(0, otherAnkle)).norm(), 1e-9);
                 if (!hinged) continue;
@@ -168,4 +178,58 @@ TEST(FootLock, TheLastFootDownHoldsUntilTheOtherLands) {
     // Where the other foot carries the body, a lifted foot swings: the left at 40 is not held.
     const Eigen::Vector3d swinging = samples.from[40][0] + table.block<1, 3>(40, 0).transpose();
     EXPECT_GT(std::abs(swinging.x() - (samples.from[23][0] + table.block<1, 3>(23, 0).transpose()).x()), 0.1);
+}
+
+// Heel -> flat -> toe: a stance foot standing on its ankle whose toes rise again after they came down
+// (Bandai old 2 and sad 2 stood on their heels in late stance, toes up to 40°, while the swing foot
+// skimmed the floor) is turned about the ankle so its toes stay as low as they were; the toes coming
+// down after touch-down (the heel rocker) are left alone; over the swing the turn returns to none,
+// never putting the toes below the foot's lowest point.
+TEST(FootLock, StanceToesStayDownOnceDown) {
+    constexpr int M = 64, up = 1;
+    constexpr double band = 0.04, slow = 0.01, length = 0.16, drop = 0.075;  // toes 7.5 cm below the ankle when flat
+    detail::FootSamples samples;
+    samples.clearance.resize(M);
+    samples.from.resize(M);
+    samples.to.resize(M);
+    samples.toeClearance.resize(M);
+    samples.toe.resize(M);
+    // Left: stance 0..39 on its ankle (clearance 0), toes 3 cm up at touch-down, down at 10..20, then
+    // rising to 8 cm at 39; swing 40..63. Right: stance 24..63 (no toes among its points), swing 0..23.
+    const auto inStance = [](int side, int i) { return side == 0 ? i < 40 : i >= 24; };
+    const auto toesUp = [](int i) { return i < 10 ? 0.03 * (10 - i) / 10 : i <= 20 ? 0.0 : 0.08 * (i - 20) / 19; };
+    for (int side = 0; side < 2; ++side) {
+        Eigen::Vector3d at(0.3 * side, 0, 0);
+        for (int i = 0; i < M; ++i) {
+            const Eigen::Vector3d step(inStance(side, i) ? -0.001 : 0.05, 0, 0);
+            samples.clearance[i][side] = inStance(side, i) ? 0.0 : 0.1;
+            samples.from[i][side] = at;
+            samples.to[i][side] = at + step;
+            at += step;
+            const double toes = side == 0 ? samples.clearance[i][side] + (inStance(0, i) ? toesUp(i) : 0.02) : 0.0;
+            samples.toeClearance[i][side] = side == 0 ? toes : samples.clearance[i][side];
+            const double height = toes - samples.clearance[i][side] - drop;
+            samples.toe[i][side] =
+                side == 0 ? Eigen::Vector3d(std::sqrt(length * length - height * height), height, 0) : Eigen::Vector3d::Zero();
+        }
+    }
+    const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, 0.02);
+    ASSERT_EQ(table.cols(), 12);
+    const auto turnOf = [&](int i) { return Eigen::Vector3d(table.block<1, 3>(i, 6).transpose()); };  // left
+    const auto toesAfter = [&](int i) {  // the left toes' clearance once the foot is turned
+        const Eigen::Vector3d turn = turnOf(i);
+        const double angle = turn.norm();
+        const Eigen::Vector3d toe = samples.toe[i][0];
+        const Eigen::Vector3d turned = angle > 0 ? Eigen::Vector3d(Eigen::AngleAxisd(angle, turn / angle) * toe) : toe;
+        return samples.toeClearance[i][0] + turned[up] - toe[up];
+    };
+    for (int i = 0; i <= 20; ++i) EXPECT_NEAR(turnOf(i).norm(), 0.0, 1e-12) << "toes coming down, sample " << i;
+    for (int i = 21; i < 40; ++i) {
+        EXPECT_LE(toesAfter(i), 0.25 * band + 1e-9) << "stance, sample " << i;
+        EXPECT_GE(toesAfter(i), samples.clearance[i][0] - 1e-9) << "stance, sample " << i;
+    }
+    EXPECT_GT(turnOf(39).norm(), 0.3) << "the heel stand at lift-off is turned down by about 30°";
+    for (int i = 40; i < M; ++i) EXPECT_GE(toesAfter(i), samples.clearance[i][0] - 1e-9) << "swing, sample " << i;
+    EXPECT_NEAR(turnOf(M - 1).norm(), 0.0, 0.02) << "the turn returns to none by touch-down";
+    EXPECT_NEAR(table.rightCols<3>().norm(), 0.0, 1e-12) << "a foot without toes is never turned";
 }

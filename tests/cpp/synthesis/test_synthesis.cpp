@@ -643,6 +643,20 @@ TEST(SynthesisShared, BandaiStanceFootStaysPlanted) {
         EXPECT_LE(c.penetration, 0.01) << name;
         EXPECT_GE(c.balance, 0.8) << name;
     }
+    // Doubled slow styles: their stance feet stood on the ankle with the toes rising up to 40° while the
+    // swing foot skimmed the floor as the lower foot (this model: 90th percentile 132 and 147 cm/s,
+    // balance 0.73 and 0.90); the lock keeps the toes down (FootLock.StanceToesStayDownOnceDown). The
+    // median of old 2 stays above the target on this quick fit (4.2 cm/s; 2.8 on the CLI's model).
+    for (const char* style : {"old", "sad"}) {
+        const Eigen::VectorXd e = styleValuesFrom(locked.model(), {{style, 2.0}});
+        const GroundContactMeasure c = plausibilityReport(locked, e, locked.motion(e, 6, 60)).contact;
+        std::cout << "[ synthesis ] Bandai locked " << style << " 2: slip " << 100 * c.slipMedian << " / "
+                  << 100 * c.slip90 << " cm/s, penetration " << 100 * c.penetration << " cm, balance " << c.balance
+                  << "\n";
+        EXPECT_LE(c.slip90, 0.30) << style;
+        EXPECT_LE(c.penetration, 0.01) << style;
+        EXPECT_GE(c.balance, 0.8) << style;
+    }
 }
 
 TEST(Synthesis, MeanSkeletonAveragesTheTrialsOffsetsAndWalks) {

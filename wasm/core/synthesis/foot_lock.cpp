@@ -24,6 +24,20 @@ namespace {
 
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
 
+// The world turn (rotation vector) about the ankle that lowers the toes, at `toe` from the ankle, by
+// `drop`, in the vertical plane through both.
+Eigen::Vector3d toeTurn(const Eigen::Vector3d& toe, double drop, int up) {
+    const double length = toe.norm();
+    Eigen::Vector3d across = toe;
+    across[up] = 0;
+    if (!(length > 0) || !(across.norm() > 1e-9 * length)) return Eigen::Vector3d::Zero();
+    const double height = std::max(toe[up] - drop, -length);
+    Eigen::Vector3d lowered = across.normalized() * std::sqrt(length * length - height * height);
+    lowered[up] = height;
+    const Eigen::AngleAxisd turn(Eigen::Quaterniond::FromTwoVectors(toe, lowered));
+    return turn.angle() * turn.axis();
+}
+
 // A stance foot above the ground is pulled down only beyond this part of the contact band (0.01
 // leg lengths): pinned to the planted height, crouched stances (the demo's fearful and sad) had
 // their knees straightened, one-hot walks read back at VAF 0.945 (fearful); unpinned, a stance foot
@@ -61,7 +75,8 @@ LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vect
 
 Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, double slow, double clearance) {
     const int M = static_cast<int>(samples.clearance.size());
-    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(M, 6);
+    const bool toes = static_cast<int>(samples.toeClearance.size()) == M && static_cast<int>(samples.toe.size()) == M;
+    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(M, 12);
     std::array<std::vector<bool>, 2> stance{{std::vector<bool>(M), std::vector<bool>(M)}};
     for (int side = 0; side < 2; ++side)
         for (int i = 0; i < M; ++i) {
@@ -91,6 +106,12 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             if (on[i] && !on[(i + M - 1) % M]) first = i;
         if (first < 0) continue;  // always or never on the ground: nothing to lock against
         std::vector<Eigen::Vector3d> d(M, Eigen::Vector3d::Zero());
+        // How far the toes are turned down about the ankle. A stance foot on its ankle whose toes rise
+        // again after they came down stood on its heel, toes up to 40° (Bandai old 2 and sad 2: the
+        // doubled styles' ankle rotations), the ankle held at its planted height: the toes stay as low
+        // as they were since touch-down (within the pin tolerance), or at the pivot's height.
+        std::vector<double> drop(M, 0.0);
+        double lowestToes = 0;
         // Stances: integrate against the pivot's motion from touch-down on.
         for (int k = 0; k < M; ++k) {
             const int i = (first + k) % M, previous = (i + M - 1) % M;
@@ -101,6 +122,10 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             const double c = samples.clearance[i][side];
             value[up] = c < 0 ? -c : -std::max(0.0, c - kPinTolerance * band);
             d[i] = value;
+            if (!toes) continue;
+            const double t = samples.toeClearance[i][side];
+            lowestToes = on[previous] && k > 0 ? std::min(lowestToes, t) : t;
+            drop[i] = std::max(0.0, t - std::max(lowestToes + kPinTolerance * band, c));
         }
         // Swings: from the lift-off's offset to the next touch-down's; raised to the clearance
         // while the other foot carries the body (raising both would float the walker).
@@ -110,19 +135,32 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             int length = 0;
             while (!on[(i + length) % M]) ++length;
             const Eigen::Vector3d start = d[(i + M - 1) % M], end = d[(i + length) % M];
+            const double startDrop = drop[(i + M - 1) % M], endDrop = drop[(i + length) % M];
             for (int s = 0; s < length; ++s) {
                 const int j = (i + s) % M;
-                d[j] = start + (end - start) * smoothstep((s + 1.0) / (length + 1.0));
-                if (stance[1 - side][j]) d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
+                const double w = smoothstep((s + 1.0) / (length + 1.0));
+                d[j] = start + (end - start) * w;
+                // The toes no lower than the pivot: a lifted foot pitches down by itself (Bandai sad 2
+                // from 13° toes-up to 70° down within a tenth of the cycle); turned further, its toes
+                // pointed into the floor.
+                if (toes)
+                    drop[j] = std::min(startDrop + (endDrop - startDrop) * w,
+                                       std::max(0.0, samples.toeClearance[j][side] - samples.clearance[j][side]));
+                if (stance[1 - side][j])
+                    d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
             }
         }
-        for (int i = 0; i < M; ++i) table.block<1, 3>(i, 3 * side) = d[i].transpose();
+        for (int i = 0; i < M; ++i) {
+            table.block<1, 3>(i, 3 * side) = d[i].transpose();
+            if (drop[i] > 0) table.block<1, 3>(i, 6 + 3 * side) = toeTurn(samples.toe[i][side], drop[i], up).transpose();
+        }
     }
     return table;
 }
 
 void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eigen::Vector3d& offset, double* channels,
-               const std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions) {
+               const std::vector<Eigen::Quaterniond>& rotations, const std::vector<Eigen::Vector3d>& positions,
+               const Eigen::Vector3d& footTurn) {
     const Eigen::Vector3d hip = positions[leg.hip], knee = positions[leg.knee], ankle = positions[leg.ankle];
     const Eigen::Vector3d target = ankle + offset;
     const Eigen::Vector3d u = hip - knee, v = ankle - knee;
@@ -169,7 +207,11 @@ void moveAnkle(const std::vector<Joint>& joints, const LegChain& leg, const Eige
     const Eigen::Quaterniond parent = hipParent >= 0 ? rotations[hipParent] : Eigen::Quaterniond::Identity();
     writeLocal(joints[leg.hip], parent.conjugate() * hipWorld, channels);
     writeLocal(joints[leg.knee], hipWorld.conjugate() * kneeWorld, channels);
-    writeLocal(joints[leg.ankle], kneeWorld.conjugate() * rotations[leg.ankle], channels);
+    const double angle = footTurn.norm();
+    const Eigen::Quaterniond foot =
+        angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, footTurn / angle)) * rotations[leg.ankle]
+                  : rotations[leg.ankle];
+    writeLocal(joints[leg.ankle], kneeWorld.conjugate() * foot, channels);
 }
 
 }  // namespace anechoic::detail

@@ -236,20 +236,34 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
     samples.clearance.resize(M);
     samples.from.resize(M);
     samples.to.resize(M);
+    samples.toeClearance.resize(M);
+    samples.toe.resize(M);
+    std::array<int, 2> anklePoint{{-1, -1}};  // the ankle joint among the foot's points
+    for (int side = 0; side < 2; ++side)
+        for (std::size_t p = 0; p < m.ground.feet[side].size(); ++p)
+            if (m.ground.feet[side][p].joint == legs_[side].ankle && m.ground.feet[side][p].endSite < 0)
+                anklePoint[side] = static_cast<int>(p);
     for (int i = 0; i < M; ++i)
         for (int side = 0; side < 2; ++side) {
-            double lowest = 1e300;
+            double lowest = 1e300, lowestToe = 1e300;
             std::size_t pivot = 0;  // the foot's lowest point (the first of equal heights)
+            samples.toe[i][side] = Eigen::Vector3d::Zero();
             for (std::size_t p = 0; p < world[i][side].size(); ++p) {
                 const double height = world[i][side][p][up] - m.ground.feet[side][p].plantedHeight;
                 if (height < lowest) {
                     lowest = height;
                     pivot = p;
                 }
+                if (anklePoint[side] >= 0 && static_cast<int>(p) != anklePoint[side] && height < lowestToe) {
+                    lowestToe = height;
+                    samples.toe[i][side] = world[i][side][p] - world[i][side][anklePoint[side]];
+                }
             }
             samples.clearance[i][side] = lowest;
             samples.from[i][side] = world[i][side][pivot];
             samples.to[i][side] = world[i + 1][side][pivot];
+            // A foot without toes among its points is never turned (its toes as low as its pivot).
+            samples.toeClearance[i][side] = lowestToe < 1e300 ? lowestToe : lowest;
         }
     stride[up] = 0;
     b.footLock =

@@ -223,7 +223,8 @@ struct BlendedStyle {
     // i / rows (rows = 0 when the model has no ground contact), interpolated periodically.
     Eigen::MatrixXd groundCorrection;
     // Stance feet locked (detail/foot_lock.hpp): per sample (phases i / rows), the world offsets of
-    // the left then the right ankle (6 columns); rows = 0 without ground contact or leg chains.
+    // the left then the right ankle, then the world turns of the left then the right foot (12
+    // columns, footLockTable); rows = 0 without ground contact or leg chains.
     Eigen::MatrixXd footLock;
     // Per sample (phases i / rows), left and right: how far (0..1) the foot keeps its base pose's
     // world orientation against the modelled hip and knee (1 in stance, 0 in swing; ground_contact.cpp).

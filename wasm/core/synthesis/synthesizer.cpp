@@ -326,7 +326,7 @@ void Synthesizer::setFlexions(const BlendedStyle& b, double phase, const cd* pow
 }
 
 void Synthesizer::lockFeet(const BlendedStyle& b, double phase, double* channels) const {
-    double offsets[6];
+    double offsets[12];
     detail::periodicCatmullRom(b.footLock, phase, offsets);
     thread_local std::vector<Eigen::Quaterniond> rotations;
     thread_local std::vector<Eigen::Vector3d> positions;
@@ -336,7 +336,7 @@ void Synthesizer::lockFeet(const BlendedStyle& b, double phase, double* channels
     // The legs are separate chains: moving one leaves the other's joints where they were.
     for (int side = 0; side < 2; ++side)
         detail::moveAnkle(model_.skeleton.joints, legs_[side], Eigen::Vector3d(offsets + 3 * side), channels, rotations,
-                          positions);
+                          positions, Eigen::Vector3d(offsets + 6 + 3 * side));
 }
 
 double Synthesizer::cycleSeconds(const Eigen::VectorXd& e) const { return blend(e).cycleSeconds; }
