@@ -209,8 +209,8 @@ TEST(FootLock, StanceToesStayDownOnceDown) {
             const double toes = side == 0 ? samples.clearance[i][side] + (inStance(0, i) ? toesUp(i) : 0.02) : 0.0;
             samples.toeClearance[i][side] = side == 0 ? toes : samples.clearance[i][side];
             const double height = toes - samples.clearance[i][side] - drop;
-            samples.toe[i][side] =
-                side == 0 ? Eigen::Vector3d(std::sqrt(length * length - height * height), height, 0) : Eigen::Vector3d::Zero();
+            samples.toe[i][side] = side == 0 ? Eigen::Vector3d(std::sqrt(length * length - height * height), height, 0)
+                                             : Eigen::Vector3d::Zero();
         }
     }
     const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, 0.02);
@@ -232,4 +232,35 @@ TEST(FootLock, StanceToesStayDownOnceDown) {
     for (int i = 40; i < M; ++i) EXPECT_GE(toesAfter(i), samples.clearance[i][0] - 1e-9) << "swing, sample " << i;
     EXPECT_NEAR(turnOf(M - 1).norm(), 0.0, 0.02) << "the turn returns to none by touch-down";
     EXPECT_NEAR(table.rightCols<3>().norm(), 0.0, 1e-12) << "a foot without toes is never turned";
+}
+
+// Stances shorter than 1/32 of the cycle are swings: a swing foot stalling near the floor for a few
+// samples is not pinned (Bandai chimpira 2 swapped the feet's roles at its hand-overs: the lifting
+// foot pulled down, the grounded one raised by the swing clearance; 90th percentile 38 cm/s).
+TEST(FootLock, ShortStancesAreSwings) {
+    constexpr int M = 256, up = 1;  // the cycle's 1/32: 8 samples
+    constexpr double band = 0.04, slow = 0.01, clearance = 0.02;
+    detail::FootSamples samples;
+    samples.clearance.resize(M);
+    samples.from.resize(M);
+    samples.to.resize(M);
+    // Left: stance 0..143. Right: stance 128..255, swing 0..127 with a stall near the floor at 40..46
+    // (7 samples) and at 80..87 (8: a stance).
+    const auto planted = [](int side, int i) { return side == 0 ? i < 144 : i >= 128; };
+    const auto stalled = [](int side, int i) { return side == 1 && ((i >= 40 && i <= 46) || (i >= 80 && i <= 87)); };
+    for (int side = 0; side < 2; ++side) {
+        Eigen::Vector3d at(0.3 * side, 0, 0);
+        for (int i = 0; i < M; ++i) {
+            const Eigen::Vector3d step(stalled(side, i) ? 0.0 : planted(side, i) ? -0.001 : 0.02, 0, 0);
+            samples.clearance[i][side] = planted(side, i) ? 0.0 : stalled(side, i) ? 0.5 * band : 0.1;
+            samples.from[i][side] = at;
+            samples.to[i][side] = at + step;
+            at += step;
+        }
+    }
+    const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, clearance);
+    for (int i = 40; i <= 46; ++i)
+        EXPECT_GE(samples.clearance[i][1] + table(i, 3 + up), clearance - 1e-12) << "the right foot pinned at " << i;
+    for (int i = 80; i <= 87; ++i)
+        EXPECT_LE(samples.clearance[i][1] + table(i, 3 + up), 0.25 * band + 1e-12) << "not pinned at " << i;
 }

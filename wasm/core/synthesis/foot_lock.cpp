@@ -44,6 +44,31 @@ Eigen::Vector3d toeTurn(const Eigen::Vector3d& toe, double drop, int up) {
 // floated (Bandai: 11 of 134 vectors lost the balance target).
 constexpr double kPinTolerance = 0.25;
 
+// Judged per sample, the feet swapped roles at hand-overs for a few samples (Bandai chimpira 2: a
+// lifting foot stalling in the air was pulled down while the grounded one was raised by the swing
+// clearance): stances shorter than this part of the cycle are swings. (Filling as short gaps between
+// stances too held more sliding feet but moved the demo's one-hot hips and knees off the model, VAF
+// read back 0.937 for sad.)
+constexpr double kShortestStance = 1.0 / 32;
+
+// Turns the runs of stance in the periodic sequence `on` that are shorter than `shortest` into
+// swing (nothing when the foot is always in stance).
+void dropShortStances(std::vector<bool>& on, int shortest) {
+    const int M = static_cast<int>(on.size());
+    int start = -1;  // a touch-down
+    for (int i = 0; i < M && start < 0; ++i)
+        if (on[i] && !on[(i + M - 1) % M]) start = i;
+    if (start < 0) return;
+    for (int k = 0; k < M;) {
+        const int i = (start + k) % M;
+        int length = 0;
+        while (length < M && on[(i + length) % M] == on[i]) ++length;
+        if (on[i] && length < shortest)
+            for (int s = 0; s < length; ++s) on[(i + s) % M] = false;
+        k += length;
+    }
+}
+
 }  // namespace
 
 LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vector<SynthesisDof>& dofs) {
@@ -84,6 +109,7 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
             step[up] = 0;
             stance[side][i] = samples.clearance[i][side] < band && step.norm() < slow;
         }
+    for (auto& on : stance) dropShortStances(on, static_cast<int>(std::ceil(kShortestStance * M)));
     // A walk has no flight: where neither foot would be planted, the one that touched down last
     // stays planted until the other lands (doubled slow styles, e.g. Bandai old 2, had both feet
     // up for a fifth of the cycle, the grounded one sliding at 130 cm/s).
@@ -146,13 +172,13 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
                 if (toes)
                     drop[j] = std::min(startDrop + (endDrop - startDrop) * w,
                                        std::max(0.0, samples.toeClearance[j][side] - samples.clearance[j][side]));
-                if (stance[1 - side][j])
-                    d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
+                if (stance[1 - side][j]) d[j][up] = std::max(d[j][up], clearance - samples.clearance[j][side]);
             }
         }
         for (int i = 0; i < M; ++i) {
             table.block<1, 3>(i, 3 * side) = d[i].transpose();
-            if (drop[i] > 0) table.block<1, 3>(i, 6 + 3 * side) = toeTurn(samples.toe[i][side], drop[i], up).transpose();
+            if (drop[i] > 0)
+                table.block<1, 3>(i, 6 + 3 * side) = toeTurn(samples.toe[i][side], drop[i], up).transpose();
         }
     }
     return table;

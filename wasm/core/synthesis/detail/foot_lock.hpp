@@ -46,8 +46,8 @@ struct FootSamples {
 // M x 12: per sample, the world offset of the left then the right ankle (columns 0-5), then the
 // world turn of the left then the right foot about its ankle (rotation vectors, columns 6-11). A
 // foot is in stance where its pivot is within `band` of the ground and moves less than `slow` over
-// it to the next sample (a swing foot skimming the floor is not planted); a swing foot is raised to
-// `clearance` at least.
+// it to the next sample (a swing foot skimming the floor is not planted), for 1/32 of the cycle at
+// least; a swing foot is raised to `clearance` at least.
 Eigen::MatrixXd footLockTable(const FootSamples& samples, int verticalAxis, double band, double slow, double clearance);
 
 // Moves the ankle of `leg` by `offset` (world) on the pose `channels`: hip and knee turned (the
