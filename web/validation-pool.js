@@ -22,9 +22,14 @@ export async function runValidationPool({ X, dofs, groups, styles, neutral, opti
   const cells = new Array(count);
   let done = 0;
   let running = 0;
+  let firstLaneStarted = false; // the first lane works on the worker that counted the cells
   await runOnLanes({
     count, size, allowed, changes, workers,
-    spawn: (() => { let given = false; return () => (given ? spawn() : (given = true, Promise.resolve(first))); })(),
+    spawn: () => {
+      if (firstLaneStarted) return spawn();
+      firstLaneStarted = true;
+      return Promise.resolve(first);
+    },
     run: async (worker, index) => {
       ++running;
       const { cell } = await worker.call('validationCell', { X: matrixFor(worker, X), dofs, groups, styles, options, index });
