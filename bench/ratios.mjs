@@ -101,7 +101,10 @@ export function ratios(byBench) {
   else missing('Synthesis blend with the feet locked, wasm / native');
   const [ln, lw] = ['native', 'wasm'].map((b) => lockedOf(b, 'pointPositions, 60 frames per cycle, feet locked'));
   const [pn, pw] = ['native', 'wasm'].map((b) => lockedOf(b, 'one full-body pose, feet locked'));
-  if (ln && lw && pn && pw) lines.push(`Synthesis, feet locked: viewer frame (the cycle's blend shared by its 60 frames) wasm ${f(lw.microsecondsPerFrame, 2)} µs (target 60) / native ${f(ln.microsecondsPerFrame, 2)} µs = ${f(lw.microsecondsPerFrame / ln.microsecondsPerFrame)}; one pose wasm ${f(pw.microseconds, 2)} µs / native ${f(pn.microseconds, 2)} µs`);
+  // The blend is paid once per slider move (its own budget, above); a frame pays its pose and forward
+  // kinematics: the cycle's time less the blend's, over its 60 frames (a difference of two medians).
+  const beyondBlend = (cycle, blend) => (cycle.microseconds - blend.microseconds) / 60;
+  if (ln && lw && pn && pw && bn && bw) lines.push(`Synthesis, feet locked: viewer frame beyond the slider move's blend (pose and forward kinematics: the 60-frame cycle less its blend, per frame) wasm ${f(beyondBlend(lw, bw), 2)} µs (target 60) / native ${f(beyondBlend(ln, bn), 2)} µs; with the cycle's blend shared by its 60 frames wasm ${f(lw.microsecondsPerFrame, 2)} µs / native ${f(ln.microsecondsPerFrame, 2)} µs = ${f(lw.microsecondsPerFrame / ln.microsecondsPerFrame)}; one pose wasm ${f(pw.microseconds, 2)} µs / native ${f(pn.microseconds, 2)} µs`);
   else missing('Synthesis viewer frame with the feet locked, wasm / native');
   for (const model of ['pooled', 'actor offsets']) {
     const cv = (build) => rows('emotion_cv').find((r) => r.model === model && r.trials === 195 && (r.build ?? 'native') === build);
@@ -159,5 +162,14 @@ export function ratios(byBench) {
   else if (live.length) missing('Browser / native Fig. 1 (bench_sweep with the page\'s options)');
   if (drop) lines.push(`Browser: dropped demo BVH (${Math.round(drop.bytes / 1000)} kB) → first frame ${drop.drop_to_first_frame_ms} ms`);
   if (fps) lines.push(`Browser: ${fps.fps_moving_input} fps while moving an input / ${fps.fps_idle} fps idle = ${f(fps.fps_moving_input / fps.fps_idle)} (${fps.note})`);
+  // ---- the held-out validation on the pool (bench/validation.mjs) ----
+  const validation = rows('validation');
+  const page = (cores) => validation.find((r) => r.build === 'wasm' && r.cores === cores && r.state === 'done');
+  const cli = (threads) => validation.find((r) => r.build === 'native' && r.threads === threads && r.state === 'done');
+  const [page2, page1, cli1, cli2] = [page(2), page(1), cli(1), cli(2)];
+  if (page2 && page1 && cli1 && cli2) {
+    lines.push(`Held-out validation (${page2.files} demo walks, leave one actor out, n = 1..8): page on ${page1.workers} worker ${f(page1.seconds, 1)} s / on ${page2.workers} workers ${f(page2.seconds, 1)} s = ${f(page1.seconds / page2.seconds)}×; ` +
+      `native 1 thread ${f(cli1.seconds, 1)} s / 2 threads ${f(cli2.seconds, 1)} s = ${f(cli1.seconds / cli2.seconds)}×; browser (${page2.workers} workers) / native (2 threads) = ${f(page2.seconds / cli2.seconds)} (load average ${page2.load_average}, ${page1.load_average}, ${cli1.load_average}, ${cli2.load_average})`);
+  } else missing('Held-out validation, pool of 2 / 1 and native threads');
   return lines;
 }
