@@ -12,13 +12,15 @@ import { matrixFor } from './sweep-pool.js';
  * sample) with `options` (validateAcrossActors's) on up to `size` workers from spawn() (sweep-worker.js
  * clients, initialised, perhaps holding X already: matrixFor), `allowed`/`changes` as runOnLanes takes
  * them. onCells({done, total, running}) after every cell. Resolves the validation (validateAcrossActors's
- * answer, joined in the first worker), or {done: false, reason} when the data cannot be validated.
+ * answer, joined in the first worker; {done: false, reason} when the data cannot be validated).
  */
 export async function runValidationPool({ X, dofs, groups, styles, neutral, options, size, spawn, allowed, changes,
   workers = [], onCells = () => {} }) {
   const first = await spawn();
-  const { count, reason } = await first.call('validationCells', { X: matrixFor(first, X), dofs, groups, styles, options });
-  if (!count) return { by: options.groupBy ?? 'actor', done: false, reason, cancelled: false, groups: [] };
+  const { count } = await first.call('validationCells', { X: matrixFor(first, X), dofs, groups, styles, options });
+  // Data that cannot be validated: the core's own answer (done: false, the reason), no cell computed.
+  const join = async (cells) => (await first.call('validate', { X: null, dofs, actors: groups, styles, neutral, options: { ...options, cells } })).validation;
+  if (!count) return join([]);
   const cells = new Array(count);
   let done = 0;
   let running = 0;
@@ -38,6 +40,5 @@ export async function runValidationPool({ X, dofs, groups, styles, neutral, opti
       onCells({ done: ++done, total: count, running });
     },
   });
-  const { validation } = await first.call('validate', { X: matrixFor(first, X), dofs, actors: groups, styles, neutral, options: { ...options, cells } });
-  return validation;
+  return join(cells);
 }

@@ -151,5 +151,6 @@ test('the validation\'s cells on a pool of 1, 2 or 3 workers, joined, are valida
   const none = await runValidationPool({ X, dofs: d.dofs.length, groups: actors.map(() => 'x'), styles, neutral: d.neutralStyle, options, size: 2, spawn: async () => fakeWorker(log) });
   assert.equal(none.done, false);
   assert.equal(none.reason, one.reason);
-  assert.deepEqual(log, ['validationCells']);
+  assert.deepEqual(none, wasm.validateAcrossActors(d.X, d.dofs.length, actors.map(() => 'x'), styles, d.neutralStyle, options, null), 'the core\'s own answer');
+  assert.ok(!log.some(Number.isInteger), 'no cell was computed');
 });

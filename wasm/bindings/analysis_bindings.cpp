@@ -17,7 +17,7 @@
 #include "convert.hpp"
 #include "dataset_to_js.hpp"
 #include "demo_corpus.hpp"
-#include "emotion_cv_js.hpp"
+#include "emotion_js.hpp"
 #include "model_file.hpp"
 #include "options_from_js.hpp"
 #include "restart_fit_js.hpp"
@@ -45,16 +45,8 @@ AnalysisOptions optionsFrom(const val& o) {
     EmotionModelOptions& e = a.emotion;
     if (has(o, "gamma")) e.gamma = o["gamma"].as<double>();
     if (has(o, "actorOffsets")) e.actorOffsets = o["actorOffsets"].as<bool>();
-    if (has(o, "gammaSelection")) {
-        const std::string g = o["gammaSelection"].as<std::string>();
-        if (g == "minimum")
-            e.selection = GammaSelection::MinimumError;
-        else if (g == "oneStandardError")
-            e.selection = GammaSelection::OneStandardError;
-        else
-            throw std::invalid_argument("analyse: gammaSelection must be 'minimum' or 'oneStandardError', got '" + g +
-                                        "'");
-    }
+    if (has(o, "gammaSelection"))
+        e.selection = gammaSelectionNamed(o["gammaSelection"].as<std::string>(), "analyse: gammaSelection");
     e.cvFolds = emotionCvFoldsFrom(o, "emotionCvFolds");
     if (has(o, "fitEmotions")) a.fitEmotions = o["fitEmotions"].as<bool>();
     if (has(o, "maxMatrixValues")) a.maxMatrixValues = static_cast<std::size_t>(o["maxMatrixValues"].as<double>());
@@ -201,15 +193,7 @@ val keptEmotionTrialsToJs(const KeptDataset& kept, const val& options) {
         const AnalysisOptions o = optionsFrom(options);
         const FitEmotionTrials e =
             emotionTrialsOf(*kept.dataset, separationOf(*kept.dataset, o), o.emotion.actorOffsets);
-        val trials = val::object();
-        trials.set("weights", matrixToJs(e.trials.weights)["data"]);
-        trials.set("trials", static_cast<int>(e.trials.weights.rows()));
-        trials.set("dofs", e.trials.dofs);
-        trials.set("sources", e.trials.sources);
-        trials.set("styles", stringsToJs(e.trials.styles));
-        trials.set("neutral", e.trials.neutral);
-        if (!e.trials.actors.empty()) trials.set("actors", stringsToJs(e.trials.actors));
-        trials.set("folds", stringsToJs(e.trials.folds));
+        val trials = emotionTrialsToJs(e.trials);
         trials.set("actorOffsets", o.emotion.actorOffsets);
         trials.set("gamma", o.emotion.gamma);
         val out = val::object();

@@ -3,7 +3,7 @@
 //   emotionCvFoldCount(options), emotionCvFolds(options, first, count): the cross-validation in pieces
 //   for the page's worker pool, joined by fitEmotionModel({..., cvFolds}) or analyse({emotionCvFolds}).
 #include "convert.hpp"
-#include "emotion_cv_js.hpp"
+#include "emotion_js.hpp"
 #include "emotion_model.hpp"
 #include "results_to_js.hpp"
 
@@ -12,12 +12,6 @@
 namespace anechoic::bindings {
 namespace {
 
-val field(const val& object, const char* name, const char* function) {
-    const val value = object[name];
-    if (value.isUndefined() || value.isNull())
-        throw std::invalid_argument(std::string(function) + ": options." + name + " is required");
-    return value;
-}
 std::vector<std::string> strings(const val& array) { return emscripten::vecFromJSArray<std::string>(array); }
 Eigen::VectorXd vectorFromJs(const val& array) {
     const std::vector<double> values = toDoubles(array);
@@ -27,35 +21,22 @@ Eigen::VectorXd vectorFromJs(const val& array) {
 EmotionModel modelFromJs(const val& js) {
     const char* function = "emotionFeatures";
     EmotionModel m;
-    m.neutral = field(js, "neutral", function).as<std::string>();
-    m.styles = strings(field(js, "styles", function));
-    m.dofs = field(js, "dofs", function).as<int>();
-    m.sources = field(js, "sources", function).as<int>();
-    m.gamma = field(js, "gamma", function).as<double>();
-    m.neutralWeights = vectorFromJs(field(js, "neutralWeights", function));
-    const val effects = field(js, "styleEffects", function);
-    m.styleEffects = matrixFromJs(field(effects, "data", function), field(effects, "rows", function).as<int>(),
-                                  field(effects, "cols", function).as<int>());
+    m.neutral = requiredField(js, "neutral", function).as<std::string>();
+    m.styles = strings(requiredField(js, "styles", function));
+    m.dofs = requiredField(js, "dofs", function).as<int>();
+    m.sources = requiredField(js, "sources", function).as<int>();
+    m.gamma = requiredField(js, "gamma", function).as<double>();
+    m.neutralWeights = vectorFromJs(requiredField(js, "neutralWeights", function));
+    const val effects = requiredField(js, "styleEffects", function);
+    m.styleEffects =
+        matrixFromJs(requiredField(effects, "data", function), requiredField(effects, "rows", function).as<int>(),
+                     requiredField(effects, "cols", function).as<int>());
     if (m.styleEffects.rows() != m.neutralWeights.size() ||
         m.styleEffects.cols() != static_cast<Eigen::Index>(m.styles.size()) ||
         m.neutralWeights.size() != static_cast<Eigen::Index>(m.dofs) * m.sources)
         throw std::invalid_argument(
             "emotionFeatures: the model's neutralWeights, styleEffects, styles, dofs and sources disagree in size");
     return m;
-}
-
-// options: {weights, trials, dofs, sources, styles, neutral, actors?, folds?} (`function` names the caller in errors)
-EmotionTrials trialsFrom(const val& options, const char* function) {
-    EmotionTrials trials;
-    trials.dofs = field(options, "dofs", function).as<int>();
-    trials.sources = field(options, "sources", function).as<int>();
-    trials.weights = matrixFromJs(field(options, "weights", function), field(options, "trials", function).as<int>(),
-                                  trials.dofs * trials.sources);
-    trials.styles = strings(field(options, "styles", function));
-    trials.neutral = field(options, "neutral", function).as<std::string>();
-    if (!options["actors"].isUndefined()) trials.actors = strings(options["actors"]);
-    if (!options["folds"].isUndefined()) trials.folds = strings(options["folds"]);
-    return trials;
 }
 
 // options: {actorOffsets?, gamma?, selection?: 'minimum' | 'oneStandardError', pathLength?, pathMinRatio?,
@@ -68,25 +49,18 @@ EmotionModelOptions modelOptionsFrom(const val& options, const char* function) {
     if (!options["pathMinRatio"].isUndefined()) o.pathMinRatio = options["pathMinRatio"].as<double>();
     if (!options["tolerance"].isUndefined()) o.tolerance = options["tolerance"].as<double>();
     if (!options["maxSweeps"].isUndefined()) o.maxSweeps = options["maxSweeps"].as<int>();
-    if (!options["selection"].isUndefined()) {
-        const std::string selection = options["selection"].as<std::string>();
-        if (selection == "minimum")
-            o.selection = GammaSelection::MinimumError;
-        else if (selection == "oneStandardError")
-            o.selection = GammaSelection::OneStandardError;
-        else
-            throw std::invalid_argument(std::string(function) +
-                                        ": selection must be 'minimum' or 'oneStandardError', got '" + selection + "'");
-    }
+    if (!options["selection"].isUndefined())
+        o.selection =
+            gammaSelectionNamed(options["selection"].as<std::string>(), std::string(function) + ": selection");
     o.cvFolds = emotionCvFoldsFrom(options, "cvFolds");
     return o;
 }
 
-// options: trialsFrom's and modelOptionsFrom's fields in one object.
+// options: emotionTrialsFromJs's and modelOptionsFrom's fields in one object.
 val fitEmotion(const val& options) {
     return guarded([&] {
         const char* function = "fitEmotionModel";
-        const EmotionTrials trials = trialsFrom(options, function);
+        const EmotionTrials trials = emotionTrialsFromJs(options, function);
         const EmotionModelOptions o = modelOptionsFrom(options, function);
         const EmotionFit fit = fitEmotionModel(trials, o);
 
@@ -137,7 +111,7 @@ std::vector<std::vector<Eigen::MatrixXd>> gramFromJs(const val& gramJs, const Em
 val features(const val& modelJs, const val& options) {
     return guarded([&] {
         const EmotionModel model = modelFromJs(modelJs);
-        const std::vector<std::string> dofNames = strings(field(options, "dofNames", "emotionFeatures"));
+        const std::vector<std::string> dofNames = strings(requiredField(options, "dofNames", "emotionFeatures"));
         const std::vector<std::vector<Eigen::MatrixXd>> gram = gramFromJs(options["gram"], model);
         const std::vector<StyleFeatures> result = emotionFeatures(model, dofNames, gram);
         val out = val::object();
@@ -151,16 +125,17 @@ val features(const val& modelJs, const val& options) {
 val delays(const val& options) {
     return guarded([&] {
         const char* function = "emotionDelayStatistics";
-        const int trials = field(options, "trials", function).as<int>();
-        const int featureCount = field(options, "features", function).as<int>();
-        const Eigen::MatrixXd d = matrixFromJs(field(options, "delays", function), trials, featureCount);
+        const int trials = requiredField(options, "trials", function).as<int>();
+        const int featureCount = requiredField(options, "features", function).as<int>();
+        const Eigen::MatrixXd d = matrixFromJs(requiredField(options, "delays", function), trials, featureCount);
         Eigen::MatrixXd weights;
         if (!options["weights"].isUndefined()) weights = matrixFromJs(options["weights"], trials, featureCount);
         const double fraction = options["weightFraction"].isUndefined() ? 0.1 : options["weightFraction"].as<double>();
-        const DelayStatistics s = delayStatistics(d, field(options, "period", function).as<double>(),
-                                                  strings(field(options, "styles", function)),
-                                                  field(options, "neutral", function).as<std::string>(),
-                                                  field(options, "sources", function).as<int>(), weights, fraction);
+        const DelayStatistics s =
+            delayStatistics(d, requiredField(options, "period", function).as<double>(),
+                            strings(requiredField(options, "styles", function)),
+                            requiredField(options, "neutral", function).as<std::string>(),
+                            requiredField(options, "sources", function).as<int>(), weights, fraction);
         val out = val::object();
         out.set("period", s.period);
         out.set("styles", styleDelaysToJs(s.styles));
@@ -180,7 +155,7 @@ val delays(const val& options) {
 // (options as fitEmotionModel's) -> the number of cross-validation folds.
 int cvFoldCount(const val& options) {
     return guarded([&] {
-        return emotionCvFoldCount(trialsFrom(options, "emotionCvFoldCount"),
+        return emotionCvFoldCount(emotionTrialsFromJs(options, "emotionCvFoldCount"),
                                   modelOptionsFrom(options, "emotionCvFoldCount"));
     });
 }
@@ -188,7 +163,7 @@ int cvFoldCount(const val& options) {
 // (options as fitEmotionModel's, first, count) -> folds first..first + count - 1 (emotion_cv_js.hpp).
 val cvFolds(const val& options, int first, int count) {
     return guarded([&] {
-        return emotionCvFoldsToJs(emotionCvFolds(trialsFrom(options, "emotionCvFolds"),
+        return emotionCvFoldsToJs(emotionCvFolds(emotionTrialsFromJs(options, "emotionCvFolds"),
                                                  modelOptionsFrom(options, "emotionCvFolds"), first, count));
     });
 }

@@ -18,6 +18,14 @@ inline bool has(const val& options, const char* key) {
            !options[key].isNull();
 }
 
+// options[name], which must be there (`function` names the caller in the error).
+inline val requiredField(const val& options, const char* name, const char* function) {
+    const val value = options[name];
+    if (value.isUndefined() || value.isNull())
+        throw std::invalid_argument(std::string(function) + ": options." + name + " is required");
+    return value;
+}
+
 // {data, rows, cols}
 inline Eigen::MatrixXd matrixArgument(const val& m) {
     return matrixFromJs(m["data"], m["rows"].as<int>(), m["cols"].as<int>());

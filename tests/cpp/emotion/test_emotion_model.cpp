@@ -3,6 +3,8 @@
 #include "emotion_model.hpp"
 #include "lasso.hpp"
 
+#include "refusal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -372,13 +374,8 @@ TEST(EmotionModel, CrossValidationFoldsComputedApartOrOnThreadsGiveTheSameModel)
         joined.cvFolds.push_back(emotionCvFolds(truth.trials, options, first, count));
     same(fitEmotionModel(truth.trials, joined), "4 pieces joined out of order");
 
-    const auto refusal = [&](EmotionModelOptions bad) {
-        try {
-            fitEmotionModel(truth.trials, bad);
-        } catch (const std::invalid_argument& error) {
-            return std::string(error.what());
-        }
-        return std::string("accepted");
+    const auto refusal = [&](const EmotionModelOptions& bad) {
+        return anechoic::testing::refusalOf([&] { fitEmotionModel(truth.trials, bad); });
     };
     EmotionModelOptions gap = joined;
     gap.cvFolds.erase(gap.cvFolds.begin() + 1);

@@ -7,6 +7,8 @@
 
 #include "trial_sets.hpp"
 
+#include "refusal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -119,13 +121,8 @@ TEST(GroupValidation, CellsComputedApartAndJoinedAreTheValidationToTheBit) {
     }
     for (double v : joined.heldOutVaf[2]) EXPECT_TRUE(std::isfinite(v));
 
-    const auto refusal = [&](GroupValidationOptions bad) {
-        try {
-            leaveOneGroupOut(mix.X, group, bad);
-        } catch (const std::invalid_argument& error) {
-            return std::string(error.what());
-        }
-        return std::string("accepted");
+    const auto refusal = [&](const GroupValidationOptions& bad) {
+        return anechoic::testing::refusalOf([&] { leaveOneGroupOut(mix.X, group, bad); });
     };
     GroupValidationOptions missing = join;
     missing.cells.pop_back();

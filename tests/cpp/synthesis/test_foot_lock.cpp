@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <tuple>
 
@@ -27,6 +28,25 @@ SkeletonTrack trackOf(const Motion& skeleton, const std::vector<double>& channel
     m.frameCount = 1;
     m.frames = channels;
     return sampleSkeleton(m, PositionChannels::AddToOffset);
+}
+
+// Two feet moving along x over a cycle of M samples: each from x = start[side], per sample moving by
+// step(side, i) to the next one, at clearance(side, i) above its planted height.
+template <typename Step, typename Clearance>
+detail::FootSamples walkingFeet(int M, bool toes, const std::array<double, 2>& start, const Step& step,
+                                const Clearance& clearance) {
+    detail::FootSamples samples(M, toes);
+    for (int side = 0; side < 2; ++side) {
+        Eigen::Vector3d at(start[side], 0, 0);
+        for (int i = 0; i < M; ++i) {
+            const Eigen::Vector3d move(step(side, i), 0, 0);
+            samples.clearance[i][side] = clearance(side, i);
+            samples.from[i][side] = at;
+            samples.to[i][side] = at + move;
+            at += move;
+        }
+    }
+    return samples;
 }
 
 // The world rotations and positions of a one-frame track, as moveAnkle takes them.
@@ -149,23 +169,12 @@ TEST(FootLock, TheKneeStraightensNoFurtherThanTheStraightest) {
 TEST(FootLock, TheLastFootDownHoldsUntilTheOtherLands) {
     constexpr int M = 64, up = 1;
     constexpr double band = 0.04, slow = 0.01;
-    detail::FootSamples samples;
-    samples.clearance.resize(M);
-    samples.from.resize(M);
-    samples.to.resize(M);
     // Left: stance 0..23, lifted from 24 (a gap until the right lands at 32). Right: swing until
     // 31, stance 32..55, lifted from 56 (a gap until the left lands at 0 again).
     const auto inStance = [](int side, int i) { return side == 0 ? i < 24 : (i >= 32 && i < 56); };
-    for (int side = 0; side < 2; ++side) {
-        Eigen::Vector3d at(0.1 * side, 0, 0);
-        for (int i = 0; i < M; ++i) {
-            const Eigen::Vector3d step(inStance(side, i) ? -0.001 : 0.05, 0, 0);
-            samples.clearance[i][side] = inStance(side, i) ? 0.0 : 0.1;
-            samples.from[i][side] = at;
-            samples.to[i][side] = at + step;
-            at += step;
-        }
-    }
+    const detail::FootSamples samples = walkingFeet(
+        M, false, {0.0, 0.1}, [&](int side, int i) { return inStance(side, i) ? -0.001 : 0.05; },
+        [&](int side, int i) { return inStance(side, i) ? 0.0 : 0.1; });
     const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, 0.02);
     for (const auto& [side, last, gap] : {std::tuple{0, 23, 24}, std::tuple{1, 55, 56}}) {
         const Eigen::Vector3d planted = samples.from[last][side] + table.block<1, 3>(last, 3 * side).transpose();
@@ -188,30 +197,19 @@ TEST(FootLock, TheLastFootDownHoldsUntilTheOtherLands) {
 TEST(FootLock, StanceToesStayDownOnceDown) {
     constexpr int M = 64, up = 1;
     constexpr double band = 0.04, slow = 0.01, length = 0.16, drop = 0.075;  // toes 7.5 cm below the ankle when flat
-    detail::FootSamples samples;
-    samples.clearance.resize(M);
-    samples.from.resize(M);
-    samples.to.resize(M);
-    samples.toeClearance.resize(M);
-    samples.toe.resize(M);
     // Left: stance 0..39 on its ankle (clearance 0), toes 3 cm up at touch-down, down at 10..20, then
     // rising to 8 cm at 39; swing 40..63. Right: stance 24..63 (no toes among its points), swing 0..23.
     const auto inStance = [](int side, int i) { return side == 0 ? i < 40 : i >= 24; };
     const auto toesUp = [](int i) { return i < 10 ? 0.03 * (10 - i) / 10 : i <= 20 ? 0.0 : 0.08 * (i - 20) / 19; };
-    for (int side = 0; side < 2; ++side) {
-        Eigen::Vector3d at(0.3 * side, 0, 0);
-        for (int i = 0; i < M; ++i) {
-            const Eigen::Vector3d step(inStance(side, i) ? -0.001 : 0.05, 0, 0);
-            samples.clearance[i][side] = inStance(side, i) ? 0.0 : 0.1;
-            samples.from[i][side] = at;
-            samples.to[i][side] = at + step;
-            at += step;
-            const double toes = side == 0 ? samples.clearance[i][side] + (inStance(0, i) ? toesUp(i) : 0.02) : 0.0;
-            samples.toeClearance[i][side] = side == 0 ? toes : samples.clearance[i][side];
-            const double height = toes - samples.clearance[i][side] - drop;
-            samples.toe[i][side] = side == 0 ? Eigen::Vector3d(std::sqrt(length * length - height * height), height, 0)
-                                             : Eigen::Vector3d::Zero();
-        }
+    detail::FootSamples samples = walkingFeet(
+        M, true, {0.0, 0.3}, [&](int side, int i) { return inStance(side, i) ? -0.001 : 0.05; },
+        [&](int side, int i) { return inStance(side, i) ? 0.0 : 0.1; });
+    for (int i = 0; i < M; ++i) {
+        const double toes = samples.clearance[i][0] + (inStance(0, i) ? toesUp(i) : 0.02);
+        const double height = toes - samples.clearance[i][0] - drop;
+        samples.toeClearance[i] = {toes, samples.clearance[i][1]};
+        samples.toe[i] = {Eigen::Vector3d(std::sqrt(length * length - height * height), height, 0),
+                          Eigen::Vector3d::Zero()};
     }
     const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, 0.02);
     ASSERT_EQ(table.cols(), 12);
@@ -240,24 +238,18 @@ TEST(FootLock, StanceToesStayDownOnceDown) {
 TEST(FootLock, ShortStancesAreSwings) {
     constexpr int M = 256, up = 1;  // the cycle's 1/32: 8 samples
     constexpr double band = 0.04, slow = 0.01, clearance = 0.02;
-    detail::FootSamples samples;
-    samples.clearance.resize(M);
-    samples.from.resize(M);
-    samples.to.resize(M);
     // Left: stance 0..143. Right: stance 128..255, swing 0..127 with a stall near the floor at 40..46
     // (7 samples) and at 80..87 (8: a stance).
     const auto planted = [](int side, int i) { return side == 0 ? i < 144 : i >= 128; };
     const auto stalled = [](int side, int i) { return side == 1 && ((i >= 40 && i <= 46) || (i >= 80 && i <= 87)); };
-    for (int side = 0; side < 2; ++side) {
-        Eigen::Vector3d at(0.3 * side, 0, 0);
-        for (int i = 0; i < M; ++i) {
-            const Eigen::Vector3d step(stalled(side, i) ? 0.0 : planted(side, i) ? -0.001 : 0.02, 0, 0);
-            samples.clearance[i][side] = planted(side, i) ? 0.0 : stalled(side, i) ? 0.5 * band : 0.1;
-            samples.from[i][side] = at;
-            samples.to[i][side] = at + step;
-            at += step;
-        }
-    }
+    const detail::FootSamples samples = walkingFeet(
+        M, false, {0.0, 0.3},
+        [&](int side, int i) { return stalled(side, i)   ? 0.0
+                                      : planted(side, i) ? -0.001
+                                                         : 0.02; },
+        [&](int side, int i) { return planted(side, i)   ? 0.0
+                                      : stalled(side, i) ? 0.5 * band
+                                                         : 0.1; });
     const Eigen::MatrixXd table = detail::footLockTable(samples, up, band, slow, clearance);
     for (int i = 40; i <= 46; ++i)
         EXPECT_GE(samples.clearance[i][1] + table(i, 3 + up), clearance - 1e-12) << "the right foot pinned at " << i;

@@ -51,13 +51,20 @@ constexpr double kPinTolerance = 0.25;
 // read back 0.937 for sad.)
 constexpr double kShortestStance = 1.0 / 32;
 
+// The first touch-down (stance after swing) in the periodic sequence `on`; -1 when the foot is
+// always or never on the ground.
+int firstTouchDown(const std::vector<bool>& on) {
+    const int M = static_cast<int>(on.size());
+    for (int i = 0; i < M; ++i)
+        if (on[i] && !on[(i + M - 1) % M]) return i;
+    return -1;
+}
+
 // Turns the runs of stance in the periodic sequence `on` that are shorter than `shortest` into
 // swing (nothing when the foot is always in stance).
 void dropShortStances(std::vector<bool>& on, int shortest) {
     const int M = static_cast<int>(on.size());
-    int start = -1;  // a touch-down
-    for (int i = 0; i < M && start < 0; ++i)
-        if (on[i] && !on[(i + M - 1) % M]) start = i;
+    const int start = firstTouchDown(on);
     if (start < 0) return;
     for (int k = 0; k < M;) {
         const int i = (start + k) % M;
@@ -127,9 +134,7 @@ Eigen::MatrixXd footLockTable(const FootSamples& samples, int up, double band, d
     }
     for (int side = 0; side < 2; ++side) {
         const std::vector<bool>& on = stance[side];
-        int first = -1;  // a touch-down: stance after swing
-        for (int i = 0; i < M && first < 0; ++i)
-            if (on[i] && !on[(i + M - 1) % M]) first = i;
+        const int first = firstTouchDown(on);
         if (first < 0) continue;  // always or never on the ground: nothing to lock against
         std::vector<Eigen::Vector3d> d(M, Eigen::Vector3d::Zero());
         // How far the toes are turned down about the ankle. A stance foot on its ankle whose toes rise

@@ -232,12 +232,7 @@ void Synthesizer::applyFootLock(BlendedStyle& b) const {
     Eigen::Vector3d stride;
     std::vector<double> poses, freeLegs;
     const auto world = footPointsOverCycle(b, &stride, &poses, &freeLegs);
-    detail::FootSamples samples;
-    samples.clearance.resize(M);
-    samples.from.resize(M);
-    samples.to.resize(M);
-    samples.toeClearance.resize(M);
-    samples.toe.resize(M);
+    detail::FootSamples samples(M, true);
     std::array<int, 2> anklePoint{{-1, -1}};  // the ankle joint among the foot's points
     for (int side = 0; side < 2; ++side)
         for (std::size_t p = 0; p < m.ground.feet[side].size(); ++p)

@@ -38,6 +38,9 @@ LegChain legChainOf(const std::vector<Joint>& joints, int ankle, const std::vect
 // Optionally (empty: the foot is never turned) the toes: the lowest clearance of the foot's points
 // other than the ankle joint, and the vector from the ankle to that point.
 struct FootSamples {
+    // `samples` samples of each, the toes' too when `toes`.
+    FootSamples(int samples, bool toes)
+        : clearance(samples), from(samples), to(samples), toeClearance(toes ? samples : 0), toe(toes ? samples : 0) {}
     std::vector<std::array<double, 2>> clearance;
     std::vector<std::array<Eigen::Vector3d, 2>> from, to;
     std::vector<std::array<double, 2>> toeClearance;
