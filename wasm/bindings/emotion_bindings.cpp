@@ -160,7 +160,7 @@ int cvFoldCount(const val& options) {
     });
 }
 
-// (options as fitEmotionModel's, first, count) -> folds first..first + count - 1 (emotion_cv_js.hpp).
+// (options as fitEmotionModel's, first, count) -> folds first..first + count - 1 (emotion_js.hpp).
 val cvFolds(const val& options, int first, int count) {
     return guarded([&] {
         return emotionCvFoldsToJs(emotionCvFolds(emotionTrialsFromJs(options, "emotionCvFolds"),
